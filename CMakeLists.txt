@@ -1,0 +1,87 @@
+# Parallax: a VTK-based virtual-reality visualisation workbench.
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.25)
+
+# C is enabled on purpose: Debian's VTK config links VTK::mpi to MPI::MPI_C, and PCL's config
+# looks VTK up again; with a C++-only project FindMPI fails inside VTK-targets.cmake.
+project(Parallax VERSION 0.1.0 DESCRIPTION "VTK-based VR visualisation workbench"
+  HOMEPAGE_URL "https://example.invalid/parallax" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(BUILD_SHARED_LIBS ON CACHE BOOL "Build shared libraries (VTK modules build static otherwise)")
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(PARALLAX_WERROR "Treat warnings in Parallax code as errors" OFF)
+option(PARALLAX_BUILD_GUI "Build the Qt desktop shell" ON)
+option(PARALLAX_BUILD_TESTING "Build the tests" ON)
+option(PARALLAX_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs) # must come before vtk_module_build
+include(ParallaxCompilerSettings)
+
+# Executables and libraries land in build/bin and build/lib (README and scripts rely on it).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonColor CommonComputationalGeometry CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
+  FiltersCore FiltersGeneral FiltersGeometry FiltersSources
+  IOGeometry IOImage IOLegacy IOPLY IOXML ImagingCore
+  InteractionStyle RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+  GUISupportQt)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED CONFIG)
+# CGAL puts its own FindOpenMesh.cmake on the module path: ask for the config file explicitly.
+find_package(OpenMesh REQUIRED CONFIG)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+set(PARALLAX_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# The Qt-free library layer: VTK modules under modules/.
+file(GLOB parallax_module_files "${CMAKE_CURRENT_SOURCE_DIR}/modules/*/vtk.module")
+vtk_module_scan(
+  MODULE_FILES ${parallax_module_files}
+  WANT_BY_DEFAULT ON
+  HIDE_MODULES_FROM_CACHE ON
+  PROVIDES_MODULES parallax_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${parallax_modules}
+  INSTALL_EXPORT ParallaxModules
+  PACKAGE Parallax
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/parallax"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/parallax"
+  LICENSE_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/parallax"
+  HIERARCHY_DESTINATION "${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/parallax"
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION 1)
+
+# OSMesa glue for headless executables (not a VTK module: see modules/Offscreen/README.md).
+add_subdirectory(modules/Offscreen)
+add_subdirectory(tools/cli)
+if(PARALLAX_BUILD_GUI)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL Test)
+  add_subdirectory(app)
+endif()
+
+if(PARALLAX_BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+install(DIRECTORY data/demo DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/parallax" COMPONENT runtime)
+install(FILES data/README.md LICENSE DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/parallax"
+  COMPONENT runtime)
+include(packaging/CPackConfig.cmake)

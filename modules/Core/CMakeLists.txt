@@ -1,0 +1,22 @@
+vtk_module_add_module(Parallax::Core
+  CLASSES
+    vtkPxOutputWindow
+  SOURCES
+    pxAlgorithmMonitor.cxx
+    pxAtomicFile.cxx
+    pxReporter.cxx
+    pxResources.cxx
+    pxTransform.cxx
+    pxUnits.cxx
+  HEADERS
+    pxAlgorithmMonitor.h
+    pxAtomicFile.h
+    pxError.h
+    pxReporter.h
+    pxResources.h
+    pxTransform.h
+    pxUnits.h)
+
+vtk_module_definitions(Parallax::Core PRIVATE
+  PARALLAX_VERSION="${PROJECT_VERSION}"
+  PARALLAX_SOURCE_DATA_DIR="${PARALLAX_DATA_DIR}")

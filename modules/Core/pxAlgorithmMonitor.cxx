@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "pxAlgorithmMonitor.h"
+
+#include "pxReporter.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+
+namespace parallax
+{
+AlgorithmMonitor::AlgorithmMonitor(vtkAlgorithm* algorithm, Reporter* reporter, std::string label)
+  : Algorithm(algorithm)
+  , Target(reporter)
+  , Label(std::move(label))
+  , Callback(vtkCallbackCommand::New())
+{
+  this->Callback->SetClientData(this);
+  this->Callback->SetCallback(&AlgorithmMonitor::onEvent);
+  this->Tags[0] = algorithm->AddObserver(vtkCommand::ProgressEvent, this->Callback);
+  this->Tags[1] = algorithm->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+  this->Tags[2] = algorithm->AddObserver(vtkCommand::WarningEvent, this->Callback);
+}
+
+AlgorithmMonitor::~AlgorithmMonitor()
+{
+  for (unsigned long tag : this->Tags)
+  {
+    this->Algorithm->RemoveObserver(tag);
+  }
+  this->Callback->Delete();
+}
+
+std::string AlgorithmMonitor::firstError() const
+{
+  return this->Errors.empty() ? std::string() : this->Errors.front();
+}
+
+std::string AlgorithmMonitor::cleanMessage(const std::string& vtkText)
+{
+  // VTK formats: "ERROR: In /path/file.cxx, line 123\nvtkClass (0x55...): message\n\n".
+  std::string text = vtkText;
+  const auto close = text.find("): ");
+  if (text.rfind("ERROR: In ", 0) == 0 || text.rfind("Warning: In ", 0) == 0)
+  {
+    if (close != std::string::npos)
+    {
+      text = text.substr(close + 3);
+    }
+  }
+  else if (text.rfind("vtk", 0) == 0 && close != std::string::npos)
+  {
+    text = text.substr(close + 3);
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ' || text.back() == '\r'))
+  {
+    text.pop_back();
+  }
+  for (char& c : text)
+  {
+    if (c == '\n')
+    {
+      c = ' ';
+    }
+  }
+  return text;
+}
+
+void AlgorithmMonitor::onEvent(vtkObject*, unsigned long eventId, void* clientData, void* callData)
+{
+  auto* self = static_cast<AlgorithmMonitor*>(clientData);
+  switch (eventId)
+  {
+    case vtkCommand::ProgressEvent:
+    {
+      const double fraction = callData ? *static_cast<double*>(callData) : 0.0;
+      if (self->Target)
+      {
+        self->Target->progress(fraction, self->Label);
+        if (self->Target->cancelled())
+        {
+          self->Algorithm->SetAbortExecute(1);
+          self->Aborted = true;
+        }
+      }
+      break;
+    }
+    case vtkCommand::ErrorEvent:
+      self->Errors.push_back(cleanMessage(callData ? static_cast<const char*>(callData) : ""));
+      break;
+    case vtkCommand::WarningEvent:
+    {
+      std::string text = cleanMessage(callData ? static_cast<const char*>(callData) : "");
+      if (self->Target)
+      {
+        self->Target->warning(self->Label + ": " + text);
+      }
+      self->Warnings.push_back(std::move(text));
+      break;
+    }
+    default:
+      break;
+  }
+}
+} // namespace parallax

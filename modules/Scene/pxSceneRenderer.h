@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef pxSceneRenderer_h
+#define pxSceneRenderer_h
+
+#include "ParallaxSceneModule.h"
+
+#include "pxScene.h"
+
+#include <vtkSmartPointer.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+class vtkActor;
+class vtkProp;
+class vtkRenderer;
+
+namespace parallax
+{
+class GeometryCache;
+class Reporter;
+
+/** Named camera views for the CLI (--camera) and the GUI's View menu. */
+enum class CameraPreset
+{
+  Default, // front, turned 30 degrees about up and raised 20 degrees
+  Front,   // looking down -Z
+  Back,
+  Left,
+  Right,
+  Top,
+  Bottom,
+  Isometric
+};
+PARALLAXSCENE_EXPORT bool parseCameraPreset(const std::string& text, CameraPreset& out);
+
+/**
+ * Puts a Scene into a vtkRenderer: one actor per node with an object, its UserMatrix the
+ * node's world transform, its property the node's material. Used identically by the GUI's
+ * render view and the headless CLI renderer. Objects that fail to load are reported and
+ * listed in errors(); the rest of the scene still shows.
+ */
+class PARALLAXSCENE_EXPORT SceneRenderer
+{
+public:
+  SceneRenderer(vtkRenderer* renderer, GeometryCache& cache, Reporter* reporter = nullptr);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  /** Remove all actors and rebuild from scene (objects come from the cache). */
+  void build(const Scene& scene);
+  /** Re-sync actors with the scene after structural edits (adds/removes actors as needed). */
+  void sync(const Scene& scene);
+  /** Update one node and its subtree (transform, visibility, material). */
+  void updateNode(const Scene& scene, NodeId id);
+  /** Background and, if the scene has one, its camera; otherwise resetCamera(Default). */
+  void applySettings(const Scene& scene);
+
+  void applyCamera(const CameraSpec& camera);
+  void resetCamera(CameraPreset preset = CameraPreset::Default);
+  CameraSpec currentCamera() const;
+
+  vtkActor* actor(NodeId id) const;
+  /** The node a picked prop belongs to, or NoNode. */
+  NodeId nodeOf(vtkProp* prop) const;
+  const std::vector<std::string>& errors() const { return this->Errors; }
+  /** Bounds of all visible actors (VTK order xmin xmax ymin ymax zmin zmax). */
+  void visibleBounds(double bounds[6]) const;
+
+private:
+  vtkSmartPointer<vtkActor> makeActor(const Scene& scene, const Node& node);
+  void applyNode(const Scene& scene, const Node& node, vtkActor* actor);
+
+  vtkRenderer* Renderer;
+  GeometryCache& Cache;
+  Reporter* Target;
+  std::map<NodeId, vtkSmartPointer<vtkActor>> Actors;
+  std::map<NodeId, ObjectSpec> BuiltFrom;
+  std::vector<std::string> Errors;
+};
+} // namespace parallax
+
+#endif

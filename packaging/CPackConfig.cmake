@@ -1,0 +1,13 @@
+# Debian packages through CPack (see docs/dev/debian-vtk.md, "Packaging").
+set(CPACK_PACKAGE_NAME "parallax")
+set(CPACK_PACKAGE_VENDOR "Parallax developers")
+set(CPACK_PACKAGE_CONTACT "Parallax developers <dev@parallax.invalid>")
+set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "VTK-based virtual-reality visualisation workbench")
+set(CPACK_RESOURCE_FILE_LICENSE "${CMAKE_CURRENT_SOURCE_DIR}/LICENSE")
+set(CPACK_GENERATOR "DEB")
+set(CPACK_DEBIAN_PACKAGE_SECTION "science")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS "${CMAKE_BINARY_DIR}/lib")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+include(CPack)

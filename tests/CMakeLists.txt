@@ -1,0 +1,1 @@
+# Placeholder until the test tree lands in the next step.

@@ -1,0 +1,363 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "pxCommandLine.h"
+
+#include "pxDatasetInfo.h"
+#include "pxError.h"
+#include "pxHeadlessRenderer.h"
+#include "pxProceduralSources.h"
+#include "pxReaderRegistry.h"
+#include "pxReporter.h"
+#include "pxResources.h"
+#include "pxScene.h"
+#include "pxSceneFile.h"
+#include "vtkPxOutputWindow.h"
+
+#include <CLI/CLI.hpp>
+#include <vtkDataObject.h>
+#include <vtkImageData.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <ostream>
+#include <sstream>
+
+#include <unistd.h>
+
+namespace parallax
+{
+namespace
+{
+constexpr int ExitFailure = 1;
+constexpr int ExitUsage = 2;
+
+/** "1280x720" → width, height. */
+bool parseSize(const std::string& text, int& w, int& h)
+{
+  char x = 0;
+  std::istringstream in(text);
+  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || !in.eof())
+  {
+    return false;
+  }
+  return w > 0 && h > 0 && w <= 16384 && h <= 16384;
+}
+
+/** "1,2,3" → vector of 3. */
+bool parseVec3(const std::string& text, Vec3& v)
+{
+  std::istringstream in(text);
+  char c1 = 0, c2 = 0;
+  if (!(in >> v[0] >> c1 >> v[1] >> c2 >> v[2]) || c1 != ',' || c2 != ',' || !in.eof())
+  {
+    return false;
+  }
+  return true;
+}
+
+Scene loadInput(const std::string& input)
+{
+  if (SceneFile::isSceneFile(input))
+  {
+    return SceneFile::load(input);
+  }
+  if (!ReaderRegistry::instance().find(input) && std::filesystem::exists(input))
+  {
+    throw Error(input,
+      "unsupported file type '" + ReaderRegistry::extensionOf(input) +
+        "' (see 'parallax formats')");
+  }
+  return Scene::fromDataFile(input);
+}
+
+std::string describeScene(const Scene& scene, const std::string& path)
+{
+  std::ostringstream out;
+  out << "File:       " << path << "\n";
+  out << "Format:     Parallax scene (version " << SceneFile::FormatVersion << ")\n";
+  out << "Name:       " << scene.Name << "\n";
+  out << "Units:      " << lengthUnitSymbol(scene.Units) << "\n";
+  out << "Nodes:      " << scene.size() << "\n";
+  for (NodeId id : scene.depthFirst())
+  {
+    int depth = 0;
+    for (NodeId p = scene.at(id).Parent; p != NoNode; p = scene.at(p).Parent)
+    {
+      ++depth;
+    }
+    const Node& n = scene.at(id);
+    out << "  " << std::string(static_cast<std::size_t>(depth) * 2, ' ') << n.Name;
+    if (n.Object.Type == ObjectSpec::Kind::File)
+    {
+      out << "  [file " << n.Object.File << "]";
+    }
+    else if (n.Object.Type == ObjectSpec::Kind::Source)
+    {
+      out << "  [" << n.Object.Source << "]";
+    }
+    if (!n.Visible)
+    {
+      out << "  (hidden)";
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+int launchGui(const std::vector<std::string>& files, std::ostream& err)
+{
+  const std::string gui = executableDir() + "/" + PARALLAX_GUI_EXECUTABLE;
+  if (::access(gui.c_str(), X_OK) != 0)
+  {
+    err << "parallax: error: the desktop app " << gui
+        << " is not installed (build with -DPARALLAX_BUILD_GUI=ON); render headless with "
+           "'parallax render FILE --output out.png'\n";
+    return ExitUsage;
+  }
+  std::vector<std::string> args{ gui };
+  args.insert(args.end(), files.begin(), files.end());
+  std::vector<char*> argv;
+  for (auto& a : args)
+  {
+    argv.push_back(a.data());
+  }
+  argv.push_back(nullptr);
+  ::execv(gui.c_str(), argv.data());
+  err << "parallax: error: cannot start " << gui << ": " << std::strerror(errno) << "\n";
+  return ExitFailure;
+}
+} // namespace
+
+int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err)
+{
+  CLI::App app{ "Parallax: a VTK-based virtual-reality visualisation workbench.\n"
+                "Without a command, opens the desktop app on the bundled demo scene.",
+    "parallax" };
+  app.set_version_flag("--version", std::string("parallax ") + version());
+  app.require_subcommand(0, 1);
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose, "Print informational messages on stderr");
+
+  std::vector<std::string> viewFiles;
+  CLI::App* view = app.add_subcommand("view", "Open files or a scene in the desktop app");
+  view->add_option("files", viewFiles, "Scene (*.parallax.json) or data files")->required();
+
+  std::string renderInput, renderOutput, renderSize = "1280x720", renderCamera;
+  std::string camPosition, camFocal, camUp;
+  double camAngle = 0.0, zoom = 1.0;
+  bool keepGoing = false, timing = false;
+  CLI::App* render =
+    app.add_subcommand("render", "Render a scene or data file to a PNG, headless (no display)");
+  render->add_option("input", renderInput, "Scene (*.parallax.json) or data file")->required();
+  render->add_option("-o,--output", renderOutput, "PNG file to write")->required();
+  render->add_option("-s,--size", renderSize, "Image size WxH")->capture_default_str();
+  render->add_option("-c,--camera", renderCamera,
+    "Named view: default, front, back, left, right, top, bottom, iso (default: the scene's "
+    "camera)");
+  render->add_option("--camera-position", camPosition, "Camera position x,y,z");
+  render->add_option("--camera-focal-point", camFocal, "Camera focal point x,y,z");
+  render->add_option("--camera-view-up", camUp, "Camera view-up vector x,y,z");
+  render->add_option("--camera-view-angle", camAngle, "Vertical view angle in degrees")
+    ->check(CLI::Range(1.0, 179.0));
+  render->add_option("--zoom", zoom, "Zoom factor (> 1 magnifies)")->check(CLI::PositiveNumber);
+  render->add_flag("--keep-going", keepGoing, "Render the rest when some objects fail to load");
+  render->add_flag("--timing", timing, "Print load and frame times on stderr");
+
+  std::vector<std::string> infoFiles;
+  bool infoJson = false;
+  CLI::App* info = app.add_subcommand("info", "Describe files: type, bounds, counts, arrays");
+  info->add_option("files", infoFiles, "Files to describe")->required();
+  info->add_flag("--json", infoJson, "Print JSON (an array when several files are given)");
+
+  CLI::App* formats = app.add_subcommand("formats", "List the readable file formats and sources");
+
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::CallForHelp&)
+  {
+    out << app.help();
+    return 0;
+  }
+  catch (const CLI::CallForAllHelp&)
+  {
+    out << app.help("", CLI::AppFormatMode::All);
+    return 0;
+  }
+  catch (const CLI::CallForVersion&)
+  {
+    out << "parallax " << version() << "\n";
+    return 0;
+  }
+  catch (const CLI::ParseError& e)
+  {
+    err << "parallax: error: " << e.what() << " (see 'parallax --help')\n";
+    return ExitUsage;
+  }
+
+  StreamReporter reporter(err, verbose ? Severity::Info : Severity::Warning);
+  vtkPxOutputWindow::Install(&reporter);
+
+  try
+  {
+    if (app.got_subcommand(view))
+    {
+      return launchGui(viewFiles, err);
+    }
+    if (app.got_subcommand(formats))
+    {
+      out << "Readable files:\n";
+      out << "  Parallax scene  *.parallax.json\n";
+      for (const auto& e : ReaderRegistry::instance().entries())
+      {
+        out << "  " << e.Name << " ";
+        for (const auto& ext : e.Extensions)
+        {
+          out << " *" << ext;
+        }
+        out << "\n";
+      }
+      out << "Procedural sources (scene files, \"object\": {\"source\": ...}):\n";
+      for (const auto& s : ProceduralSources::all())
+      {
+        out << "  " << s.Name << ": " << s.Help << "\n";
+      }
+      return 0;
+    }
+    if (app.got_subcommand(info))
+    {
+      std::vector<std::string> json;
+      for (const auto& file : infoFiles)
+      {
+        if (SceneFile::isSceneFile(file))
+        {
+          const Scene scene = SceneFile::load(file);
+          if (infoJson)
+          {
+            std::ostringstream j;
+            j << "{\n  \"file\": \"" << file << "\",\n  \"format\": \"Parallax scene\",\n"
+              << "  \"name\": \"" << scene.Name << "\",\n  \"nodes\": " << scene.size() << "\n}";
+            json.push_back(j.str());
+          }
+          else
+          {
+            out << describeScene(scene, file) << (infoFiles.size() > 1 ? "\n" : "");
+          }
+          continue;
+        }
+        vtkSmartPointer<vtkDataObject> data = ReaderRegistry::instance().read(file, &reporter);
+        DatasetInfo facts = DatasetInfo::describe(data);
+        facts.File = file;
+        facts.Format = ReaderRegistry::instance().find(file)->Name;
+        std::error_code ec;
+        facts.FileSize = static_cast<long long>(std::filesystem::file_size(file, ec));
+        if (infoJson)
+        {
+          json.push_back(facts.toJson());
+        }
+        else
+        {
+          out << facts.toText() << (infoFiles.size() > 1 ? "\n" : "");
+        }
+      }
+      if (infoJson)
+      {
+        if (json.size() == 1)
+        {
+          out << json.front() << "\n";
+        }
+        else
+        {
+          out << "[\n";
+          for (std::size_t i = 0; i < json.size(); ++i)
+          {
+            out << json[i] << (i + 1 < json.size() ? ",\n" : "\n");
+          }
+          out << "]\n";
+        }
+      }
+      return 0;
+    }
+    if (app.got_subcommand(render))
+    {
+      RenderOptions options;
+      if (!parseSize(renderSize, options.Width, options.Height))
+      {
+        err << "parallax: error: --size: expected WxH such as 1280x720, got '" << renderSize
+            << "'\n";
+        return ExitUsage;
+      }
+      if (!renderCamera.empty())
+      {
+        CameraPreset preset;
+        if (!parseCameraPreset(renderCamera, preset))
+        {
+          err << "parallax: error: --camera: unknown view '" << renderCamera
+              << "' (expected default, front, back, left, right, top, bottom or iso)\n";
+          return ExitUsage;
+        }
+        options.Preset = preset;
+      }
+      const std::pair<const std::string*, std::optional<Vec3>*> vectors[] = {
+        { &camPosition, &options.Position }, { &camFocal, &options.FocalPoint },
+        { &camUp, &options.ViewUp } };
+      for (const auto& [text, target] : vectors)
+      {
+        if (!text->empty())
+        {
+          Vec3 v;
+          if (!parseVec3(*text, v))
+          {
+            err << "parallax: error: camera vectors are x,y,z (three numbers), got '" << *text
+                << "'\n";
+            return ExitUsage;
+          }
+          *target = v;
+        }
+      }
+      if (camAngle > 0.0)
+      {
+        options.ViewAngle = camAngle;
+      }
+      options.Zoom = zoom;
+      options.Strict = !keepGoing;
+      if (!std::filesystem::is_directory(
+            std::filesystem::absolute(renderOutput).parent_path()))
+      {
+        err << "parallax: error: " << renderOutput << ": the output folder does not exist\n";
+        return ExitUsage;
+      }
+
+      const auto start = std::chrono::steady_clock::now();
+      const Scene scene = loadInput(renderInput);
+      HeadlessRenderer renderer(&reporter);
+      vtkSmartPointer<vtkImageData> image = renderer.render(scene, options);
+      HeadlessRenderer::writePng(image, renderOutput);
+      if (timing)
+      {
+        const double total =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count();
+        err << "frame-ms: " << renderer.lastFrameMilliseconds() << "\n";
+        err << "total-ms: " << total << "\n";
+      }
+      reporter.info("wrote " + renderOutput);
+      return 0;
+    }
+    // No subcommand: the desktop app on the demo scene.
+    return launchGui({}, err);
+  }
+  catch (const Error& e)
+  {
+    err << "parallax: error: " << e.what() << "\n";
+    return ExitUsage;
+  }
+  catch (const std::exception& e)
+  {
+    err << "parallax: error: " << e.what() << "\n";
+    return ExitFailure;
+  }
+}
+} // namespace parallax

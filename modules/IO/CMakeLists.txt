@@ -4,9 +4,11 @@ vtk_module_add_module(Parallax::IO
     vtkPxPCDReader
   SOURCES
     pxDatasetInfo.cxx
+    pxPlyCheck.cxx
     pxReaderRegistry.cxx
   HEADERS
     pxDatasetInfo.h
+    pxPlyCheck.h
     pxReaderRegistry.h)
 
 # OpenMesh and PCL stay inside the .cxx files of this module (no third-party type in a header).

@@ -3,6 +3,7 @@
 
 #include "pxAlgorithmMonitor.h"
 #include "pxError.h"
+#include "pxPlyCheck.h"
 #include "pxReporter.h"
 #include "vtkPxOpenMeshReader.h"
 #include "vtkPxPCDReader.h"
@@ -37,7 +38,8 @@ ReaderEntry makeEntry(std::string name, std::vector<std::string> extensions)
       auto reader = vtkSmartPointer<ReaderT>::New();
       reader->SetFileName(path.c_str());
       return reader;
-    } };
+    },
+    {} };
 }
 
 std::string joined(const std::vector<std::string>& items, const char* separator)
@@ -82,7 +84,9 @@ void ReaderRegistry::registerBuiltins(ReaderRegistry& registry)
   registry.add(makeEntry<vtkDataSetReader>("VTK legacy data", { ".vtk" }));
   registry.add(makeEntry<vtkSTLReader>("Stereolithography STL", { ".stl" }));
   registry.add(makeEntry<vtkOBJReader>("Wavefront OBJ", { ".obj" }));
-  registry.add(makeEntry<vtkPLYReader>("Stanford PLY", { ".ply" }));
+  ReaderEntry ply = makeEntry<vtkPLYReader>("Stanford PLY", { ".ply" });
+  ply.Check = checkPlyFile;
+  registry.add(std::move(ply));
   registry.add(makeEntry<vtkPxOpenMeshReader>("OpenMesh (OFF, OM)", { ".off", ".om" }));
   registry.add(makeEntry<vtkPxPCDReader>("PCL point cloud", { ".pcd" }));
 }
@@ -182,6 +186,14 @@ vtkSmartPointer<vtkDataObject> ReaderRegistry::read(
         " (supported: " + joined(this->extensions(), " ") + ")");
   }
 
+  if (entry->Check)
+  {
+    const std::string problem = entry->Check(path);
+    if (!problem.empty())
+    {
+      throw Error(path, "cannot be read as " + entry->Name + ": " + problem);
+    }
+  }
   vtkSmartPointer<vtkAlgorithm> reader = entry->Create(path);
   const std::string label = "Reading " + fs::path(path).filename().string();
   AlgorithmMonitor monitor(reader, reporter, label);

@@ -24,6 +24,8 @@ struct PARALLAXIO_EXPORT ReaderEntry
   std::vector<std::string> Extensions;
   /** Returns a reader algorithm with its file name set; Update() produces output port 0. */
   std::function<vtkSmartPointer<vtkAlgorithm>(const std::string& path)> Create;
+  /** Optional check run before the reader: returns "" or why the file cannot be read. */
+  std::function<std::string(const std::string& path)> Check;
 };
 
 /**

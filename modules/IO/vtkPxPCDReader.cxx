@@ -18,6 +18,11 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkPxPCDReader);
@@ -73,6 +78,140 @@ double fieldValue(const std::uint8_t* p, std::uint8_t datatype)
   }
 }
 
+/**
+ * PCL 1.13's PCDReader crashes on some malformed files (seen with garbage input), so the
+ * header is checked here first, following the PCD v0.7 specification: known keys only,
+ * FIELDS/SIZE/TYPE/COUNT of one length, WIDTH x HEIGHT = POINTS, and enough data bytes for
+ * binary and binary_compressed files. Returns "" or the problem.
+ */
+std::string checkPcdHeader(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    return "cannot be opened";
+  }
+  const std::set<std::string> keys = { "VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT",
+    "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA" };
+  std::map<std::string, std::vector<std::string>> header;
+  std::string line;
+  int lineNumber = 0;
+  std::streamoff headerBytes = 0;
+  while (std::getline(in, line))
+  {
+    ++lineNumber;
+    headerBytes += static_cast<std::streamoff>(line.size()) + 1;
+    if (headerBytes > (1 << 20) || lineNumber > 1000)
+    {
+      return "no PCD header found (no DATA line in the first lines)";
+    }
+    if (!line.empty() && line.back() == '\r')
+    {
+      line.pop_back();
+    }
+    if (line.empty() || line[0] == '#')
+    {
+      continue;
+    }
+    for (unsigned char c : line)
+    {
+      if (c < 0x20 && c != '\t')
+      {
+        return "line " + std::to_string(lineNumber) + " of the header is not text";
+      }
+    }
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (!keys.count(key))
+    {
+      return "line " + std::to_string(lineNumber) + ": unexpected header entry '" +
+        key.substr(0, 32) + "'";
+    }
+    std::vector<std::string> values;
+    for (std::string v; words >> v;)
+    {
+      values.push_back(v);
+    }
+    header[key == "COLUMNS" ? "FIELDS" : key] = values;
+    if (key == "DATA")
+    {
+      break;
+    }
+  }
+  for (const char* required : { "FIELDS", "SIZE", "TYPE", "WIDTH", "HEIGHT", "DATA" })
+  {
+    if (!header.count(required))
+    {
+      return std::string("the header has no ") + required + " line";
+    }
+  }
+  const std::size_t nFields = header["FIELDS"].size();
+  if (nFields == 0 || header["SIZE"].size() != nFields || header["TYPE"].size() != nFields ||
+    (header.count("COUNT") && header["COUNT"].size() != nFields))
+  {
+    return "FIELDS, SIZE, TYPE and COUNT do not have the same number of entries";
+  }
+  std::size_t pointStep = 0;
+  try
+  {
+    for (std::size_t i = 0; i < nFields; ++i)
+    {
+      const int size = std::stoi(header["SIZE"][i]);
+      const std::string& type = header["TYPE"][i];
+      const int count = header.count("COUNT") ? std::stoi(header["COUNT"][i]) : 1;
+      if ((size != 1 && size != 2 && size != 4 && size != 8) ||
+        (type != "I" && type != "U" && type != "F") || count < 1)
+      {
+        return "field '" + header["FIELDS"][i] + "' has an invalid SIZE, TYPE or COUNT";
+      }
+      pointStep += static_cast<std::size_t>(size) * count;
+    }
+    const long long width = std::stoll(header["WIDTH"].at(0));
+    const long long height = std::stoll(header["HEIGHT"].at(0));
+    if (width < 0 || height < 1)
+    {
+      return "WIDTH and HEIGHT must be positive";
+    }
+    const long long points = header.count("POINTS") ? std::stoll(header["POINTS"].at(0)) : width * height;
+    if (points != width * height)
+    {
+      return "POINTS (" + std::to_string(points) + ") is not WIDTH x HEIGHT";
+    }
+    const std::string data = header["DATA"].at(0);
+    in.clear();
+    in.seekg(0, std::ios::end);
+    const std::streamoff remaining = in.tellg() - headerBytes;
+    if (data == "binary")
+    {
+      if (remaining < static_cast<std::streamoff>(points * static_cast<long long>(pointStep)))
+      {
+        return "the binary data is shorter than POINTS x point size (truncated file?)";
+      }
+    }
+    else if (data == "binary_compressed")
+    {
+      std::uint32_t sizes[2] = { 0, 0 };
+      in.seekg(headerBytes);
+      in.read(reinterpret_cast<char*>(sizes), sizeof sizes);
+      if (!in || sizes[0] > remaining - 8 ||
+        sizes[1] != static_cast<std::uint64_t>(points) * pointStep)
+      {
+        return "the compressed data sizes do not match the header (truncated file?)";
+      }
+    }
+    else if (data != "ascii")
+    {
+      return "DATA must be ascii, binary or binary_compressed (is '" + data.substr(0, 32) + "')";
+    }
+  }
+  catch (const std::exception&)
+  {
+    return "the header has a non-numeric SIZE, COUNT, WIDTH, HEIGHT or POINTS";
+  }
+  return {};
+}
+
 const pcl::PCLPointField* findField(const pcl::PCLPointCloud2& cloud, const char* name)
 {
   for (const auto& f : cloud.fields)
@@ -111,6 +250,12 @@ int vtkPxPCDReader::RequestData(
     return 0;
   }
 
+  const std::string problem = checkPcdHeader(this->FileName);
+  if (!problem.empty())
+  {
+    vtkErrorMacro("Not a valid PCD file: " << problem);
+    return 0;
+  }
   // PCL prints its own errors to stderr; we report through VTK's error events instead.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   pcl::PCLPointCloud2 cloud;

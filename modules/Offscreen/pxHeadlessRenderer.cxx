@@ -44,13 +44,16 @@ HeadlessRenderer::~HeadlessRenderer()
 vtkSmartPointer<vtkImageData> HeadlessRenderer::render(
   const Scene& scene, const RenderOptions& options)
 {
+  // A new size gets a new context: re-pointing a current OSMesa context at a larger buffer
+  // crashed inside Mesa 22.3 here.
+  if (this->P->Window &&
+    (this->P->Window->width() != options.Width || this->P->Window->height() != options.Height))
+  {
+    this->P->Window.reset();
+  }
   if (!this->P->Window)
   {
     this->P->Window = std::make_unique<OffscreenWindow>(options.Width, options.Height);
-  }
-  else if (this->P->Window->width() != options.Width || this->P->Window->height() != options.Height)
-  {
-    this->P->Window->resize(options.Width, options.Height);
   }
   vtkGenericOpenGLRenderWindow* window = this->P->Window->window();
   window->GetRenderers()->RemoveAllItems();

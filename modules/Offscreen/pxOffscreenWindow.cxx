@@ -111,6 +111,9 @@ OffscreenWindow::~OffscreenWindow()
   }
   if (this->P->Context)
   {
+    // Release the context before destroying it: destroying the current context left Mesa
+    // 22.3 with a dangling current context that crashed the next context's MakeCurrent.
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     OSMesaDestroyContext(this->P->Context);
   }
 }
@@ -118,15 +121,6 @@ OffscreenWindow::~OffscreenWindow()
 vtkGenericOpenGLRenderWindow* OffscreenWindow::window() const
 {
   return this->P->Window;
-}
-
-void OffscreenWindow::resize(int width, int height)
-{
-  this->P->Width = width;
-  this->P->Height = height;
-  this->P->Buffer.assign(static_cast<std::size_t>(width) * height * 4, 0);
-  this->P->makeCurrent();
-  this->P->Window->SetSize(width, height);
 }
 
 int OffscreenWindow::width() const

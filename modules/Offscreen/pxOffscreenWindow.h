@@ -22,7 +22,6 @@ public:
   OffscreenWindow& operator=(const OffscreenWindow&) = delete;
 
   vtkGenericOpenGLRenderWindow* window() const;
-  void resize(int width, int height);
   int width() const;
   int height() const;
 

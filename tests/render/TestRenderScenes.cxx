@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Offscreen (OSMesa) renders compared with PNG baselines in tests/baselines.
+#include "pxError.h"
+#include "pxHeadlessRenderer.h"
+#include "pxImageComparison.h"
+#include "pxScene.h"
+#include "pxSceneFile.h"
+
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <set>
+
+using namespace parallax;
+
+namespace
+{
+RenderOptions size(int w, int h)
+{
+  RenderOptions o;
+  o.Width = w;
+  o.Height = h;
+  return o;
+}
+
+std::size_t distinctColours(vtkImageData* image)
+{
+  auto* px = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  std::set<unsigned> colours;
+  for (vtkIdType i = 0; i < px->GetNumberOfTuples(); ++i)
+  {
+    colours.insert((unsigned(px->GetValue(3 * i)) << 16) | (unsigned(px->GetValue(3 * i + 1)) << 8) |
+      px->GetValue(3 * i + 2));
+  }
+  return colours.size();
+}
+
+Scene representations()
+{
+  Scene s;
+  s.Name = "representations";
+  s.Back.Gradient = false;
+  s.Back.Bottom = s.Back.Top = { 1, 1, 1 };
+  const std::pair<Representation, double> looks[] = { { Representation::Points, -1.5 },
+    { Representation::Wireframe, -0.5 }, { Representation::Surface, 0.5 },
+    { Representation::SurfaceWithEdges, 1.5 } };
+  for (const auto& [style, x] : looks)
+  {
+    Node n;
+    n.Name = representationName(style);
+    n.Object.Type = ObjectSpec::Kind::Source;
+    n.Object.Source = "sphere";
+    n.Object.Params["radius"] = { 0.45 };
+    n.Object.Params["theta_resolution"] = { 16 };
+    n.Object.Params["phi_resolution"] = { 8 };
+    n.Xform.Translate = { x, 0, 0 };
+    n.Look.Color = { 0.2, 0.4, 0.8 };
+    n.Look.Style = style;
+    s.add(n);
+  }
+  CameraSpec cam;
+  cam.Position = { 0, 0, 3.4 };
+  s.Camera = cam;
+  return s;
+}
+} // namespace
+
+// One renderer (one OSMesa context) per test, destroyed with the test: a static one would be
+// destroyed after Mesa's own exit handlers have torn llvmpipe down, and crash.
+class Render : public ::testing::Test
+{
+protected:
+  HeadlessRenderer R;
+};
+
+TEST_F(Render, DemoSceneMatchesBaseline)
+{
+  auto image = R.render(SceneFile::load(PARALLAX_DEMO_SCENE), size(640, 360));
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 640);
+  EXPECT_EQ(dims[1], 360);
+  EXPECT_GT(distinctColours(image), 500u) << "the demo render looks blank";
+  const auto cmp = ImageComparison::compare(image, "demo_640x360");
+  EXPECT_TRUE(cmp.Passed) << cmp.Message;
+}
+
+TEST_F(Render, RepresentationsMatchBaseline)
+{
+  auto image = R.render(representations(), size(400, 120));
+  const auto cmp = ImageComparison::compare(image, "representations_400x120");
+  EXPECT_TRUE(cmp.Passed) << cmp.Message;
+}
+
+TEST_F(Render, DataFileWithCameraPresetMatchesBaseline)
+{
+  RenderOptions o = size(320, 240);
+  o.Preset = CameraPreset::Front;
+  auto image = R.render(
+    Scene::fromDataFile(std::string(PARALLAX_TEST_DATA_DIR) + "/owl_decimated.vtp"), o);
+  const auto cmp = ImageComparison::compare(image, "owl_front_320x240");
+  EXPECT_TRUE(cmp.Passed) << cmp.Message;
+}
+
+TEST_F(Render, ComparisonDetectsAChange)
+{
+  // The comparison must be able to fail: a different colour is far over the threshold.
+  Scene s = representations();
+  auto a = R.render(s, size(400, 120));
+  for (NodeId id : s.depthFirst())
+  {
+    s.at(id).Look.Color = { 0.9, 0.2, 0.1 };
+  }
+  auto b = R.render(s, size(400, 120));
+  EXPECT_GT(ImageComparison::difference(a, b), ImageComparison::Threshold);
+  // And rendering is deterministic: the same scene twice gives the same pixels.
+  auto c = R.render(representations(), size(400, 120));
+  EXPECT_EQ(ImageComparison::difference(a, c), 0.0);
+}
+
+TEST_F(Render, MissingObjectFailsInStrictModeOnly)
+{
+  Scene s = representations();
+  Node broken;
+  broken.Name = "broken";
+  broken.Object.Type = ObjectSpec::Kind::File;
+  broken.Object.File = "/no/such/mesh.ply";
+  s.add(broken);
+  EXPECT_THROW(R.render(s, size(64, 64)), Error);
+  RenderOptions lenient = size(64, 64);
+  lenient.Strict = false;
+  EXPECT_NO_THROW(R.render(s, lenient));
+}

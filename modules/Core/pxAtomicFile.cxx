@@ -27,8 +27,8 @@ void syncFile(const std::string& path)
 }
 } // namespace
 
-void writeFileAtomically(
-  const std::string& path, const std::function<void(const std::string& tempPath)>& write)
+void writeFileAtomically(const std::string& path,
+  const std::function<void(const std::string& tempPath)>& write)
 {
   namespace fs = std::filesystem;
   const fs::path target(path);

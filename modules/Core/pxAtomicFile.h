@@ -15,8 +15,8 @@ namespace parallax
  * and renamed over path only when write succeeded. On any failure the temporary file is
  * removed, the old file is untouched, and parallax::Error names path and the reason.
  */
-PARALLAXCORE_EXPORT void writeFileAtomically(
-  const std::string& path, const std::function<void(const std::string& tempPath)>& write);
+PARALLAXCORE_EXPORT void writeFileAtomically(const std::string& path,
+  const std::function<void(const std::string& tempPath)>& write);
 
 /** Convenience: atomically replace path with content. */
 PARALLAXCORE_EXPORT void writeTextAtomically(const std::string& path, const std::string& content);

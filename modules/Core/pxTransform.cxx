@@ -49,16 +49,28 @@ Transform Transform::rotation(double angleDeg, const Vec3& axis)
   const double a = vtkMath::RadiansFromDegrees(angleDeg);
   const double c = std::cos(a), s = std::sin(a), t = 1.0 - c;
   // Rodrigues' formula for column vectors.
-  return Transform({ t * x * x + c, t * x * y - s * z, t * x * z + s * y, 0, //
-    t * x * y + s * z, t * y * y + c, t * y * z - s * x, 0,                  //
-    t * x * z - s * y, t * y * z + s * x, t * z * z + c, 0,                  //
-    0, 0, 0, 1 });
+  return Transform({ t * x * x + c,
+    t * x * y - s * z,
+    t * x * z + s * y,
+    0, //
+    t * x * y + s * z,
+    t * y * y + c,
+    t * y * z - s * x,
+    0, //
+    t * x * z - s * y,
+    t * y * z + s * x,
+    t * z * z + c,
+    0, //
+    0,
+    0,
+    0,
+    1 });
 }
 
 Transform Transform::fromTRS(const Vec3& translate, const Vec3& rotateDeg, const Vec3& s)
 {
   return translation(translate) * rotation(rotateDeg[2], { 0, 0, 1 }) *
-    rotation(rotateDeg[1], { 0, 1, 0 }) * rotation(rotateDeg[0], { 1, 0, 0 }) * scale(s);
+         rotation(rotateDeg[1], { 0, 1, 0 }) * rotation(rotateDeg[0], { 1, 0, 0 }) * scale(s);
 }
 
 Transform Transform::fromSeedMatrix(const std::array<double, 16>& rowMajorSeed)

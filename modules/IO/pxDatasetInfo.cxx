@@ -149,8 +149,8 @@ std::string DatasetInfo::toText() const
   }
   if (this->Spacing[0] > 0)
   {
-    out << "Spacing:    " << this->Spacing[0] << " " << this->Spacing[1] << " "
-        << this->Spacing[2] << "\n";
+    out << "Spacing:    " << this->Spacing[0] << " " << this->Spacing[1] << " " << this->Spacing[2]
+        << "\n";
   }
   out << "Bounds:     x [" << this->Bounds[0] << ", " << this->Bounds[1] << "]  y ["
       << this->Bounds[2] << ", " << this->Bounds[3] << "]  z [" << this->Bounds[4] << ", "
@@ -176,8 +176,10 @@ std::string DatasetInfo::toJson() const
   j["cells"] = this->Cells;
   if (this->DataType == "vtkPolyData")
   {
-    j["cell_kinds"] = { { "verts", this->Verts }, { "lines", this->Lines },
-      { "polys", this->Polys }, { "strips", this->Strips } };
+    j["cell_kinds"] = { { "verts", this->Verts },
+      { "lines", this->Lines },
+      { "polys", this->Polys },
+      { "strips", this->Strips } };
   }
   if (this->Blocks > 0)
   {
@@ -195,8 +197,11 @@ std::string DatasetInfo::toJson() const
   j["arrays"] = nlohmann::json::array();
   for (const auto& a : this->Arrays)
   {
-    j["arrays"].push_back({ { "name", a.Name }, { "association", a.Association },
-      { "data_type", a.DataType }, { "components", a.Components }, { "tuples", a.Tuples },
+    j["arrays"].push_back({ { "name", a.Name },
+      { "association", a.Association },
+      { "data_type", a.DataType },
+      { "components", a.Components },
+      { "tuples", a.Tuples },
       { "range", a.Range } });
   }
   return j.dump(2);

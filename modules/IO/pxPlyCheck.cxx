@@ -12,10 +12,22 @@ namespace
 {
 int typeSize(const std::string& t)
 {
-  static const std::map<std::string, int> sizes = { { "char", 1 }, { "uchar", 1 }, { "int8", 1 },
-    { "uint8", 1 }, { "short", 2 }, { "ushort", 2 }, { "int16", 2 }, { "uint16", 2 },
-    { "int", 4 }, { "uint", 4 }, { "int32", 4 }, { "uint32", 4 }, { "float", 4 },
-    { "float32", 4 }, { "double", 8 }, { "float64", 8 } };
+  static const std::map<std::string, int> sizes = { { "char", 1 },
+    { "uchar", 1 },
+    { "int8", 1 },
+    { "uint8", 1 },
+    { "short", 2 },
+    { "ushort", 2 },
+    { "int16", 2 },
+    { "uint16", 2 },
+    { "int", 4 },
+    { "uint", 4 },
+    { "int32", 4 },
+    { "uint32", 4 },
+    { "float", 4 },
+    { "float32", 4 },
+    { "double", 8 },
+    { "float64", 8 } };
   auto it = sizes.find(t);
   return it == sizes.end() ? 0 : it->second;
 }
@@ -92,7 +104,7 @@ std::string checkPlyFile(const std::string& path)
         if (!typeSize(type))
         {
           return "header line " + std::to_string(n) + ": unknown property type '" +
-            type.substr(0, 32) + "'";
+                 type.substr(0, 32) + "'";
         }
         minimumBytes += elementCount * typeSize(type);
       }
@@ -110,8 +122,8 @@ std::string checkPlyFile(const std::string& path)
         const long long dataBytes = static_cast<long long>(in.tellg() - headerBytes);
         if (dataBytes < minimumBytes)
         {
-          return "the binary data is truncated (" + std::to_string(dataBytes) + " bytes, the header needs at least " +
-            std::to_string(minimumBytes) + ")";
+          return "the binary data is truncated (" + std::to_string(dataBytes) +
+                 " bytes, the header needs at least " + std::to_string(minimumBytes) + ")";
         }
       }
       return {};

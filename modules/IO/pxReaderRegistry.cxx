@@ -29,10 +29,11 @@ namespace parallax
 {
 namespace
 {
-template <typename ReaderT>
+template<typename ReaderT>
 ReaderEntry makeEntry(std::string name, std::vector<std::string> extensions)
 {
-  return ReaderEntry{ std::move(name), std::move(extensions),
+  return ReaderEntry{ std::move(name),
+    std::move(extensions),
     [](const std::string& path) -> vtkSmartPointer<vtkAlgorithm>
     {
       auto reader = vtkSmartPointer<ReaderT>::New();
@@ -95,7 +96,9 @@ void ReaderRegistry::add(ReaderEntry entry)
 {
   for (auto& ext : entry.Extensions)
   {
-    std::transform(ext.begin(), ext.end(), ext.begin(),
+    std::transform(ext.begin(),
+      ext.end(),
+      ext.begin(),
       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   }
   this->Entries.push_back(std::move(entry));
@@ -104,7 +107,9 @@ void ReaderRegistry::add(ReaderEntry entry)
 std::string ReaderRegistry::extensionOf(const std::string& path)
 {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
+  std::transform(ext.begin(),
+    ext.end(),
+    ext.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
@@ -154,8 +159,8 @@ std::string ReaderRegistry::fileDialogFilter() const
   return out.str();
 }
 
-vtkSmartPointer<vtkDataObject> ReaderRegistry::read(
-  const std::string& path, Reporter* reporter) const
+vtkSmartPointer<vtkDataObject> ReaderRegistry::read(const std::string& path,
+  Reporter* reporter) const
 {
   namespace fs = std::filesystem;
   std::error_code ec;

@@ -91,8 +91,17 @@ std::string checkPcdHeader(const std::string& path)
   {
     return "cannot be opened";
   }
-  const std::set<std::string> keys = { "VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT",
-    "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA" };
+  const std::set<std::string> keys = { "VERSION",
+    "FIELDS",
+    "COLUMNS",
+    "SIZE",
+    "TYPE",
+    "COUNT",
+    "WIDTH",
+    "HEIGHT",
+    "VIEWPOINT",
+    "POINTS",
+    "DATA" };
   std::map<std::string, std::vector<std::string>> header;
   std::string line;
   int lineNumber = 0;
@@ -126,7 +135,7 @@ std::string checkPcdHeader(const std::string& path)
     if (!keys.count(key))
     {
       return "line " + std::to_string(lineNumber) + ": unexpected header entry '" +
-        key.substr(0, 32) + "'";
+             key.substr(0, 32) + "'";
     }
     std::vector<std::string> values;
     for (std::string v; words >> v;)
@@ -148,7 +157,7 @@ std::string checkPcdHeader(const std::string& path)
   }
   const std::size_t nFields = header["FIELDS"].size();
   if (nFields == 0 || header["SIZE"].size() != nFields || header["TYPE"].size() != nFields ||
-    (header.count("COUNT") && header["COUNT"].size() != nFields))
+      (header.count("COUNT") && header["COUNT"].size() != nFields))
   {
     return "FIELDS, SIZE, TYPE and COUNT do not have the same number of entries";
   }
@@ -161,7 +170,7 @@ std::string checkPcdHeader(const std::string& path)
       const std::string& type = header["TYPE"][i];
       const int count = header.count("COUNT") ? std::stoi(header["COUNT"][i]) : 1;
       if ((size != 1 && size != 2 && size != 4 && size != 8) ||
-        (type != "I" && type != "U" && type != "F") || count < 1)
+          (type != "I" && type != "U" && type != "F") || count < 1)
       {
         return "field '" + header["FIELDS"][i] + "' has an invalid SIZE, TYPE or COUNT";
       }
@@ -173,7 +182,8 @@ std::string checkPcdHeader(const std::string& path)
     {
       return "WIDTH and HEIGHT must be positive";
     }
-    const long long points = header.count("POINTS") ? std::stoll(header["POINTS"].at(0)) : width * height;
+    const long long points =
+      header.count("POINTS") ? std::stoll(header["POINTS"].at(0)) : width * height;
     if (points != width * height)
     {
       return "POINTS (" + std::to_string(points) + ") is not WIDTH x HEIGHT";
@@ -195,7 +205,7 @@ std::string checkPcdHeader(const std::string& path)
       in.seekg(headerBytes);
       in.read(reinterpret_cast<char*>(sizes), sizeof sizes);
       if (!in || sizes[0] > remaining - 8 ||
-        sizes[1] != static_cast<std::uint64_t>(points) * pointStep)
+          sizes[1] != static_cast<std::uint64_t>(points) * pointStep)
       {
         return "the compressed data sizes do not match the header (truncated file?)";
       }
@@ -239,8 +249,9 @@ void vtkPxPCDReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SkippedPoints: " << this->SkippedPoints << "\n";
 }
 
-int vtkPxPCDReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkPxPCDReader::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->SkippedPoints = 0;
@@ -326,7 +337,7 @@ int vtkPxPCDReader::RequestData(
   for (const auto& f : cloud.fields)
   {
     if (&f == fx || &f == fy || &f == fz || &f == nx || &f == ny || &f == nz || &f == rgb ||
-      f.count != 1 || f.name == "_")
+        f.count != 1 || f.name == "_")
     {
       continue;
     }
@@ -350,7 +361,8 @@ int vtkPxPCDReader::RequestData(
     if (normals)
     {
       normals->InsertNextTuple3(fieldValue(base + nx->offset, nx->datatype),
-        fieldValue(base + ny->offset, ny->datatype), fieldValue(base + nz->offset, nz->datatype));
+        fieldValue(base + ny->offset, ny->datatype),
+        fieldValue(base + nz->offset, nz->datatype));
     }
     if (colors)
     {
@@ -361,7 +373,8 @@ int vtkPxPCDReader::RequestData(
     }
     for (auto& s : scalars)
     {
-      s.Array->InsertNextValue(static_cast<float>(fieldValue(base + s.Field->offset, s.Field->datatype)));
+      s.Array->InsertNextValue(
+        static_cast<float>(fieldValue(base + s.Field->offset, s.Field->datatype)));
     }
   }
 

@@ -41,13 +41,13 @@ HeadlessRenderer::~HeadlessRenderer()
   delete this->P;
 }
 
-vtkSmartPointer<vtkImageData> HeadlessRenderer::render(
-  const Scene& scene, const RenderOptions& options)
+vtkSmartPointer<vtkImageData> HeadlessRenderer::render(const Scene& scene,
+  const RenderOptions& options)
 {
   // A new size gets a new context: re-pointing a current OSMesa context at a larger buffer
   // crashed inside Mesa 22.3 here.
   if (this->P->Window &&
-    (this->P->Window->width() != options.Width || this->P->Window->height() != options.Height))
+      (this->P->Window->width() != options.Width || this->P->Window->height() != options.Height))
   {
     this->P->Window.reset();
   }

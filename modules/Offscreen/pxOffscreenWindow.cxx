@@ -26,8 +26,8 @@ struct OffscreenWindow::Impl
 
   void makeCurrent()
   {
-    if (!OSMesaMakeCurrent(this->Context, this->Buffer.data(), GL_UNSIGNED_BYTE, this->Width,
-          this->Height))
+    if (!OSMesaMakeCurrent(
+          this->Context, this->Buffer.data(), GL_UNSIGNED_BYTE, this->Width, this->Height))
     {
       throw Error("OSMesa", "cannot make the offscreen OpenGL context current");
     }
@@ -66,9 +66,19 @@ OffscreenWindow::OffscreenWindow(int width, int height)
   {
     throw Error("render", "image size must be between 1x1 and 16384x16384");
   }
-  const int attributes[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-    OSMESA_STENCIL_BITS, 8, OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-    OSMESA_CONTEXT_MINOR_VERSION, 2, 0 };
+  const int attributes[] = { OSMESA_FORMAT,
+    OSMESA_RGBA,
+    OSMESA_DEPTH_BITS,
+    24,
+    OSMESA_STENCIL_BITS,
+    8,
+    OSMESA_PROFILE,
+    OSMESA_CORE_PROFILE,
+    OSMESA_CONTEXT_MAJOR_VERSION,
+    3,
+    OSMESA_CONTEXT_MINOR_VERSION,
+    2,
+    0 };
   this->P->Context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!this->P->Context)
   {
@@ -83,8 +93,10 @@ OffscreenWindow::OffscreenWindow(int width, int height)
   w = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
   this->P->Callback->SetClientData(this->P.get());
   this->P->Callback->SetCallback(&Impl::onEvent);
-  for (unsigned long e : { vtkCommand::WindowMakeCurrentEvent, vtkCommand::WindowIsCurrentEvent,
-         vtkCommand::WindowSupportsOpenGLEvent, vtkCommand::WindowIsDirectEvent,
+  for (unsigned long e : { vtkCommand::WindowMakeCurrentEvent,
+         vtkCommand::WindowIsCurrentEvent,
+         vtkCommand::WindowSupportsOpenGLEvent,
+         vtkCommand::WindowIsDirectEvent,
          vtkCommand::WindowFrameEvent })
   {
     w->AddObserver(e, this->P->Callback);

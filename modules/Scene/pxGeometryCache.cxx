@@ -47,7 +47,7 @@ vtkSmartPointer<vtkPolyData> GeometryCache::toSurface(vtkSmartPointer<vtkDataObj
   // Meshes without normals get smooth ones (sharp edges kept), so Gouraud/Phong looks right;
   // point clouds and line sets need none.
   if (poly->GetNumberOfPolys() + poly->GetNumberOfStrips() > 0 &&
-    !poly->GetPointData()->GetNormals())
+      !poly->GetPointData()->GetNormals())
   {
     vtkNew<vtkPolyDataNormals> normals;
     normals->SetInputData(poly);
@@ -62,7 +62,8 @@ vtkSmartPointer<vtkPolyData> GeometryCache::toSurface(vtkSmartPointer<vtkDataObj
   return poly;
 }
 
-vtkSmartPointer<vtkPolyData> GeometryCache::file(const std::string& absolutePath, Reporter* reporter)
+vtkSmartPointer<vtkPolyData> GeometryCache::file(const std::string& absolutePath,
+  Reporter* reporter)
 {
   {
     std::lock_guard<std::mutex> lock(this->Mutex);
@@ -83,8 +84,9 @@ vtkSmartPointer<vtkPolyData> GeometryCache::file(const std::string& absolutePath
   return this->Entries.emplace(absolutePath, surface).first->second;
 }
 
-vtkSmartPointer<vtkPolyData> GeometryCache::object(
-  const ObjectSpec& object, const std::string& absolutePath, Reporter* reporter)
+vtkSmartPointer<vtkPolyData> GeometryCache::object(const ObjectSpec& object,
+  const std::string& absolutePath,
+  Reporter* reporter)
 {
   if (object.Type == ObjectSpec::Kind::File)
   {

@@ -30,8 +30,9 @@ public:
   /** Surface for an absolute file path; throws parallax::Error. */
   vtkSmartPointer<vtkPolyData> file(const std::string& absolutePath, Reporter* reporter = nullptr);
   /** Surface for an object (file resolved against baseDir, or a procedural source). */
-  vtkSmartPointer<vtkPolyData> object(
-    const ObjectSpec& object, const std::string& absolutePath, Reporter* reporter = nullptr);
+  vtkSmartPointer<vtkPolyData> object(const ObjectSpec& object,
+    const std::string& absolutePath,
+    Reporter* reporter = nullptr);
   bool contains(const std::string& absolutePath) const;
   void clear();
   /** Turn any data object into renderable polydata (shared with tests and the CLI). */

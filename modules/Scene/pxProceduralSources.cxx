@@ -27,7 +27,8 @@ namespace
 {
 using Params = std::map<std::string, std::vector<double>>;
 
-std::vector<double> get(const ProceduralSources::SourceInfo& info, const Params& p,
+std::vector<double> get(const ProceduralSources::SourceInfo& info,
+  const Params& p,
   const std::string& name)
 {
   auto it = p.find(name);
@@ -49,36 +50,48 @@ std::vector<double> get(const ProceduralSources::SourceInfo& info, const Params&
 const std::vector<ProceduralSources::SourceInfo>& ProceduralSources::all()
 {
   static const std::vector<SourceInfo> sources = {
-    { "sphere", "UV sphere (vtkSphereSource)",
-      { { "radius", { 0.5 }, "radius", 0.0 }, { "center", { 0, 0, 0 }, "centre", -HUGE_VAL },
+    { "sphere",
+      "UV sphere (vtkSphereSource)",
+      { { "radius", { 0.5 }, "radius", 0.0 },
+        { "center", { 0, 0, 0 }, "centre", -HUGE_VAL },
         { "theta_resolution", { 48 }, "segments around the axis", 3 },
         { "phi_resolution", { 24 }, "segments from pole to pole", 3 } } },
-    { "cube", "axis-aligned box (vtkCubeSource)",
+    { "cube",
+      "axis-aligned box (vtkCubeSource)",
       { { "size", { 1, 1, 1 }, "edge lengths x y z", 0.0 },
         { "center", { 0, 0, 0 }, "centre", -HUGE_VAL } } },
-    { "cone", "cone along +X (vtkConeSource)",
-      { { "radius", { 0.5 }, "base radius", 0.0 }, { "height", { 1 }, "height", 0.0 },
+    { "cone",
+      "cone along +X (vtkConeSource)",
+      { { "radius", { 0.5 }, "base radius", 0.0 },
+        { "height", { 1 }, "height", 0.0 },
         { "resolution", { 48 }, "segments", 3 } } },
-    { "cylinder", "cylinder along +Y (vtkCylinderSource)",
-      { { "radius", { 0.5 }, "radius", 0.0 }, { "height", { 1 }, "height", 0.0 },
+    { "cylinder",
+      "cylinder along +Y (vtkCylinderSource)",
+      { { "radius", { 0.5 }, "radius", 0.0 },
+        { "height", { 1 }, "height", 0.0 },
         { "resolution", { 48 }, "segments", 3 } } },
-    { "plane", "rectangle in the XY plane, centred (vtkPlaneSource)",
+    { "plane",
+      "rectangle in the XY plane, centred (vtkPlaneSource)",
       { { "size", { 1, 1 }, "width and height", 0.0 },
         { "resolution", { 1, 1 }, "subdivisions along x and y", 1 } } },
-    { "disk", "annulus in the XY plane (vtkDiskSource)",
+    { "disk",
+      "annulus in the XY plane (vtkDiskSource)",
       { { "inner_radius", { 0.25 }, "inner radius", 0.0 },
         { "outer_radius", { 0.5 }, "outer radius", 0.0 },
         { "resolution", { 48 }, "segments around", 3 } } },
-    { "torus", "torus around Z (vtkParametricTorus)",
+    { "torus",
+      "torus around Z (vtkParametricTorus)",
       { { "ring_radius", { 0.5 }, "ring radius", 0.0 },
         { "cross_section_radius", { 0.15 }, "tube radius", 0.0 },
         { "resolution", { 64, 32 }, "segments around ring and tube", 3 } } },
-    { "arrow", "unit arrow along +X (vtkArrowSource)",
+    { "arrow",
+      "unit arrow along +X (vtkArrowSource)",
       { { "tip_length", { 0.35 }, "tip length (fraction)", 0.0 },
         { "tip_radius", { 0.1 }, "tip radius (fraction)", 0.0 },
         { "shaft_radius", { 0.03 }, "shaft radius (fraction)", 0.0 },
         { "resolution", { 32 }, "segments", 3 } } },
-    { "superquadric", "superquadric (vtkSuperquadricSource, Barr 1981)",
+    { "superquadric",
+      "superquadric (vtkSuperquadricSource, Barr 1981)",
       { { "size", { 0.5 }, "overall size", 0.0 },
         { "roundness", { 1, 1 }, "theta and phi roundness", 0.01 },
         { "toroidal", { 0 }, "1 for a toroidal superquadric", 0.0 },
@@ -128,7 +141,7 @@ std::string ProceduralSources::validate(const std::string& name, const Params& p
     if (value.size() != decl->Default.size())
     {
       return key + ": expects " + std::to_string(decl->Default.size()) + " value" +
-        (decl->Default.size() == 1 ? "" : "s");
+             (decl->Default.size() == 1 ? "" : "s");
     }
     for (double v : value)
     {
@@ -141,7 +154,7 @@ std::string ProceduralSources::validate(const std::string& name, const Params& p
     }
   }
   if (name == "disk" &&
-    get(*info, params, "inner_radius")[0] >= get(*info, params, "outer_radius")[0])
+      get(*info, params, "inner_radius")[0] >= get(*info, params, "outer_radius")[0])
   {
     return "inner_radius must be smaller than outer_radius";
   }

@@ -42,11 +42,11 @@ public:
    * Check params against the source's declaration; returns "" or the problem
    * ("radius: must be >= 0", "unknown parameter 'radus' (expected radius, ...)").
    */
-  static std::string validate(
-    const std::string& name, const std::map<std::string, std::vector<double>>& params);
+  static std::string validate(const std::string& name,
+    const std::map<std::string, std::vector<double>>& params);
   /** Build the source's polydata; throws parallax::Error on invalid input. */
-  static vtkSmartPointer<vtkPolyData> create(
-    const std::string& name, const std::map<std::string, std::vector<double>>& params);
+  static vtkSmartPointer<vtkPolyData> create(const std::string& name,
+    const std::map<std::string, std::vector<double>>& params);
 };
 } // namespace parallax
 

@@ -26,7 +26,9 @@ const char* representationName(Representation r)
 
 bool parseRepresentation(const std::string& text, Representation& out)
 {
-  for (auto r : { Representation::Points, Representation::Wireframe, Representation::Surface,
+  for (auto r : { Representation::Points,
+         Representation::Wireframe,
+         Representation::Surface,
          Representation::SurfaceWithEdges })
   {
     if (text == representationName(r))

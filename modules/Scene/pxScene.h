@@ -66,9 +66,9 @@ struct PARALLAXSCENE_EXPORT Material
 
   bool operator==(const Material& o) const
   {
-    return Color == o.Color && Opacity == o.Opacity && Style == o.Style &&
-      Specular == o.Specular && SpecularPower == o.SpecularPower && PointSize == o.PointSize &&
-      LineWidth == o.LineWidth && ScalarColoring == o.ScalarColoring;
+    return Color == o.Color && Opacity == o.Opacity && Style == o.Style && Specular == o.Specular &&
+           SpecularPower == o.SpecularPower && PointSize == o.PointSize &&
+           LineWidth == o.LineWidth && ScalarColoring == o.ScalarColoring;
   }
 };
 
@@ -89,7 +89,7 @@ struct PARALLAXSCENE_EXPORT TransformSpec
   bool operator==(const TransformSpec& o) const
   {
     return Translate == o.Translate && Rotate == o.Rotate && Scale == o.Scale &&
-      Matrix.has_value() == o.Matrix.has_value() && (!Matrix || *Matrix == *o.Matrix);
+           Matrix.has_value() == o.Matrix.has_value() && (!Matrix || *Matrix == *o.Matrix);
   }
 };
 

@@ -120,7 +120,7 @@ private:
 };
 
 /** Changes one field of one node; consecutive changes of the same field merge. */
-template <typename T>
+template<typename T>
 class NodeFieldCommand : public SceneCommand
 {
 public:
@@ -170,7 +170,7 @@ private:
 };
 
 /** Changes a scene-level setting (camera, background). */
-template <typename T>
+template<typename T>
 class SettingCommand : public SceneCommand
 {
 public:
@@ -248,7 +248,8 @@ void SceneDocument::execute(std::unique_ptr<SceneCommand> command)
     {
       this->CleanLost = true;
     }
-    this->Stack.erase(this->Stack.begin() + static_cast<std::ptrdiff_t>(this->Index), this->Stack.end());
+    this->Stack.erase(
+      this->Stack.begin() + static_cast<std::ptrdiff_t>(this->Index), this->Stack.end());
   }
   // Merge only into the newest command, and never across the saved state.
   const bool canMerge = this->MergeAllowed && this->Index > 0 && this->Index != this->CleanIndex;
@@ -283,7 +284,8 @@ void SceneDocument::reparent(NodeId id, NodeId newParent, int index)
   this->Current.at(id);
   if (newParent != NoNode && this->Current.isAncestorOrSelf(id, newParent))
   {
-    throw Error("scene", "cannot move '" + this->Current.at(id).Name + "' under itself or its own child");
+    throw Error(
+      "scene", "cannot move '" + this->Current.at(id).Name + "' under itself or its own child");
   }
   this->MergeAllowed = false;
   this->execute(std::make_unique<ReparentCommand>(id, newParent, index));
@@ -305,8 +307,7 @@ void SceneDocument::setVisible(NodeId id, bool visible)
 void SceneDocument::setTransform(NodeId id, const TransformSpec& xform)
 {
   const std::string what = "Transform " + this->Current.at(id).Name;
-  this->execute(
-    std::make_unique<NodeFieldCommand<TransformSpec>>(id, &Node::Xform, xform, what));
+  this->execute(std::make_unique<NodeFieldCommand<TransformSpec>>(id, &Node::Xform, xform, what));
 }
 
 void SceneDocument::setMaterial(NodeId id, const Material& look)
@@ -385,7 +386,8 @@ int SceneDocument::addListener(Listener listener)
 
 void SceneDocument::removeListener(int handle)
 {
-  this->Listeners.erase(std::remove_if(this->Listeners.begin(), this->Listeners.end(),
+  this->Listeners.erase(std::remove_if(this->Listeners.begin(),
+                          this->Listeners.end(),
                           [handle](const auto& l) { return l.first == handle; }),
     this->Listeners.end());
 }

@@ -22,8 +22,11 @@ namespace
 using json = nlohmann::json;
 
 // Top-level sections that later parts of Parallax own; kept verbatim on load and save.
-const std::set<std::string> reservedSections = { "display", "head_pose", "motion_capture",
-  "sounds", "extensions" };
+const std::set<std::string> reservedSections = { "display",
+  "head_pose",
+  "motion_capture",
+  "sounds",
+  "extensions" };
 
 /** Reads one JSON value with its JSON pointer, throwing errors that name both. */
 class Reader
@@ -39,7 +42,9 @@ public:
     throw Error(this->Source, "at " + (pointer.empty() ? std::string("/") : pointer) + ": " + what);
   }
 
-  void allowKeys(const json& obj, const std::string& pointer, const std::set<std::string>& keys) const
+  void allowKeys(const json& obj,
+    const std::string& pointer,
+    const std::set<std::string>& keys) const
   {
     if (!obj.is_object())
     {
@@ -59,7 +64,9 @@ public:
     }
   }
 
-  double number(const json& v, const std::string& pointer, double lo = -HUGE_VAL,
+  double number(const json& v,
+    const std::string& pointer,
+    double lo = -HUGE_VAL,
     double hi = HUGE_VAL) const
   {
     if (!v.is_number())
@@ -198,9 +205,16 @@ TransformSpec readTransform(const Reader& r, const json& j, const std::string& p
 
 Material readMaterial(const Reader& r, const json& j, const std::string& p)
 {
-  r.allowKeys(j, p,
-    { "color", "opacity", "representation", "specular", "specular_power", "point_size",
-      "line_width", "scalar_coloring" });
+  r.allowKeys(j,
+    p,
+    { "color",
+      "opacity",
+      "representation",
+      "specular",
+      "specular_power",
+      "point_size",
+      "line_width",
+      "scalar_coloring" });
   Material m;
   if (j.contains("color"))
   {
@@ -216,7 +230,8 @@ Material readMaterial(const Reader& r, const json& j, const std::string& p)
     if (!parseRepresentation(s, m.Style))
     {
       r.fail(p + "/representation",
-        "unknown representation '" + s + "' (expected points, wireframe, surface or surface_with_edges)");
+        "unknown representation '" + s +
+          "' (expected points, wireframe, surface or surface_with_edges)");
     }
   }
   if (j.contains("specular"))
@@ -285,8 +300,8 @@ ObjectSpec readObject(const Reader& r, const json& j, const std::string& p)
     for (auto it = params.begin(); it != params.end(); ++it)
     {
       const std::string pp = p + "/params/" + it.key();
-      o.Params[it.key()] = it->is_number() ? std::vector<double>{ r.number(*it, pp) }
-                                           : r.numbers(*it, pp, 0);
+      o.Params[it.key()] =
+        it->is_number() ? std::vector<double>{ r.number(*it, pp) } : r.numbers(*it, pp, 0);
     }
   }
   const std::string problem = ProceduralSources::validate(o.Source, o.Params);
@@ -297,7 +312,11 @@ ObjectSpec readObject(const Reader& r, const json& j, const std::string& p)
   return o;
 }
 
-void readNode(const Reader& r, Scene& scene, const json& j, const std::string& p, NodeId parent,
+void readNode(const Reader& r,
+  Scene& scene,
+  const json& j,
+  const std::string& p,
+  NodeId parent,
   int depth)
 {
   if (depth > 256)
@@ -401,10 +420,14 @@ json writeNode(const Scene& scene, NodeId id, const std::string& targetDir)
   if (n.Object.Type != ObjectSpec::Kind::None || !(n.Look == Material()))
   {
     const Material& m = n.Look;
-    j["material"] = { { "color", m.Color }, { "opacity", m.Opacity },
-      { "representation", representationName(m.Style) }, { "specular", m.Specular },
-      { "specular_power", m.SpecularPower }, { "point_size", m.PointSize },
-      { "line_width", m.LineWidth }, { "scalar_coloring", m.ScalarColoring } };
+    j["material"] = { { "color", m.Color },
+      { "opacity", m.Opacity },
+      { "representation", representationName(m.Style) },
+      { "specular", m.Specular },
+      { "specular_power", m.SpecularPower },
+      { "point_size", m.PointSize },
+      { "line_width", m.LineWidth },
+      { "scalar_coloring", m.ScalarColoring } };
   }
   if (!n.Children.empty())
   {
@@ -456,8 +479,9 @@ Scene SceneFile::load(const std::string& path)
   return parse(text.str(), path, abs.parent_path().string());
 }
 
-Scene SceneFile::parse(
-  const std::string& text, const std::string& sourceName, const std::string& baseDir)
+Scene SceneFile::parse(const std::string& text,
+  const std::string& sourceName,
+  const std::string& baseDir)
 {
   json root;
   try
@@ -468,15 +492,17 @@ Scene SceneFile::parse(
   {
     std::string what = e.what();
     const auto close = what.find("] ");
-    throw Error(sourceName, "not valid JSON: " + (close == std::string::npos ? what : what.substr(close + 2)));
+    throw Error(sourceName,
+      "not valid JSON: " + (close == std::string::npos ? what : what.substr(close + 2)));
   }
   const Reader r(sourceName);
   if (!root.is_object())
   {
     r.fail("", "a scene file must be a JSON object");
   }
-  std::set<std::string> keys = { "format", "version", "name", "units", "background", "camera",
-    "nodes" };
+  std::set<std::string> keys = {
+    "format", "version", "name", "units", "background", "camera", "nodes"
+  };
   keys.insert(reservedSections.begin(), reservedSections.end());
   r.allowKeys(root, "", keys);
   if (!root.contains("format") || root["format"] != "parallax-scene")
@@ -603,7 +629,8 @@ std::string SceneFile::serialize(const Scene& scene, const std::string& targetDi
   {
     const CameraSpec& c = *scene.Camera;
     root["camera"] = { { "position", writeVec(c.Position) },
-      { "focal_point", writeVec(c.FocalPoint) }, { "view_up", writeVec(c.ViewUp) },
+      { "focal_point", writeVec(c.FocalPoint) },
+      { "view_up", writeVec(c.ViewUp) },
       { "view_angle", c.ViewAngle } };
   }
   root["nodes"] = json::array();

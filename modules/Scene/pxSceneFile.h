@@ -29,8 +29,9 @@ public:
 
   static Scene load(const std::string& path);
   /** Parse text; sourceName names it in errors, baseDir becomes Scene::BaseDir. */
-  static Scene parse(
-    const std::string& text, const std::string& sourceName, const std::string& baseDir);
+  static Scene parse(const std::string& text,
+    const std::string& sourceName,
+    const std::string& baseDir);
 
   /** Serialise; file paths are written relative to the folder the scene is saved in. */
   static std::string serialize(const Scene& scene, const std::string& targetDir);

@@ -8,6 +8,7 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkDataArray.h>
+#include <vtkLightCollection.h>
 #include <vtkLightKit.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
@@ -15,7 +16,6 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
-#include <vtkLightCollection.h>
 #include <vtkRenderer.h>
 
 #include <algorithm>
@@ -25,10 +25,15 @@ namespace parallax
 {
 bool parseCameraPreset(const std::string& text, CameraPreset& out)
 {
-  static const std::pair<const char*, CameraPreset> names[] = { { "default", CameraPreset::Default },
-    { "front", CameraPreset::Front }, { "back", CameraPreset::Back },
-    { "left", CameraPreset::Left }, { "right", CameraPreset::Right }, { "top", CameraPreset::Top },
-    { "bottom", CameraPreset::Bottom }, { "iso", CameraPreset::Isometric },
+  static const std::pair<const char*, CameraPreset> names[] = { { "default",
+                                                                  CameraPreset::Default },
+    { "front", CameraPreset::Front },
+    { "back", CameraPreset::Back },
+    { "left", CameraPreset::Left },
+    { "right", CameraPreset::Right },
+    { "top", CameraPreset::Top },
+    { "bottom", CameraPreset::Bottom },
+    { "iso", CameraPreset::Isometric },
     { "isometric", CameraPreset::Isometric } };
   for (const auto& [name, preset] : names)
   {
@@ -115,9 +120,9 @@ void SceneRenderer::applyNode(const Scene& scene, const Node& node, vtkActor* ac
     if (useScalars)
     {
       // 8-bit colours (scans, PCD rgb) are shown as they are; other scalars are mapped.
-      mapper->SetColorMode(
-        scalars->GetDataType() == VTK_UNSIGNED_CHAR ? VTK_COLOR_MODE_DIRECT_SCALARS
-                                                    : VTK_COLOR_MODE_MAP_SCALARS);
+      mapper->SetColorMode(scalars->GetDataType() == VTK_UNSIGNED_CHAR
+                             ? VTK_COLOR_MODE_DIRECT_SCALARS
+                             : VTK_COLOR_MODE_MAP_SCALARS);
       mapper->SetScalarRange(scalars->GetRange(-1));
     }
   }

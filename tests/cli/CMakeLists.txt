@@ -1,1 +1,62 @@
-# cli tests
+# End-to-end tests of build/bin/parallax: render, info, and the error paths (exit code 2,
+# one line on stderr).
+set(out "${CMAKE_BINARY_DIR}/Testing/Temporary/cli")
+file(MAKE_DIRECTORY "${out}")
+set(demo "${CMAKE_SOURCE_DIR}/data/demo/demo.parallax.json")
+set(data "${PARALLAX_TEST_DATA_DIR}")
+
+# parallax_cli_test(name RC n ARGS a;b;c [extra -D options])
+function(parallax_cli_test name rc)
+  cmake_parse_arguments(arg "" "" "ARGS;CHECKS" ${ARGN})
+  string(REPLACE ";" "|" cmd "$<TARGET_FILE:parallax>;${arg_ARGS}")
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" -DEXPECT_RC=${rc} ${arg_CHECKS}
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/RunAndCheck.cmake")
+  # No display: render must work without one, and must never need one.
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli ENVIRONMENT "DISPLAY=" TIMEOUT 120)
+endfunction()
+
+parallax_cli_test(help 0 ARGS --help CHECKS "-DSTDOUT_REGEX=render.*info")
+parallax_cli_test(version 0 ARGS --version CHECKS "-DSTDOUT_REGEX=^parallax [0-9]+\\.[0-9]+")
+parallax_cli_test(formats 0 ARGS formats CHECKS "-DSTDOUT_REGEX=\\*\\.pcd.*sphere")
+parallax_cli_test(render_demo 0 ARGS render;${demo};--output;${out}/demo.png;--size;320x180
+  CHECKS "-DEXPECT_FILE=${out}/demo.png")
+parallax_cli_test(render_data_file 0
+  ARGS render;${data}/cube1.off;-o;${out}/cube.png;--camera;iso;--zoom;1.2
+  CHECKS "-DEXPECT_FILE=${out}/cube.png")
+parallax_cli_test(render_explicit_camera 0
+  ARGS render;${data}/color.ply;-o;${out}/color.png;-s;200x150;--camera-position;0,0,3;--camera-focal-point;0,0,0;--camera-view-up;0,1,0;--camera-view-angle;40
+  CHECKS "-DEXPECT_FILE=${out}/color.png")
+parallax_cli_test(info_text 0 ARGS info;${data}/cylinder.om
+  CHECKS "-DSTDOUT_REGEX=Points: +66.*polys 128")
+parallax_cli_test(info_json 0 ARGS info;--json;${data}/cloud_bin_0.pcd
+  CHECKS "-DSTDOUT_REGEX=\"points\": 3903")
+parallax_cli_test(info_scene 0 ARGS info;${demo} CHECKS "-DSTDOUT_REGEX=Parallax scene.*Spot")
+parallax_cli_test(info_several_json 0 ARGS info;--json;${data}/cylinder.om;${data}/cube-minimal.om
+  CHECKS "-DSTDOUT_REGEX=^\\[.*\"points\": 66.*\"points\": 8")
+
+# Error paths: exit 2 and one clear line naming the file.
+parallax_cli_test(error_no_such_file 2 ARGS info;/no/such/file.ply
+  CHECKS "-DSTDERR_REGEX=/no/such/file.ply: no such file" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(error_unknown_command 2 ARGS frobnicate
+  CHECKS "-DSTDERR_REGEX=error" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(error_bad_size 2 ARGS render;${demo};-o;${out}/x.png;--size;big
+  CHECKS "-DSTDERR_REGEX=--size: expected WxH" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(error_bad_camera 2 ARGS render;${demo};-o;${out}/x.png;--camera;sideways
+  CHECKS "-DSTDERR_REGEX=unknown view 'sideways'" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(error_missing_output 2 ARGS render;${demo}
+  CHECKS "-DSTDERR_REGEX=--output" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(error_output_folder 2 ARGS render;${demo};-o;/no/such/folder/x.png
+  CHECKS "-DSTDERR_REGEX=output folder does not exist" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(error_unsupported_type 2 ARGS info;${CMAKE_CURRENT_SOURCE_DIR}/RunAndCheck.cmake
+  CHECKS "-DSTDERR_REGEX=unsupported file type '.cmake'" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(error_corrupt_file 2 ARGS info;${out}/corrupt.ply
+  CHECKS "-DKEEP_FILE=${out}/corrupt.ply" "-DKEEP_CONTENT=ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty float x\nend_header\nxx"
+    "-DSTDERR_REGEX=corrupt.ply: .*truncated" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(error_bad_scene 2 ARGS render;${out}/bad.parallax.json;-o;${out}/bad.png
+  CHECKS "-DKEEP_FILE=${out}/bad.parallax.json"
+    "-DKEEP_CONTENT={\"format\": \"parallax-scene\", \"version\": 1, \"nodes\": [{\"name\": 3}]}"
+    "-DSTDERR_REGEX=bad.parallax.json: at /nodes/0/name: must be a string" -DSTDERR_ONE_LINE=ON)
+# A failed render never replaces an existing image.
+parallax_cli_test(error_keeps_old_output 2 ARGS render;/no/such/scene.parallax.json;-o;${out}/keep.png
+  CHECKS "-DKEEP_FILE=${out}/keep.png" "-DKEEP_CONTENT=old image" -DSTDERR_ONE_LINE=ON)

@@ -33,8 +33,8 @@ std::size_t distinctColours(vtkImageData* image)
   std::set<unsigned> colours;
   for (vtkIdType i = 0; i < px->GetNumberOfTuples(); ++i)
   {
-    colours.insert((unsigned(px->GetValue(3 * i)) << 16) | (unsigned(px->GetValue(3 * i + 1)) << 8) |
-      px->GetValue(3 * i + 2));
+    colours.insert((unsigned(px->GetValue(3 * i)) << 16) |
+                   (unsigned(px->GetValue(3 * i + 1)) << 8) | px->GetValue(3 * i + 2));
   }
   return colours.size();
 }
@@ -46,7 +46,8 @@ Scene representations()
   s.Back.Gradient = false;
   s.Back.Bottom = s.Back.Top = { 1, 1, 1 };
   const std::pair<Representation, double> looks[] = { { Representation::Points, -1.5 },
-    { Representation::Wireframe, -0.5 }, { Representation::Surface, 0.5 },
+    { Representation::Wireframe, -0.5 },
+    { Representation::Surface, 0.5 },
     { Representation::SurfaceWithEdges, 1.5 } };
   for (const auto& [style, x] : looks)
   {
@@ -100,8 +101,8 @@ TEST_F(Render, DataFileWithCameraPresetMatchesBaseline)
 {
   RenderOptions o = size(320, 240);
   o.Preset = CameraPreset::Front;
-  auto image = R.render(
-    Scene::fromDataFile(std::string(PARALLAX_TEST_DATA_DIR) + "/owl_decimated.vtp"), o);
+  auto image =
+    R.render(Scene::fromDataFile(std::string(PARALLAX_TEST_DATA_DIR) + "/owl_decimated.vtp"), o);
   const auto cmp = ImageComparison::compare(image, "owl_front_320x240");
   EXPECT_TRUE(cmp.Passed) << cmp.Message;
 }

@@ -22,7 +22,7 @@ double ImageComparison::difference(vtkImageData* a, vtkImageData* b)
   a->GetDimensions(da);
   b->GetDimensions(db);
   if (da[0] != db[0] || da[1] != db[1] ||
-    a->GetNumberOfScalarComponents() != b->GetNumberOfScalarComponents())
+      a->GetNumberOfScalarComponents() != b->GetNumberOfScalarComponents())
   {
     return std::numeric_limits<double>::infinity();
   }

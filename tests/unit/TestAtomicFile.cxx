@@ -23,8 +23,8 @@ std::string slurp(const fs::path& p)
 fs::path tempDir()
 {
   fs::path dir = fs::temp_directory_path() /
-    ("px-atomic-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
-      ::testing::UnitTest::GetInstance()->current_test_info()->name());
+                 ("px-atomic-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                   "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

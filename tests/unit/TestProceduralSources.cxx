@@ -43,15 +43,17 @@ TEST(ProceduralSources, EverySourceMakesGeometryWithNormals)
 TEST(ProceduralSources, AnalyticAreas)
 {
   // Sphere of radius 2: 4 pi r^2 = 50.27; a 128x64 tessellation is within 0.2 %.
-  auto sphere = ProceduralSources::create(
-    "sphere", { { "radius", { 2.0 } }, { "theta_resolution", { 128 } }, { "phi_resolution", { 64 } } });
+  auto sphere = ProceduralSources::create("sphere",
+    { { "radius", { 2.0 } }, { "theta_resolution", { 128 } }, { "phi_resolution", { 64 } } });
   EXPECT_NEAR(area(sphere), 4 * M_PI * 4.0, 4 * M_PI * 4.0 * 2e-3);
   // Box 1 x 2 x 3: 2 (2 + 3 + 6) = 22 exactly.
   auto cube = ProceduralSources::create("cube", { { "size", { 1, 2, 3 } } });
   EXPECT_NEAR(area(cube), 22.0, 1e-9);
   // Torus R = 1, r = 0.25: 4 pi^2 R r = 9.87.
   auto torus = ProceduralSources::create("torus",
-    { { "ring_radius", { 1.0 } }, { "cross_section_radius", { 0.25 } }, { "resolution", { 256, 128 } } });
+    { { "ring_radius", { 1.0 } },
+      { "cross_section_radius", { 0.25 } },
+      { "resolution", { 256, 128 } } });
   EXPECT_NEAR(area(torus), 4 * M_PI * M_PI * 0.25, 0.01);
 }
 

@@ -5,6 +5,7 @@
 #include "pxReaderRegistry.h"
 #include "pxReporter.h"
 
+#include <vtkAppendFilter.h>
 #include <vtkDataObject.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -16,7 +17,6 @@
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
-#include <vtkAppendFilter.h>
 
 #include <gtest/gtest.h>
 
@@ -35,7 +35,8 @@ std::string data(const std::string& name)
 
 fs::path scratch()
 {
-  fs::path dir = fs::path(PARALLAX_TEST_OUTPUT_DIR) /
+  fs::path dir =
+    fs::path(PARALLAX_TEST_OUTPUT_DIR) /
     ("io-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   fs::create_directories(dir);
   return dir;
@@ -70,8 +71,8 @@ void writeFile(const fs::path& p, const std::string& content)
 TEST(ReaderRegistry, KnowsTheRequiredFormats)
 {
   const auto& r = ReaderRegistry::instance();
-  for (const char* ext : { ".vtp", ".vtu", ".vti", ".vtk", ".stl", ".obj", ".ply", ".off", ".om",
-         ".pcd" })
+  for (const char* ext :
+    { ".vtp", ".vtu", ".vti", ".vtk", ".stl", ".obj", ".ply", ".off", ".om", ".pcd" })
   {
     EXPECT_NE(r.find(std::string("x") + ext), nullptr) << ext;
   }
@@ -118,8 +119,8 @@ TEST(Readers, PclBinaryWithNormalsAndColour)
 
 TEST(Readers, PclOrganizedCloudDropsNaNPadding)
 {
-  const std::string mug =
-    std::string(PARALLAX_SHARED_DATA_DIR) + "/datasets/pointclouds/table_scene_mug_stereo_textured.pcd";
+  const std::string mug = std::string(PARALLAX_SHARED_DATA_DIR) +
+                          "/datasets/pointclouds/table_scene_mug_stereo_textured.pcd";
   if (!fs::exists(mug))
   {
     GTEST_SKIP() << "needs ../shared/data (not part of a user's clone): " << mug;
@@ -207,19 +208,27 @@ TEST(Readers, XmlImageAndUnstructuredRoundTrip)
 TEST(ReaderErrors, NameTheFileAndTheReason)
 {
   const fs::path dir = scratch();
-  EXPECT_NE(errorOf("/no/such/file.ply").find("/no/such/file.ply: no such file"), std::string::npos);
+  EXPECT_NE(
+    errorOf("/no/such/file.ply").find("/no/such/file.ply: no such file"), std::string::npos);
   EXPECT_NE(errorOf(dir.string()).find("is a directory"), std::string::npos);
 
   writeFile(dir / "empty.stl", "");
-  EXPECT_NE(errorOf((dir / "empty.stl").string()).find("empty.stl: the file is empty"),
-    std::string::npos);
+  EXPECT_NE(
+    errorOf((dir / "empty.stl").string()).find("empty.stl: the file is empty"), std::string::npos);
 
   writeFile(dir / "notes.xyz", "1 2 3");
-  EXPECT_NE(errorOf((dir / "notes.xyz").string()).find("unsupported file type '.xyz'"),
-    std::string::npos);
+  EXPECT_NE(
+    errorOf((dir / "notes.xyz").string()).find("unsupported file type '.xyz'"), std::string::npos);
 
-  for (const char* name : { "garbage.vtp", "garbage.vtu", "garbage.ply", "garbage.off",
-         "garbage.om", "garbage.pcd", "garbage.vtk", "garbage.obj", "garbage.stl" })
+  for (const char* name : { "garbage.vtp",
+         "garbage.vtu",
+         "garbage.ply",
+         "garbage.off",
+         "garbage.om",
+         "garbage.pcd",
+         "garbage.vtk",
+         "garbage.obj",
+         "garbage.stl" })
   {
     writeFile(dir / name, "this is not a mesh\n\x01\x02\x03 garbage garbage");
     const std::string msg = errorOf((dir / name).string());

@@ -88,23 +88,28 @@ TEST(SceneFile, ErrorsCarryTheJsonPointer)
   EXPECT_NE(errorOf("{ not json").find("test.parallax.json: not valid JSON"), std::string::npos);
   EXPECT_NE(errorOf("[]").find("must be a JSON object"), std::string::npos);
   EXPECT_NE(errorOf(R"({"version": 1})").find("at /format"), std::string::npos);
-  EXPECT_NE(errorOf(R"({"format": "parallax-scene"})").find("at /version: missing"),
-    std::string::npos);
+  EXPECT_NE(
+    errorOf(R"({"format": "parallax-scene"})").find("at /version: missing"), std::string::npos);
   EXPECT_NE(errorOf(R"({"format": "parallax-scene", "version": 7})").find("the file is newer"),
     std::string::npos);
-  EXPECT_NE(errorOf(std::string("{") + header + R"(, "colour": 1})").find("at /colour: unknown key"),
+  EXPECT_NE(
+    errorOf(std::string("{") + header + R"(, "colour": 1})").find("at /colour: unknown key"),
     std::string::npos);
   EXPECT_NE(errorOf(withNodes(R"([{"name": "a", "material": {"opacity": 2}}])"))
               .find("at /nodes/0/material/opacity: must be between 0 and 1"),
     std::string::npos);
-  EXPECT_NE(errorOf(withNodes(R"([{"name": "a", "children": [{"name": "b", "transform": {"translate": [1, 2]}}]}])"))
-              .find("at /nodes/0/children/0/transform/translate: must be an array of 3 numbers"),
+  EXPECT_NE(
+    errorOf(
+      withNodes(
+        R"([{"name": "a", "children": [{"name": "b", "transform": {"translate": [1, 2]}}]}])"))
+      .find("at /nodes/0/children/0/transform/translate: must be an array of 3 numbers"),
     std::string::npos);
   EXPECT_NE(errorOf(withNodes(R"([{"name": "a", "object": {"source": "sphear"}}])"))
               .find("at /nodes/0/object/source: unknown source 'sphear'"),
     std::string::npos);
-  EXPECT_NE(errorOf(withNodes(R"([{"name": "a", "object": {"source": "sphere", "params": {"radus": 1}}}])"))
-              .find("unknown parameter 'radus'"),
+  EXPECT_NE(
+    errorOf(withNodes(R"([{"name": "a", "object": {"source": "sphere", "params": {"radus": 1}}}])"))
+      .find("unknown parameter 'radus'"),
     std::string::npos);
   EXPECT_NE(errorOf(withNodes(R"([{"object": {"file": "x.ply"}}])")).find("needs a \"name\""),
     std::string::npos);
@@ -120,7 +125,8 @@ TEST(SceneFile, MatrixAndColourForms)
   const Scene s = SceneFile::parse(withNodes(R"([
     {"name": "m", "transform": {"matrix": [1,0,0,5, 0,1,0,6, 0,0,1,7, 0,0,0,1]},
      "material": {"color": "#ff8000"}}])"),
-    "t", "/tmp");
+    "t",
+    "/tmp");
   const Node& n = s.at(s.roots().front());
   const Vec3 p = s.worldTransform(n.Id).applyPoint({ 0, 0, 0 });
   EXPECT_DOUBLE_EQ(p[0], 5.0);

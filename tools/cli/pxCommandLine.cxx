@@ -152,7 +152,8 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
   render->add_option("input", renderInput, "Scene (*.parallax.json) or data file")->required();
   render->add_option("-o,--output", renderOutput, "PNG file to write")->required();
   render->add_option("-s,--size", renderSize, "Image size WxH")->capture_default_str();
-  render->add_option("-c,--camera", renderCamera,
+  render->add_option("-c,--camera",
+    renderCamera,
     "Named view: default, front, back, left, right, top, bottom, iso (default: the scene's "
     "camera)");
   render->add_option("--camera-position", camPosition, "Camera position x,y,z");
@@ -300,8 +301,9 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
         }
         options.Preset = preset;
       }
-      const std::pair<const std::string*, std::optional<Vec3>*> vectors[] = {
-        { &camPosition, &options.Position }, { &camFocal, &options.FocalPoint },
+      const std::pair<const std::string*, std::optional<Vec3>*> vectors[] = { { &camPosition,
+                                                                                &options.Position },
+        { &camFocal, &options.FocalPoint },
         { &camUp, &options.ViewUp } };
       for (const auto& [text, target] : vectors)
       {
@@ -323,8 +325,7 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
       }
       options.Zoom = zoom;
       options.Strict = !keepGoing;
-      if (!std::filesystem::is_directory(
-            std::filesystem::absolute(renderOutput).parent_path()))
+      if (!std::filesystem::is_directory(std::filesystem::absolute(renderOutput).parent_path()))
       {
         err << "parallax: error: " << renderOutput << ": the output folder does not exist\n";
         return ExitUsage;

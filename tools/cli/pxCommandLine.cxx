@@ -136,6 +136,7 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
     "parallax" };
   app.set_version_flag("--version", std::string("parallax ") + version());
   app.require_subcommand(0, 1);
+  app.fallthrough(); // global options (-v) may follow the subcommand
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "Print informational messages on stderr");
 

@@ -38,17 +38,20 @@ std::string AlgorithmMonitor::firstError() const
 
 std::string AlgorithmMonitor::cleanMessage(const std::string& vtkText)
 {
-  // VTK formats: "ERROR: In /path/file.cxx, line 123\nvtkClass (0x55...): message\n\n".
+  // VTK formats: "ERROR: In /path/file.cxx, line 123\nvtkClass (0x55...): message\n\n"
+  // ("Warning: In", "Generic Warning: In" alike); vtkLogger gives "vtkClass (0x..): message".
   std::string text = vtkText;
-  const auto close = text.find("): ");
-  if (text.rfind("ERROR: In ", 0) == 0 || text.rfind("Warning: In ", 0) == 0)
+  for (const char* prefix : { "ERROR: In ", "Warning: In ", "Generic Warning: In " })
   {
-    if (close != std::string::npos)
+    if (text.rfind(prefix, 0) == 0)
     {
-      text = text.substr(close + 3);
+      const auto newline = text.find('\n');
+      text = newline == std::string::npos ? std::string() : text.substr(newline + 1);
+      break;
     }
   }
-  else if (text.rfind("vtk", 0) == 0 && close != std::string::npos)
+  const auto close = text.find("): ");
+  if (text.rfind("vtk", 0) == 0 && close != std::string::npos && text.find(" (0x") < close)
   {
     text = text.substr(close + 3);
   }

@@ -32,6 +32,8 @@ parallax_cli_test(info_text 0 ARGS info;${data}/cylinder.om
 parallax_cli_test(info_json 0 ARGS info;--json;${data}/cloud_bin_0.pcd
   CHECKS "-DSTDOUT_REGEX=\"points\": 3903")
 parallax_cli_test(info_scene 0 ARGS info;${demo} CHECKS "-DSTDOUT_REGEX=Parallax scene.*Spot")
+parallax_cli_test(info_scene_json 0 ARGS info;--json;${demo}
+  CHECKS "-DSTDOUT_REGEX=\"node_count\": [0-9]+.*\"children\"")
 parallax_cli_test(info_several_json 0 ARGS info;--json;${data}/cylinder.om;${data}/cube-minimal.om
   CHECKS "-DSTDOUT_REGEX=^\\[.*\"points\": 66.*\"points\": 8")
 

@@ -5,6 +5,7 @@
 #include "pxUnits.h"
 #include "vtkPxOutputWindow.h"
 
+#include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkObject.h>
 #include <vtkOutputWindow.h>
@@ -69,6 +70,11 @@ TEST(Reporter, OutputWindowRoutesVtkErrors)
   ASSERT_FALSE(rec.Messages.empty());
   EXPECT_EQ(rec.Messages.back().first, Severity::Warning);
   EXPECT_NE(rec.Messages.back().second.find("something odd"), std::string::npos);
+  EXPECT_EQ(rec.Messages.size(), 1u) << "reported once, not by both vtkLogger and the window";
+  // Direct vtkLogger messages (used inside some VTK readers) arrive too.
+  vtkLogF(WARNING, "logged directly");
+  ASSERT_EQ(rec.Messages.size(), 2u);
+  EXPECT_NE(rec.Messages.back().second.find("logged directly"), std::string::npos);
   vtkPxOutputWindow::Install(nullptr);
 }
 

@@ -13,6 +13,7 @@
 #include "vtkPxOutputWindow.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <vtkDataObject.h>
 #include <vtkImageData.h>
 
@@ -103,6 +104,45 @@ std::string describeScene(const Scene& scene, const std::string& path)
     out << "\n";
   }
   return out.str();
+}
+
+nlohmann::json nodeJson(const Scene& scene, NodeId id)
+{
+  const Node& n = scene.at(id);
+  nlohmann::json j = { { "name", n.Name }, { "visible", n.Visible } };
+  if (n.Object.Type == ObjectSpec::Kind::File)
+  {
+    j["file"] = n.Object.File;
+  }
+  else if (n.Object.Type == ObjectSpec::Kind::Source)
+  {
+    j["source"] = n.Object.Source;
+  }
+  if (!n.Children.empty())
+  {
+    j["children"] = nlohmann::json::array();
+    for (NodeId c : n.Children)
+    {
+      j["children"].push_back(nodeJson(scene, c));
+    }
+  }
+  return j;
+}
+
+std::string describeSceneJson(const Scene& scene, const std::string& path)
+{
+  nlohmann::json j = { { "file", path },
+    { "format", "Parallax scene" },
+    { "version", SceneFile::FormatVersion },
+    { "name", scene.Name },
+    { "units", lengthUnitSymbol(scene.Units) },
+    { "node_count", scene.size() },
+    { "nodes", nlohmann::json::array() } };
+  for (NodeId id : scene.roots())
+  {
+    j["nodes"].push_back(nodeJson(scene, id));
+  }
+  return j.dump(2);
 }
 
 int launchGui(const std::vector<std::string>& files, std::ostream& err)
@@ -238,10 +278,7 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
           const Scene scene = SceneFile::load(file);
           if (infoJson)
           {
-            std::ostringstream j;
-            j << "{\n  \"file\": \"" << file << "\",\n  \"format\": \"Parallax scene\",\n"
-              << "  \"name\": \"" << scene.Name << "\",\n  \"nodes\": " << scene.size() << "\n}";
-            json.push_back(j.str());
+            json.push_back(describeSceneJson(scene, file));
           }
           else
           {

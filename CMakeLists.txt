@@ -85,3 +85,7 @@ install(DIRECTORY data/demo DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/parallax" 
 install(FILES data/README.md LICENSE DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/parallax"
   COMPONENT runtime)
 include(packaging/CPackConfig.cmake)
+if(PARALLAX_BUILD_GUI)
+  install(FILES packaging/parallax.desktop
+    DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/applications" COMPONENT runtime)
+endif()

@@ -64,7 +64,7 @@ vtkSmartPointer<vtkImageData> HeadlessRenderer::render(const Scene& scene,
   sceneRenderer.build(scene);
   if (options.Strict && !sceneRenderer.errors().empty())
   {
-    throw Error(scene.Name, sceneRenderer.errors().front());
+    throw Error("", sceneRenderer.errors().front());
   }
   // The same lights as the GUI's view: VTK's default headlight.
   if (options.Preset)

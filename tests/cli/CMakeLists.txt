@@ -62,3 +62,9 @@ parallax_cli_test(error_bad_scene 2 ARGS render;${out}/bad.parallax.json;-o;${ou
 # A failed render never replaces an existing image.
 parallax_cli_test(error_keeps_old_output 2 ARGS render;/no/such/scene.parallax.json;-o;${out}/keep.png
   CHECKS "-DKEEP_FILE=${out}/keep.png" "-DKEEP_CONTENT=old image" -DSTDERR_ONE_LINE=ON)
+
+# The installed tree works on its own: the binary finds its libraries (RPATH) and the demo
+# scene under share/parallax, without the source tree.
+add_test(NAME cli.installed_tree_renders
+  COMMAND sh -c "rm -rf '${out}/prefix' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${out}/prefix' >/dev/null && cd / && '${out}/prefix/bin/parallax' render '${out}/prefix/share/parallax/demo/demo.parallax.json' -o '${out}/installed.png' -s 64x64 && test -s '${out}/installed.png'")
+set_tests_properties(cli.installed_tree_renders PROPERTIES LABELS cli ENVIRONMENT "DISPLAY=")

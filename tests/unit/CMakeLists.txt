@@ -11,3 +11,8 @@ parallax_add_gtest(SceneTests LABEL unit
   SOURCES TestScene.cxx TestSceneFile.cxx TestSceneDocument.cxx TestProceduralSources.cxx
   LIBRARIES Parallax::Scene Parallax::IO Parallax::Core VTK::CommonDataModel VTK::IOXML
     VTK::FiltersSources VTK::FiltersCore)
+parallax_add_gtest(DisplayTests LABEL unit
+  SOURCES TestOffAxisProjection.cxx TestDisplayConfiguration.cxx
+  LIBRARIES Parallax::Display Parallax::Core)
+target_compile_definitions(DisplayTests PRIVATE
+  PARALLAX_DISPLAYS_DIR="${CMAKE_SOURCE_DIR}/data/displays")

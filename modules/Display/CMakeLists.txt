@@ -1,0 +1,11 @@
+vtk_module_add_module(Parallax::Display
+  SOURCES
+    pxDisplayConfiguration.cxx
+    pxHeadPose.cxx
+    pxOffAxisProjection.cxx
+  HEADERS
+    pxDisplayConfiguration.h
+    pxHeadPose.h
+    pxOffAxisProjection.h)
+vtk_module_find_package(PRIVATE PACKAGE nlohmann_json)
+vtk_module_link(Parallax::Display PRIVATE nlohmann_json::nlohmann_json)

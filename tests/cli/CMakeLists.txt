@@ -68,3 +68,24 @@ parallax_cli_test(error_keeps_old_output 2 ARGS render;/no/such/scene.parallax.j
 add_test(NAME cli.installed_tree_renders
   COMMAND sh -c "rm -rf '${out}/prefix' && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix '${out}/prefix' >/dev/null && cd / && '${out}/prefix/bin/parallax' render '${out}/prefix/share/parallax/demo/demo.parallax.json' -o '${out}/installed.png' -s 64x64 && test -s '${out}/installed.png'")
 set_tests_properties(cli.installed_tree_renders PROPERTIES LABELS cli ENVIRONMENT "DISPLAY=")
+
+# Viewer-centred projection (`parallax projection`): values against closed forms in Python.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME cli.projection_values
+    COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/check_projection.py"
+      "$<TARGET_FILE:parallax>" "${CMAKE_SOURCE_DIR}/data/displays")
+  set_tests_properties(cli.projection_values PROPERTIES LABELS cli)
+endif()
+parallax_cli_test(projection_text 0 ARGS projection;--display;cave5;--head;0,1.7,0,30,0,0
+  CHECKS "-DSTDOUT_REGEX=Screen front.*Screen left.*Screen right.*Screen back.*Screen floor")
+parallax_cli_test(error_projection_behind 2 ARGS projection;-d;monitor;--head;0,0,-1
+  CHECKS "-DSTDERR_REGEX=skipped: the eye .* is behind the screen plane.*nothing to project")
+parallax_cli_test(projection_skips_one_screen 0 ARGS projection;-d;workbench;--head;0,0.5,1.4
+  CHECKS "-DSTDERR_REGEX=screen 'table' skipped" "-DSTDOUT_REGEX=Screen wall")
+parallax_cli_test(error_bad_display 2 ARGS projection;-d;${out}/bad-display.json;--head;0,0,1
+  CHECKS "-DKEEP_FILE=${out}/bad-display.json"
+    "-DKEEP_CONTENT={\"name\": \"x\", \"screens\": [{\"name\": \"s\", \"lower_left\": [0,0,0], \"lower_right\": [1,0,0], \"upper_left\": [0.5,1,0]}]}"
+    "-DSTDERR_REGEX=bad-display.json: at /screens/0: the corners are not rectangular" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(error_bad_head 2 ARGS projection;-d;monitor;--head;1,2
+  CHECKS "-DSTDERR_REGEX=--head: expected 3 or 6 numbers" -DSTDERR_ONE_LINE=ON)

@@ -2,8 +2,11 @@
 #include "pxCommandLine.h"
 
 #include "pxDatasetInfo.h"
+#include "pxDisplayConfiguration.h"
 #include "pxError.h"
+#include "pxHeadPose.h"
 #include "pxHeadlessRenderer.h"
+#include "pxOffAxisProjection.h"
 #include "pxProceduralSources.h"
 #include "pxReaderRegistry.h"
 #include "pxReporter.h"
@@ -21,6 +24,7 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <iomanip>
 #include <ostream>
 #include <sstream>
 
@@ -145,6 +149,120 @@ std::string describeSceneJson(const Scene& scene, const std::string& path)
   return j.dump(2);
 }
 
+nlohmann::json matrixJson(const Transform& m)
+{
+  return m.rowMajor();
+}
+
+void printMatrix(std::ostream& out, const char* label, const Transform& m)
+{
+  out << "    " << label << ":\n";
+  for (int r = 0; r < 4; ++r)
+  {
+    out << "      ";
+    for (int c = 0; c < 4; ++c)
+    {
+      out << std::setw(14) << std::setprecision(8) << m(r, c);
+    }
+    out << "\n";
+  }
+}
+
+int printProjection(const std::string& displayName,
+  const std::string& headText,
+  const std::string& eyeText,
+  double ipd,
+  double nearDistance,
+  double farDistance,
+  bool asJson,
+  std::ostream& out,
+  Reporter& reporter)
+{
+  const DisplayConfiguration display = DisplayConfiguration::find(displayName);
+  const HeadPose head = HeadPose::parse(headText);
+  std::vector<Eye> eyes{ Eye::Left, Eye::Right, Eye::Centre };
+  if (!eyeText.empty())
+  {
+    Eye only;
+    if (!parseEye(eyeText, only))
+    {
+      throw Error("--eye", "expected left, right or centre, got '" + eyeText + "'");
+    }
+    eyes = { only };
+  }
+  const double useIpd = ipd >= 0.0 ? ipd : display.Ipd;
+  const double n = nearDistance > 0.0 ? nearDistance : display.Near;
+  const double f = farDistance > 0.0 ? farDistance : display.Far;
+  nlohmann::json root = { { "display", display.Name },
+    { "ipd", useIpd },
+    { "head",
+      { { "position", head.Position },
+        { "yaw", head.Yaw },
+        { "pitch", head.Pitch },
+        { "roll", head.Roll } } },
+    { "screens", nlohmann::json::array() },
+    { "skipped", nlohmann::json::array() } };
+  if (!asJson)
+  {
+    out << "Display: " << display.Name << "  (ipd " << useIpd << " m, near " << n << " m, far " << f
+        << " m)\n";
+  }
+  for (const Screen& screen : display.Screens)
+  {
+    nlohmann::json entry = { { "name", screen.Name }, { "eyes", nlohmann::json::object() } };
+    std::string problem;
+    std::ostringstream text;
+    for (Eye eye : eyes)
+    {
+      try
+      {
+        const EyeProjection p = OffAxisProjection::kooima(screen, head.eye(eye, useIpd), n, f);
+        const Frustum& fr = p.Extents;
+        entry["eyes"][eyeName(eye)] = { { "view", matrixJson(p.View) },
+          { "projection", matrixJson(p.Projection) },
+          { "frustum",
+            { { "l", fr.Left },
+              { "r", fr.Right },
+              { "b", fr.Bottom },
+              { "t", fr.Top },
+              { "n", fr.Near },
+              { "f", fr.Far } } } };
+        text << "  eye " << eyeName(eye) << " at (" << head.eye(eye, useIpd)[0] << ", "
+             << head.eye(eye, useIpd)[1] << ", " << head.eye(eye, useIpd)[2] << ")\n";
+        text << "    frustum: l " << fr.Left << "  r " << fr.Right << "  b " << fr.Bottom << "  t "
+             << fr.Top << "  n " << fr.Near << "  f " << fr.Far << "\n";
+        printMatrix(text, "view (room -> eye)", p.View);
+        printMatrix(text, "projection (eye -> clip)", p.Projection);
+      }
+      catch (const Error& e)
+      {
+        problem = e.reason();
+        break;
+      }
+    }
+    if (!problem.empty())
+    {
+      reporter.warning("screen '" + screen.Name + "' skipped: " + problem);
+      root["skipped"].push_back({ { "name", screen.Name }, { "reason", problem } });
+      continue;
+    }
+    root["screens"].push_back(entry);
+    if (!asJson)
+    {
+      out << "Screen " << screen.Name << "\n" << text.str();
+    }
+  }
+  if (asJson)
+  {
+    out << root.dump(2) << "\n";
+  }
+  if (root["screens"].empty())
+  {
+    throw Error(displayName, "the head is behind every screen; nothing to project");
+  }
+  return 0;
+}
+
 int launchGui(const std::vector<std::string>& files, std::ostream& err)
 {
   const std::string gui = executableDir() + "/" + PARALLAX_GUI_EXECUTABLE;
@@ -214,6 +332,25 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
 
   CLI::App* formats = app.add_subcommand("formats", "List the readable file formats and sources");
 
+  std::string projDisplay, projHead, projEye;
+  bool projJson = false;
+  double projIpd = -1.0, projNear = -1.0, projFar = -1.0;
+  CLI::App* projection = app.add_subcommand(
+    "projection", "Print the viewer-centred view and projection matrices of every screen and eye");
+  projection
+    ->add_option("-d,--display",
+      projDisplay,
+      "Display configuration: monitor, workbench, cave4, cave5 or a .json file")
+    ->required();
+  projection->add_option("--head", projHead, "Head pose x,y,z[,yaw,pitch,roll] (metres, degrees)")
+    ->required();
+  projection->add_option("--eye", projEye, "Only this eye: left, right or centre");
+  projection->add_option(
+    "--ipd", projIpd, "Interpupillary distance in metres (default: the display's)");
+  projection->add_option("--near", projNear, "Near distance in metres (default: the display's)");
+  projection->add_option("--far", projFar, "Far distance in metres (default: the display's)");
+  projection->add_flag("--json", projJson, "Print JSON");
+
   try
   {
     app.parse(argc, argv);
@@ -247,6 +384,11 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
     if (app.got_subcommand(view))
     {
       return launchGui(viewFiles, err);
+    }
+    if (app.got_subcommand(projection))
+    {
+      return printProjection(
+        projDisplay, projHead, projEye, projIpd, projNear, projFar, projJson, out, reporter);
     }
     if (app.got_subcommand(formats))
     {

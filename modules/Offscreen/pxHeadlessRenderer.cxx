@@ -5,17 +5,21 @@
 #include "pxError.h"
 #include "pxGeometryCache.h"
 #include "pxOffscreenWindow.h"
+#include "vtkPxStereoPass.h"
 
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 
 namespace parallax
@@ -115,6 +119,164 @@ vtkSmartPointer<vtkImageData> HeadlessRenderer::render(const Scene& scene,
   image->DeepCopy(grab->GetOutput());
   window->RemoveRenderer(renderer);
   return image;
+}
+
+namespace
+{
+/** World-to-room transform that fits the scene into the middle of the display. */
+vtkSmartPointer<vtkMatrix4x4> fitToDisplay(const double bounds[6], const DisplayConfiguration& d)
+{
+  auto m = vtkSmartPointer<vtkMatrix4x4>::New();
+  if (!(bounds[0] <= bounds[1]))
+  {
+    return m;
+  }
+  Vec3 centre{ 0, 0, 0 };
+  double side = 1e300;
+  for (const Screen& s : d.Screens)
+  {
+    const Vec3 c = s.centre();
+    for (int k = 0; k < 3; ++k)
+    {
+      centre[k] += c[k] / static_cast<double>(d.Screens.size());
+    }
+    side = std::min(side, std::min(s.width(), s.height()));
+  }
+  const double dx = bounds[1] - bounds[0], dy = bounds[3] - bounds[2], dz = bounds[5] - bounds[4];
+  const double radius = 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
+  const double scale = radius > 0 ? 0.4 * side / radius : 1.0;
+  const Vec3 mid{
+    (bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2
+  };
+  const Transform t = Transform::translation(centre) * Transform::scale({ scale, scale, scale }) *
+                      Transform::translation({ -mid[0], -mid[1], -mid[2] });
+  t.toVtk(m);
+  return m;
+}
+} // namespace
+
+std::vector<ScreenImage> HeadlessRenderer::renderViewerCentred(const Scene& scene,
+  const ViewerOptions& options)
+{
+  std::vector<ScreenImage> result;
+  vtkSmartPointer<vtkMatrix4x4> navigation;
+  for (const Screen& screen : options.Display.Screens)
+  {
+    ScreenImage out;
+    out.Screen = screen.Name;
+    const int eyeW = options.EyeWidth > 0 ? options.EyeWidth : screen.PixelsX;
+    const int eyeH = options.EyeHeight > 0 ? options.EyeHeight : screen.PixelsY;
+    int w = 0, h = 0;
+    stereoImageSize(options.Mode, eyeW, eyeH, w, h);
+    if (this->P->Window && (this->P->Window->width() != w || this->P->Window->height() != h))
+    {
+      this->P->Window.reset();
+    }
+    if (!this->P->Window)
+    {
+      this->P->Window = std::make_unique<OffscreenWindow>(w, h);
+    }
+    vtkGenericOpenGLRenderWindow* window = this->P->Window->window();
+    window->GetRenderers()->RemoveAllItems();
+    vtkNew<vtkRenderer> renderer;
+    window->AddRenderer(renderer);
+    SceneRenderer sceneRenderer(renderer, this->P->Cache, this->P->Target);
+    sceneRenderer.build(scene);
+    if (options.Strict && !sceneRenderer.errors().empty())
+    {
+      throw Error("", sceneRenderer.errors().front());
+    }
+    sceneRenderer.applySettings(scene);
+    if (!navigation)
+    {
+      navigation = vtkSmartPointer<vtkMatrix4x4>::New();
+      if (options.FitToDisplay)
+      {
+        double bounds[6];
+        sceneRenderer.visibleBounds(bounds);
+        navigation = fitToDisplay(bounds, options.Display);
+      }
+    }
+    vtkNew<vtkPxStereoPass> pass;
+    pass->SetScreen(screen);
+    pass->SetHeadPose(options.Head);
+    pass->SetIpd(options.Display.Ipd);
+    pass->SetClippingDistances(options.Display.Near, options.Display.Far);
+    pass->SetStereoMode(options.Mode);
+    pass->SetNavigation(navigation);
+    renderer->SetPass(pass);
+
+    const auto start = std::chrono::steady_clock::now();
+    window->Render();
+    this->FrameMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (!pass->GetLastRenderValid())
+    {
+      out.Skipped = "the eye is on or behind the screen plane";
+    }
+    else
+    {
+      vtkNew<vtkWindowToImageFilter> grab;
+      grab->SetInput(window);
+      grab->SetInputBufferTypeToRGB();
+      grab->ReadFrontBufferOff();
+      grab->ShouldRerenderOff();
+      grab->Update();
+      out.Image = vtkSmartPointer<vtkImageData>::New();
+      out.Image->DeepCopy(grab->GetOutput());
+    }
+    renderer->SetPass(nullptr);
+    pass->ReleaseGraphicsResources(window);
+    window->RemoveRenderer(renderer);
+    result.push_back(out);
+  }
+  return result;
+}
+
+vtkSmartPointer<vtkImageData> HeadlessRenderer::tile(const std::vector<ScreenImage>& images)
+{
+  int tileW = 0, tileH = 0;
+  for (const auto& i : images)
+  {
+    if (i.Image)
+    {
+      int d[3];
+      i.Image->GetDimensions(d);
+      tileW = std::max(tileW, d[0]);
+      tileH = std::max(tileH, d[1]);
+    }
+  }
+  if (tileW == 0)
+  {
+    throw Error("render", "no screen could be rendered from this head position");
+  }
+  const int n = static_cast<int>(images.size());
+  const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  const int rows = (n + cols - 1) / cols;
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->SetDimensions(cols * tileW, rows * tileH, 1);
+  out->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* dst = static_cast<unsigned char*>(out->GetScalarPointer());
+  std::fill(dst, dst + static_cast<std::size_t>(cols) * tileW * rows * tileH * 3, 0);
+  for (int k = 0; k < n; ++k)
+  {
+    if (!images[k].Image)
+    {
+      continue;
+    }
+    int d[3];
+    images[k].Image->GetDimensions(d);
+    const auto* src = static_cast<unsigned char*>(images[k].Image->GetScalarPointer());
+    // Image rows run bottom-up; tile 0 is the top-left one.
+    const int col = k % cols, row = rows - 1 - k / cols;
+    for (int y = 0; y < d[1]; ++y)
+    {
+      std::copy(src + static_cast<std::size_t>(y) * d[0] * 3,
+        src + static_cast<std::size_t>(y + 1) * d[0] * 3,
+        dst + (static_cast<std::size_t>(row * tileH + y) * cols * tileW + col * tileW) * 3);
+    }
+  }
+  return out;
 }
 
 void HeadlessRenderer::writePng(vtkImageData* image, const std::string& path)

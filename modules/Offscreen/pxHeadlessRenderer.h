@@ -2,13 +2,17 @@
 #ifndef pxHeadlessRenderer_h
 #define pxHeadlessRenderer_h
 
+#include "pxDisplayConfiguration.h"
+#include "pxHeadPose.h"
 #include "pxScene.h"
 #include "pxSceneRenderer.h"
+#include "pxStereoMode.h"
 
 #include <vtkSmartPointer.h>
 
 #include <optional>
 #include <string>
+#include <vector>
 
 class vtkImageData;
 
@@ -32,6 +36,32 @@ struct RenderOptions
   bool Strict = true;
 };
 
+/** Viewer-centred rendering for the screens of a display configuration. */
+struct ViewerOptions
+{
+  DisplayConfiguration Display;
+  HeadPose Head;
+  StereoMode Mode = StereoMode::Mono;
+  /** Per-eye image size; 0 x 0 = each screen's own pixels. */
+  int EyeWidth = 0;
+  int EyeHeight = 0;
+  /**
+   * Scale and move the scene so that its bounding sphere sits at the centre of the screens
+   * with a radius of 0.4 times the smallest screen side (default). Off: scene units are
+   * metres in the room (world = room).
+   */
+  bool FitToDisplay = true;
+  bool Strict = true;
+};
+
+/** One screen's image, or why the screen was skipped. */
+struct ScreenImage
+{
+  std::string Screen;
+  vtkSmartPointer<vtkImageData> Image;
+  std::string Skipped;
+};
+
 /**
  * Renders scenes to images on an OSMesa context, with no display server (the CLI's
  * `render`, the rendering tests, the benchmarks). One renderer can render many frames.
@@ -46,6 +76,11 @@ public:
 
   /** Render scene; throws parallax::Error (a failed object, in strict mode). */
   vtkSmartPointer<vtkImageData> render(const Scene& scene, const RenderOptions& options);
+  /** One image per screen, rendered by vtkPxStereoPass from the tracked head's eyes. */
+  std::vector<ScreenImage> renderViewerCentred(const Scene& scene, const ViewerOptions& options);
+  /** The screens' images in a grid (ceil(sqrt(n)) columns), black where a screen was skipped. */
+  static vtkSmartPointer<vtkImageData> tile(const std::vector<ScreenImage>& images);
+
   /** Milliseconds the last render() spent in vtkRenderWindow::Render (scene set-up excluded). */
   double lastFrameMilliseconds() const { return this->FrameMs; }
 

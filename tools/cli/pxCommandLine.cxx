@@ -323,6 +323,24 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
   render->add_option("--zoom", zoom, "Zoom factor (> 1 magnifies)")->check(CLI::PositiveNumber);
   render->add_flag("--keep-going", keepGoing, "Render the rest when some objects fail to load");
   render->add_flag("--timing", timing, "Print load and frame times on stderr");
+  std::string renderDisplay, renderHead, renderStereo;
+  bool renderTile = false, noFit = false;
+  render->add_option("-d,--display",
+    renderDisplay,
+    "Viewer-centred: display configuration (monitor, workbench, cave4, cave5 or a .json file); "
+    "writes OUTPUT-<screen>.png per screen");
+  render->add_option("--head",
+    renderHead,
+    "Viewer-centred: head pose x,y,z[,yaw,pitch,roll] (default: 0.6 m before the first screen)");
+  render->add_option("--stereo",
+    renderStereo,
+    "Viewer-centred: mono, left, right, anaglyph, red-green, side-by-side, "
+    "side-by-side-squeezed, top-bottom, row-interlaced, column-interlaced, checkerboard, "
+    "quad-buffer (default: mono)");
+  render->add_flag("--tile", renderTile, "Viewer-centred: one image of all screens");
+  render->add_flag("--no-fit",
+    noFit,
+    "Viewer-centred: scene coordinates are room metres (default: fit the scene to the display)");
 
   std::vector<std::string> infoFiles;
   bool infoJson = false;
@@ -509,6 +527,77 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
       {
         err << "parallax: error: " << renderOutput << ": the output folder does not exist\n";
         return ExitUsage;
+      }
+
+      if (renderDisplay.empty() && (!renderHead.empty() || !renderStereo.empty() || renderTile))
+      {
+        err << "parallax: error: --head, --stereo and --tile need --display\n";
+        return ExitUsage;
+      }
+      if (!renderDisplay.empty())
+      {
+        ViewerOptions viewer;
+        viewer.Display = DisplayConfiguration::find(renderDisplay);
+        if (!renderHead.empty())
+        {
+          viewer.Head = HeadPose::parse(renderHead);
+        }
+        else
+        {
+          const Screen& first = viewer.Display.Screens.front();
+          const Vec3 c = first.centre(), n = first.normal();
+          viewer.Head.Position = { c[0] + 0.6 * n[0], c[1] + 0.6 * n[1], c[2] + 0.6 * n[2] };
+        }
+        if (!renderStereo.empty() && !parseStereoMode(renderStereo, viewer.Mode))
+        {
+          err << "parallax: error: --stereo: unknown mode '" << renderStereo
+              << "' (see 'parallax render --help')\n";
+          return ExitUsage;
+        }
+        if (render->count("--size") > 0)
+        {
+          viewer.EyeWidth = options.Width;
+          viewer.EyeHeight = options.Height;
+        }
+        viewer.FitToDisplay = !noFit;
+        viewer.Strict = !keepGoing;
+        const Scene scene = loadInput(renderInput);
+        HeadlessRenderer renderer(&reporter);
+        const auto images = renderer.renderViewerCentred(scene, viewer);
+        if (renderTile)
+        {
+          HeadlessRenderer::writePng(HeadlessRenderer::tile(images), renderOutput);
+          reporter.info("wrote " + renderOutput);
+        }
+        std::size_t written = 0;
+        const std::filesystem::path outPath(renderOutput);
+        for (const auto& image : images)
+        {
+          if (!image.Skipped.empty())
+          {
+            reporter.warning("screen '" + image.Screen + "' skipped: " + image.Skipped);
+            continue;
+          }
+          ++written;
+          if (!renderTile)
+          {
+            const std::string name =
+              (outPath.parent_path() /
+                (outPath.stem().string() + "-" + image.Screen + outPath.extension().string()))
+                .string();
+            HeadlessRenderer::writePng(image.Image, name);
+            reporter.info("wrote " + name);
+          }
+        }
+        if (written == 0)
+        {
+          throw Error(renderDisplay, "the head is behind every screen; nothing was rendered");
+        }
+        if (timing)
+        {
+          err << "frame-ms: " << renderer.lastFrameMilliseconds() << " (last screen)\n";
+        }
+        return 0;
       }
 
       const auto start = std::chrono::steady_clock::now();

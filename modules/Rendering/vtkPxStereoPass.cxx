@@ -1,0 +1,427 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkPxStereoPass.h"
+
+#include "pxError.h"
+#include "pxHeadPose.h"
+#include "pxOffAxisProjection.h"
+
+#include <vtkCamera.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLFramebufferObject.h>
+#include <vtkOpenGLQuadHelper.h>
+#include <vtkOpenGLRenderUtilities.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLShaderCache.h>
+#include <vtkOpenGLState.h>
+#include <vtkRenderState.h>
+#include <vtkRenderStepsPass.h>
+#include <vtkRenderer.h>
+#include <vtkShaderProgram.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextureObject.h>
+
+#include <array>
+
+using parallax::Eye;
+using parallax::StereoMode;
+
+namespace
+{
+// Index of the composite shader branch for the modes that need both eye textures.
+int compositeCode(StereoMode m)
+{
+  switch (m)
+  {
+    case StereoMode::AnaglyphRedGreen:
+      return 0;
+    case StereoMode::AnaglyphRedCyan:
+      return 4;
+    case StereoMode::RowInterlaced:
+      return 1;
+    case StereoMode::ColumnInterlaced:
+      return 2;
+    default:
+      return 3; // checkerboard
+  }
+}
+
+/** Saved camera state, restored after the eyes are rendered. */
+struct CameraState
+{
+  explicit CameraState(vtkCamera* c)
+    : Camera(c)
+  {
+    c->GetPosition(this->Position.data());
+    c->GetFocalPoint(this->Focal.data());
+    c->GetViewUp(this->Up.data());
+    this->UseExplicit = c->GetUseExplicitProjectionTransformMatrix();
+    if (c->GetExplicitProjectionTransformMatrix())
+    {
+      this->Explicit->DeepCopy(c->GetExplicitProjectionTransformMatrix());
+      this->HadExplicit = true;
+    }
+    if (c->GetModelTransformMatrix())
+    {
+      this->Model->DeepCopy(c->GetModelTransformMatrix());
+    }
+  }
+  ~CameraState()
+  {
+    this->Camera->SetPosition(this->Position.data());
+    this->Camera->SetFocalPoint(this->Focal.data());
+    this->Camera->SetViewUp(this->Up.data());
+    this->Camera->SetUseExplicitProjectionTransformMatrix(this->UseExplicit);
+    if (this->HadExplicit)
+    {
+      this->Camera->SetExplicitProjectionTransformMatrix(this->Explicit);
+    }
+    this->Camera->SetModelTransformMatrix(this->Model);
+  }
+  CameraState(const CameraState&) = delete;
+  CameraState& operator=(const CameraState&) = delete;
+
+  vtkCamera* Camera;
+  std::array<double, 3> Position{}, Focal{}, Up{};
+  bool UseExplicit = false;
+  bool HadExplicit = false;
+  vtkNew<vtkMatrix4x4> Explicit;
+  vtkNew<vtkMatrix4x4> Model;
+};
+
+const char* compositeShader = R"(
+  vec4 l = texture2D(leftEye, texCoord);
+  vec4 r = texture2D(rightEye, texCoord);
+  int x = int(gl_FragCoord.x) - origin.x;
+  int rowFromTop = size.y - 1 - (int(gl_FragCoord.y) - origin.y);
+  vec4 result;
+  if (mode == 0)
+  {
+    // The lecture's red-green glasses: grey levels only (Rec. 601 luma).
+    result = vec4(dot(l.rgb, vec3(0.299, 0.587, 0.114)), dot(r.rgb, vec3(0.299, 0.587, 0.114)),
+      0.0, 1.0);
+  }
+  else if (mode == 4)
+  {
+    // Colour anaglyph: red from the left eye, green and blue from the right.
+    result = vec4(l.r, r.g, r.b, 1.0);
+  }
+  else if (mode == 1)
+  {
+    result = (rowFromTop % 2 == 0) ? l : r;
+  }
+  else if (mode == 2)
+  {
+    result = (x % 2 == 0) ? l : r;
+  }
+  else
+  {
+    result = ((x + rowFromTop) % 2 == 0) ? l : r;
+  }
+  gl_FragData[0] = vec4(result.rgb, 1.0);
+)";
+} // namespace
+
+struct vtkPxStereoPass::Internals
+{
+  parallax::Screen Screen;
+  parallax::HeadPose Head;
+  double Ipd = 0.064;
+  double Near = 0.05;
+  double Far = 100.0;
+  StereoMode Mode = StereoMode::Mono;
+  StereoMode Effective = StereoMode::Mono;
+  bool Valid = true;
+  bool WarnedQuadBuffer = false;
+  vtkSmartPointer<vtkMatrix4x4> Navigation;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkSmartPointer<vtkTextureObject> EyeTextures[2];
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+
+  /** Put the camera at the eye with its off-axis frustum; false if the eye is behind. */
+  bool applyEye(vtkCamera* camera, Eye eye)
+  {
+    const parallax::Vec3 e = this->Head.eye(eye, this->Ipd);
+    parallax::EyeProjection p;
+    try
+    {
+      p = parallax::OffAxisProjection::kooima(this->Screen, e, this->Near, this->Far);
+    }
+    catch (const parallax::Error&)
+    {
+      return false;
+    }
+    const parallax::Vec3 n = this->Screen.normal(), up = this->Screen.up();
+    camera->SetPosition(e.data());
+    camera->SetFocalPoint(e[0] - n[0], e[1] - n[1], e[2] - n[2]);
+    camera->SetViewUp(up.data());
+    vtkNew<vtkMatrix4x4> projection;
+    p.Projection.toVtk(projection);
+    camera->SetExplicitProjectionTransformMatrix(projection);
+    camera->UseExplicitProjectionTransformMatrixOn();
+    vtkNew<vtkMatrix4x4> model;
+    if (this->Navigation)
+    {
+      model->DeepCopy(this->Navigation);
+    }
+    camera->SetModelTransformMatrix(model);
+    return true;
+  }
+};
+
+vtkStandardNewMacro(vtkPxStereoPass);
+
+vtkPxStereoPass::vtkPxStereoPass()
+  : P(std::make_unique<Internals>())
+{
+  vtkNew<vtkRenderStepsPass> steps;
+  this->SetDelegatePass(steps);
+}
+
+vtkPxStereoPass::~vtkPxStereoPass() = default;
+
+void vtkPxStereoPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "StereoMode: " << parallax::stereoModeName(this->P->Mode) << "\n";
+  os << indent << "Ipd: " << this->P->Ipd << "\n";
+  os << indent << "Screen: " << this->P->Screen.Name << "\n";
+}
+
+void vtkPxStereoPass::SetScreen(const parallax::Screen& screen)
+{
+  this->P->Screen = screen;
+  this->Modified();
+}
+
+void vtkPxStereoPass::SetHeadPose(const parallax::HeadPose& head)
+{
+  this->P->Head = head;
+  this->Modified();
+}
+
+void vtkPxStereoPass::SetIpd(double ipd)
+{
+  this->P->Ipd = ipd;
+  this->Modified();
+}
+
+double vtkPxStereoPass::GetIpd() const
+{
+  return this->P->Ipd;
+}
+
+void vtkPxStereoPass::SetClippingDistances(double nearDistance, double farDistance)
+{
+  this->P->Near = nearDistance;
+  this->P->Far = farDistance;
+  this->Modified();
+}
+
+void vtkPxStereoPass::SetStereoMode(StereoMode mode)
+{
+  this->P->Mode = mode;
+  this->Modified();
+}
+
+StereoMode vtkPxStereoPass::GetStereoMode() const
+{
+  return this->P->Mode;
+}
+
+StereoMode vtkPxStereoPass::GetEffectiveMode() const
+{
+  return this->P->Effective;
+}
+
+void vtkPxStereoPass::SetNavigation(vtkMatrix4x4* worldToRoom)
+{
+  this->P->Navigation = worldToRoom;
+  this->Modified();
+}
+
+bool vtkPxStereoPass::GetLastRenderValid() const
+{
+  return this->P->Valid;
+}
+
+void vtkPxStereoPass::Render(const vtkRenderState* s)
+{
+  this->NumberOfRenderedProps = 0;
+  vtkRenderer* r = s->GetRenderer();
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(r->GetRenderWindow());
+  if (!this->DelegatePass || !window)
+  {
+    vtkErrorMacro("vtkPxStereoPass needs a delegate and an OpenGL render window");
+    return;
+  }
+  vtkOpenGLState* ostate = window->GetState();
+  vtkCamera* camera = r->GetActiveCamera();
+  const CameraState saved(camera);
+  Internals& p = *this->P;
+  p.Valid = true;
+
+  StereoMode mode = p.Mode;
+  if (mode == StereoMode::QuadBuffer &&
+      !(window->GetStereoCapableWindow() && window->GetStereoRender() &&
+        window->GetStereoType() == VTK_STEREO_CRYSTAL_EYES))
+  {
+    if (!p.WarnedQuadBuffer)
+    {
+      vtkWarningMacro("Quad-buffer stereo needs a stereo-capable OpenGL visual (CrystalEyes); "
+                      "this window has none, falling back to red-cyan anaglyph");
+      p.WarnedQuadBuffer = true;
+    }
+    mode = StereoMode::AnaglyphRedCyan;
+  }
+  p.Effective = mode;
+
+  double viewport[4];
+  r->GetViewport(viewport);
+  auto renderEye = [&](Eye eye, double x0, double y0, double x1, double y1)
+  {
+    if (!p.applyEye(camera, eye))
+    {
+      p.Valid = false;
+      return;
+    }
+    const double w = viewport[2] - viewport[0], h = viewport[3] - viewport[1];
+    r->SetViewport(
+      viewport[0] + x0 * w, viewport[1] + y0 * h, viewport[0] + x1 * w, viewport[1] + y1 * h);
+    this->DelegatePass->Render(s);
+    this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+    r->SetViewport(viewport);
+  };
+
+  switch (mode)
+  {
+    case StereoMode::Mono:
+      renderEye(Eye::Centre, 0, 0, 1, 1);
+      break;
+    case StereoMode::Left:
+      renderEye(Eye::Left, 0, 0, 1, 1);
+      break;
+    case StereoMode::Right:
+      renderEye(Eye::Right, 0, 0, 1, 1);
+      break;
+    case StereoMode::QuadBuffer:
+      // The window's CrystalEyes stereo renders twice and says which eye this is; VTK's own
+      // eye shift is disabled so only our head-tracked eye positions count.
+      camera->SetEyeAngle(0.0);
+      renderEye(camera->GetLeftEye() ? Eye::Left : Eye::Right, 0, 0, 1, 1);
+      break;
+    case StereoMode::SideBySide:
+    case StereoMode::SideBySideSqueezed:
+      renderEye(Eye::Left, 0, 0, 0.5, 1);
+      renderEye(Eye::Right, 0.5, 0, 1, 1);
+      break;
+    case StereoMode::TopBottom:
+      renderEye(Eye::Left, 0, 0.5, 1, 1);
+      renderEye(Eye::Right, 0, 0, 1, 0.5);
+      break;
+    default:
+    {
+      // Both eyes into textures, then one full-screen composite.
+      int w, h, x, y;
+      r->GetTiledSizeAndOrigin(&w, &h, &x, &y);
+      if (!p.Framebuffer)
+      {
+        p.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+        p.Framebuffer->SetContext(window);
+      }
+      for (int i = 0; i < 2; ++i)
+      {
+        auto& tex = p.EyeTextures[i];
+        if (!tex)
+        {
+          tex = vtkSmartPointer<vtkTextureObject>::New();
+          tex->SetContext(window);
+          tex->SetMinificationFilter(vtkTextureObject::Nearest);
+          tex->SetMagnificationFilter(vtkTextureObject::Nearest);
+          tex->Allocate2D(w, h, 4, VTK_UNSIGNED_CHAR);
+        }
+        tex->Resize(w, h);
+        if (!p.applyEye(camera, i == 0 ? Eye::Left : Eye::Right))
+        {
+          p.Valid = false;
+          return;
+        }
+        // Render the eye into the texture (as vtkImageProcessingPass::RenderDelegate does, but
+        // with our camera: its camera copy drops the explicit projection matrix in 9.1).
+        ostate->PushFramebufferBindings();
+        vtkRenderState eyeState(r);
+        eyeState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+        eyeState.SetFrameBuffer(p.Framebuffer);
+        p.Framebuffer->Bind();
+        p.Framebuffer->AddColorAttachment(0, tex);
+        p.Framebuffer->ActivateBuffer(0);
+        p.Framebuffer->AddDepthAttachment();
+        p.Framebuffer->StartNonOrtho(w, h);
+        ostate->vtkglViewport(0, 0, w, h);
+        ostate->vtkglScissor(0, 0, w, h);
+        ostate->vtkglEnable(GL_DEPTH_TEST);
+        this->DelegatePass->Render(&eyeState);
+        ostate->PopFramebufferBindings();
+        this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+      }
+      if (!p.Quad)
+      {
+        std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
+        vtkShaderProgram::Substitute(fs,
+          "//VTK::FSQ::Decl",
+          "uniform sampler2D leftEye;\nuniform sampler2D rightEye;\nuniform int mode;\n"
+          "uniform ivec2 origin;\nuniform ivec2 size;\n");
+        vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl", compositeShader);
+        p.Quad = std::make_unique<vtkOpenGLQuadHelper>(window,
+          vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(),
+          fs.c_str(),
+          "");
+      }
+      else
+      {
+        window->GetShaderCache()->ReadyShaderProgram(p.Quad->Program);
+      }
+      if (!p.Quad->Program || !p.Quad->Program->GetCompiled())
+      {
+        vtkErrorMacro("The stereo composite shader did not compile");
+        return;
+      }
+      p.EyeTextures[0]->Activate();
+      p.EyeTextures[1]->Activate();
+      vtkShaderProgram* program = p.Quad->Program;
+      program->SetUniformi("leftEye", p.EyeTextures[0]->GetTextureUnit());
+      program->SetUniformi("rightEye", p.EyeTextures[1]->GetTextureUnit());
+      program->SetUniformi("mode", compositeCode(mode));
+      const int origin[2] = { x, y };
+      const int size[2] = { w, h };
+      program->SetUniform2i("origin", origin);
+      program->SetUniform2i("size", size);
+      vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+      vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
+      ostate->vtkglDisable(GL_BLEND);
+      ostate->vtkglDisable(GL_DEPTH_TEST);
+      ostate->vtkglViewport(x, y, w, h);
+      ostate->vtkglScissor(x, y, w, h);
+      p.Quad->Render();
+      p.EyeTextures[0]->Deactivate();
+      p.EyeTextures[1]->Deactivate();
+      break;
+    }
+  }
+}
+
+void vtkPxStereoPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  this->Superclass::ReleaseGraphicsResources(w);
+  this->P->Quad.reset();
+  this->P->Framebuffer = nullptr;
+  for (auto& tex : this->P->EyeTextures)
+  {
+    if (tex)
+    {
+      tex->ReleaseGraphicsResources(w);
+    }
+    tex = nullptr;
+  }
+}

@@ -1,20 +1,21 @@
-#OSMesa glue for headless executables; see README.md for why this is an OBJECT library.
-add_library(
-  ParallaxOffscreen OBJECT pxHeadlessRenderer.cxx pxOffscreenWindow.cxx pxOSMesaInterpose.cxx)
-  target_include_directories(ParallaxOffscreen PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-    target_link_libraries(
-      ParallaxOffscreen PUBLIC Parallax::Rendering Parallax::Display Parallax::Scene Parallax::Core
-        VTK::RenderingOpenGL2 VTK::RenderingCore VTK::IOImage VTK::CommonCore PkgConfig::OSMESA ${
-          CMAKE_DL_LIBS })
-      set_target_properties(ParallaxOffscreen PROPERTIES POSITION_INDEPENDENT_CODE ON)
-        vtk_module_autoinit(TARGETS ParallaxOffscreen MODULES VTK::RenderingOpenGL2)
+# OSMesa glue for headless executables; see README.md for why this is an OBJECT library.
+add_library(ParallaxOffscreen OBJECT
+  pxHeadlessRenderer.cxx
+  pxOffscreenWindow.cxx
+  pxOSMesaInterpose.cxx)
+target_include_directories(ParallaxOffscreen PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(ParallaxOffscreen PUBLIC
+  Parallax::Rendering Parallax::Display Parallax::Scene Parallax::Core
+  VTK::RenderingOpenGL2 VTK::RenderingCore VTK::IOImage VTK::CommonCore
+  PkgConfig::OSMESA ${CMAKE_DL_LIBS})
+set_target_properties(ParallaxOffscreen PROPERTIES POSITION_INDEPENDENT_CODE ON)
+vtk_module_autoinit(TARGETS ParallaxOffscreen MODULES VTK::RenderingOpenGL2)
 
-#Make target a headless OSMesa executable.
-          function(parallax_use_offscreen target)
-            target_link_libraries(${ target } PRIVATE ParallaxOffscreen)
-#libOSMesa must be the first DT_NEEDED so glClear, glReadPixels... bind to it.
-              target_link_options(${ target } PRIVATE "LINKER:--no-as-needed"
-                                                      "-lOSMesa")
-                set_target_properties(${ target } PROPERTIES ENABLE_EXPORTS ON) vtk_module_autoinit(
-                  TARGETS ${ target } MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
-                  endfunction()
+# Make target a headless OSMesa executable.
+function(parallax_use_offscreen target)
+  target_link_libraries(${target} PRIVATE ParallaxOffscreen)
+  # libOSMesa must be the first DT_NEEDED so glClear, glReadPixels ... bind to it.
+  target_link_options(${target} PRIVATE "LINKER:--no-as-needed" "-lOSMesa")
+  set_target_properties(${target} PROPERTIES ENABLE_EXPORTS ON)
+  vtk_module_autoinit(TARGETS ${target} MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
+endfunction()

@@ -1,2 +1,7 @@
-vtk_module_add_module(
-  Parallax::Rendering CLASSES vtkPxStereoPass SOURCES pxStereoMode.cxx HEADERS pxStereoMode.h)
+vtk_module_add_module(Parallax::Rendering
+  CLASSES
+    vtkPxStereoPass
+  SOURCES
+    pxStereoMode.cxx
+  HEADERS
+    pxStereoMode.h)

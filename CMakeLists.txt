@@ -70,7 +70,7 @@ vtk_module_build(
 # OSMesa glue for headless executables (not a VTK module: see modules/Offscreen/README.md).
 add_subdirectory(modules/Offscreen)
 add_subdirectory(tools/cli)
-if(PARALLAX_BUILD_GUI)
+if(PARALLAX_BUILD_GUI AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt")
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL Test)
   add_subdirectory(app)
 endif()

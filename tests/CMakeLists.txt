@@ -29,7 +29,7 @@ add_subdirectory(cli)
 if(PARALLAX_BUILD_GUI AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt")
   add_subdirectory(gui)
 endif()
-if(PARALLAX_BUILD_BENCHMARKS)
+if(PARALLAX_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt")
   add_subdirectory(benchmarks)
 endif()
 

@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace parallax
@@ -76,6 +77,21 @@ void writeFileAtomically(const std::string& path,
     fs::remove(tempPath, ec);
     throw Error(path, e.what());
   }
+  // mkstemp creates the file with mode 0600: give it the old file's mode, or the usual
+  // 0666 minus the umask for a new file, as an ordinary open() would.
+  struct stat old;
+  mode_t mode = 0;
+  if (::stat(path.c_str(), &old) == 0)
+  {
+    mode = old.st_mode & 07777;
+  }
+  else
+  {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode = 0666 & ~mask;
+  }
+  ::chmod(tempPath.c_str(), mode);
   syncFile(tempPath);
   if (std::rename(tempPath.c_str(), path.c_str()) != 0)
   {

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/stat.h>
+
 namespace fs = std::filesystem;
 
 namespace
@@ -40,6 +42,22 @@ TEST(AtomicFile, ReplacesContent)
   EXPECT_EQ(slurp(file), "second");
   // No temporary files are left behind.
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+  fs::remove_all(dir);
+}
+
+TEST(AtomicFile, KeepsTheOldModeAndUsesTheUmaskForNewFiles)
+{
+  const fs::path dir = tempDir();
+  const fs::path file = dir / "new.txt";
+  parallax::writeTextAtomically(file.string(), "x");
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  EXPECT_EQ(static_cast<mode_t>(fs::status(file).permissions()), 0666 & ~mask)
+    << "a new file gets 0666 minus the umask, not mkstemp's 0600";
+  fs::permissions(file, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  parallax::writeTextAtomically(file.string(), "y");
+  EXPECT_EQ(fs::status(file).permissions(),
+    fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
   fs::remove_all(dir);
 }
 

@@ -37,6 +37,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersCore FiltersGeneral FiltersGeometry FiltersSources
   IOGeometry IOImage IOLegacy IOPLY IOXML ImagingCore
   InteractionStyle RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+  ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2
   GUISupportQt)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED CONFIG)

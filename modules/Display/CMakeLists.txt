@@ -3,9 +3,11 @@ vtk_module_add_module(Parallax::Display
     pxDisplayConfiguration.cxx
     pxHeadPose.cxx
     pxOffAxisProjection.cxx
+    pxPerception.cxx
   HEADERS
     pxDisplayConfiguration.h
     pxHeadPose.h
-    pxOffAxisProjection.h)
+    pxOffAxisProjection.h
+    pxPerception.h)
 vtk_module_find_package(PRIVATE PACKAGE nlohmann_json)
 vtk_module_link(Parallax::Display PRIVATE nlohmann_json::nlohmann_json)

@@ -89,3 +89,26 @@ parallax_cli_test(error_bad_display 2 ARGS projection;-d;${out}/bad-display.json
     "-DSTDERR_REGEX=bad-display.json: at /screens/0: the corners are not rectangular" -DSTDERR_ONE_LINE=ON)
 parallax_cli_test(error_bad_head 2 ARGS projection;-d;monitor;--head;1,2
   CHECKS "-DSTDERR_REGEX=--head: expected 3 or 6 numbers" -DSTDERR_ONE_LINE=ON)
+
+# Viewer-centred rendering and the perception study.
+parallax_cli_test(render_display_per_screen 0
+  ARGS render;${demo};--display;cave4;--head;0,1.7,0.3;--stereo;anaglyph;-s;64x64;-o;${out}/cave.png
+  CHECKS "-DEXPECT_FILE=${out}/cave-front.png")
+parallax_cli_test(render_display_tiled 0
+  ARGS render;${demo};--display;workbench;--head;0,1.6,1.5,0,-30,0;--tile;-s;64x48;-o;${out}/bench.png
+  CHECKS "-DEXPECT_FILE=${out}/bench.png")
+parallax_cli_test(error_render_bad_stereo 2
+  ARGS render;${demo};--display;monitor;--stereo;wobble;-o;${out}/x.png
+  CHECKS "-DSTDERR_REGEX=--stereo: unknown mode 'wobble'" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(error_render_head_without_display 2
+  ARGS render;${demo};--head;0,0,1;-o;${out}/x.png
+  CHECKS "-DSTDERR_REGEX=need --display" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(perception_table 0
+  ARGS perception;-d;monitor;--true-head;0.1,0,0.6;--assumed-head;0,0,0.6;--samples;3
+  CHECKS "-DSTDOUT_REGEX=-1 +-0.16666")
+parallax_cli_test(perception_plot 0
+  ARGS perception;-d;monitor;--true-head;0.1,0,0.6;--assumed-head;0,0,0.6;--plot;${out}/perception.png;--csv;${out}/perception.csv
+  CHECKS "-DEXPECT_FILE=${out}/perception.png")
+parallax_cli_test(error_perception_behind 2
+  ARGS perception;-d;monitor;--true-head;0,0,-1;--assumed-head;0,0,0.6
+  CHECKS "-DSTDERR_REGEX=both heads must be in front" -DSTDERR_ONE_LINE=ON)

@@ -5,6 +5,7 @@
 #include "pxError.h"
 #include "pxHeadPose.h"
 #include "pxOffAxisProjection.h"
+#include "pxPerception.h"
 
 #include <gtest/gtest.h>
 
@@ -253,4 +254,38 @@ TEST(HeadPose, EyesAndOrientation)
   EXPECT_DOUBLE_EQ(parsed.Roll, 2);
   EXPECT_THROW(HeadPose::parse("1,2"), Error);
   EXPECT_THROW(HeadPose::parse("1,a,2"), Error);
+}
+
+TEST(Perception, TheRightHeadSeesThePointWhereItWasMeant)
+{
+  const Screen s;
+  const Vec3 l{ -0.032, 0.01, 0.6 }, r{ 0.032, 0.01, 0.6 };
+  for (const Vec3& p : { Vec3{ 0.05, 0.02, -0.4 }, Vec3{ -0.1, 0.03, 0.25 }, Vec3{ 0, 0, 0 } })
+  {
+    const auto res = Perception::perceive(s, l, r, l, r, p);
+    ASSERT_TRUE(res.Valid);
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_NEAR(res.Perceived[k], p[k], 1e-12);
+    }
+    EXPECT_NEAR(res.Gap, 0.0, 1e-12);
+  }
+}
+
+TEST(Perception, SidewaysHeadMovementShiftsPointsByDeltaTimesDepthOverDistance)
+{
+  // Screen z = 0, assumed eyes at (+-e, 0, D), true eyes moved sideways by delta: a point at
+  // depth z (towards the viewer) is perceived delta * z / D further along x, at the same depth
+  // (objects in front follow the viewer, objects behind move against them).
+  const Screen s;
+  const double e = 0.032, D = 0.6, delta = 0.1;
+  const auto curve = Perception::curve(
+    s, { -e, 0, D }, { e, 0, D }, { -e + delta, 0, D }, { e + delta, 0, D }, 1.0, 0.5, 31);
+  ASSERT_EQ(curve.size(), 31u);
+  for (const auto& sample : curve)
+  {
+    EXPECT_NEAR(sample.DeviationX, delta * sample.Distance / D, 1e-12) << sample.Distance;
+    EXPECT_NEAR(sample.DeviationZ, 0.0, 1e-12);
+    EXPECT_NEAR(sample.DeviationY, 0.0, 1e-12);
+  }
 }

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxCommandLine.h"
 
+#include "pxAtomicFile.h"
 #include "pxDatasetInfo.h"
 #include "pxDisplayConfiguration.h"
 #include "pxError.h"
 #include "pxHeadPose.h"
 #include "pxHeadlessRenderer.h"
+#include "pxLineChart.h"
 #include "pxOffAxisProjection.h"
+#include "pxPerception.h"
 #include "pxProceduralSources.h"
 #include "pxReaderRegistry.h"
 #include "pxReporter.h"
@@ -263,6 +266,105 @@ int printProjection(const std::string& displayName,
   return 0;
 }
 
+int printPerception(const std::string& displayName,
+  const std::string& trueText,
+  const std::string& assumedText,
+  const std::string& screenName,
+  double behind,
+  double front,
+  int samples,
+  const std::string& csvPath,
+  const std::string& plotPath,
+  std::ostream& out)
+{
+  const DisplayConfiguration display = DisplayConfiguration::find(displayName);
+  const HeadPose trueHead = HeadPose::parse(trueText);
+  const HeadPose assumedHead = HeadPose::parse(assumedText);
+  const Screen* screen = &display.Screens.front();
+  if (!screenName.empty())
+  {
+    screen = nullptr;
+    for (const Screen& s : display.Screens)
+    {
+      if (s.Name == screenName)
+      {
+        screen = &s;
+      }
+    }
+    if (!screen)
+    {
+      throw Error("--screen", "no screen '" + screenName + "' in " + display.Name);
+    }
+  }
+  const double eyeDistance = screen->distance(assumedHead.Position);
+  if (!(eyeDistance > 0.0) || !(screen->distance(trueHead.Position) > 0.0))
+  {
+    throw Error(screen->Name, "both heads must be in front of the screen");
+  }
+  if (front < 0.0)
+  {
+    front = 0.9 * eyeDistance;
+  }
+  if (front >= eyeDistance)
+  {
+    throw Error("--front", "must be less than the eye's distance from the screen");
+  }
+  const auto curve = Perception::curve(*screen,
+    assumedHead.eye(Eye::Left, display.Ipd),
+    assumedHead.eye(Eye::Right, display.Ipd),
+    trueHead.eye(Eye::Left, display.Ipd),
+    trueHead.eye(Eye::Right, display.Ipd),
+    behind,
+    front,
+    samples);
+  std::ostringstream csv;
+  csv << "distance_m,intended_x,intended_y,intended_z,perceived_x,perceived_y,perceived_z,"
+         "deviation_x_m,deviation_y_m,deviation_depth_m,ray_gap_m\n";
+  csv << std::setprecision(10);
+  for (const auto& c : curve)
+  {
+    csv << c.Distance << "," << c.Intended[0] << "," << c.Intended[1] << "," << c.Intended[2] << ","
+        << c.Perceived[0] << "," << c.Perceived[1] << "," << c.Perceived[2] << "," << c.DeviationX
+        << "," << c.DeviationY << "," << c.DeviationZ << "," << c.Gap << "\n";
+  }
+  if (!csvPath.empty())
+  {
+    writeTextAtomically(csvPath, csv.str());
+  }
+  if (!plotPath.empty())
+  {
+    LineChart chart;
+    chart.Title =
+      "Deviation of the perceived position (" + display.Name + ", " + screen->Name + ")";
+    chart.XLabel = "distance of the point from the screen (m, + towards the viewer)";
+    chart.YLabel = "deviation (m)";
+    LineChart::Series dx{ "x (along the screen)", {} }, dz{ "depth (along the normal)", {} };
+    for (const auto& c : curve)
+    {
+      chart.X.push_back(c.Distance);
+      dx.Y.push_back(c.DeviationX);
+      dz.Y.push_back(c.DeviationZ);
+    }
+    chart.Lines = { dx, dz };
+    chart.writePng(plotPath);
+  }
+  if (csvPath.empty())
+  {
+    out << "Screen " << screen->Name << " of " << display.Name << "; deviations of the perceived "
+        << "from the intended position, in metres:\n";
+    out << std::setw(12) << "distance" << std::setw(14) << "dev_x" << std::setw(14) << "dev_y"
+        << std::setw(14) << "dev_depth"
+        << "\n";
+    for (const auto& c : curve)
+    {
+      out << std::setw(12) << std::setprecision(4) << c.Distance << std::setw(14)
+          << std::setprecision(6) << c.DeviationX << std::setw(14) << c.DeviationY << std::setw(14)
+          << c.DeviationZ << "\n";
+    }
+  }
+  return 0;
+}
+
 int launchGui(const std::vector<std::string>& files, std::ostream& err)
 {
   const std::string gui = executableDir() + "/" + PARALLAX_GUI_EXECUTABLE;
@@ -369,6 +471,28 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
   projection->add_option("--far", projFar, "Far distance in metres (default: the display's)");
   projection->add_flag("--json", projJson, "Print JSON");
 
+  std::string percDisplay, percTrue, percAssumed, percScreen, percCsv, percPlot;
+  double percBehind = 1.0, percFront = -1.0;
+  int percSamples = 41;
+  CLI::App* perception = app.add_subcommand(
+    "perception", "Where a viewer at the true head perceives points rendered for the assumed head");
+  perception->add_option("-d,--display", percDisplay, "Display configuration")->required();
+  perception->add_option("--true-head", percTrue, "The viewer's real head x,y,z[,yaw,pitch,roll]")
+    ->required();
+  perception->add_option("--assumed-head", percAssumed, "The head the images were rendered for")
+    ->required();
+  perception->add_option("--screen", percScreen, "Screen name (default: the first)");
+  perception->add_option("--behind", percBehind, "Sample up to this far behind the screen (m)")
+    ->capture_default_str();
+  perception->add_option("--front",
+    percFront,
+    "Sample up to this far in front of the screen (m; default 90 % of the eye distance)");
+  perception->add_option("--samples", percSamples, "Number of samples")
+    ->check(CLI::Range(2, 100000))
+    ->capture_default_str();
+  perception->add_option("--csv", percCsv, "Write the samples as CSV");
+  perception->add_option("--plot", percPlot, "Write a chart of the deviations as PNG");
+
   try
   {
     app.parse(argc, argv);
@@ -407,6 +531,19 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
     {
       return printProjection(
         projDisplay, projHead, projEye, projIpd, projNear, projFar, projJson, out, reporter);
+    }
+    if (app.got_subcommand(perception))
+    {
+      return printPerception(percDisplay,
+        percTrue,
+        percAssumed,
+        percScreen,
+        percBehind,
+        percFront,
+        percSamples,
+        percCsv,
+        percPlot,
+        out);
     }
     if (app.got_subcommand(formats))
     {

@@ -4,10 +4,12 @@ vtk_module_add_module(Parallax::Display
     pxHeadPose.cxx
     pxOffAxisProjection.cxx
     pxPerception.cxx
+    pxViewerSetup.cxx
   HEADERS
     pxDisplayConfiguration.h
     pxHeadPose.h
     pxOffAxisProjection.h
-    pxPerception.h)
+    pxPerception.h
+    pxViewerSetup.h)
 vtk_module_find_package(PRIVATE PACKAGE nlohmann_json)
 vtk_module_link(Parallax::Display PRIVATE nlohmann_json::nlohmann_json)

@@ -112,3 +112,9 @@ parallax_cli_test(perception_plot 0
 parallax_cli_test(error_perception_behind 2
   ARGS perception;-d;monitor;--true-head;0,0,-1;--assumed-head;0,0,0.6
   CHECKS "-DSTDERR_REGEX=both heads must be in front" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(render_scene_with_stored_display 0
+  ARGS render;${CMAKE_SOURCE_DIR}/data/demo/workbench.parallax.json;-s;48x32;-o;${out}/wb.png
+  CHECKS "-DEXPECT_FILE=${out}/wb-table.png")
+parallax_cli_test(render_scene_display_none 0
+  ARGS render;${CMAKE_SOURCE_DIR}/data/demo/workbench.parallax.json;--display;none;-s;48x32;-o;${out}/wbnone.png
+  CHECKS "-DEXPECT_FILE=${out}/wbnone.png")

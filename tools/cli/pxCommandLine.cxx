@@ -16,6 +16,7 @@
 #include "pxResources.h"
 #include "pxScene.h"
 #include "pxSceneFile.h"
+#include "pxViewerSetup.h"
 #include "vtkPxOutputWindow.h"
 
 #include <CLI/CLI.hpp>
@@ -28,6 +29,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -430,7 +432,8 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
   render->add_option("-d,--display",
     renderDisplay,
     "Viewer-centred: display configuration (monitor, workbench, cave4, cave5 or a .json file); "
-    "writes OUTPUT-<screen>.png per screen");
+    "writes OUTPUT-<screen>.png per screen. A scene's own display section is used by default; "
+    "'none' renders without it");
   render->add_option("--head",
     renderHead,
     "Viewer-centred: head pose x,y,z[,yaw,pitch,roll] (default: 0.6 m before the first screen)");
@@ -666,6 +669,27 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
         return ExitUsage;
       }
 
+      // A scene that stores a display set-up renders viewer-centred unless --display says
+      // otherwise ("--display none": a plain render).
+      std::optional<ViewerSetup> stored;
+      std::optional<Scene> preloaded;
+      if (renderDisplay.empty() && SceneFile::isSceneFile(renderInput))
+      {
+        preloaded = loadInput(renderInput);
+        if (preloaded->Extensions.count("display"))
+        {
+          const auto& ext = preloaded->Extensions;
+          stored = ViewerSetup::fromSceneSections(ext.at("display"),
+            ext.count("head_pose") ? ext.at("head_pose") : std::string(),
+            renderInput,
+            preloaded->BaseDir);
+          renderDisplay = "scene";
+        }
+      }
+      if (renderDisplay == "none")
+      {
+        renderDisplay.clear();
+      }
       if (renderDisplay.empty() && (!renderHead.empty() || !renderStereo.empty() || renderTile))
       {
         err << "parallax: error: --head, --stereo and --tile need --display\n";
@@ -674,10 +698,18 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
       if (!renderDisplay.empty())
       {
         ViewerOptions viewer;
-        viewer.Display = DisplayConfiguration::find(renderDisplay);
+        viewer.Display = stored ? stored->Display : DisplayConfiguration::find(renderDisplay);
+        if (renderStereo.empty() && stored && !stored->Stereo.empty())
+        {
+          renderStereo = stored->Stereo;
+        }
         if (!renderHead.empty())
         {
           viewer.Head = HeadPose::parse(renderHead);
+        }
+        else if (stored && stored->HasHead)
+        {
+          viewer.Head = stored->Head;
         }
         else
         {
@@ -698,7 +730,7 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
         }
         viewer.FitToDisplay = !noFit;
         viewer.Strict = !keepGoing;
-        const Scene scene = loadInput(renderInput);
+        const Scene scene = preloaded ? *preloaded : loadInput(renderInput);
         HeadlessRenderer renderer(&reporter);
         const auto images = renderer.renderViewerCentred(scene, viewer);
         if (renderTile)
@@ -738,7 +770,7 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
       }
 
       const auto start = std::chrono::steady_clock::now();
-      const Scene scene = loadInput(renderInput);
+      const Scene scene = preloaded ? *preloaded : loadInput(renderInput);
       HeadlessRenderer renderer(&reporter);
       vtkSmartPointer<vtkImageData> image = renderer.render(scene, options);
       HeadlessRenderer::writePng(image, renderOutput);

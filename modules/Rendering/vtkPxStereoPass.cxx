@@ -104,20 +104,20 @@ const char* compositeShader = R"(
   }
   else if (mode == 4)
   {
-    // Colour anaglyph: red from the left eye, green and blue from the right.
-    result = vec4(l.r, r.g, r.b, 1.0);
-  }
-  else if (mode == 1)
-  {
-    result = (rowFromTop % 2 == 0) ? l : r;
-  }
-  else if (mode == 2)
-  {
-    result = (x % 2 == 0) ? l : r;
+    // Colour anaglyph: the right eye is already in the target; the colour mask lets only
+    // the left eye's red through.
+    result = l;
   }
   else
   {
-    result = ((x + rowFromTop) % 2 == 0) ? l : r;
+    // The right eye is already in the target: keep it where the pattern says right.
+    bool isLeft = (mode == 1) ? (rowFromTop % 2 == 0)
+      : (mode == 2) ? (x % 2 == 0) : ((x + rowFromTop) % 2 == 0);
+    if (!isLeft)
+    {
+      discard;
+    }
+    result = l;
   }
   gl_FragData[0] = vec4(result.rgb, 1.0);
 )";
@@ -135,8 +135,69 @@ struct vtkPxStereoPass::Internals
   bool Valid = true;
   bool WarnedQuadBuffer = false;
   vtkSmartPointer<vtkMatrix4x4> Navigation;
-  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
-  vtkSmartPointer<vtkTextureObject> EyeTextures[2];
+  /** An eye's offscreen target: framebuffer, colour texture and depth, made once per size. */
+  struct Target
+  {
+    vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+    vtkSmartPointer<vtkTextureObject> Texture;
+    int Width = 0;
+    int Height = 0;
+  };
+  Target Targets[2];
+
+  /** Render one eye into Targets[index]; false if the eye is behind the screen. */
+  bool renderIntoTexture(int index,
+    vtkOpenGLRenderWindow* window,
+    int w,
+    int h,
+    vtkCamera* camera,
+    Eye eye,
+    const vtkRenderState* s,
+    vtkRenderPass* delegate)
+  {
+    Target& t = this->Targets[index];
+    vtkOpenGLState* ostate = window->GetState();
+    if (!t.Framebuffer || t.Width != w || t.Height != h)
+    {
+      if (t.Framebuffer)
+      {
+        t.Framebuffer->ReleaseGraphicsResources(window);
+      }
+      t.Texture = vtkSmartPointer<vtkTextureObject>::New();
+      t.Texture->SetContext(window);
+      t.Texture->SetMinificationFilter(vtkTextureObject::Nearest);
+      t.Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+      t.Texture->Allocate2D(w, h, 4, VTK_UNSIGNED_CHAR);
+      t.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+      t.Framebuffer->SetContext(window);
+      ostate->PushFramebufferBindings();
+      t.Framebuffer->Bind();
+      t.Framebuffer->AddColorAttachment(0, t.Texture);
+      t.Framebuffer->AddDepthAttachment();
+      ostate->PopFramebufferBindings();
+      t.Width = w;
+      t.Height = h;
+    }
+    if (!this->applyEye(camera, eye))
+    {
+      return false;
+    }
+    // As vtkImageProcessingPass::RenderDelegate does, but with our camera: its camera copy
+    // drops the explicit projection matrix in 9.1.
+    ostate->PushFramebufferBindings();
+    vtkRenderState eyeState(s->GetRenderer());
+    eyeState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
+    eyeState.SetFrameBuffer(t.Framebuffer);
+    t.Framebuffer->Bind();
+    t.Framebuffer->ActivateBuffer(0);
+    t.Framebuffer->StartNonOrtho(w, h);
+    ostate->vtkglViewport(0, 0, w, h);
+    ostate->vtkglScissor(0, 0, w, h);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    delegate->Render(&eyeState);
+    ostate->PopFramebufferBindings();
+    return true;
+  }
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
 
   /** Put the camera at the eye with its off-axis frustum; false if the eye is behind. */
@@ -322,48 +383,29 @@ void vtkPxStereoPass::Render(const vtkRenderState* s)
       break;
     default:
     {
-      // Both eyes into textures, then one full-screen composite.
+      // The left eye (and for red-green also the right) into textures; the right eye straight
+      // into the target; then one full-screen pass: a red-only copy for the colour anaglyph,
+      // a pattern that discards the right eye's pixels for interlacing and checkerboard.
       int w, h, x, y;
       r->GetTiledSizeAndOrigin(&w, &h, &x, &y);
-      if (!p.Framebuffer)
+      const bool bothInTextures = mode == StereoMode::AnaglyphRedGreen;
+      for (int i = 0; i < (bothInTextures ? 2 : 1); ++i)
       {
-        p.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-        p.Framebuffer->SetContext(window);
-      }
-      for (int i = 0; i < 2; ++i)
-      {
-        auto& tex = p.EyeTextures[i];
-        if (!tex)
-        {
-          tex = vtkSmartPointer<vtkTextureObject>::New();
-          tex->SetContext(window);
-          tex->SetMinificationFilter(vtkTextureObject::Nearest);
-          tex->SetMagnificationFilter(vtkTextureObject::Nearest);
-          tex->Allocate2D(w, h, 4, VTK_UNSIGNED_CHAR);
-        }
-        tex->Resize(w, h);
-        if (!p.applyEye(camera, i == 0 ? Eye::Left : Eye::Right))
+        if (!p.renderIntoTexture(
+              i, window, w, h, camera, i == 0 ? Eye::Left : Eye::Right, s, this->DelegatePass))
         {
           p.Valid = false;
           return;
         }
-        // Render the eye into the texture (as vtkImageProcessingPass::RenderDelegate does, but
-        // with our camera: its camera copy drops the explicit projection matrix in 9.1).
-        ostate->PushFramebufferBindings();
-        vtkRenderState eyeState(r);
-        eyeState.SetPropArrayAndCount(s->GetPropArray(), s->GetPropArrayCount());
-        eyeState.SetFrameBuffer(p.Framebuffer);
-        p.Framebuffer->Bind();
-        p.Framebuffer->AddColorAttachment(0, tex);
-        p.Framebuffer->ActivateBuffer(0);
-        p.Framebuffer->AddDepthAttachment();
-        p.Framebuffer->StartNonOrtho(w, h);
-        ostate->vtkglViewport(0, 0, w, h);
-        ostate->vtkglScissor(0, 0, w, h);
-        ostate->vtkglEnable(GL_DEPTH_TEST);
-        this->DelegatePass->Render(&eyeState);
-        ostate->PopFramebufferBindings();
         this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+      }
+      if (!bothInTextures)
+      {
+        renderEye(Eye::Right, 0, 0, 1, 1);
+        if (!p.Valid)
+        {
+          return;
+        }
       }
       if (!p.Quad)
       {
@@ -387,11 +429,16 @@ void vtkPxStereoPass::Render(const vtkRenderState* s)
         vtkErrorMacro("The stereo composite shader did not compile");
         return;
       }
-      p.EyeTextures[0]->Activate();
-      p.EyeTextures[1]->Activate();
+      vtkTextureObject* left = p.Targets[0].Texture;
+      vtkTextureObject* right = bothInTextures ? p.Targets[1].Texture.Get() : left;
+      left->Activate();
+      if (right != left)
+      {
+        right->Activate();
+      }
       vtkShaderProgram* program = p.Quad->Program;
-      program->SetUniformi("leftEye", p.EyeTextures[0]->GetTextureUnit());
-      program->SetUniformi("rightEye", p.EyeTextures[1]->GetTextureUnit());
+      program->SetUniformi("leftEye", left->GetTextureUnit());
+      program->SetUniformi("rightEye", right->GetTextureUnit());
       program->SetUniformi("mode", compositeCode(mode));
       const int origin[2] = { x, y };
       const int size[2] = { w, h };
@@ -399,13 +446,21 @@ void vtkPxStereoPass::Render(const vtkRenderState* s)
       program->SetUniform2i("size", size);
       vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
       vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
+      vtkOpenGLState::ScopedglColorMask maskSaver(ostate);
       ostate->vtkglDisable(GL_BLEND);
       ostate->vtkglDisable(GL_DEPTH_TEST);
+      if (mode == StereoMode::AnaglyphRedCyan)
+      {
+        ostate->vtkglColorMask(GL_TRUE, GL_FALSE, GL_FALSE, GL_FALSE);
+      }
       ostate->vtkglViewport(x, y, w, h);
       ostate->vtkglScissor(x, y, w, h);
       p.Quad->Render();
-      p.EyeTextures[0]->Deactivate();
-      p.EyeTextures[1]->Deactivate();
+      left->Deactivate();
+      if (right != left)
+      {
+        right->Deactivate();
+      }
       break;
     }
   }
@@ -415,13 +470,16 @@ void vtkPxStereoPass::ReleaseGraphicsResources(vtkWindow* w)
 {
   this->Superclass::ReleaseGraphicsResources(w);
   this->P->Quad.reset();
-  this->P->Framebuffer = nullptr;
-  for (auto& tex : this->P->EyeTextures)
+  for (auto& t : this->P->Targets)
   {
-    if (tex)
+    if (t.Framebuffer)
     {
-      tex->ReleaseGraphicsResources(w);
+      t.Framebuffer->ReleaseGraphicsResources(w);
     }
-    tex = nullptr;
+    if (t.Texture)
+    {
+      t.Texture->ReleaseGraphicsResources(w);
+    }
+    t = Internals::Target();
   }
 }

@@ -11,13 +11,15 @@
  * gets both wrong). Navigation is a separate world-to-room transform (the camera's model
  * transform), so head tracking and moving through the scene compose.
  *
- * Compositing stays on the GPU: side-by-side and top-bottom through viewports; the anaglyphs
- * (red-cyan colour, red-green grey levels), row/column interlacing and checkerboard through
- * two eye textures and one full-screen shader. (Colour masks would save the textures for the
- * anaglyph, but with them the red channel differed from the left eye's image here, 193 vs 213
- * on the demo; the texture composite is exact, see Stereo.CompositesAreMadeOfTheEyeImages.)
- * Quad-buffer renders the eye the window's CrystalEyes stereo asks for; without a stereo visual it
- * falls back to red-cyan anaglyph and says so (GetEffectiveMode, a warning).
+ * Compositing stays on the GPU: side-by-side and top-bottom through viewports; the anaglyphs,
+ * row/column interlacing and checkerboard render the left eye into a texture, the right eye
+ * straight into the target, and then one full-screen shader pass copies the left eye's share
+ * (red only through the colour mask; the pattern's pixels; red-green needs both textures). (Colour
+ * masks would save the textures for the anaglyph, but with them the red channel differed from the
+ * left eye's image here, 193 vs 213 on the demo; the texture composite is exact, see
+ * Stereo.CompositesAreMadeOfTheEyeImages.) Quad-buffer renders the eye the window's CrystalEyes
+ * stereo asks for; without a stereo visual it falls back to red-cyan anaglyph and says so
+ * (GetEffectiveMode, a warning).
  */
 #ifndef vtkPxStereoPass_h
 #define vtkPxStereoPass_h

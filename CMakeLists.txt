@@ -51,6 +51,11 @@ set(PARALLAX_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The Qt-free library layer: VTK modules under modules/.
 file(GLOB parallax_module_files "${CMAKE_CURRENT_SOURCE_DIR}/modules/*/vtk.module")
+# Modules to leave out of this build (folder names), e.g. one still being written.
+set(PARALLAX_SKIP_MODULES "" CACHE STRING "Module folders under modules/ not to build")
+foreach(skip IN LISTS PARALLAX_SKIP_MODULES)
+  list(REMOVE_ITEM parallax_module_files "${CMAKE_CURRENT_SOURCE_DIR}/modules/${skip}/vtk.module")
+endforeach()
 vtk_module_scan(
   MODULE_FILES ${parallax_module_files}
   WANT_BY_DEFAULT ON

@@ -21,7 +21,7 @@ if [[ $install -eq 1 ]]; then
 fi
 
 start=$(date +%s)
-cmake --preset ci
+cmake --preset ci ${PARALLAX_CMAKE_ARGS:-}
 cmake --build build --parallel "$jobs"
 echo "run-tests: build took $(( $(date +%s) - start )) s"
 
@@ -33,7 +33,7 @@ trap cleanup EXIT
 if [[ -z "${DISPLAY:-}" ]] || ! xdpyinfo >/dev/null 2>&1; then
   for n in $(seq 90 120); do
     [[ -e /tmp/.X11-unix/X$n || -e /tmp/.X$n-lock ]] && continue
-    Xvfb ":$n" -screen 0 1280x1024x24 -nolisten tcp >/tmp/parallax-xvfb-$n.log 2>&1 &
+    Xvfb ":$n" -screen 0 1280x1024x24 -nolisten tcp -noreset >/tmp/parallax-xvfb-$n.log 2>&1 &
     xvfb_pid=$!
     for _ in $(seq 1 100); do
       if xdpyinfo -display ":$n" >/dev/null 2>&1; then break; fi

@@ -366,8 +366,14 @@ void SceneDocument::redo()
     return;
   }
   this->MergeAllowed = false;
-  this->notify(this->Stack[this->Index]->redo(this->Current));
-  ++this->Index;
+  const SceneChange change = this->Stack[this->Index]->redo(this->Current);
+  ++this->Index; // before notifying, so listeners see the new canRedo/undoText/isModified
+  this->notify(change);
+}
+
+void SceneDocument::breakMerge()
+{
+  this->MergeAllowed = false;
 }
 
 void SceneDocument::markClean()

@@ -70,6 +70,12 @@ public:
   void setCamera(const CameraSpec& camera);
   void setBackground(const Background& background);
 
+  /**
+   * End the current gesture: the next edit starts a new undo step even if it changes the same
+   * field of the same node (call it when a slider is released or another control is used).
+   */
+  void breakMerge();
+
   /** Run a command, push it (merging where the command allows), notify listeners. */
   void execute(std::unique_ptr<SceneCommand> command);
 

@@ -119,11 +119,12 @@ void SceneRenderer::applyNode(const Scene& scene, const Node& node, vtkActor* ac
     mapper->SetScalarVisibility(useScalars);
     if (useScalars)
     {
-      // 8-bit colours (scans, PCD rgb) are shown as they are; other scalars are mapped.
-      mapper->SetColorMode(scalars->GetDataType() == VTK_UNSIGNED_CHAR
-                             ? VTK_COLOR_MODE_DIRECT_SCALARS
-                             : VTK_COLOR_MODE_MAP_SCALARS);
-      mapper->SetScalarRange(scalars->GetRange(-1));
+      // 8-bit RGB(A) (scans, PCD rgb) is shown as it is; any other scalars, an 8-bit volume's
+      // single component (ironProt.vtk) included, are measurements and go through the map.
+      const int n = scalars->GetNumberOfComponents();
+      const bool colours = scalars->GetDataType() == VTK_UNSIGNED_CHAR && (n == 3 || n == 4);
+      mapper->SetColorMode(colours ? VTK_COLOR_MODE_DIRECT_SCALARS : VTK_COLOR_MODE_MAP_SCALARS);
+      mapper->SetScalarRange(scalars->GetRange(colours ? -1 : 0));
     }
   }
 }

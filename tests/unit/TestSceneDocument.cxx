@@ -87,6 +87,24 @@ TEST(SceneDocument, SliderDragsMergeIntoOneStep)
   EXPECT_EQ(doc.scene().at(a).Look.Opacity, Material().Opacity);
 }
 
+TEST(SceneDocument, ListenersSeeTheStateAfterRedoAndBreakMergeSplitsSteps)
+{
+  SceneDocument doc;
+  const NodeId a = doc.addNode(named("a"));
+  doc.undo();
+  bool canRedoSeen = true;
+  doc.addListener([&](const SceneChange&) { canRedoSeen = doc.canRedo(); });
+  doc.redo();
+  EXPECT_FALSE(canRedoSeen) << "listeners must see the state after the redo";
+  Material m;
+  m.Color = { 1, 0, 0 };
+  doc.setMaterial(a, m);
+  doc.breakMerge();
+  m.Opacity = 0.5;
+  doc.setMaterial(a, m);
+  EXPECT_EQ(doc.undoCount(), 3u) << "colour and opacity are two steps";
+}
+
 TEST(SceneDocument, NoMergeAcrossTheSavedState)
 {
   SceneDocument doc;

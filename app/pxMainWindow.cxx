@@ -1,0 +1,1396 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "pxMainWindow.h"
+
+#include "pxAboutDialog.h"
+#include "pxAtomicFile.h"
+#include "pxError.h"
+#include "pxLogPanel.h"
+#include "pxProceduralSources.h"
+#include "pxPropertiesPanel.h"
+#include "pxQVTKRenderView.h"
+#include "pxReaderRegistry.h"
+#include "pxRecentFiles.h"
+#include "pxResources.h"
+#include "pxSceneFile.h"
+#include "pxSceneLoader.h"
+#include "pxSceneTreeModel.h"
+#include "pxSceneTreeView.h"
+#include "pxSelectionHighlight.h"
+#include "pxShortcutsDialog.h"
+#include "pxUserPrompts.h"
+#include "vtkPxOutputWindow.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QImage>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QRegularExpression>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolButton>
+#include <QUrl>
+
+#include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkMapper.h>
+#include <vtkMath.h>
+#include <vtkPolyData.h>
+#include <vtkRenderWindow.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <set>
+
+namespace parallax
+{
+namespace gui
+{
+namespace
+{
+const char* const SceneFilter = "Parallax scene (*.parallax.json)";
+
+/** Colours for new nodes, so that several added files can be told apart. */
+const std::array<double, 3> Palette[] = {
+  { 0.90, 0.62, 0.35 }, // amber
+  { 0.45, 0.70, 0.90 }, // sky
+  { 0.60, 0.82, 0.50 }, // sage
+  { 0.85, 0.50, 0.60 }, // rose
+  { 0.75, 0.65, 0.90 }, // lavender
+  { 0.95, 0.85, 0.45 }, // sand
+};
+
+QString withSceneSuffix(const QString& path)
+{
+  const QString suffix = QString::fromLatin1(SceneFile::Extension);
+  if (path.endsWith(suffix, Qt::CaseInsensitive))
+  {
+    return path;
+  }
+  if (path.endsWith(".parallax", Qt::CaseInsensitive))
+  {
+    return path + ".json";
+  }
+  return path + suffix;
+}
+
+bool sameCamera(const CameraSpec& a, const CameraSpec& b)
+{
+  auto close = [](const Vec3& u, const Vec3& v)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      if (std::abs(u[i] - v[i]) > 1e-9 * (1.0 + std::abs(u[i]) + std::abs(v[i])))
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  return close(a.Position, b.Position) && close(a.FocalPoint, b.FocalPoint) &&
+         close(a.ViewUp, b.ViewUp) && std::abs(a.ViewAngle - b.ViewAngle) < 1e-9;
+}
+
+QStringList localFiles(const QMimeData* data)
+{
+  QStringList files;
+  if (data && data->hasUrls())
+  {
+    for (const QUrl& url : data->urls())
+    {
+      if (url.isLocalFile())
+      {
+        files << url.toLocalFile();
+      }
+    }
+  }
+  return files;
+}
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+  : MainWindow(Options(), parent)
+{
+}
+
+MainWindow::MainWindow(const Options& options, QWidget* parent)
+  : QMainWindow(parent)
+  , Settings(options)
+{
+  this->setObjectName("MainWindow");
+  this->setAcceptDrops(true);
+  this->setDockNestingEnabled(true);
+
+  // VTK's warnings and errors go to the log panel from here on.
+  vtkPxOutputWindow::Install(&this->Reporter);
+
+  this->View = std::make_unique<QVTKRenderView>(this);
+  this->setCentralWidget(this->View->widget());
+  this->Renderer =
+    std::make_unique<SceneRenderer>(this->View->renderer(), this->Cache, &this->Reporter);
+  this->Highlight = std::make_unique<SelectionHighlight>(this->View->renderer());
+  this->Navigation = std::make_unique<ViewNavigation>(*this->View);
+  connect(this->Navigation.get(), &ViewNavigation::propClicked, this, &MainWindow::onPropClicked);
+
+  this->FrameObserver = vtkCallbackCommand::New();
+  this->FrameObserver->SetClientData(this);
+  this->FrameObserver->SetCallback(&MainWindow::onRenderEnd);
+  this->FrameTag =
+    this->View->renderWindow()->AddObserver(vtkCommand::EndEvent, this->FrameObserver);
+
+  this->Loader = new SceneLoader(this->Cache, this->Reporter, this);
+  connect(this->Loader, &SceneLoader::started, this, &MainWindow::onLoadStarted);
+  connect(this->Loader, &SceneLoader::finished, this, &MainWindow::onLoadFinished);
+  connect(this->Loader, &SceneLoader::idle, this, &MainWindow::onLoadsIdle);
+  connect(&this->Reporter, &GuiReporter::progressReported, this, &MainWindow::onProgress);
+
+  this->createDocks();
+  this->createActions();
+  this->createMenus();
+  this->createStatusBar();
+
+  this->ListenerHandle =
+    this->Document.addListener([this](const SceneChange& change) { this->onSceneChanged(change); });
+
+  this->resize(1280, 800);
+  this->readSettings();
+  this->Document.reset(Scene());
+  this->Reporter.info(std::string("Parallax ") + parallax::version() + " ready");
+}
+
+MainWindow::~MainWindow()
+{
+  // Stop the worker before the cache it fills goes away.
+  delete this->Loader;
+  this->Loader = nullptr;
+  this->Document.removeListener(this->ListenerHandle);
+  // These listen to the document, which is destroyed before Qt deletes child widgets.
+  delete this->Properties;
+  this->Properties = nullptr;
+  delete this->Tree;
+  this->Tree = nullptr;
+  delete this->TreeModel;
+  this->TreeModel = nullptr;
+  this->View->renderWindow()->RemoveObserver(this->FrameTag);
+  this->FrameObserver->Delete();
+  this->Navigation.reset();
+  this->Highlight.reset();
+  this->Renderer.reset();
+  auto* output = vtkPxOutputWindow::SafeDownCast(vtkOutputWindow::GetInstance());
+  if (output && output->GetReporter() == &this->Reporter)
+  {
+    vtkPxOutputWindow::Install(nullptr);   // also drops the vtkLogger callback to our reporter
+    vtkOutputWindow::SetInstance(nullptr); // back to VTK's default output window (stderr)
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Construction
+
+void MainWindow::createDocks()
+{
+  this->TreeModel = new SceneTreeModel(this->Document, this);
+  this->Tree = new SceneTreeView(this->TreeModel);
+  connect(this->Tree, &SceneTreeView::currentNodeChanged, this, &MainWindow::onSelectionChanged);
+  connect(this->TreeModel, &SceneTreeModel::filesDropped, this, &MainWindow::openFiles);
+  connect(this->TreeModel,
+    &SceneTreeModel::editFailed,
+    this,
+    [this](const QString& why) { this->reportError(tr("Edit refused"), why); });
+  this->SceneDock = new QDockWidget(tr("Scene"), this);
+  this->SceneDock->setObjectName("SceneDock");
+  this->SceneDock->setWidget(this->Tree);
+  this->addDockWidget(Qt::LeftDockWidgetArea, this->SceneDock);
+
+  this->Properties = new PropertiesPanel(this->Document);
+  connect(this->Properties,
+    &PropertiesPanel::editFailed,
+    this,
+    [this](const QString& why) { this->reportError(tr("Edit refused"), why); });
+  this->PropertiesDock = new QDockWidget(tr("Properties"), this);
+  this->PropertiesDock->setObjectName("PropertiesDock");
+  // Scrollable, so the panel never forces a minimum window height.
+  auto* scroll = new QScrollArea(this);
+  scroll->setObjectName("PropertiesScroll");
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(this->Properties);
+  this->PropertiesDock->setWidget(scroll);
+  this->addDockWidget(Qt::LeftDockWidgetArea, this->PropertiesDock);
+  this->splitDockWidget(this->SceneDock, this->PropertiesDock, Qt::Vertical);
+
+  this->Log = new LogPanel;
+  connect(&this->Reporter, &GuiReporter::messageReported, this->Log, &LogPanel::append);
+  this->LogDock = new QDockWidget(tr("Log"), this);
+  this->LogDock->setObjectName("LogDock");
+  this->LogDock->setWidget(this->Log);
+  this->addDockWidget(Qt::BottomDockWidgetArea, this->LogDock);
+  this->resizeDocks({ this->SceneDock, this->PropertiesDock }, { 360, 360 }, Qt::Horizontal);
+  this->resizeDocks({ this->SceneDock, this->PropertiesDock }, { 300, 300 }, Qt::Vertical);
+  this->resizeDocks({ this->LogDock }, { 140 }, Qt::Vertical);
+}
+
+void MainWindow::createActions()
+{
+  auto make = [this](const char* name, const QString& text, const QKeySequence& key = {})
+  {
+    auto* a = new QAction(text, this);
+    a->setObjectName(QString::fromLatin1(name));
+    if (!key.isEmpty())
+    {
+      a->setShortcut(key);
+    }
+    this->addAction(a); // shortcuts work even while a dock has focus
+    return a;
+  };
+
+  this->NewAction = make("actionNew", tr("&New Scene"), QKeySequence::New);
+  connect(this->NewAction, &QAction::triggered, this, [this]() { this->newScene(); });
+  this->OpenAction = make("actionOpen", tr("&Open..."), QKeySequence::Open);
+  connect(this->OpenAction, &QAction::triggered, this, &MainWindow::showOpenDialog);
+  this->SaveAction = make("actionSave", tr("&Save"), QKeySequence(QStringLiteral("Ctrl+S")));
+  connect(this->SaveAction, &QAction::triggered, this, [this]() { this->save(); });
+  this->SaveAsAction =
+    make("actionSaveAs", tr("Save &As..."), QKeySequence(QStringLiteral("Ctrl+Shift+S")));
+  connect(this->SaveAsAction, &QAction::triggered, this, [this]() { this->saveAs(); });
+  this->ExportAction = make(
+    "actionExportScreenshot", tr("&Export Screenshot..."), QKeySequence(QStringLiteral("Ctrl+E")));
+  connect(this->ExportAction, &QAction::triggered, this, &MainWindow::showExportDialog);
+  this->QuitAction = make("actionQuit", tr("&Quit"), QKeySequence(QStringLiteral("Ctrl+Q")));
+  this->QuitAction->setMenuRole(QAction::QuitRole);
+  connect(this->QuitAction, &QAction::triggered, this, &QWidget::close);
+
+  this->UndoAction = make("actionUndo", tr("&Undo"), QKeySequence(QStringLiteral("Ctrl+Z")));
+  connect(this->UndoAction,
+    &QAction::triggered,
+    this,
+    [this]()
+    {
+      this->Document.undo();
+      this->updateActions();
+      this->updateTitle();
+    });
+  this->RedoAction = make("actionRedo", tr("&Redo"), QKeySequence(QStringLiteral("Ctrl+Shift+Z")));
+  this->RedoAction->setShortcuts(
+    { QKeySequence(QStringLiteral("Ctrl+Shift+Z")), QKeySequence(QStringLiteral("Ctrl+Y")) });
+  connect(this->RedoAction,
+    &QAction::triggered,
+    this,
+    [this]()
+    {
+      this->Document.redo();
+      // SceneDocument::redo notifies before it advances its index, so the listener saw the
+      // state before the redo: update again now.
+      this->updateActions();
+      this->updateTitle();
+    });
+  this->DeleteAction = make("actionDelete", tr("&Delete Node"), QKeySequence::Delete);
+  connect(this->DeleteAction, &QAction::triggered, this, &MainWindow::deleteSelected);
+  this->RenameAction = make("actionRename", tr("Re&name Node"), QKeySequence(Qt::Key_F2));
+  connect(this->RenameAction, &QAction::triggered, this, [this]() { this->Tree->renameCurrent(); });
+  this->AddGroupAction =
+    make("actionAddGroup", tr("Add &Group"), QKeySequence(QStringLiteral("Ctrl+G")));
+  connect(this->AddGroupAction, &QAction::triggered, this, [this]() { this->addGroup(); });
+
+  this->ResetViewAction = make("actionResetView", tr("&Reset View"), QKeySequence(Qt::Key_R));
+  connect(this->ResetViewAction, &QAction::triggered, this, [this]() { this->resetView(); });
+
+  this->NavigationGroup = new QActionGroup(this);
+  this->TrackballAction = make("actionTrackball", tr("&Trackball Navigation"));
+  this->TrackballAction->setCheckable(true);
+  this->TrackballAction->setChecked(true);
+  this->TrackballAction->setActionGroup(this->NavigationGroup);
+  this->TrackballAction->setStatusTip(tr("Drag to rotate about the focal point"));
+  connect(this->TrackballAction,
+    &QAction::triggered,
+    this,
+    [this]()
+    {
+      this->setNavigationMode(ViewNavigation::Mode::Trackball);
+      this->statusBar()->showMessage(
+        tr("Trackball: drag to rotate, middle-drag to pan, wheel to zoom"), 5000);
+    });
+  this->FlyAction = make("actionFly", tr("&Fly Navigation"));
+  this->FlyAction->setCheckable(true);
+  this->FlyAction->setActionGroup(this->NavigationGroup);
+  this->FlyAction->setStatusTip(tr("Hold the left button to fly, steer with the mouse"));
+  connect(this->FlyAction,
+    &QAction::triggered,
+    this,
+    [this]()
+    {
+      this->setNavigationMode(ViewNavigation::Mode::Fly);
+      this->statusBar()->showMessage(tr("Fly: hold the left button to fly forward, the right one "
+                                        "to fly back; steer with the mouse or the arrow keys"),
+        5000);
+    });
+
+  // The tree's context menu.
+  this->Tree->setContextMenuPolicy(Qt::ActionsContextMenu);
+  this->Tree->addAction(this->RenameAction);
+  this->Tree->addAction(this->DeleteAction);
+  this->Tree->addAction(this->AddGroupAction);
+}
+
+void MainWindow::createMenus()
+{
+  QMenu* file = this->menuBar()->addMenu(tr("&File"));
+  file->addAction(this->NewAction);
+  file->addAction(this->OpenAction);
+  this->RecentMenu = file->addMenu(tr("Open &Recent"));
+  this->RecentMenu->setObjectName("menuRecent");
+  connect(this->RecentMenu, &QMenu::aboutToShow, this, &MainWindow::populateRecentMenu);
+  this->populateRecentMenu();
+  file->addSeparator();
+  file->addAction(this->SaveAction);
+  file->addAction(this->SaveAsAction);
+  file->addAction(this->ExportAction);
+  file->addSeparator();
+  file->addAction(this->QuitAction);
+
+  QMenu* edit = this->menuBar()->addMenu(tr("&Edit"));
+  edit->addAction(this->UndoAction);
+  edit->addAction(this->RedoAction);
+  edit->addSeparator();
+  QMenu* add = edit->addMenu(tr("&Add"));
+  add->setObjectName("menuAdd");
+  for (const ProceduralSources::SourceInfo& source : ProceduralSources::all())
+  {
+    QString label = QString::fromStdString(source.Name);
+    if (!label.isEmpty())
+    {
+      label[0] = label[0].toUpper();
+    }
+    QAction* a = add->addAction(label);
+    a->setObjectName("actionAdd_" + QString::fromStdString(source.Name));
+    a->setStatusTip(QString::fromStdString(source.Help));
+    a->setToolTip(QString::fromStdString(source.Help));
+    const QString name = QString::fromStdString(source.Name);
+    connect(a, &QAction::triggered, this, [this, name]() { this->addSource(name); });
+  }
+  edit->addAction(this->AddGroupAction);
+  edit->addSeparator();
+  edit->addAction(this->RenameAction);
+  edit->addAction(this->DeleteAction);
+
+  QMenu* view = this->menuBar()->addMenu(tr("&View"));
+  view->addAction(this->ResetViewAction);
+  QMenu* presets = view->addMenu(tr("&Camera"));
+  presets->setObjectName("menuCamera");
+  const struct
+  {
+    const char* Name;
+    QString Text;
+    QKeySequence Key;
+    CameraPreset Preset;
+  } cameras[] = {
+    { "actionViewFront", tr("&Front"), QKeySequence(Qt::Key_1), CameraPreset::Front },
+    { "actionViewBack", tr("&Back"), QKeySequence(QStringLiteral("Ctrl+1")), CameraPreset::Back },
+    { "actionViewRight", tr("&Right"), QKeySequence(Qt::Key_3), CameraPreset::Right },
+    { "actionViewLeft", tr("&Left"), QKeySequence(QStringLiteral("Ctrl+3")), CameraPreset::Left },
+    { "actionViewTop", tr("&Top"), QKeySequence(Qt::Key_7), CameraPreset::Top },
+    { "actionViewBottom",
+      tr("B&ottom"),
+      QKeySequence(QStringLiteral("Ctrl+7")),
+      CameraPreset::Bottom },
+    { "actionViewIsometric", tr("&Isometric"), QKeySequence(Qt::Key_0), CameraPreset::Isometric },
+  };
+  for (const auto& c : cameras)
+  {
+    auto* a = new QAction(c.Text, this);
+    a->setObjectName(QString::fromLatin1(c.Name));
+    a->setShortcut(c.Key);
+    this->addAction(a);
+    const CameraPreset preset = c.Preset;
+    connect(a, &QAction::triggered, this, [this, preset]() { this->resetView(preset); });
+    presets->addAction(a);
+  }
+  view->addSeparator();
+  view->addAction(this->TrackballAction);
+  view->addAction(this->FlyAction);
+  view->addSeparator();
+  QMenu* panels = view->addMenu(tr("&Panels"));
+  for (QDockWidget* dock : { this->SceneDock, this->PropertiesDock, this->LogDock })
+  {
+    QAction* toggle = dock->toggleViewAction();
+    toggle->setObjectName("actionToggle" + dock->objectName());
+    panels->addAction(toggle);
+  }
+  this->SceneDock->toggleViewAction()->setShortcut(QKeySequence(QStringLiteral("Alt+1")));
+  this->PropertiesDock->toggleViewAction()->setShortcut(QKeySequence(QStringLiteral("Alt+2")));
+  this->LogDock->toggleViewAction()->setShortcut(QKeySequence(QStringLiteral("Alt+3")));
+
+  QMenu* help = this->menuBar()->addMenu(tr("&Help"));
+  QAction* shortcuts = help->addAction(tr("&Keyboard Shortcuts"));
+  shortcuts->setObjectName("actionShortcuts");
+  shortcuts->setShortcut(QKeySequence(Qt::Key_F1));
+  this->addAction(shortcuts);
+  connect(shortcuts,
+    &QAction::triggered,
+    this,
+    [this]()
+    {
+      ShortcutsDialog dialog(this->menuBar(), this);
+      dialog.exec();
+    });
+  QAction* about = help->addAction(tr("&About Parallax"));
+  about->setObjectName("actionAbout");
+  about->setMenuRole(QAction::AboutRole);
+  connect(about,
+    &QAction::triggered,
+    this,
+    [this]()
+    {
+      AboutDialog dialog(this);
+      dialog.exec();
+    });
+}
+
+void MainWindow::createStatusBar()
+{
+  this->Progress = new QProgressBar(this);
+  this->Progress->setRange(0, 1000);
+  this->Progress->setMaximumWidth(220);
+  this->Progress->setTextVisible(false);
+  this->Progress->hide();
+  this->CancelButton = new QToolButton(this);
+  this->CancelButton->setObjectName("CancelLoadButton");
+  this->CancelButton->setText(tr("Cancel"));
+  this->CancelButton->setToolTip(tr("Stop loading (Esc)"));
+  this->CancelButton->setShortcut(QKeySequence(Qt::Key_Escape));
+  this->CancelButton->hide();
+  connect(this->CancelButton, &QToolButton::clicked, this, &MainWindow::cancelLoading);
+  this->NodeCount = new QLabel(this);
+  this->statusBar()->addPermanentWidget(this->Progress);
+  this->statusBar()->addPermanentWidget(this->CancelButton);
+  this->statusBar()->addPermanentWidget(this->NodeCount);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Settings
+
+void MainWindow::readSettings()
+{
+  if (!this->Settings.UseSettings)
+  {
+    return;
+  }
+  QSettings settings("Parallax", "Parallax");
+  const QByteArray geometry = settings.value("window/geometry").toByteArray();
+  if (!geometry.isEmpty())
+  {
+    this->restoreGeometry(geometry);
+  }
+  const QByteArray state = settings.value("window/state").toByteArray();
+  if (!state.isEmpty())
+  {
+    this->restoreState(state);
+  }
+  this->setNavigationMode(ViewNavigation::parseMode(settings.value("navigation/mode").toString()));
+  this->LastDirectory = settings.value("files/lastDirectory").toString();
+}
+
+void MainWindow::writeSettings()
+{
+  if (!this->Settings.UseSettings)
+  {
+    return;
+  }
+  QSettings settings("Parallax", "Parallax");
+  settings.setValue("window/geometry", this->saveGeometry());
+  settings.setValue("window/state", this->saveState());
+  settings.setValue("navigation/mode", ViewNavigation::modeName(this->navigationMode()));
+  settings.setValue("files/lastDirectory", this->LastDirectory);
+}
+
+QString MainWindow::dialogDirectory() const
+{
+  if (!this->LastDirectory.isEmpty() && QFileInfo(this->LastDirectory).isDir())
+  {
+    return this->LastDirectory;
+  }
+  if (!this->Document.path().empty())
+  {
+    return QFileInfo(QString::fromStdString(this->Document.path())).absolutePath();
+  }
+  return QDir::homePath();
+}
+
+void MainWindow::rememberDirectory(const QString& file)
+{
+  this->LastDirectory = QFileInfo(file).absolutePath();
+  if (this->Settings.UseSettings)
+  {
+    QSettings("Parallax", "Parallax").setValue("files/lastDirectory", this->LastDirectory);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Opening
+
+void MainWindow::enqueue(LoadRequest request)
+{
+  request.Generation = this->Generation;
+  this->Loader->enqueue(request);
+}
+
+void MainWindow::openStartupFiles(const QStringList& files)
+{
+  if (files.isEmpty())
+  {
+    try
+    {
+      LoadRequest request;
+      request.What = LoadRequest::Kind::OpenScene;
+      request.Paths << QString::fromStdString(parallax::demoScenePath());
+      request.ConfirmedUndoCount = this->Document.undoCount();
+      this->enqueue(request);
+    }
+    catch (const parallax::Error& e)
+    {
+      this->reportError(tr("Demo scene missing"), QString::fromStdString(e.what()));
+    }
+    return;
+  }
+  QStringList scenes;
+  QStringList dataFiles;
+  for (const QString& f : files)
+  {
+    (SceneFile::isSceneFile(f.toStdString()) ? scenes : dataFiles) << f;
+  }
+  if (!scenes.isEmpty())
+  {
+    LoadRequest request;
+    request.What = LoadRequest::Kind::OpenScene;
+    request.Paths << scenes.first();
+    request.ConfirmedUndoCount = this->Document.undoCount();
+    this->enqueue(request);
+    for (int i = 1; i < scenes.size(); ++i)
+    {
+      this->Reporter.warning("only one scene can be open; ignoring " + scenes[i].toStdString());
+    }
+  }
+  if (!dataFiles.isEmpty())
+  {
+    LoadRequest request;
+    request.What = scenes.isEmpty() ? LoadRequest::Kind::NewFromData : LoadRequest::Kind::AddData;
+    request.Paths = dataFiles;
+    this->enqueue(request);
+  }
+}
+
+void MainWindow::openFiles(const QStringList& files)
+{
+  QStringList scenes;
+  QStringList dataFiles;
+  for (const QString& f : files)
+  {
+    (SceneFile::isSceneFile(f.toStdString()) ? scenes : dataFiles) << f;
+  }
+  if (!scenes.isEmpty())
+  {
+    if (!this->maybeSave())
+    {
+      return;
+    }
+    LoadRequest request;
+    request.What = LoadRequest::Kind::OpenScene;
+    request.Paths << scenes.first();
+    request.ConfirmedUndoCount = this->Document.undoCount();
+    this->enqueue(request);
+    for (int i = 1; i < scenes.size(); ++i)
+    {
+      this->Reporter.warning("only one scene can be open; ignoring " + scenes[i].toStdString());
+    }
+  }
+  if (!dataFiles.isEmpty())
+  {
+    LoadRequest request;
+    request.What = LoadRequest::Kind::AddData;
+    request.Paths = dataFiles;
+    this->enqueue(request);
+  }
+}
+
+bool MainWindow::isBusy() const
+{
+  return this->Loader && this->Loader->isBusy();
+}
+
+bool MainWindow::waitUntilIdle(int timeoutMs)
+{
+  const bool done = this->Loader->waitForIdle(timeoutMs);
+  QApplication::processEvents(); // the coalesced render and the last status updates
+  return done;
+}
+
+void MainWindow::cancelLoading()
+{
+  if (this->isBusy())
+  {
+    this->Reporter.info("cancelling...");
+    this->Loader->cancelAll();
+  }
+}
+
+void MainWindow::onLoadStarted(const QString& description)
+{
+  this->statusBar()->showMessage(description + "...");
+  this->Progress->setValue(0);
+  this->Progress->show();
+  this->CancelButton->show();
+}
+
+void MainWindow::onProgress(double fraction, const QString& label)
+{
+  if (!this->isBusy())
+  {
+    return;
+  }
+  this->Progress->setValue(static_cast<int>(std::lround(fraction * 1000.0)));
+  if (!label.isEmpty())
+  {
+    this->statusBar()->showMessage(label);
+  }
+}
+
+void MainWindow::onLoadsIdle()
+{
+  this->Progress->hide();
+  this->CancelButton->hide();
+  this->statusBar()->clearMessage();
+  this->updateStatus();
+  emit this->loadsFinished();
+}
+
+void MainWindow::onLoadFinished(const LoadOutcome& outcome)
+{
+  for (const QString& error : outcome.Errors)
+  {
+    this->reportError(tr("Cannot open file"), error);
+  }
+  if (outcome.Cancelled)
+  {
+    this->Reporter.info("loading cancelled");
+    this->statusBar()->showMessage(tr("Loading cancelled"), 4000);
+    return;
+  }
+  if (outcome.Request.Generation != this->Generation)
+  {
+    return; // the document was replaced (File > New) while this was loading
+  }
+  switch (outcome.Request.What)
+  {
+    case LoadRequest::Kind::OpenScene:
+    {
+      if (!outcome.Loaded)
+      {
+        return;
+      }
+      if (this->Document.isModified() &&
+          this->Document.undoCount() != outcome.Request.ConfirmedUndoCount && !this->maybeSave())
+      {
+        return; // edited while loading and the user kept the edits
+      }
+      const QString path = QFileInfo(outcome.Request.Paths.first()).absoluteFilePath();
+      this->Document.reset(*outcome.Loaded, path.toStdString());
+      this->reportRendererErrors(0, tr("Some objects could not be loaded"));
+      if (this->Settings.UseSettings)
+      {
+        RecentFiles::add(path);
+      }
+      this->rememberDirectory(path);
+      this->Reporter.info("opened " + path.toStdString() + " (" +
+                          std::to_string(this->Document.scene().size()) + " nodes)");
+      break;
+    }
+    case LoadRequest::Kind::AddData:
+      this->addDataNodes(outcome.Files);
+      break;
+    case LoadRequest::Kind::NewFromData:
+      this->newSceneFromData(outcome.Files);
+      break;
+  }
+}
+
+void MainWindow::addDataNodes(const QStringList& files)
+{
+  if (files.isEmpty())
+  {
+    return;
+  }
+  const bool hadObjects = this->sceneHasObjects();
+  const std::size_t errorsBefore = this->Renderer->errors().size();
+  NodeId last = NoNode;
+  for (const QString& file : files)
+  {
+    Node node;
+    node.Name = this->uniqueName(QFileInfo(file).fileName().toStdString());
+    node.Object.Type = ObjectSpec::Kind::File;
+    node.Object.File = file.toStdString(); // absolute; saving writes it relative to the scene
+    node.Look.Color = this->nextColor();
+    last = this->Document.addNode(node, NoNode);
+    if (vtkActor* actor = this->Renderer->actor(last))
+    {
+      auto* poly = vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput());
+      if (poly)
+      {
+        this->Reporter.info("added " + file.toStdString() + ": " +
+                            std::to_string(poly->GetNumberOfPoints()) + " points, " +
+                            std::to_string(poly->GetNumberOfCells()) + " cells");
+      }
+    }
+    if (this->Settings.UseSettings)
+    {
+      RecentFiles::add(file);
+    }
+    this->rememberDirectory(file);
+  }
+  this->reportRendererErrors(errorsBefore, tr("Cannot show file"));
+  if (!hadObjects)
+  {
+    this->Renderer->resetCamera(CameraPreset::Default);
+  }
+  this->selectNode(last);
+  this->requestRender();
+}
+
+void MainWindow::newSceneFromData(const QStringList& files)
+{
+  if (files.isEmpty())
+  {
+    return;
+  }
+  Scene scene;
+  scene.Name =
+    files.size() == 1 ? QFileInfo(files.first()).fileName().toStdString() : std::string("Untitled");
+  for (const QString& file : files)
+  {
+    Node node;
+    node.Name = QFileInfo(file).fileName().toStdString();
+    node.Object.Type = ObjectSpec::Kind::File;
+    node.Object.File = file.toStdString();
+    node.Look.Color = this->nextColor();
+    scene.add(node);
+    if (this->Settings.UseSettings)
+    {
+      RecentFiles::add(file);
+    }
+    this->rememberDirectory(file);
+  }
+  this->Document.reset(std::move(scene));
+  this->reportRendererErrors(0, tr("Cannot show file"));
+}
+
+void MainWindow::reportRendererErrors(std::size_t from, const QString& title)
+{
+  const std::vector<std::string>& errors = this->Renderer->errors();
+  for (std::size_t i = from; i < errors.size(); ++i)
+  {
+    // The renderer has already written them to the log; show and record them.
+    const QString text = QString::fromStdString(errors[i]);
+    this->Errors << text;
+    UserPrompts::showError(this, title, text);
+  }
+}
+
+void MainWindow::reportError(const QString& title, const QString& text)
+{
+  this->Errors << text;
+  this->Reporter.error(text.toStdString());
+  UserPrompts::showError(this, title, text);
+}
+
+void MainWindow::showOpenDialog()
+{
+  QStringList patterns{ "*.parallax.json" };
+  for (const std::string& e : ReaderRegistry::instance().extensions())
+  {
+    const QString ext = QString::fromStdString(e);
+    patterns << "*" + ext << "*" + ext.toUpper();
+  }
+  const QString filter = tr("Scenes and data (%1)").arg(patterns.join(' ')) + ";;" +
+                         QString::fromLatin1(SceneFilter) + ";;" +
+                         QString::fromStdString(ReaderRegistry::instance().fileDialogFilter()) +
+                         ";;" + tr("All files (*)");
+  const QStringList files =
+    QFileDialog::getOpenFileNames(this, tr("Open Scene or Data"), this->dialogDirectory(), filter);
+  if (!files.isEmpty())
+  {
+    this->rememberDirectory(files.first());
+    this->openFiles(files);
+  }
+}
+
+void MainWindow::populateRecentMenu()
+{
+  this->RecentMenu->clear();
+  const QStringList files = this->Settings.UseSettings ? RecentFiles::list() : QStringList();
+  int n = 0;
+  for (const QString& file : files)
+  {
+    ++n;
+    const QString label = (n < 10 ? QString("&%1 ").arg(n) : QString("1&0 ")) +
+                          QFileInfo(file).fileName().replace('&', "&&");
+    QAction* a = this->RecentMenu->addAction(label);
+    a->setToolTip(file);
+    a->setStatusTip(file);
+    connect(a,
+      &QAction::triggered,
+      this,
+      [this, file]()
+      {
+        if (!QFileInfo::exists(file))
+        {
+          this->reportError(tr("Cannot open file"), file + ": " + tr("file not found"));
+          RecentFiles::remove(file);
+          return;
+        }
+        this->openFiles({ file });
+      });
+  }
+  if (files.isEmpty())
+  {
+    this->RecentMenu->addAction(tr("(none)"))->setEnabled(false);
+  }
+  this->RecentMenu->addSeparator();
+  QAction* clear = this->RecentMenu->addAction(tr("&Clear Recent Files"));
+  clear->setObjectName("actionClearRecent");
+  clear->setEnabled(!files.isEmpty());
+  connect(clear, &QAction::triggered, this, []() { RecentFiles::clear(); });
+}
+
+// ---------------------------------------------------------------------------------------------
+// Saving
+
+bool MainWindow::maybeSave()
+{
+  if (!this->Document.isModified())
+  {
+    return true;
+  }
+  switch (UserPrompts::askToSave(this, QString::fromStdString(this->Document.scene().Name)))
+  {
+    case UserPrompts::SaveChoice::Save:
+      return this->save();
+    case UserPrompts::SaveChoice::Discard:
+      return true;
+    case UserPrompts::SaveChoice::Cancel:
+      break;
+  }
+  return false;
+}
+
+bool MainWindow::newScene()
+{
+  if (!this->maybeSave())
+  {
+    return false;
+  }
+  this->Loader->cancelAll();
+  ++this->Generation;
+  this->Document.reset(Scene());
+  this->Renderer->resetCamera(CameraPreset::Default);
+  this->requestRender();
+  return true;
+}
+
+bool MainWindow::isBundledDemo(const QString& path) const
+{
+  try
+  {
+    const QString demo = QString::fromStdString(parallax::demoScenePath());
+    return QFileInfo(demo).canonicalFilePath() == QFileInfo(path).canonicalFilePath();
+  }
+  catch (const parallax::Error&)
+  {
+    return false;
+  }
+}
+
+bool MainWindow::save()
+{
+  const QString path = QString::fromStdString(this->Document.path());
+  if (path.isEmpty() || this->isBundledDemo(path))
+  {
+    return this->saveAs(); // never overwrite the bundled demo
+  }
+  return this->saveTo(path);
+}
+
+bool MainWindow::saveAs()
+{
+  QString suggestion = QString::fromStdString(this->Document.scene().Name);
+  suggestion.replace(QRegularExpression("[^A-Za-z0-9_. -]"), "_");
+  if (suggestion.isEmpty())
+  {
+    suggestion = "scene";
+  }
+  const QString start = QDir(this->dialogDirectory()).filePath(withSceneSuffix(suggestion));
+  const QString path = QFileDialog::getSaveFileName(
+    this, tr("Save Scene As"), start, QString::fromLatin1(SceneFilter));
+  if (path.isEmpty())
+  {
+    return false;
+  }
+  return this->saveTo(path);
+}
+
+void MainWindow::storeViewCamera()
+{
+  const CameraSpec view = this->Renderer->currentCamera();
+  const std::optional<CameraSpec>& stored = this->Document.scene().Camera;
+  if (!stored || !sameCamera(*stored, view))
+  {
+    this->Document.setCamera(view);
+  }
+}
+
+bool MainWindow::saveTo(const QString& requested)
+{
+  const QString path = QFileInfo(withSceneSuffix(requested)).absoluteFilePath();
+  if (this->isBundledDemo(path))
+  {
+    this->reportError(tr("Cannot save"),
+      path + ": " + tr("this is the bundled demo scene; save a copy under another name"));
+    return false;
+  }
+  this->storeViewCamera(); // the saved scene opens with the view as it is now
+  try
+  {
+    SceneFile::save(this->Document.scene(), path.toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    this->reportError(tr("Cannot save"), QString::fromStdString(e.what()));
+    return false;
+  }
+  this->Document.setPath(path.toStdString());
+  this->Document.markClean();
+  if (this->Settings.UseSettings)
+  {
+    RecentFiles::add(path);
+  }
+  this->rememberDirectory(path);
+  this->Reporter.info("saved " + path.toStdString());
+  this->statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
+  this->updateTitle();
+  this->updateActions();
+  return true;
+}
+
+void MainWindow::showExportDialog()
+{
+  QString name = QString::fromStdString(this->Document.scene().Name);
+  name.replace(QRegularExpression("[^A-Za-z0-9_. -]"), "_");
+  if (name.endsWith(QLatin1String(".parallax.json")))
+  {
+    name.chop(14);
+  }
+  const QString start =
+    QDir(this->dialogDirectory()).filePath((name.isEmpty() ? "view" : name) + ".png");
+  QString path =
+    QFileDialog::getSaveFileName(this, tr("Export Screenshot"), start, tr("PNG image (*.png)"));
+  if (path.isEmpty())
+  {
+    return;
+  }
+  if (!path.endsWith(".png", Qt::CaseInsensitive))
+  {
+    path += ".png";
+  }
+  this->exportScreenshot(path);
+}
+
+bool MainWindow::writePng(const QImage& image, const QString& path, QString* why)
+{
+  try
+  {
+    parallax::writeFileAtomically(path.toStdString(),
+      [&image, &path](const std::string& temp)
+      {
+        if (!image.save(QString::fromStdString(temp), "PNG"))
+        {
+          throw parallax::Error(path.toStdString(), "cannot write the PNG image");
+        }
+      });
+  }
+  catch (const std::exception& e)
+  {
+    if (why)
+    {
+      *why = QString::fromStdString(e.what());
+    }
+    return false;
+  }
+  return true;
+}
+
+bool MainWindow::exportScreenshot(const QString& path)
+{
+  const QImage image = this->View->grabFrame();
+  if (image.isNull())
+  {
+    this->reportError(tr("Cannot export screenshot"), path + ": " + tr("the 3D view is not shown"));
+    return false;
+  }
+  QString why;
+  if (!writePng(image, path, &why))
+  {
+    this->reportError(tr("Cannot export screenshot"), why);
+    return false;
+  }
+  this->Reporter.info("wrote screenshot " + path.toStdString() + " (" +
+                      std::to_string(image.width()) + "x" + std::to_string(image.height()) + ")");
+  this->statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Editing
+
+bool MainWindow::sceneHasObjects() const
+{
+  const Scene& scene = this->Document.scene();
+  for (NodeId id : scene.depthFirst())
+  {
+    if (scene.at(id).Object.Type != ObjectSpec::Kind::None)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+NodeId MainWindow::insertionParent() const
+{
+  const Node* node = this->Document.scene().find(this->selectedNode());
+  if (!node)
+  {
+    return NoNode;
+  }
+  return node->Object.Type == ObjectSpec::Kind::None ? node->Id : node->Parent;
+}
+
+std::string MainWindow::uniqueName(const std::string& base) const
+{
+  std::set<std::string> used;
+  const Scene& scene = this->Document.scene();
+  for (NodeId id : scene.depthFirst())
+  {
+    used.insert(scene.at(id).Name);
+  }
+  if (!used.count(base))
+  {
+    return base;
+  }
+  for (int n = 2;; ++n)
+  {
+    std::string candidate = base + " " + std::to_string(n);
+    if (!used.count(candidate))
+    {
+      return candidate;
+    }
+  }
+}
+
+std::array<double, 3> MainWindow::nextColor()
+{
+  constexpr int count = static_cast<int>(sizeof(Palette) / sizeof(Palette[0]));
+  return Palette[(this->ColorIndex++) % count];
+}
+
+NodeId MainWindow::addSource(const QString& source)
+{
+  const ProceduralSources::SourceInfo* info = ProceduralSources::find(source.toStdString());
+  if (!info)
+  {
+    this->reportError(tr("Cannot add"), tr("unknown procedural source '%1'").arg(source));
+    return NoNode;
+  }
+  const bool hadObjects = this->sceneHasObjects();
+  const std::size_t errorsBefore = this->Renderer->errors().size();
+  Node node;
+  node.Name = this->uniqueName(info->Name);
+  node.Object.Type = ObjectSpec::Kind::Source;
+  node.Object.Source = info->Name;
+  node.Look.Color = this->nextColor();
+  const NodeId id = this->Document.addNode(node, this->insertionParent());
+  this->reportRendererErrors(errorsBefore, tr("Cannot add"));
+  if (!hadObjects)
+  {
+    this->Renderer->resetCamera(CameraPreset::Default);
+  }
+  this->selectNode(id);
+  this->requestRender();
+  return id;
+}
+
+NodeId MainWindow::addGroup()
+{
+  Node node;
+  node.Name = this->uniqueName("group");
+  const NodeId id = this->Document.addNode(node, this->insertionParent());
+  this->selectNode(id);
+  return id;
+}
+
+void MainWindow::deleteSelected()
+{
+  const NodeId id = this->selectedNode();
+  if (id == NoNode || !this->Document.scene().find(id))
+  {
+    return;
+  }
+  try
+  {
+    this->Document.removeNode(id);
+  }
+  catch (const std::exception& e)
+  {
+    this->reportError(tr("Cannot delete"), QString::fromStdString(e.what()));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Document, selection, view
+
+void MainWindow::onSceneChanged(const SceneChange& change)
+{
+  const Scene& scene = this->Document.scene();
+  switch (change.What)
+  {
+    case SceneChange::Kind::Reset:
+      this->Renderer->build(scene);
+      this->Renderer->applySettings(scene);
+      break;
+    case SceneChange::Kind::Structure:
+      this->Renderer->sync(scene);
+      break;
+    case SceneChange::Kind::Node:
+      this->Renderer->updateNode(scene, change.Id);
+      break;
+    case SceneChange::Kind::Settings:
+      this->Renderer->applySettings(scene);
+      break;
+  }
+  this->updateHighlight();
+  this->updateTitle();
+  this->updateActions();
+  this->updateStatus();
+  this->requestRender();
+  // Again once the edit has fully returned (see the Redo action).
+  if (!this->UiUpdatePending)
+  {
+    this->UiUpdatePending = true;
+    QTimer::singleShot(0,
+      this,
+      [this]()
+      {
+        this->UiUpdatePending = false;
+        this->updateTitle();
+        this->updateActions();
+      });
+  }
+}
+
+NodeId MainWindow::selectedNode() const
+{
+  return this->Tree ? this->Tree->currentNode() : NoNode;
+}
+
+void MainWindow::selectNode(NodeId id)
+{
+  this->Tree->selectNode(id);
+}
+
+void MainWindow::onSelectionChanged(NodeId id)
+{
+  this->Properties->setNode(id);
+  this->updateHighlight();
+  this->updateActions();
+  this->requestRender();
+}
+
+void MainWindow::onPropClicked(vtkProp* prop)
+{
+  this->selectNode(prop ? this->Renderer->nodeOf(prop) : NoNode);
+}
+
+void MainWindow::updateHighlight()
+{
+  const Scene& scene = this->Document.scene();
+  const NodeId selected = this->selectedNode();
+  if (!scene.find(selected))
+  {
+    this->Highlight->hide();
+    return;
+  }
+  double bounds[6] = { VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX };
+  std::vector<NodeId> stack{ selected };
+  while (!stack.empty())
+  {
+    const NodeId id = stack.back();
+    stack.pop_back();
+    const Node& node = scene.at(id);
+    stack.insert(stack.end(), node.Children.begin(), node.Children.end());
+    vtkActor* actor = this->Renderer->actor(id);
+    if (!actor || !actor->GetVisibility())
+    {
+      continue;
+    }
+    const double* b = actor->GetBounds();
+    if (!b || b[0] > b[1])
+    {
+      continue;
+    }
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
+      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
+    }
+  }
+  this->Highlight->show(bounds);
+}
+
+void MainWindow::resetView(CameraPreset preset)
+{
+  this->Renderer->resetCamera(preset);
+  this->requestRender();
+}
+
+void MainWindow::setNavigationMode(ViewNavigation::Mode mode)
+{
+  this->Navigation->setMode(mode);
+  (mode == ViewNavigation::Mode::Fly ? this->FlyAction : this->TrackballAction)->setChecked(true);
+  if (this->Settings.UseSettings)
+  {
+    QSettings("Parallax", "Parallax").setValue("navigation/mode", ViewNavigation::modeName(mode));
+  }
+}
+
+ViewNavigation::Mode MainWindow::navigationMode() const
+{
+  return this->Navigation->mode();
+}
+
+RenderView& MainWindow::view()
+{
+  return *this->View;
+}
+
+void MainWindow::requestRender()
+{
+  if (this->RenderPending)
+  {
+    return;
+  }
+  this->RenderPending = true;
+  QTimer::singleShot(0,
+    this,
+    [this]()
+    {
+      this->RenderPending = false;
+      this->View->render();
+    });
+}
+
+void MainWindow::onRenderEnd(vtkObject*, unsigned long, void* clientData, void*)
+{
+  emit static_cast<MainWindow*>(clientData)->frameRendered();
+}
+
+void MainWindow::updateTitle()
+{
+  const Scene& scene = this->Document.scene();
+  const QString name = scene.Name.empty() ? tr("Untitled") : QString::fromStdString(scene.Name);
+  const QString file = this->Document.path().empty()
+                         ? tr("not saved")
+                         : QFileInfo(QString::fromStdString(this->Document.path())).fileName();
+  this->setWindowTitle(QString("%1%2 \u2014 %3 \u2014 Parallax")
+                         .arg(name, this->Document.isModified() ? "*" : "", file));
+}
+
+void MainWindow::updateActions()
+{
+  const bool canUndo = this->Document.canUndo();
+  const bool canRedo = this->Document.canRedo();
+  this->UndoAction->setEnabled(canUndo);
+  this->UndoAction->setText(
+    canUndo ? tr("&Undo %1").arg(QString::fromStdString(this->Document.undoText())) : tr("&Undo"));
+  this->RedoAction->setEnabled(canRedo);
+  this->RedoAction->setText(
+    canRedo ? tr("&Redo %1").arg(QString::fromStdString(this->Document.redoText())) : tr("&Redo"));
+  const bool selected = this->Document.scene().find(this->selectedNode()) != nullptr;
+  this->DeleteAction->setEnabled(selected);
+  this->RenameAction->setEnabled(selected);
+}
+
+void MainWindow::updateStatus()
+{
+  const std::size_t nodes = this->Document.scene().size();
+  this->NodeCount->setText(nodes == 1 ? tr("1 node") : tr("%1 nodes").arg(nodes));
+}
+
+QAction* MainWindow::action(const QString& objectName) const
+{
+  return this->findChild<QAction*>(objectName);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Events
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+  if (!this->maybeSave())
+  {
+    event->ignore();
+    return;
+  }
+  this->Loader->cancelAll();
+  this->Loader->waitForIdle(30000);
+  this->writeSettings();
+  event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+  if (!localFiles(event->mimeData()).isEmpty())
+  {
+    event->acceptProposedAction();
+  }
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+  const QStringList files = localFiles(event->mimeData());
+  if (files.isEmpty())
+  {
+    return;
+  }
+  event->acceptProposedAction();
+  // Questions (unsaved changes) must not be asked inside the drop.
+  QTimer::singleShot(0, this, [this, files]() { this->openFiles(files); });
+}
+} // namespace gui
+} // namespace parallax

@@ -1,0 +1,232 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef pxMainWindow_h
+#define pxMainWindow_h
+
+#include "pxGeometryCache.h"
+#include "pxGuiReporter.h"
+#include "pxSceneDocument.h"
+#include "pxSceneRenderer.h"
+#include "pxViewNavigation.h"
+
+#include <QMainWindow>
+#include <QStringList>
+
+#include <array>
+#include <memory>
+
+class QAction;
+class QActionGroup;
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QToolButton;
+class vtkCallbackCommand;
+class vtkObject;
+class vtkProp;
+
+namespace parallax
+{
+namespace gui
+{
+class LogPanel;
+class PropertiesPanel;
+class QVTKRenderView;
+class RenderView;
+class SceneLoader;
+class SceneTreeModel;
+class SceneTreeView;
+class SelectionHighlight;
+struct LoadOutcome;
+struct LoadRequest;
+
+/**
+ * The Parallax desktop window: the 3D view in the centre, docks "Scene" (the scene tree),
+ * "Properties" (the selected node) and "Log" (messages, VTK's included), and the File, Edit,
+ * View and Help menus. It owns the SceneDocument (every edit goes through it, so everything
+ * is undoable), the GeometryCache filled by the SceneLoader's worker thread, and the
+ * SceneRenderer that puts the scene into the view.
+ *
+ * The public functions are what the menus call; tests drive the window through them.
+ */
+class MainWindow : public QMainWindow
+{
+  Q_OBJECT
+
+public:
+  struct Options
+  {
+    /** Read and write QSettings (geometry, docks, recent files, navigation, last folder). */
+    bool UseSettings = true;
+  };
+
+  explicit MainWindow(QWidget* parent = nullptr);
+  explicit MainWindow(const Options& options, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // --- Opening and saving ---
+  /**
+   * The command line's files: none opens the demo scene; a scene file is opened; data files
+   * make a new scene (or are added to the scene file given with them).
+   */
+  void openStartupFiles(const QStringList& files);
+  /**
+   * File > Open, drag and drop, Open Recent: a scene file replaces the document (after asking
+   * about unsaved changes); data files are added to the current scene as new nodes.
+   */
+  void openFiles(const QStringList& files);
+  /** File > New (asks about unsaved changes); false if the user cancelled. */
+  bool newScene();
+  /** File > Save: to the document's file, or Save As if it has none. */
+  bool save();
+  /** Save to path (".parallax.json" appended if missing), atomically; false on failure. */
+  bool saveTo(const QString& path);
+  /** PNG of the 3D view; false (and an error shown) on failure. */
+  bool exportScreenshot(const QString& path);
+  /**
+   * Write image as a PNG atomically (a temporary file renamed over path), so a failure never
+   * leaves a truncated file or destroys an old one; false with the reason in why.
+   */
+  static bool writePng(const QImage& image, const QString& path, QString* why = nullptr);
+
+  /** A load is queued or running. */
+  bool isBusy() const;
+  /** Process events until all loads are done; false on timeout. */
+  bool waitUntilIdle(int timeoutMs = 60000);
+  /** Cancel the running load and the queued ones. */
+  void cancelLoading();
+
+  // --- Editing ---
+  /** Add a procedural source node (Edit > Add); returns its id. */
+  NodeId addSource(const QString& source);
+  NodeId addGroup();
+  void deleteSelected();
+
+  // --- Selection and view ---
+  NodeId selectedNode() const;
+  void selectNode(NodeId id);
+  void resetView(CameraPreset preset = CameraPreset::Default);
+  void setNavigationMode(ViewNavigation::Mode mode);
+  ViewNavigation::Mode navigationMode() const;
+  /** Render soon (coalesced); render() renders now. */
+  void requestRender();
+
+  // --- Parts, for tests ---
+  SceneDocument& document() { return this->Document; }
+  GeometryCache& cache() { return this->Cache; }
+  RenderView& view();
+  SceneRenderer& sceneRenderer() { return *this->Renderer; }
+  GuiReporter& reporter() { return this->Reporter; }
+  SceneTreeView* sceneTree() const { return this->Tree; }
+  SceneTreeModel* sceneModel() const { return this->TreeModel; }
+  PropertiesPanel* propertiesPanel() const { return this->Properties; }
+  LogPanel* logPanel() const { return this->Log; }
+  SelectionHighlight& highlight() { return *this->Highlight; }
+  /** Errors shown to the user by this window (file + reason each), oldest first. */
+  QStringList errors() const { return this->Errors; }
+  void clearErrors() { this->Errors.clear(); }
+  /** An action by object name ("actionSave", "actionUndo", ...). */
+  QAction* action(const QString& objectName) const;
+
+signals:
+  /** The 3D view finished rendering a frame. */
+  void frameRendered();
+  /** The load queue ran empty (every requested file is in the scene or reported). */
+  void loadsFinished();
+
+protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+private:
+  void createDocks();
+  void createActions();
+  void createMenus();
+  void createStatusBar();
+  void readSettings();
+  void writeSettings();
+
+  void onSceneChanged(const SceneChange& change);
+  void onSelectionChanged(NodeId id);
+  void onPropClicked(vtkProp* prop);
+  void onLoadStarted(const QString& description);
+  void onLoadFinished(const LoadOutcome& outcome);
+  void onLoadsIdle();
+  void onProgress(double fraction, const QString& label);
+
+  void enqueue(LoadRequest request);
+  void addDataNodes(const QStringList& files);
+  void newSceneFromData(const QStringList& files);
+  void reportRendererErrors(std::size_t from, const QString& title);
+  void reportError(const QString& title, const QString& text);
+  bool maybeSave();
+  bool saveAs();
+  bool isBundledDemo(const QString& path) const;
+  void storeViewCamera();
+  void showOpenDialog();
+  void showExportDialog();
+  void populateRecentMenu();
+  void updateTitle();
+  void updateActions();
+  void updateHighlight();
+  void updateStatus();
+  bool sceneHasObjects() const;
+  NodeId insertionParent() const;
+  std::string uniqueName(const std::string& base) const;
+  std::array<double, 3> nextColor();
+  QString dialogDirectory() const;
+  void rememberDirectory(const QString& file);
+  static void onRenderEnd(vtkObject*, unsigned long, void* clientData, void*);
+
+  Options Settings;
+  SceneDocument Document;
+  GeometryCache Cache;
+  GuiReporter Reporter;
+  std::unique_ptr<QVTKRenderView> View;
+  std::unique_ptr<SceneRenderer> Renderer;
+  std::unique_ptr<SelectionHighlight> Highlight;
+  std::unique_ptr<ViewNavigation> Navigation;
+  SceneLoader* Loader = nullptr;
+  SceneTreeModel* TreeModel = nullptr;
+  SceneTreeView* Tree = nullptr;
+  PropertiesPanel* Properties = nullptr;
+  LogPanel* Log = nullptr;
+  QDockWidget* SceneDock = nullptr;
+  QDockWidget* PropertiesDock = nullptr;
+  QDockWidget* LogDock = nullptr;
+  QLabel* NodeCount = nullptr;
+  QProgressBar* Progress = nullptr;
+  QToolButton* CancelButton = nullptr;
+  QMenu* RecentMenu = nullptr;
+  QActionGroup* NavigationGroup = nullptr;
+
+  QAction* NewAction = nullptr;
+  QAction* OpenAction = nullptr;
+  QAction* SaveAction = nullptr;
+  QAction* SaveAsAction = nullptr;
+  QAction* ExportAction = nullptr;
+  QAction* QuitAction = nullptr;
+  QAction* UndoAction = nullptr;
+  QAction* RedoAction = nullptr;
+  QAction* DeleteAction = nullptr;
+  QAction* RenameAction = nullptr;
+  QAction* AddGroupAction = nullptr;
+  QAction* ResetViewAction = nullptr;
+  QAction* TrackballAction = nullptr;
+  QAction* FlyAction = nullptr;
+
+  QStringList Errors;
+  QString LastDirectory;
+  int ListenerHandle = 0;
+  unsigned Generation = 0;
+  int ColorIndex = 0;
+  bool RenderPending = false;
+  bool UiUpdatePending = false;
+  vtkCallbackCommand* FrameObserver = nullptr;
+  unsigned long FrameTag = 0;
+};
+} // namespace gui
+} // namespace parallax
+
+#endif

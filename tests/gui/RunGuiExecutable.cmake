@@ -1,0 +1,33 @@
+# Run parallax-gui and check what it did (used by tests/gui/CMakeLists.txt).
+#   -DEXE=path -DARGS=a|b|c -DEXPECT_RC=n [-DEXPECT_PNG=file] [-DSTDOUT_REGEX=r]
+#   [-DSTDERR_REGEX=r] [-DNEED_DISPLAY=ON|OFF]
+if(NEED_DISPLAY AND "$ENV{DISPLAY}" STREQUAL "")
+  message(FATAL_ERROR "GUI test FAILED: DISPLAY is not set; it needs an X server. Start one, "
+    "e.g. `Xvfb :55 -screen 0 1280x1024x24 &`, and run with DISPLAY=:55.")
+endif()
+string(REPLACE "|" ";" args "${ARGS}")
+if(EXPECT_PNG)
+  file(REMOVE "${EXPECT_PNG}")
+endif()
+execute_process(COMMAND "${EXE}" ${args}
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 150)
+message(STATUS "parallax-gui ${args}\nexit: ${rc}\nstdout:\n${out}\nstderr:\n${err}")
+if(NOT "${rc}" STREQUAL "${EXPECT_RC}")
+  message(FATAL_ERROR "expected exit status ${EXPECT_RC}, got '${rc}'")
+endif()
+if(EXPECT_PNG)
+  if(NOT EXISTS "${EXPECT_PNG}")
+    message(FATAL_ERROR "no PNG written: ${EXPECT_PNG}")
+  endif()
+  file(SIZE "${EXPECT_PNG}" size)
+  file(READ "${EXPECT_PNG}" magic LIMIT 8 HEX)
+  if(size EQUAL 0 OR NOT magic STREQUAL "89504e470d0a1a0a")
+    message(FATAL_ERROR "${EXPECT_PNG} is not a PNG (size ${size}, starts with ${magic})")
+  endif()
+endif()
+if(STDOUT_REGEX AND NOT out MATCHES "${STDOUT_REGEX}")
+  message(FATAL_ERROR "stdout does not match '${STDOUT_REGEX}'")
+endif()
+if(STDERR_REGEX AND NOT err MATCHES "${STDERR_REGEX}")
+  message(FATAL_ERROR "stderr does not match '${STDERR_REGEX}'")
+endif()

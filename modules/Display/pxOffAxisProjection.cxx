@@ -110,25 +110,20 @@ Vec3 Screen::normal() const
   return unit(cross(this->right(), this->up()));
 }
 
+Transform Screen::frameAt(const Vec3& origin) const
+{
+  const Vec3 vr = this->right(), vu = this->up(), vn = this->normal();
+  // clang-format off
+  return Transform({ vr[0], vr[1], vr[2], -dot(vr, origin),
+                     vu[0], vu[1], vu[2], -dot(vu, origin),
+                     vn[0], vn[1], vn[2], -dot(vn, origin),
+                     0,     0,     0,     1 });
+  // clang-format on
+}
+
 Transform Screen::roomToScreen() const
 {
-  const Vec3 vr = this->right(), vu = this->up(), vn = this->normal(), c = this->centre();
-  return Transform({ vr[0],
-    vr[1],
-    vr[2],
-    -dot(vr, c),
-    vu[0],
-    vu[1],
-    vu[2],
-    -dot(vu, c),
-    vn[0],
-    vn[1],
-    vn[2],
-    -dot(vn, c),
-    0,
-    0,
-    0,
-    1 });
+  return this->frameAt(this->centre());
 }
 
 double Screen::distance(const Vec3& p) const
@@ -157,39 +152,14 @@ EyeProjection OffAxisProjection::kooima(const Screen& screen, const Vec3& pe, do
   fr.Near = n;
   fr.Far = f;
   const double l = fr.Left, r = fr.Right, b = fr.Bottom, t = fr.Top;
-  out.Projection = Transform({ 2 * n / (r - l),
-    0,
-    (r + l) / (r - l),
-    0, //
-    0,
-    2 * n / (t - b),
-    (t + b) / (t - b),
-    0, //
-    0,
-    0,
-    -(f + n) / (f - n),
-    -2 * f * n / (f - n), //
-    0,
-    0,
-    -1,
-    0 });
-  // M^T (rows vr, vu, vn) times T(-pe).
-  out.View = Transform({ vr[0],
-    vr[1],
-    vr[2],
-    -dot(vr, pe),
-    vu[0],
-    vu[1],
-    vu[2],
-    -dot(vu, pe),
-    vn[0],
-    vn[1],
-    vn[2],
-    -dot(vn, pe),
-    0,
-    0,
-    0,
-    1 });
+  // clang-format off
+  out.Projection = Transform({ 2 * n / (r - l), 0,               (r + l) / (r - l),    0,
+                               0,               2 * n / (t - b), (t + b) / (t - b),    0,
+                               0,               0,               -(f + n) / (f - n),   -2 * f * n / (f - n),
+                               0,               0,               -1,                   0 });
+  // clang-format on
+  // M^T (rows vr, vu, vn) times T(-pe): the screen's frame with its origin at the eye.
+  out.View = screen.frameAt(pe);
   return out;
 }
 
@@ -246,24 +216,8 @@ Transform OffAxisProjection::sixStep(const Screen& screen,
   const Vec3& frameOrigin)
 {
   checkEye(screen, eye, n, f);
-  const Vec3 vr = screen.right(), vu = screen.up(), vn = screen.normal();
   // Room -> frame: axes of the screen, origin at frameOrigin (on the screen plane).
-  const Transform frame({ vr[0],
-    vr[1],
-    vr[2],
-    -dot(vr, frameOrigin),
-    vu[0],
-    vu[1],
-    vu[2],
-    -dot(vu, frameOrigin),
-    vn[0],
-    vn[1],
-    vn[2],
-    -dot(vn, frameOrigin),
-    0,
-    0,
-    0,
-    1 });
+  const Transform frame = screen.frameAt(frameOrigin);
   const Vec3 e = frame.applyPoint(eye);
   const Vec3 c = frame.applyPoint(screen.centre());
   // The seed's near and far are z coordinates of the clipping planes in this frame.

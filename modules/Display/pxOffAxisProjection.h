@@ -30,6 +30,8 @@ struct PARALLAXDISPLAY_EXPORT Screen
   Vec3 normal() const;
   /** Room -> screen frame: origin at the centre, axes vr, vu, vn (a rigid transform). */
   Transform roomToScreen() const;
+  /** Room -> a frame with the screen's axes vr, vu, vn and its origin at `origin`. */
+  Transform frameAt(const Vec3& origin) const;
   /** Signed distance of a room point from the screen plane (positive on the viewer side). */
   double distance(const Vec3& p) const;
 };

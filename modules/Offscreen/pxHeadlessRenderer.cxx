@@ -33,7 +33,39 @@ struct HeadlessRenderer::Impl
   Reporter* Target;
   GeometryCache Cache;
   std::unique_ptr<OffscreenWindow> Window;
+
+  /** The window at this size. A new size gets a new context: re-pointing a current OSMesa
+   * context at a larger buffer crashed inside Mesa 22.3 here. */
+  vtkGenericOpenGLRenderWindow* window(int w, int h)
+  {
+    if (this->Window && (this->Window->width() != w || this->Window->height() != h))
+    {
+      this->Window.reset();
+    }
+    if (!this->Window)
+    {
+      this->Window = std::make_unique<OffscreenWindow>(w, h);
+    }
+    return this->Window->window();
+  }
 };
+
+namespace
+{
+/** The rendered RGB pixels, copied out of the window. */
+vtkSmartPointer<vtkImageData> grabImage(vtkGenericOpenGLRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+} // namespace
 
 HeadlessRenderer::HeadlessRenderer(Reporter* reporter)
   : P(new Impl(reporter))
@@ -48,8 +80,6 @@ HeadlessRenderer::~HeadlessRenderer()
 vtkSmartPointer<vtkImageData> HeadlessRenderer::render(const Scene& scene,
   const RenderOptions& options)
 {
-  // A new size gets a new context: re-pointing a current OSMesa context at a larger buffer
-  // crashed inside Mesa 22.3 here.
   if (this->P->Window &&
       (this->P->Window->width() != options.Width || this->P->Window->height() != options.Height))
   {
@@ -109,14 +139,7 @@ vtkSmartPointer<vtkImageData> HeadlessRenderer::render(const Scene& scene,
   this->FrameMs =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
+  vtkSmartPointer<vtkImageData> image = grabImage(window);
   window->RemoveRenderer(renderer);
   return image;
 }
@@ -168,15 +191,7 @@ std::vector<ScreenImage> HeadlessRenderer::renderViewerCentred(const Scene& scen
     const int eyeH = options.EyeHeight > 0 ? options.EyeHeight : screen.PixelsY;
     int w = 0, h = 0;
     stereoImageSize(options.Mode, eyeW, eyeH, w, h);
-    if (this->P->Window && (this->P->Window->width() != w || this->P->Window->height() != h))
-    {
-      this->P->Window.reset();
-    }
-    if (!this->P->Window)
-    {
-      this->P->Window = std::make_unique<OffscreenWindow>(w, h);
-    }
-    vtkGenericOpenGLRenderWindow* window = this->P->Window->window();
+    vtkGenericOpenGLRenderWindow* window = this->P->window(w, h);
     window->GetRenderers()->RemoveAllItems();
     vtkNew<vtkRenderer> renderer;
     window->AddRenderer(renderer);
@@ -216,14 +231,7 @@ std::vector<ScreenImage> HeadlessRenderer::renderViewerCentred(const Scene& scen
     }
     else
     {
-      vtkNew<vtkWindowToImageFilter> grab;
-      grab->SetInput(window);
-      grab->SetInputBufferTypeToRGB();
-      grab->ReadFrontBufferOff();
-      grab->ShouldRerenderOff();
-      grab->Update();
-      out.Image = vtkSmartPointer<vtkImageData>::New();
-      out.Image->DeepCopy(grab->GetOutput());
+      out.Image = grabImage(window);
     }
     renderer->SetPass(nullptr);
     pass->ReleaseGraphicsResources(window);

@@ -118,3 +118,11 @@ parallax_cli_test(render_scene_with_stored_display 0
 parallax_cli_test(render_scene_display_none 0
   ARGS render;${CMAKE_SOURCE_DIR}/data/demo/workbench.parallax.json;--display;none;-s;48x32;-o;${out}/wbnone.png
   CHECKS "-DEXPECT_FILE=${out}/wbnone.png")
+
+# The software reference pipeline through the CLI.
+parallax_cli_test(render_software 0
+  ARGS render;${demo};--renderer;software;--shading;gouraud;--culling;off;--depth-bits;16;--threads;2;-s;160x90;-o;${out}/software.png
+  CHECKS "-DEXPECT_FILE=${out}/software.png")
+parallax_cli_test(error_shading_needs_software 2
+  ARGS render;${demo};--shading;flat;-o;${out}/x.png
+  CHECKS "-DSTDERR_REGEX=options of the software renderer" -DSTDERR_ONE_LINE=ON)

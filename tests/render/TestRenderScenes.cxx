@@ -5,6 +5,8 @@
 #include "pxImageComparison.h"
 #include "pxScene.h"
 #include "pxSceneFile.h"
+#include "pxSoftwareImageComparison.h"
+#include "pxSoftwareRenderer.h"
 
 #include <vtkImageData.h>
 #include <vtkPointData.h>
@@ -135,4 +137,21 @@ TEST_F(Render, MissingObjectFailsInStrictModeOnly)
   RenderOptions lenient = size(64, 64);
   lenient.Strict = false;
   EXPECT_NO_THROW(R.render(s, lenient));
+}
+
+TEST_F(Render, SoftwarePipelineAgreesWithOpenGLAwayFromEdges)
+{
+  // The lecture's software pipeline is the rendering oracle: on the demo scene, with the
+  // same camera and lights, fewer than 1 % of the pixels away from object edges (1 px) may
+  // differ by more than 16/255 in any channel (modules/SoftwareRender/README.md).
+  const Scene demo = SceneFile::load(PARALLAX_DEMO_SCENE);
+  auto gl = R.render(demo, size(320, 180));
+  SoftwareRenderer software;
+  SoftwareOptions options;
+  options.TriangleIds = true;
+  const SoftwareFrame frame = software.render(demo, software.camera(demo, 320, 180), options);
+  const auto cmp = SoftwareImageComparison::compare(
+    frame.Image, gl, SoftwareImageComparison::objectIds(frame), 16, 1);
+  EXPECT_LT(cmp.Fraction, 0.01) << cmp.Differing << " of " << cmp.Compared << " pixels differ";
+  EXPECT_GT(cmp.Compared, 320u * 180u / 2);
 }

@@ -16,3 +16,4 @@ parallax_add_gtest(DisplayTests LABEL unit
   LIBRARIES Parallax::Display Parallax::Core)
 target_compile_definitions(DisplayTests PRIVATE
   PARALLAX_DISPLAYS_DIR="${CMAKE_SOURCE_DIR}/data/displays")
+add_subdirectory(software)

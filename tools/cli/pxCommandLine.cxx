@@ -5,6 +5,7 @@
 #include "pxDatasetInfo.h"
 #include "pxDisplayConfiguration.h"
 #include "pxError.h"
+#include "pxGeometryCache.h"
 #include "pxHeadPose.h"
 #include "pxHeadlessRenderer.h"
 #include "pxLineChart.h"
@@ -16,6 +17,7 @@
 #include "pxResources.h"
 #include "pxScene.h"
 #include "pxSceneFile.h"
+#include "pxSoftwareRenderer.h"
 #include "pxViewerSetup.h"
 #include "vtkPxOutputWindow.h"
 
@@ -23,9 +25,12 @@
 #include <nlohmann/json.hpp>
 #include <vtkDataObject.h>
 #include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <iomanip>
@@ -367,6 +372,91 @@ int printPerception(const std::string& displayName,
   return 0;
 }
 
+/**
+ * The CLI's camera options for the software renderer: the view is set up exactly as for the
+ * OpenGL path (a vtkRenderer needs no window for that), then handed over as a CameraSpec.
+ */
+CameraSpec cliCamera(const Scene& scene, const RenderOptions& o, Reporter& reporter)
+{
+  GeometryCache cache;
+  vtkNew<vtkRenderer> renderer;
+  SceneRenderer setup(renderer, cache, &reporter);
+  setup.build(scene);
+  setup.applySettings(scene);
+  if (o.Preset)
+  {
+    setup.resetCamera(*o.Preset);
+  }
+  CameraSpec c = setup.currentCamera();
+  if (o.Position)
+  {
+    c.Position = *o.Position;
+  }
+  if (o.FocalPoint)
+  {
+    c.FocalPoint = *o.FocalPoint;
+  }
+  if (o.ViewUp)
+  {
+    c.ViewUp = *o.ViewUp;
+  }
+  if (o.ViewAngle)
+  {
+    c.ViewAngle = *o.ViewAngle;
+  }
+  if (o.Zoom != 1.0)
+  {
+    c.ViewAngle = 2.0 * std::atan(std::tan(c.ViewAngle * M_PI / 360.0) / o.Zoom) * 180.0 / M_PI;
+  }
+  return c;
+}
+
+int renderSoftware(const Scene& scene,
+  const RenderOptions& o,
+  const std::string& shading,
+  bool culling,
+  int depthBits,
+  int threads,
+  const std::string& output,
+  bool timing,
+  std::ostream& err,
+  Reporter& reporter)
+{
+  SoftwareRenderer renderer;
+  std::vector<std::string> errors;
+  const auto meshes = renderer.meshes(scene, &errors);
+  if (!errors.empty() && o.Strict)
+  {
+    throw Error("", errors.front());
+  }
+  for (const auto& e : errors)
+  {
+    reporter.warning(e);
+  }
+  SoftwareCamera camera =
+    SoftwareRenderer::camera(cliCamera(scene, o, reporter), meshes, o.Width, o.Height);
+  const SoftwareCamera sceneLook = renderer.camera(scene, o.Width, o.Height);
+  camera.Background = sceneLook.Background;
+  camera.BackgroundTop = sceneLook.BackgroundTop;
+  SoftwareOptions options;
+  parseShadingModel(shading, options.Shading);
+  options.BackfaceCulling = culling;
+  options.DepthBits = depthBits;
+  options.Threads = threads;
+  const SoftwareFrame frame = SoftwareRenderer::render(meshes, camera, options);
+  HeadlessRenderer::writePng(frame.Image, output);
+  if (timing)
+  {
+    const auto& st = frame.Stats;
+    err << "software-ms: " << st.TotalSeconds * 1000 << " (geometry " << st.GeometrySeconds * 1000
+        << ", raster " << st.RasterSeconds * 1000 << ", threads " << st.Threads << ")\n";
+    err << "triangles: " << st.TrianglesIn << " in, " << st.Culled << " culled ("
+        << (st.TrianglesIn ? 100.0 * st.Culled / st.TrianglesIn : 0.0) << " %), " << st.Rejected
+        << " rejected, " << st.Clipped << " clipped; " << st.PixelsWritten << " pixels written\n";
+  }
+  return 0;
+}
+
 int launchGui(const std::vector<std::string>& files, std::ostream& err)
 {
   const std::string gui = executableDir() + "/" + PARALLAX_GUI_EXECUTABLE;
@@ -443,6 +533,30 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
     "side-by-side-squeezed, top-bottom, row-interlaced, column-interlaced, checkerboard, "
     "quad-buffer (default: mono)");
   render->add_flag("--tile", renderTile, "Viewer-centred: one image of all screens");
+  std::string renderBackend = "opengl", shading = "phong", culling = "on";
+  int depthBits = 24, threads = 0;
+  render
+    ->add_option("--renderer",
+      renderBackend,
+      "opengl (Mesa through OSMesa) or software (the lecture's pipeline, no OpenGL)")
+    ->check(CLI::IsMember({ "opengl", "software" }))
+    ->capture_default_str();
+  render
+    ->add_option("--shading",
+      shading,
+      "Software renderer: flat, gouraud (lighting per vertex), phong or hybrid")
+    ->check(CLI::IsMember({ "flat", "gouraud", "phong", "hybrid" }))
+    ->capture_default_str();
+  render->add_option("--culling", culling, "Software renderer: backface culling on or off")
+    ->check(CLI::IsMember({ "on", "off" }))
+    ->capture_default_str();
+  render->add_option("--depth-bits", depthBits, "Software renderer: z-buffer bits (1..32)")
+    ->check(CLI::Range(1, 32))
+    ->capture_default_str();
+  render
+    ->add_option("--threads", threads, "Software renderer: threads (image bands); 0 = all cores")
+    ->check(CLI::Range(0, 256))
+    ->capture_default_str();
   render->add_flag("--no-fit",
     noFit,
     "Viewer-centred: scene coordinates are room metres (default: fit the scene to the display)");
@@ -769,8 +883,30 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
         return 0;
       }
 
+      const bool software = renderBackend == "software";
+      if (!software && (render->count("--shading") || render->count("--culling") ||
+                         render->count("--depth-bits") || render->count("--threads")))
+      {
+        err << "parallax: error: --shading, --culling, --depth-bits and --threads are options "
+               "of the software renderer (add --renderer software); the OpenGL path's shading "
+               "modes are not implemented yet\n";
+        return ExitUsage;
+      }
       const auto start = std::chrono::steady_clock::now();
       const Scene scene = preloaded ? *preloaded : loadInput(renderInput);
+      if (software)
+      {
+        return renderSoftware(scene,
+          options,
+          shading,
+          culling == "on",
+          depthBits,
+          threads,
+          renderOutput,
+          timing,
+          err,
+          reporter);
+      }
       HeadlessRenderer renderer(&reporter);
       vtkSmartPointer<vtkImageData> image = renderer.render(scene, options);
       HeadlessRenderer::writePng(image, renderOutput);

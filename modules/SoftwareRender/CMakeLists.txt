@@ -1,0 +1,39 @@
+vtk_module_add_module(Parallax::SoftwareRender
+  SOURCES
+    pxBackfaceCuller.cxx
+    pxBresenhamLine.cxx
+    pxClipVertex.cxx
+    pxDepthBuffer.cxx
+    pxFrameBuffer.cxx
+    pxPerspectiveProjection.cxx
+    pxPhongReflection.cxx
+    pxPolygonClipper.cxx
+    pxPolygonRasterizer.cxx
+    pxScanConverter.cxx
+    pxSeedTransform.cxx
+    pxSoftwareCamera.cxx
+    pxSoftwareImageComparison.cxx
+    pxSoftwareLight.cxx
+    pxSoftwareOptions.cxx
+    pxSoftwareRenderer.cxx
+  HEADERS
+    pxBackfaceCuller.h
+    pxBresenhamLine.h
+    pxClipVertex.h
+    pxDepthBuffer.h
+    pxFrameBuffer.h
+    pxPerspectiveProjection.h
+    pxPhongReflection.h
+    pxPolygonClipper.h
+    pxPolygonRasterizer.h
+    pxScanConverter.h
+    pxSeedTransform.h
+    pxSoftwareCamera.h
+    pxSoftwareFrame.h
+    pxSoftwareImageComparison.h
+    pxSoftwareLight.h
+    pxSoftwareMesh.h
+    pxSoftwareOptions.h
+    pxSoftwareRenderer.h)
+vtk_module_find_package(PRIVATE PACKAGE Threads)
+vtk_module_link(Parallax::SoftwareRender PRIVATE Threads::Threads)

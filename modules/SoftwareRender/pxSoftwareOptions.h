@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef pxSoftwareOptions_h
+#define pxSoftwareOptions_h
+
+#include "ParallaxSoftwareRenderModule.h"
+
+#include "pxPhongReflection.h"
+#include "pxSoftwareLight.h"
+
+#include <string>
+#include <vector>
+
+namespace parallax
+{
+/** Stage 7b: how the reflection model is applied to a polygon (seed III.2). */
+enum class ShadingModel
+{
+  Flat,    // one colour per polygon, from its face normal N_p (III.2.1)
+  Gouraud, // lighting at the corners, colours interpolated (III.2.2)
+  Phong,   // normals interpolated, lighting at every pixel (III.2.3)
+  Hybrid   // the seed's speed-up: Phong at every 2nd pixel of a span, colours in between
+};
+PARALLAXSOFTWARERENDER_EXPORT const char* shadingModelName(ShadingModel m);
+/** "flat", "gouraud", "phong", "hybrid"; false if unknown. */
+PARALLAXSOFTWARERENDER_EXPORT bool parseShadingModel(const std::string& text, ShadingModel& out);
+
+/** Everything SoftwareRenderer::render() can be told besides the scene and the camera. */
+struct PARALLAXSOFTWARERENDER_EXPORT SoftwareOptions
+{
+  ShadingModel Shading = ShadingModel::Phong;
+  /** Backface elimination (II.3). Off: back faces are drawn, lit from behind if TwoSided. */
+  bool BackfaceCulling = true;
+  /** z-buffer word length, 1..32 (16, 24, 32 usual). */
+  int DepthBits = 24;
+  /** Threads for the geometry and raster stages; 0 = std::thread::hardware_concurrency(). */
+  int Threads = 1;
+  /**
+   * Image partition (seed IV.3, "Partition"): the image is cut into horizontal bands of
+   * BandRows rows that are dealt to the threads in turn (band b to thread b mod Threads),
+   * which balances scenes whose geometry sits in part of the image. 0: one contiguous band
+   * per thread (height / Threads rows each).
+   */
+  int BandRows = 16;
+  /** Default: VTK's light kit, as SceneRenderer uses for the OpenGL view. */
+  std::vector<SoftwareLight> Lights = SoftwareLight::lightKit();
+  Color3 AmbientLight{ 1, 1, 1 };
+  PhongReflection::Highlight Highlight = PhongReflection::Highlight::ReflectionVector;
+  /** false: the viewer at infinity (V = +z in view coordinates), the seed's simplification. */
+  bool LocalViewer = true;
+  /** Interpolate attributes perspective-correctly (a/w, 1/w); false: linear in the window. */
+  bool PerspectiveCorrect = true;
+  /** Back faces (drawn when culling is off) use the negated normal, as VTK does. */
+  bool TwoSidedLighting = true;
+  /** Draw edges (surface_with_edges), wireframe and points styles with lines/points. */
+  bool Lines = true;
+  /**
+   * Edges of surface_with_edges lie exactly on their own surface and would tie with it (or
+   * lose by rounding). Each edge is pulled towards the eye along its projectors by this
+   * fraction of its distance: it projects to the same pixels and wins the depth test where it
+   * lies on the surface; surfaces more than this fraction of the distance in front still hide
+   * it. (A depth offset in window units would not do: window depth is far from linear.)
+   */
+  double EdgeDepthBias = 2e-3;
+  /**
+   * Backface culling assumes opaque closed objects: the back half of a see-through object
+   * is visible. false (the default): translucent polygons are never culled, as in VTK.
+   */
+  bool CullTranslucent = false;
+  /** Keep, per pixel, the index of the triangle that wrote it (SoftwareFrame::TriangleIds). */
+  bool TriangleIds = false;
+};
+} // namespace parallax
+
+#endif

@@ -11,14 +11,19 @@ set(parallax_gui_classes
   pxAboutDialog
   pxCommandLineOptions
   pxDisplayCheck
+  pxDisplayPanel
+  pxExtensionEditCommand
   pxGuiReporter
+  pxHeadTrajectory
   pxLogPanel
   pxMainWindow
   pxPropertiesPanel
   pxPropertyEditCommand
   pxQVTKRenderView
+  pxQVTKStereoRenderView
   pxRecentFiles
   pxRenderView
+  pxRoomView
   pxSceneLoader
   pxSceneTreeModel
   pxSceneTreeView
@@ -26,6 +31,8 @@ set(parallax_gui_classes
   pxShortcutsDialog
   pxStartupController
   pxUserPrompts
+  pxViewerCentredMode
+  pxViewerSettings
   pxViewNavigation)
 set(parallax_gui_sources)
 foreach(class IN LISTS parallax_gui_classes)
@@ -37,6 +44,8 @@ set_target_properties(ParallaxGui PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_COD
 target_include_directories(ParallaxGui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ParallaxGui
   PUBLIC
+    Parallax::Rendering
+    Parallax::Display
     Parallax::Scene
     Parallax::IO
     Parallax::Core
@@ -49,6 +58,7 @@ target_link_libraries(ParallaxGui
     Qt5::Widgets
     Qt5::OpenGL
   PRIVATE
+    nlohmann_json::nlohmann_json
     VTK::RenderingFreeType
     Qt5::Concurrent
     X11::X11)

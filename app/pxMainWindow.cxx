@@ -3,14 +3,17 @@
 
 #include "pxAboutDialog.h"
 #include "pxAtomicFile.h"
+#include "pxDisplayPanel.h"
 #include "pxError.h"
 #include "pxLogPanel.h"
 #include "pxProceduralSources.h"
 #include "pxPropertiesPanel.h"
 #include "pxQVTKRenderView.h"
+#include "pxQVTKStereoRenderView.h"
 #include "pxReaderRegistry.h"
 #include "pxRecentFiles.h"
 #include "pxResources.h"
+#include "pxRoomView.h"
 #include "pxSceneFile.h"
 #include "pxSceneLoader.h"
 #include "pxSceneTreeModel.h"
@@ -18,7 +21,9 @@
 #include "pxSelectionHighlight.h"
 #include "pxShortcutsDialog.h"
 #include "pxUserPrompts.h"
+#include "pxViewerCentredMode.h"
 #include "vtkPxOutputWindow.h"
+#include "vtkPxStereoPass.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -39,10 +44,12 @@
 #include <QRegularExpression>
 #include <QScrollArea>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolButton>
 #include <QUrl>
+#include <QVBoxLayout>
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
@@ -51,6 +58,7 @@
 #include <vtkMath.h>
 #include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 
 #include <algorithm>
 #include <cmath>
@@ -139,19 +147,20 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   // VTK's warnings and errors go to the log panel from here on.
   vtkPxOutputWindow::Install(&this->Reporter);
 
-  this->View = std::make_unique<QVTKRenderView>(this);
-  this->setCentralWidget(this->View->widget());
-  this->Renderer =
-    std::make_unique<SceneRenderer>(this->View->renderer(), this->Cache, &this->Reporter);
-  this->Highlight = std::make_unique<SelectionHighlight>(this->View->renderer());
-  this->Navigation = std::make_unique<ViewNavigation>(*this->View);
-  connect(this->Navigation.get(), &ViewNavigation::propClicked, this, &MainWindow::onPropClicked);
-
+  // The 3D view sits in a host widget of its own, so that it can be swapped for the
+  // quad-buffer one without the main window's layout changing.
+  this->ViewHost = new QWidget(this);
+  this->ViewHost->setObjectName("ViewHost");
+  auto* hostLayout = new QVBoxLayout(this->ViewHost);
+  hostLayout->setContentsMargins(0, 0, 0, 0);
+  this->View = std::make_unique<QVTKRenderView>(this->ViewHost);
+  hostLayout->addWidget(this->View->widget());
+  this->setCentralWidget(this->ViewHost);
   this->FrameObserver = vtkCallbackCommand::New();
   this->FrameObserver->SetClientData(this);
   this->FrameObserver->SetCallback(&MainWindow::onRenderEnd);
-  this->FrameTag =
-    this->View->renderWindow()->AddObserver(vtkCommand::EndEvent, this->FrameObserver);
+  this->Viewer = std::make_unique<ViewerCentredMode>();
+  this->attachView();
 
   this->Loader = new SceneLoader(this->Cache, this->Reporter, this);
   connect(this->Loader, &SceneLoader::started, this, &MainWindow::onLoadStarted);
@@ -175,6 +184,10 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
 
 MainWindow::~MainWindow()
 {
+  // The Display panel outlives this destructor's body (Qt deletes it later): nothing it says
+  // may reach this window any more.
+  disconnect(this->Display, nullptr, this, nullptr);
+  this->Display->stopTrajectory();
   // Stop the worker before the cache it fills goes away.
   delete this->Loader;
   this->Loader = nullptr;
@@ -186,11 +199,9 @@ MainWindow::~MainWindow()
   this->Tree = nullptr;
   delete this->TreeModel;
   this->TreeModel = nullptr;
-  this->View->renderWindow()->RemoveObserver(this->FrameTag);
+  this->detachView();
+  this->Viewer.reset();
   this->FrameObserver->Delete();
-  this->Navigation.reset();
-  this->Highlight.reset();
-  this->Renderer.reset();
   auto* output = vtkPxOutputWindow::SafeDownCast(vtkOutputWindow::GetInstance());
   if (output && output->GetReporter() == &this->Reporter)
   {
@@ -240,7 +251,36 @@ void MainWindow::createDocks()
   this->LogDock->setObjectName("LogDock");
   this->LogDock->setWidget(this->Log);
   this->addDockWidget(Qt::BottomDockWidgetArea, this->LogDock);
+
+  this->Display = new DisplayPanel(this->Document, &this->Reporter);
+  connect(this->Display,
+    &DisplayPanel::errorOccurred,
+    this,
+    [this](const QString& title, const QString& text) { this->reportError(title, text); });
+  connect(
+    this->Display, &DisplayPanel::settingsChanged, this, &MainWindow::onViewerSettingsChanged);
+  connect(
+    this->Display, &DisplayPanel::viewerCentredChanged, this, &MainWindow::onViewerCentredChanged);
+  this->DisplayDock = new QDockWidget(tr("Display"), this);
+  this->DisplayDock->setObjectName("DisplayDock");
+  auto* displayScroll = new QScrollArea(this);
+  displayScroll->setObjectName("DisplayScroll");
+  displayScroll->setWidgetResizable(true);
+  displayScroll->setFrameShape(QFrame::NoFrame);
+  displayScroll->setWidget(this->Display);
+  this->DisplayDock->setWidget(displayScroll);
+  this->addDockWidget(Qt::RightDockWidgetArea, this->DisplayDock);
+
+  this->RoomDock = new QDockWidget(tr("Room"), this);
+  this->RoomDock->setObjectName("RoomDock");
+  this->Room = std::make_unique<RoomView>(this->RoomDock);
+  this->RoomDock->setWidget(this->Room->widget());
+  this->addDockWidget(Qt::RightDockWidgetArea, this->RoomDock);
+  this->splitDockWidget(this->DisplayDock, this->RoomDock, Qt::Vertical);
+
   this->resizeDocks({ this->SceneDock, this->PropertiesDock }, { 360, 360 }, Qt::Horizontal);
+  this->resizeDocks({ this->DisplayDock }, { 280 }, Qt::Horizontal);
+  this->resizeDocks({ this->DisplayDock, this->RoomDock }, { 420, 220 }, Qt::Vertical);
   this->resizeDocks({ this->SceneDock, this->PropertiesDock }, { 300, 300 }, Qt::Vertical);
   this->resizeDocks({ this->LogDock }, { 140 }, Qt::Vertical);
 }
@@ -340,6 +380,17 @@ void MainWindow::createActions()
         5000);
     });
 
+  this->ViewerCentredAction = make("actionViewerCentred",
+    tr("&Viewer-centred Display"),
+    QKeySequence(QStringLiteral("Ctrl+Shift+V")));
+  this->ViewerCentredAction->setCheckable(true);
+  this->ViewerCentredAction->setStatusTip(
+    tr("Render for a tracked head in front of the Display panel's screen"));
+  connect(this->ViewerCentredAction,
+    &QAction::toggled,
+    this,
+    [this](bool on) { this->setViewerCentred(on); });
+
   // The tree's context menu.
   this->Tree->setContextMenuPolicy(Qt::ActionsContextMenu);
   this->Tree->addAction(this->RenameAction);
@@ -424,8 +475,11 @@ void MainWindow::createMenus()
   view->addAction(this->TrackballAction);
   view->addAction(this->FlyAction);
   view->addSeparator();
+  view->addAction(this->ViewerCentredAction);
+  view->addSeparator();
   QMenu* panels = view->addMenu(tr("&Panels"));
-  for (QDockWidget* dock : { this->SceneDock, this->PropertiesDock, this->LogDock })
+  for (QDockWidget* dock :
+    { this->SceneDock, this->PropertiesDock, this->LogDock, this->DisplayDock, this->RoomDock })
   {
     QAction* toggle = dock->toggleViewAction();
     toggle->setObjectName("actionToggle" + dock->objectName());
@@ -434,6 +488,8 @@ void MainWindow::createMenus()
   this->SceneDock->toggleViewAction()->setShortcut(QKeySequence(QStringLiteral("Alt+1")));
   this->PropertiesDock->toggleViewAction()->setShortcut(QKeySequence(QStringLiteral("Alt+2")));
   this->LogDock->toggleViewAction()->setShortcut(QKeySequence(QStringLiteral("Alt+3")));
+  this->DisplayDock->toggleViewAction()->setShortcut(QKeySequence(QStringLiteral("Alt+4")));
+  this->RoomDock->toggleViewAction()->setShortcut(QKeySequence(QStringLiteral("Alt+5")));
 
   QMenu* help = this->menuBar()->addMenu(tr("&Help"));
   QAction* shortcuts = help->addAction(tr("&Keyboard Shortcuts"));
@@ -914,8 +970,12 @@ bool MainWindow::isBundledDemo(const QString& path) const
 {
   try
   {
+    // Any scene of the bundled demo folder (demo.parallax.json, workbench.parallax.json).
     const QString demo = QString::fromStdString(parallax::demoScenePath());
-    return QFileInfo(demo).canonicalFilePath() == QFileInfo(path).canonicalFilePath();
+    const QFileInfo target(path);
+    return QFileInfo(demo).canonicalFilePath() == target.canonicalFilePath() ||
+           (target.exists() && SceneFile::isSceneFile(path.toStdString()) &&
+             QFileInfo(demo).canonicalPath() == target.canonicalPath());
   }
   catch (const parallax::Error&)
   {
@@ -953,7 +1013,9 @@ bool MainWindow::saveAs()
 
 void MainWindow::storeViewCamera()
 {
-  const CameraSpec view = this->Renderer->currentCamera();
+  // In viewer-centred mode the mouse moves the scene in the room; the normal view is kept aside.
+  const CameraSpec view =
+    this->Viewer->isEnabled() ? this->Viewer->normalCamera() : this->Renderer->currentCamera();
   const std::optional<CameraSpec>& stored = this->Document.scene().Camera;
   if (!stored || !sameCamera(*stored, view))
   {
@@ -973,7 +1035,20 @@ bool MainWindow::saveTo(const QString& requested)
   this->storeViewCamera(); // the saved scene opens with the view as it is now
   try
   {
-    SceneFile::save(this->Document.scene(), path.toStdString());
+    const Scene& scene = this->Document.scene();
+    const auto display = scene.Extensions.find("display");
+    if (display == scene.Extensions.end())
+    {
+      SceneFile::save(scene, path.toStdString());
+    }
+    else
+    {
+      // A configuration file named by path stays found from the new folder.
+      Scene copy = scene;
+      copy.Extensions["display"] = ViewerSettings::relocateDisplaySection(
+        display->second, scene.BaseDir, QFileInfo(path).absolutePath().toStdString());
+      SceneFile::save(copy, path.toStdString());
+    }
   }
   catch (const std::exception& e)
   {
@@ -1176,19 +1251,51 @@ void MainWindow::onSceneChanged(const SceneChange& change)
   switch (change.What)
   {
     case SceneChange::Kind::Reset:
+      this->Viewer->disable(); // the new scene decides (its display section)
       this->Renderer->build(scene);
       this->Renderer->applySettings(scene);
+      this->AppliedCamera = scene.Camera;
+      this->AppliedBackground = scene.Back;
+      this->Viewer->invalidateFit();
       break;
     case SceneChange::Kind::Structure:
       this->Renderer->sync(scene);
+      this->Viewer->invalidateFit();
       break;
     case SceneChange::Kind::Node:
       this->Renderer->updateNode(scene, change.Id);
       break;
     case SceneChange::Kind::Settings:
-      this->Renderer->applySettings(scene);
+    {
+      // Only when the camera or background really changed: other settings (the display
+      // sections, the name) must not move the view.
+      const bool sameCameraSpec =
+        this->AppliedCamera.has_value() == scene.Camera.has_value() &&
+        (!scene.Camera || sameCamera(*this->AppliedCamera, *scene.Camera));
+      const bool sameBackground = this->AppliedBackground.Gradient == scene.Back.Gradient &&
+                                  this->AppliedBackground.Top == scene.Back.Top &&
+                                  this->AppliedBackground.Bottom == scene.Back.Bottom;
+      if (!sameCameraSpec || !sameBackground)
+      {
+        if (this->Viewer->isEnabled())
+        {
+          // The active camera navigates the room: the scene's camera is the normal one.
+          const CameraSpec navigation = this->Renderer->currentCamera();
+          this->Renderer->applySettings(scene);
+          this->Viewer->setNormalCamera(this->Renderer->currentCamera());
+          this->Renderer->applyCamera(navigation);
+        }
+        else
+        {
+          this->Renderer->applySettings(scene);
+        }
+        this->AppliedCamera = scene.Camera;
+        this->AppliedBackground = scene.Back;
+      }
       break;
+    }
   }
+  this->Display->sceneChanged(change);
   this->updateHighlight();
   this->updateTitle();
   this->updateActions();
@@ -1229,6 +1336,10 @@ void MainWindow::onSelectionChanged(NodeId id)
 
 void MainWindow::onPropClicked(vtkProp* prop)
 {
+  if (this->Viewer->isEnabled())
+  {
+    return; // picking is not viewer-centred (see ViewNavigation::setPickingEnabled)
+  }
   this->selectNode(prop ? this->Renderer->nodeOf(prop) : NoNode);
 }
 
@@ -1275,6 +1386,16 @@ void MainWindow::updateHighlight()
 
 void MainWindow::resetView(CameraPreset preset)
 {
+  if (this->Viewer->isEnabled())
+  {
+    // The scene is fitted to the display; presets would only turn it about.
+    this->Viewer->resetNavigation();
+    this->statusBar()->showMessage(
+      tr("Viewer-centred: the scene is fitted to the display again"), 4000);
+    this->requestRoomUpdate();
+    this->requestRender();
+    return;
+  }
   this->Renderer->resetCamera(preset);
   this->requestRender();
 }
@@ -1317,7 +1438,19 @@ void MainWindow::requestRender()
 
 void MainWindow::onRenderEnd(vtkObject*, unsigned long, void* clientData, void*)
 {
-  emit static_cast<MainWindow*>(clientData)->frameRendered();
+  auto* self = static_cast<MainWindow*>(clientData);
+  if (self->Viewer && self->Viewer->isEnabled())
+  {
+    // The room view shows where the navigation put the scene; it renders later, not inside
+    // this frame.
+    const std::array<double, 16> navigation = self->Viewer->navigation().rowMajor();
+    if (navigation != self->RoomNavigation)
+    {
+      self->requestRoomUpdate();
+    }
+    QTimer::singleShot(0, self, [self]() { self->updateViewerReport(); });
+  }
+  emit self->frameRendered();
 }
 
 void MainWindow::updateTitle()
@@ -1355,6 +1488,222 @@ void MainWindow::updateStatus()
 QAction* MainWindow::action(const QString& objectName) const
 {
   return this->findChild<QAction*>(objectName);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Viewer-centred display
+
+void MainWindow::attachView()
+{
+  this->Renderer =
+    std::make_unique<SceneRenderer>(this->View->renderer(), this->Cache, &this->Reporter);
+  this->Highlight = std::make_unique<SelectionHighlight>(this->View->renderer());
+  this->Navigation = std::make_unique<ViewNavigation>(*this->View);
+  connect(this->Navigation.get(), &ViewNavigation::propClicked, this, &MainWindow::onPropClicked);
+  this->FrameTag =
+    this->View->renderWindow()->AddObserver(vtkCommand::EndEvent, this->FrameObserver);
+  this->Viewer->attach(this->View.get(), this->Renderer.get());
+}
+
+void MainWindow::detachView()
+{
+  this->Viewer->attach(nullptr, nullptr); // turns the pass off, the normal camera comes back
+  this->View->renderWindow()->RemoveObserver(this->FrameTag);
+  this->Navigation.reset();
+  this->Highlight.reset();
+  this->Renderer.reset();
+}
+
+bool MainWindow::setStereoView(bool on)
+{
+  if (on == this->StereoView)
+  {
+    return false;
+  }
+  const bool viewerCentred = this->Viewer->isEnabled();
+  const ViewNavigation::Mode mode = this->Navigation->mode();
+  this->Viewer->disable(); // the normal camera is back on the renderer
+  const CameraSpec camera = this->Renderer->currentCamera();
+  this->detachView();
+  std::unique_ptr<RenderView> old = std::move(this->View);
+  QWidget* oldWidget = old->widget();
+  const bool hadFocus = oldWidget->hasFocus();
+  this->ViewHost->layout()->removeWidget(oldWidget);
+  if (on)
+  {
+    this->View = std::make_unique<QVTKStereoRenderView>(this->ViewHost);
+  }
+  else
+  {
+    this->View = std::make_unique<QVTKRenderView>(this->ViewHost);
+  }
+  this->ViewHost->layout()->addWidget(this->View->widget());
+  // The old widget first: it releases its OpenGL resources while its context still exists.
+  delete oldWidget;
+  old.reset();
+  this->StereoView = on;
+  if (hadFocus)
+  {
+    this->View->widget()->setFocus();
+  }
+
+  this->attachView();
+  const Scene& scene = this->Document.scene();
+  this->Renderer->build(scene);
+  this->Renderer->applySettings(scene);
+  this->Renderer->applyCamera(camera);
+  this->Navigation->setMode(mode);
+  this->Navigation->setPickingEnabled(!viewerCentred);
+  if (viewerCentred)
+  {
+    this->Viewer->enable(this->Display->settings());
+  }
+  this->updateHighlight();
+  this->Reporter.info(on ? "3D view: QVTKOpenGLStereoWidget (quad-buffer capable)"
+                         : "3D view: QVTKOpenGLNativeWidget");
+  this->requestRender();
+  return true;
+}
+
+void MainWindow::setViewerCentred(bool on)
+{
+  this->Display->setViewerCentred(on);
+}
+
+bool MainWindow::isViewerCentred() const
+{
+  return this->Viewer->isEnabled();
+}
+
+void MainWindow::onViewerCentredChanged(bool on)
+{
+  const QSignalBlocker block(this->ViewerCentredAction);
+  this->ViewerCentredAction->setChecked(on);
+  this->statusBar()->showMessage(
+    on ? tr("Viewer-centred display: %1, screen '%2'")
+           .arg(QString::fromStdString(this->Display->settings().Display.Name),
+             QString::fromStdString(this->Display->settings().screen().Name))
+       : tr("Viewer-centred display off"),
+    4000);
+}
+
+void MainWindow::onViewerSettingsChanged()
+{
+  const ViewerSettings& settings = this->Display->settings();
+  const bool on = this->Display->isViewerCentred();
+  QString why;
+  if (on && settings.Mode == StereoMode::QuadBuffer && !this->Viewer->windowHasQuadBuffer() &&
+      !this->StereoView)
+  {
+    // A stereo-capable widget can only help if the display has a stereo visual.
+    static int supported = -1;
+    static QString reason;
+    if (supported < 0)
+    {
+      supported = QVTKStereoRenderView::displaySupportsQuadBuffer(&reason) ? 1 : 0;
+    }
+    why = reason;
+    if (supported == 1)
+    {
+      this->setStereoView(true);
+    }
+  }
+  else if (on && settings.Mode == StereoMode::QuadBuffer && !this->Viewer->windowHasQuadBuffer())
+  {
+    why = tr("the display offers no stereo (quad-buffer) OpenGL visual");
+  }
+  if (on)
+  {
+    if (this->Viewer->isEnabled())
+    {
+      this->Viewer->apply(settings);
+    }
+    else
+    {
+      this->Viewer->enable(settings);
+    }
+  }
+  else
+  {
+    this->Viewer->disable();
+    this->Viewer->apply(settings);
+  }
+  this->Navigation->setPickingEnabled(!this->Viewer->isEnabled());
+  {
+    const QSignalBlocker block(this->ViewerCentredAction);
+    this->ViewerCentredAction->setChecked(on);
+  }
+
+  // Quad-buffer without a stereo view: say so once per request, and what is shown instead.
+  const StereoMode shown = this->Viewer->expectedMode(settings.Mode);
+  const bool fallback = on && settings.Mode == StereoMode::QuadBuffer && shown != settings.Mode;
+  if (fallback && !this->FallbackReported)
+  {
+    const QString text =
+      tr("Quad-buffer stereo needs a stereo-capable 3D view (QVTKOpenGLStereoWidget on a display "
+         "with a stereo OpenGL visual): %1; showing %2 instead")
+        .arg(why.isEmpty() ? tr("this view has none") : why,
+          QString::fromLatin1(stereoModeName(shown)));
+    this->Reporter.warning(text.toStdString());
+    this->statusBar()->showMessage(text, 10000);
+  }
+  this->FallbackReported = fallback;
+  this->updateViewerReport();
+  this->requestRoomUpdate();
+  this->requestRender();
+}
+
+void MainWindow::updateViewerReport()
+{
+  if (!this->Display)
+  {
+    return;
+  }
+  const ViewerSettings& settings = this->Display->settings();
+  if (!this->Viewer->isEnabled())
+  {
+    this->Display->setReport(tr("Viewer-centred display is off: the main view shows the normal "
+                                "camera."));
+    return;
+  }
+  const StereoMode shown = this->Viewer->expectedMode(settings.Mode);
+  QString text = tr("Main view: screen '%1', %2")
+                   .arg(QString::fromStdString(settings.screen().Name),
+                     QString::fromLatin1(stereoModeName(shown)));
+  if (shown != settings.Mode)
+  {
+    text += tr(" (quad-buffer is not available in this view: fallback)");
+  }
+  if (!this->Viewer->eyesInFront() || !this->Viewer->pass()->GetLastRenderValid())
+  {
+    text += tr(". The head is on or behind this screen: nothing can be shown.");
+  }
+  this->Display->setReport(text);
+}
+
+void MainWindow::requestRoomUpdate()
+{
+  if (this->RoomUpdatePending || !this->Room)
+  {
+    return;
+  }
+  this->RoomUpdatePending = true;
+  QTimer::singleShot(0,
+    this,
+    [this]()
+    {
+      this->RoomUpdatePending = false;
+      double bounds[6];
+      this->Renderer->visibleBounds(bounds);
+      // Off, the room shows where the fit would put the scene.
+      const Transform navigation =
+        this->Viewer->isEnabled()
+          ? this->Viewer->navigation()
+          : ViewerCentredMode::fitToDisplay(bounds, this->Display->settings().Display);
+      this->RoomNavigation = navigation.rowMajor();
+      this->Room->update(this->Display->settings(), navigation, bounds);
+      this->Room->render();
+    });
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 
 class QAction;
 class QActionGroup;
@@ -29,22 +30,25 @@ namespace parallax
 {
 namespace gui
 {
+class DisplayPanel;
 class LogPanel;
 class PropertiesPanel;
-class QVTKRenderView;
 class RenderView;
+class RoomView;
 class SceneLoader;
 class SceneTreeModel;
 class SceneTreeView;
 class SelectionHighlight;
+class ViewerCentredMode;
 struct LoadOutcome;
 struct LoadRequest;
 
 /**
  * The Parallax desktop window: the 3D view in the centre, docks "Scene" (the scene tree),
- * "Properties" (the selected node) and "Log" (messages, VTK's included), and the File, Edit,
- * View and Help menus. It owns the SceneDocument (every edit goes through it, so everything
- * is undoable), the GeometryCache filled by the SceneLoader's worker thread, and the
+ * "Properties" (the selected node), "Log" (messages, VTK's included), "Display" (the
+ * viewer-centred set-up) and "Room" (a third-person view of screens, head and frusta), and
+ * the File, Edit, View and Help menus. It owns the SceneDocument (every edit goes through it, so
+ * everything is undoable), the GeometryCache filled by the SceneLoader's worker thread, and the
  * SceneRenderer that puts the scene into the view.
  *
  * The public functions are what the menus call; tests drive the window through them.
@@ -111,6 +115,18 @@ public:
   /** Render soon (coalesced); render() renders now. */
   void requestRender();
 
+  // --- Viewer-centred display ---
+  /** View > Viewer-centred display (the Display panel's switch): an undoable edit. */
+  void setViewerCentred(bool on);
+  bool isViewerCentred() const;
+  /**
+   * Put a QVTKOpenGLStereoWidget-based view (on) or the QVTKOpenGLNativeWidget one (off) in
+   * the centre; the scene, camera and viewer-centred state carry over. Choosing quad-buffer
+   * does this by itself when the display has a stereo visual. False if nothing changed.
+   */
+  bool setStereoView(bool on);
+  bool isStereoView() const { return this->StereoView; }
+
   // --- Parts, for tests ---
   SceneDocument& document() { return this->Document; }
   GeometryCache& cache() { return this->Cache; }
@@ -121,6 +137,9 @@ public:
   SceneTreeModel* sceneModel() const { return this->TreeModel; }
   PropertiesPanel* propertiesPanel() const { return this->Properties; }
   LogPanel* logPanel() const { return this->Log; }
+  DisplayPanel* displayPanel() const { return this->Display; }
+  RoomView& roomView() { return *this->Room; }
+  ViewerCentredMode& viewerCentred() { return *this->Viewer; }
   SelectionHighlight& highlight() { return *this->Highlight; }
   /** Errors shown to the user by this window (file + reason each), oldest first. */
   QStringList errors() const { return this->Errors; }
@@ -154,6 +173,12 @@ private:
   void onLoadFinished(const LoadOutcome& outcome);
   void onLoadsIdle();
   void onProgress(double fraction, const QString& label);
+  void onViewerSettingsChanged();
+  void onViewerCentredChanged(bool on);
+  void updateViewerReport();
+  void requestRoomUpdate();
+  void attachView();
+  void detachView();
 
   void enqueue(LoadRequest request);
   void addDataNodes(const QStringList& files);
@@ -183,18 +208,24 @@ private:
   SceneDocument Document;
   GeometryCache Cache;
   GuiReporter Reporter;
-  std::unique_ptr<QVTKRenderView> View;
+  std::unique_ptr<RenderView> View;
   std::unique_ptr<SceneRenderer> Renderer;
   std::unique_ptr<SelectionHighlight> Highlight;
   std::unique_ptr<ViewNavigation> Navigation;
+  std::unique_ptr<ViewerCentredMode> Viewer;
+  std::unique_ptr<RoomView> Room;
   SceneLoader* Loader = nullptr;
   SceneTreeModel* TreeModel = nullptr;
   SceneTreeView* Tree = nullptr;
   PropertiesPanel* Properties = nullptr;
   LogPanel* Log = nullptr;
+  DisplayPanel* Display = nullptr;
+  QWidget* ViewHost = nullptr;
   QDockWidget* SceneDock = nullptr;
   QDockWidget* PropertiesDock = nullptr;
   QDockWidget* LogDock = nullptr;
+  QDockWidget* DisplayDock = nullptr;
+  QDockWidget* RoomDock = nullptr;
   QLabel* NodeCount = nullptr;
   QProgressBar* Progress = nullptr;
   QToolButton* CancelButton = nullptr;
@@ -215,6 +246,7 @@ private:
   QAction* ResetViewAction = nullptr;
   QAction* TrackballAction = nullptr;
   QAction* FlyAction = nullptr;
+  QAction* ViewerCentredAction = nullptr;
 
   QStringList Errors;
   QString LastDirectory;
@@ -223,6 +255,12 @@ private:
   int ColorIndex = 0;
   bool RenderPending = false;
   bool UiUpdatePending = false;
+  bool RoomUpdatePending = false;
+  bool StereoView = false;
+  bool FallbackReported = false;
+  std::array<double, 16> RoomNavigation{};
+  std::optional<CameraSpec> AppliedCamera; // what the view last took from the scene
+  Background AppliedBackground;
   vtkCallbackCommand* FrameObserver = nullptr;
   unsigned long FrameTag = 0;
 };

@@ -134,7 +134,7 @@ bool ViewNavigation::eventFilter(QObject* watched, QEvent* event)
       auto* mouse = static_cast<QMouseEvent*>(event);
       this->Pressed = false;
       const QPoint at = mouse->pos();
-      if (mouse->button() == Qt::LeftButton &&
+      if (this->Picking && mouse->button() == Qt::LeftButton &&
           (at - this->PressPosition).manhattanLength() <= ClickSlop)
       {
         // Pick after VTK has seen the release (its style ends the interaction first).

@@ -56,6 +56,13 @@ public:
   static QString modeName(Mode mode);
   static Mode parseMode(const QString& text, Mode fallback = Mode::Trackball);
 
+  /**
+   * Clicks select (default). Off while the view renders viewer-centred: the picker would use
+   * the interactive camera, not the eyes.
+   */
+  void setPickingEnabled(bool on) { this->Picking = on; }
+  bool pickingEnabled() const { return this->Picking; }
+
   /** Pick at a widget position (Qt coordinates, origin top left); nullptr if nothing is there. */
   vtkProp* pickAt(const QPoint& widgetPosition);
 
@@ -77,6 +84,7 @@ private:
   unsigned long KeyTag = 0;
   QPoint PressPosition;
   bool Pressed = false;
+  bool Picking = true;
 };
 } // namespace gui
 } // namespace parallax

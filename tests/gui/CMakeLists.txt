@@ -12,6 +12,7 @@ add_executable(ParallaxGuiTests
   pxGuiTestMain.cxx
   pxGuiTestUtilities.cxx
   pxGuiTestUtilities.h
+  TestDisplayPanel.cxx
   TestGuiParts.cxx
   TestMainWindow.cxx)
 target_link_libraries(ParallaxGuiTests PRIVATE
@@ -42,7 +43,14 @@ set(gui_cases
   MainWindow.ShortcutsAndFocus
   MainWindow.StartupSceneAndData
   SceneLoader.CancelledRequest
-  CommandLine.Options)
+  CommandLine.Options
+  DisplayPanel.DrivesStereoPass
+  DisplayPanel.NavigationComposesWithFit
+  DisplayPanel.QuadBufferReportsFallback
+  DisplayPanel.InvalidFilesReported
+  DisplayPanel.PlaysHeadTrajectory
+  DisplayPanel.SceneRoundTrip
+  RoomView.ShowsEveryScreen)
 foreach(case IN LISTS gui_cases)
   add_test(NAME gui.${case} COMMAND ParallaxGuiTests --gtest_filter=${case})
   set_tests_properties(gui.${case} PROPERTIES
@@ -50,6 +58,10 @@ foreach(case IN LISTS gui_cases)
     TIMEOUT 120
     ENVIRONMENT "PARALLAX_GUI_NONINTERACTIVE=1")
 endforeach()
+
+# Frame times of the viewer-centred main view are a benchmark, not a test (never run by
+# ctest); run them by hand under an X server, see docs/benchmarks.md:
+#   build/bin/ParallaxGuiTests --gtest_filter=Timing.ViewerCentredFrameTimes
 
 # The real executable, end to end.
 # parallax_gui_run(name RC n ARGS a;b [PNG file] [STDOUT_REGEX r] [STDERR_REGEX r] [NO_DISPLAY])
@@ -88,6 +100,10 @@ parallax_gui_run(screenshot_scene_missing_object 2
   PNG "${gui_out}/exe-partial.png" STDERR_REGEX "Ghost.*gone\\.ply")
 parallax_gui_run(timing 0 ARGS --timing;--screenshot;${gui_out}/exe-timing.png
   STDOUT_REGEX "first-frame-ms: [0-9]+")
+set(workbench "${CMAKE_SOURCE_DIR}/data/demo/workbench.parallax.json")
+parallax_gui_run(screenshot_viewer_centred 0
+  ARGS --screenshot;${gui_out}/exe-workbench.png;--size;900x700;${workbench}
+  PNG "${gui_out}/exe-workbench.png")
 parallax_gui_run(help 0 ARGS --help STDOUT_REGEX "--screenshot PNG.*--size WxH")
 parallax_gui_run(version 0 ARGS --version STDOUT_REGEX "^parallax-gui [0-9]+\\.[0-9]+")
 parallax_gui_run(bad_size 2 ARGS --size;big STDERR_REGEX "invalid --size")

@@ -126,3 +126,6 @@ parallax_cli_test(render_software 0
 parallax_cli_test(error_shading_needs_software 2
   ARGS render;${demo};--shading;flat;-o;${out}/x.png
   CHECKS "-DSTDERR_REGEX=options of the software renderer" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(compare_shadings 0
+  ARGS compare;${demo};-s;96x54;-o;${out}/compare.png
+  CHECKS "-DEXPECT_FILE=${out}/compare.png" "-DSTDOUT_REGEX=gouraud.*phong +[0-9.]+ +0 +0 +0")

@@ -28,6 +28,7 @@
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -457,6 +458,86 @@ int renderSoftware(const Scene& scene,
   return 0;
 }
 
+/** Heat colour for a difference 0..255: black, red, yellow, white. */
+void heat(int d, unsigned char* rgb)
+{
+  const double t = std::min(1.0, d / 96.0); // 96/255 and more is white
+  rgb[0] = static_cast<unsigned char>(255 * std::min(1.0, 3 * t));
+  rgb[1] = static_cast<unsigned char>(255 * std::clamp(3 * t - 1, 0.0, 1.0));
+  rgb[2] = static_cast<unsigned char>(255 * std::clamp(3 * t - 2, 0.0, 1.0));
+}
+
+int compareShadings(const Scene& scene,
+  int w,
+  int h,
+  int threads,
+  const std::string& output,
+  std::ostream& out)
+{
+  SoftwareRenderer renderer;
+  std::vector<std::string> errors;
+  const auto meshes = renderer.meshes(scene, &errors);
+  if (!errors.empty())
+  {
+    throw Error("", errors.front());
+  }
+  const SoftwareCamera camera = renderer.camera(scene, w, h);
+  const ShadingModel models[4] = {
+    ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::Hybrid
+  };
+  std::vector<vtkSmartPointer<vtkImageData>> images;
+  std::vector<double> ms;
+  for (ShadingModel m : models)
+  {
+    SoftwareOptions options;
+    options.Shading = m;
+    options.Threads = threads;
+    const SoftwareFrame frame = SoftwareRenderer::render(meshes, camera, options);
+    images.push_back(frame.Image);
+    ms.push_back(frame.Stats.RasterSeconds * 1000);
+  }
+  // 4 x 2 grid: the shadings on top, below each its difference to Phong as a heat map.
+  auto grid = vtkSmartPointer<vtkImageData>::New();
+  grid->SetDimensions(4 * w, 2 * h, 1);
+  grid->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* dst = static_cast<unsigned char*>(grid->GetScalarPointer());
+  const auto* phong = static_cast<unsigned char*>(images[2]->GetScalarPointer());
+  out << "panel      raster-ms  max-diff  mean-diff  pixels>16 (against phong)\n";
+  for (int k = 0; k < 4; ++k)
+  {
+    const auto* src = static_cast<unsigned char*>(images[k]->GetScalarPointer());
+    long long sum = 0, over = 0;
+    int maxDiff = 0;
+    for (int y = 0; y < h; ++y)
+    {
+      for (int x = 0; x < w; ++x)
+      {
+        const std::size_t i = (static_cast<std::size_t>(y) * w + x) * 3;
+        // Image rows run bottom-up: row y of the panel goes to grid row h + y (top half).
+        unsigned char* top = dst + ((static_cast<std::size_t>(h + y) * 4 * w) + k * w + x) * 3;
+        unsigned char* bottom = dst + ((static_cast<std::size_t>(y) * 4 * w) + k * w + x) * 3;
+        int d = 0;
+        for (int c = 0; c < 3; ++c)
+        {
+          top[c] = src[i + c];
+          d = std::max(d, std::abs(int(src[i + c]) - int(phong[i + c])));
+        }
+        heat(d, bottom);
+        sum += d;
+        over += d > 16;
+        maxDiff = std::max(maxDiff, d);
+      }
+    }
+    out << std::left << std::setw(10) << shadingModelName(models[k]) << std::right << std::setw(10)
+        << std::setprecision(3) << ms[k] << std::setw(10) << maxDiff << std::setw(11)
+        << std::setprecision(3) << double(sum) / (double(w) * h) << std::setw(11) << over << "\n";
+  }
+  out << "layout: top flat, gouraud, phong, hybrid; below each its |difference| to phong "
+         "(black 0, red, yellow, white >= 96/255)\n";
+  HeadlessRenderer::writePng(grid, output);
+  return 0;
+}
+
 int launchGui(const std::vector<std::string>& files, std::ostream& err)
 {
   const std::string gui = executableDir() + "/" + PARALLAX_GUI_EXECUTABLE;
@@ -588,6 +669,17 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
   projection->add_option("--far", projFar, "Far distance in metres (default: the display's)");
   projection->add_flag("--json", projJson, "Print JSON");
 
+  std::string compareInput, compareOutput, compareSize = "480x270";
+  int compareThreads = 0;
+  CLI::App* compare = app.add_subcommand("compare",
+    "Flat, Gouraud, Phong and hybrid shading side by side, with difference heat maps against "
+    "Phong (software renderer)");
+  compare->add_option("input", compareInput, "Scene or data file")->required();
+  compare->add_option("-o,--output", compareOutput, "PNG file to write")->required();
+  compare->add_option("-s,--size", compareSize, "Size of one panel WxH")->capture_default_str();
+  compare->add_option("--threads", compareThreads, "Threads (0 = all cores)")
+    ->check(CLI::Range(0, 256));
+
   std::string percDisplay, percTrue, percAssumed, percScreen, percCsv, percPlot;
   double percBehind = 1.0, percFront = -1.0;
   int percSamples = 41;
@@ -648,6 +740,17 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
     {
       return printProjection(
         projDisplay, projHead, projEye, projIpd, projNear, projFar, projJson, out, reporter);
+    }
+    if (app.got_subcommand(compare))
+    {
+      int w = 0, h = 0;
+      if (!parseSize(compareSize, w, h))
+      {
+        err << "parallax: error: --size: expected WxH such as 480x270, got '" << compareSize
+            << "'\n";
+        return ExitUsage;
+      }
+      return compareShadings(loadInput(compareInput), w, h, compareThreads, compareOutput, out);
     }
     if (app.got_subcommand(perception))
     {

@@ -214,30 +214,8 @@ void ViewerCentredMode::updateWindowStereo()
 Transform ViewerCentredMode::fitToDisplay(const double bounds[6],
   const DisplayConfiguration& display)
 {
-  // The rule of HeadlessRenderer's fitToDisplay (modules/Offscreen/pxHeadlessRenderer.cxx).
-  if (!validBounds(bounds) || display.Screens.empty())
-  {
-    return Transform();
-  }
-  Vec3 centre{ 0, 0, 0 };
-  double side = 1e300;
-  for (const Screen& s : display.Screens)
-  {
-    const Vec3 c = s.centre();
-    for (int k = 0; k < 3; ++k)
-    {
-      centre[k] += c[k] / static_cast<double>(display.Screens.size());
-    }
-    side = std::min(side, std::min(s.width(), s.height()));
-  }
-  const double dx = bounds[1] - bounds[0], dy = bounds[3] - bounds[2], dz = bounds[5] - bounds[4];
-  const double radius = 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
-  const double scale = radius > 0 ? 0.4 * side / radius : 1.0;
-  const Vec3 mid{
-    (bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2
-  };
-  return Transform::translation(centre) * Transform::scale({ scale, scale, scale }) *
-         Transform::translation({ -mid[0], -mid[1], -mid[2] });
+  // The library's rule, shared with the headless renderer.
+  return validBounds(bounds) ? display.fitToDisplay(bounds) : Transform();
 }
 
 Transform ViewerCentredMode::lookAt(const Vec3& position, const Vec3& focal, const Vec3& up)

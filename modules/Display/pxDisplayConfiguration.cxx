@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -250,5 +251,35 @@ DisplayConfiguration DisplayConfiguration::find(const std::string& nameOrPath)
       "no such display configuration (bundled: monitor, workbench, cave4, cave5; or give a "
       "path to a .json file)");
   }
+}
+} // namespace parallax
+
+namespace parallax
+{
+Transform DisplayConfiguration::fitToDisplay(const double bounds[6]) const
+{
+  if (!(bounds[0] <= bounds[1]) || this->Screens.empty())
+  {
+    return Transform();
+  }
+  Vec3 centre{ 0, 0, 0 };
+  double side = 1e300;
+  for (const Screen& s : this->Screens)
+  {
+    const Vec3 c = s.centre();
+    for (int k = 0; k < 3; ++k)
+    {
+      centre[k] += c[k] / static_cast<double>(this->Screens.size());
+    }
+    side = std::min(side, std::min(s.width(), s.height()));
+  }
+  const double dx = bounds[1] - bounds[0], dy = bounds[3] - bounds[2], dz = bounds[5] - bounds[4];
+  const double radius = 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
+  const double scale = radius > 0 ? 0.4 * side / radius : 1.0;
+  const Vec3 mid{
+    (bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2
+  };
+  return Transform::translation(centre) * Transform::scale({ scale, scale, scale }) *
+         Transform::translation({ -mid[0], -mid[1], -mid[2] });
 }
 } // namespace parallax

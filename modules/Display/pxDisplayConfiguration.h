@@ -33,6 +33,14 @@ struct PARALLAXDISPLAY_EXPORT DisplayConfiguration
   static DisplayConfiguration parse(const std::string& text, const std::string& source);
   /** A bundled configuration by name ("monitor", "workbench", "cave4", "cave5") or a path. */
   static DisplayConfiguration find(const std::string& nameOrPath);
+
+  /**
+   * The default world-to-room transform (navigation) that shows a scene with these bounds
+   * (VTK order) in the middle of the display: its bounding sphere centred on the centroid of
+   * the screens' centres, with a radius of 0.4 times the smallest screen side. Identity for
+   * empty bounds.
+   */
+  Transform fitToDisplay(const double bounds[6]) const;
 };
 } // namespace parallax
 

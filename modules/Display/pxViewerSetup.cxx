@@ -5,8 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 
 namespace parallax
 {
@@ -30,9 +32,11 @@ ViewerSetup ViewerSetup::fromSceneSections(const std::string& displayJson,
   }
   for (auto it = d.begin(); it != d.end(); ++it)
   {
-    if (it.key() != "configuration" && it.key() != "stereo")
+    static const char* known[] = { "configuration", "stereo", "screen", "ipd", "near", "far" };
+    if (std::find(std::begin(known), std::end(known), it.key()) == std::end(known))
     {
-      fail("/display/" + it.key(), "unknown key (expected configuration, stereo)");
+      fail("/display/" + it.key(),
+        "unknown key (expected configuration, stereo, screen, ipd, near, far)");
     }
   }
   const json& c = d["configuration"];
@@ -53,6 +57,44 @@ ViewerSetup ViewerSetup::fromSceneSections(const std::string& displayJson,
   else
   {
     fail("/display/configuration", "must be a bundled name, a path or a configuration object");
+  }
+  auto number = [&](const char* key, double lo, double hi, double& target)
+  {
+    if (!d.contains(key))
+    {
+      return;
+    }
+    if (!d[key].is_number() || !std::isfinite(d[key].get<double>()) || d[key].get<double>() < lo ||
+        d[key].get<double>() > hi)
+    {
+      fail(std::string("/display/") + key,
+        "must be a number between " + std::to_string(lo) + " and " + std::to_string(hi));
+    }
+    target = d[key].get<double>();
+  };
+  number("ipd", 0.0, 0.2, setup.Display.Ipd);
+  number("near", 1e-6, 1e6, setup.Display.Near);
+  number("far", 1e-6, 1e9, setup.Display.Far);
+  if (!(setup.Display.Far > setup.Display.Near))
+  {
+    fail("/display/far", "must be greater than near");
+  }
+  if (d.contains("screen"))
+  {
+    if (!d["screen"].is_string())
+    {
+      fail("/display/screen", "must be a screen name");
+    }
+    setup.ScreenName = d["screen"].get<std::string>();
+    bool found = false;
+    for (const Screen& s : setup.Display.Screens)
+    {
+      found = found || s.Name == setup.ScreenName;
+    }
+    if (!found)
+    {
+      fail("/display/screen", "no screen '" + setup.ScreenName + "' in " + setup.Display.Name);
+    }
   }
   if (d.contains("stereo"))
   {

@@ -13,7 +13,8 @@ namespace parallax
 {
 /**
  * The viewer-centred set-up a scene file stores: its "display" section
- * {"configuration": NAME-or-PATH-or-inline-object, "stereo": MODE} and its "head_pose"
+ * {"configuration": NAME-or-PATH-or-inline-object, "stereo": MODE, "screen": NAME,
+ * "ipd": m, "near": m, "far": m} (all but configuration optional) and its "head_pose"
  * section {"position": [x, y, z], "yaw": deg, "pitch": deg, "roll": deg}.
  */
 struct PARALLAXDISPLAY_EXPORT ViewerSetup
@@ -22,6 +23,7 @@ struct PARALLAXDISPLAY_EXPORT ViewerSetup
   HeadPose Head;
   bool HasHead = false;
   std::string Stereo; // "" = the configuration's own default
+  std::string ScreenName; // the screen the desktop view shows ("" = the first)
 
   /**
    * From the sections' JSON texts (either may be empty); relative configuration paths resolve

@@ -144,40 +144,6 @@ vtkSmartPointer<vtkImageData> HeadlessRenderer::render(const Scene& scene,
   return image;
 }
 
-namespace
-{
-/** World-to-room transform that fits the scene into the middle of the display. */
-vtkSmartPointer<vtkMatrix4x4> fitToDisplay(const double bounds[6], const DisplayConfiguration& d)
-{
-  auto m = vtkSmartPointer<vtkMatrix4x4>::New();
-  if (!(bounds[0] <= bounds[1]))
-  {
-    return m;
-  }
-  Vec3 centre{ 0, 0, 0 };
-  double side = 1e300;
-  for (const Screen& s : d.Screens)
-  {
-    const Vec3 c = s.centre();
-    for (int k = 0; k < 3; ++k)
-    {
-      centre[k] += c[k] / static_cast<double>(d.Screens.size());
-    }
-    side = std::min(side, std::min(s.width(), s.height()));
-  }
-  const double dx = bounds[1] - bounds[0], dy = bounds[3] - bounds[2], dz = bounds[5] - bounds[4];
-  const double radius = 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
-  const double scale = radius > 0 ? 0.4 * side / radius : 1.0;
-  const Vec3 mid{
-    (bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2
-  };
-  const Transform t = Transform::translation(centre) * Transform::scale({ scale, scale, scale }) *
-                      Transform::translation({ -mid[0], -mid[1], -mid[2] });
-  t.toVtk(m);
-  return m;
-}
-} // namespace
-
 std::vector<ScreenImage> HeadlessRenderer::renderViewerCentred(const Scene& scene,
   const ViewerOptions& options)
 {
@@ -209,7 +175,7 @@ std::vector<ScreenImage> HeadlessRenderer::renderViewerCentred(const Scene& scen
       {
         double bounds[6];
         sceneRenderer.visibleBounds(bounds);
-        navigation = fitToDisplay(bounds, options.Display);
+        options.Display.fitToDisplay(bounds).toVtk(navigation);
       }
     }
     vtkNew<vtkPxStereoPass> pass;

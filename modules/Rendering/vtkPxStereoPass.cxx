@@ -342,12 +342,24 @@ void vtkPxStereoPass::Render(const vtkRenderState* s)
   r->GetViewport(viewport);
   auto renderEye = [&](Eye eye, double x0, double y0, double x1, double y1)
   {
+    const double w = viewport[2] - viewport[0], h = viewport[3] - viewport[1];
     if (!p.applyEye(camera, eye))
     {
+      // The eye is on or behind this screen: show black, never a stale frame.
       p.Valid = false;
+      r->SetViewport(
+        viewport[0] + x0 * w, viewport[1] + y0 * h, viewport[0] + x1 * w, viewport[1] + y1 * h);
+      int pw, ph, px, py;
+      r->GetTiledSizeAndOrigin(&pw, &ph, &px, &py);
+      r->SetViewport(viewport);
+      vtkOpenGLState::ScopedglEnableDisable scissorSaver(ostate, GL_SCISSOR_TEST);
+      ostate->vtkglEnable(GL_SCISSOR_TEST);
+      ostate->vtkglViewport(px, py, pw, ph);
+      ostate->vtkglScissor(px, py, pw, ph);
+      ostate->vtkglClearColor(0.0, 0.0, 0.0, 1.0);
+      ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
       return;
     }
-    const double w = viewport[2] - viewport[0], h = viewport[3] - viewport[1];
     r->SetViewport(
       viewport[0] + x0 * w, viewport[1] + y0 * h, viewport[0] + x1 * w, viewport[1] + y1 * h);
     this->DelegatePass->Render(s);
@@ -394,7 +406,7 @@ void vtkPxStereoPass::Render(const vtkRenderState* s)
         if (!p.renderIntoTexture(
               i, window, w, h, camera, i == 0 ? Eye::Left : Eye::Right, s, this->DelegatePass))
         {
-          p.Valid = false;
+          renderEye(i == 0 ? Eye::Left : Eye::Right, 0, 0, 1, 1); // clears to black
           return;
         }
         this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxDisplayConfiguration.h"
 #include "pxError.h"
+#include "pxViewerSetup.h"
 
 #include <gtest/gtest.h>
 
@@ -88,4 +89,50 @@ TEST(DisplayConfiguration, ErrorsNameTheKeyPath)
         R"({"name": "s", "lower_left": [NaN,0,0], "lower_right": [1,0,0], "upper_left": [0,1,0]})"))
       .find("not valid JSON"),
     std::string::npos);
+}
+
+TEST(ViewerSetup, SceneSectionsWithOverridesAndErrors)
+{
+  const auto setup = ViewerSetup::fromSceneSections(
+    R"({"configuration": "cave4", "stereo": "anaglyph", "screen": "left", "ipd": 0.07, "near": 0.1})",
+    R"({"position": [0, 1.7, 0.2], "yaw": 15})",
+    "s.parallax.json",
+    "/tmp");
+  EXPECT_EQ(setup.Display.Screens.size(), 4u);
+  EXPECT_EQ(setup.ScreenName, "left");
+  EXPECT_DOUBLE_EQ(setup.Display.Ipd, 0.07);
+  EXPECT_DOUBLE_EQ(setup.Display.Near, 0.1);
+  EXPECT_TRUE(setup.HasHead);
+  EXPECT_DOUBLE_EQ(setup.Head.Yaw, 15);
+  auto error = [](const std::string& display)
+  {
+    try
+    {
+      ViewerSetup::fromSceneSections(display, "", "s.parallax.json", "/tmp");
+    }
+    catch (const Error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error(R"({"configuration": "cave4", "screen": "ceiling"})").find("no screen 'ceiling'"),
+    std::string::npos);
+  EXPECT_NE(
+    error(R"({"configuration": "cave4", "ipd": 3})").find("/display/ipd"), std::string::npos);
+  EXPECT_NE(
+    error(R"({"configuration": "cave4", "colour": 3})").find("unknown key"), std::string::npos);
+}
+
+TEST(DisplayConfiguration, FitToDisplayCentresTheScene)
+{
+  const auto d = DisplayConfiguration::load(std::string(PARALLAX_DISPLAYS_DIR) + "/monitor.json");
+  const double bounds[6] = { 10, 14, 0, 2, -1, 1 }; // centre (12, 1, 0), radius sqrt(24)/2
+  const Transform t = d.fitToDisplay(bounds);
+  const Vec3 c = t.applyPoint({ 12, 1, 0 });
+  EXPECT_NEAR(c[0], 0.0, 1e-12);
+  EXPECT_NEAR(c[1], 0.0, 1e-12);
+  const Vec3 corner = t.applyPoint({ 14, 2, 1 });
+  const double r = std::sqrt(corner[0] * corner[0] + corner[1] * corner[1] + corner[2] * corner[2]);
+  EXPECT_NEAR(r, 0.4 * 0.30, 1e-12) << "radius 0.4 x the smallest screen side";
 }

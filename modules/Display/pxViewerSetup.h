@@ -22,7 +22,7 @@ struct PARALLAXDISPLAY_EXPORT ViewerSetup
   DisplayConfiguration Display;
   HeadPose Head;
   bool HasHead = false;
-  std::string Stereo; // "" = the configuration's own default
+  std::string Stereo;     // "" = the configuration's own default
   std::string ScreenName; // the screen the desktop view shows ("" = the first)
 
   /**

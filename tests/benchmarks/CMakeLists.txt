@@ -22,4 +22,6 @@ target_compile_definitions(px-bench-library PRIVATE
   PARALLAX_SHARED_DATA_DIR="${PARALLAX_SHARED_DATA_DIR}"
   PARALLAX_DEMO_SCENE="${CMAKE_SOURCE_DIR}/data/demo/demo.parallax.json")
 parallax_use_offscreen(px-bench-library)
+
+# px-bench-stereo: vtkPxStereoPass frame times (its own folder).
 add_subdirectory(stereo)

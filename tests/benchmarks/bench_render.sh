@@ -19,6 +19,7 @@
 #   PX_BENCH_MAX_WAIT=30    give up waiting after this many minutes (and say so)
 #   PX_BENCH_PYTHON=/usr/bin/python3   interpreter of the Python peer (or /usr/bin/vtkpython-9.0)
 #   PX_BENCH_SIZE=1280x720  image size
+#   PX_BENCH_BLADE=FILE     the large-mesh case (default ../shared/data/.../turbineblade.ply)
 #   PX_BENCH_BREAKDOWN=1    also run each program with --timing and report its in-process
 #                           frame and total times (0 to skip)
 set -euo pipefail
@@ -39,7 +40,7 @@ parallax="$build/bin/parallax"
 plain="$build/bin/px-bench-plain-vtk"
 peer_py="$here/px_bench_peer.py"
 demo="$root/data/demo/demo.parallax.json"
-blade="$root/../shared/data/datasets/meshes/turbineblade.ply"
+blade="${PX_BENCH_BLADE:-$root/../shared/data/datasets/meshes/turbineblade.ply}"
 
 die() { echo "bench_render.sh: $*" >&2; exit 1; }
 [[ "$runs" =~ ^[0-9]+$ && "$runs" -ge 7 ]] || die "RUNS must be a number >= 7 (got '$runs')"

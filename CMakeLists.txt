@@ -25,12 +25,15 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs) # must come before vtk_module_build
 include(ParallaxCompilerSettings)
 
-# Executables and libraries land in build/bin and build/lib (README and scripts rely on it).
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
-set(CMAKE_BUILD_RPATH "${CMAKE_BINARY_DIR}/lib")
+# Executables land in build/bin (README and scripts rely on it), libraries in
+# build/<libdir>: the build tree has the installed layout, so both use the same relative
+# RUNPATH. (CMake 3.25's own build RPATH ends in an empty entry, which makes the loader search
+# the current directory: a planted library there would be loaded.)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonColor CommonComputationalGeometry CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms

@@ -623,34 +623,15 @@ void MainWindow::openStartupFiles(const QStringList& files)
     }
     return;
   }
-  QStringList scenes;
-  QStringList dataFiles;
-  for (const QString& f : files)
-  {
-    (SceneFile::isSceneFile(f.toStdString()) ? scenes : dataFiles) << f;
-  }
-  if (!scenes.isEmpty())
-  {
-    LoadRequest request;
-    request.What = LoadRequest::Kind::OpenScene;
-    request.Paths << scenes.first();
-    request.ConfirmedUndoCount = this->Document.undoCount();
-    this->enqueue(request);
-    for (int i = 1; i < scenes.size(); ++i)
-    {
-      this->Reporter.warning("only one scene can be open; ignoring " + scenes[i].toStdString());
-    }
-  }
-  if (!dataFiles.isEmpty())
-  {
-    LoadRequest request;
-    request.What = scenes.isEmpty() ? LoadRequest::Kind::NewFromData : LoadRequest::Kind::AddData;
-    request.Paths = dataFiles;
-    this->enqueue(request);
-  }
+  this->enqueueFiles(files, true);
 }
 
 void MainWindow::openFiles(const QStringList& files)
+{
+  this->enqueueFiles(files, false);
+}
+
+void MainWindow::enqueueFiles(const QStringList& files, bool atStartup)
 {
   QStringList scenes;
   QStringList dataFiles;
@@ -660,7 +641,8 @@ void MainWindow::openFiles(const QStringList& files)
   }
   if (!scenes.isEmpty())
   {
-    if (!this->maybeSave())
+    // At start-up there is nothing to save yet.
+    if (!atStartup && !this->maybeSave())
     {
       return;
     }
@@ -677,7 +659,9 @@ void MainWindow::openFiles(const QStringList& files)
   if (!dataFiles.isEmpty())
   {
     LoadRequest request;
-    request.What = LoadRequest::Kind::AddData;
+    // At start-up, data files without a scene make a new scene; later they are added.
+    request.What =
+      (atStartup && scenes.isEmpty()) ? LoadRequest::Kind::NewFromData : LoadRequest::Kind::AddData;
     request.Paths = dataFiles;
     this->enqueue(request);
   }

@@ -79,6 +79,8 @@ public:
    * about unsaved changes); data files are added to the current scene as new nodes.
    */
   void openFiles(const QStringList& files);
+  /** Queue scene and data files; shared by start-up, File > Open and drag and drop. */
+  void enqueueFiles(const QStringList& files, bool atStartup);
   /** File > New (asks about unsaved changes); false if the user cancelled. */
   bool newScene();
   /** File > Save: to the document's file, or Save As if it has none. */

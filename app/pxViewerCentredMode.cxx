@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxViewerCentredMode.h"
 
+#include "pxVectorMath.h"
+
 #include "pxRenderView.h"
 #include "vtkPxStereoPass.h"
 
@@ -21,27 +23,6 @@ namespace gui
 {
 namespace
 {
-Vec3 sub(const Vec3& a, const Vec3& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-double dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-Vec3 cross(const Vec3& a, const Vec3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-double norm(const Vec3& a)
-{
-  return std::sqrt(dot(a, a));
-}
-Vec3 normalized(const Vec3& a)
-{
-  const double n = norm(a);
-  return n > 0 ? Vec3{ a[0] / n, a[1] / n, a[2] / n } : a;
-}
 bool validBounds(const double b[6])
 {
   return b[0] <= b[1] && b[2] <= b[3] && b[4] <= b[5];

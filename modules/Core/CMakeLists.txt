@@ -15,7 +15,8 @@ vtk_module_add_module(Parallax::Core
     pxReporter.h
     pxResources.h
     pxTransform.h
-    pxUnits.h)
+    pxUnits.h
+    pxVectorMath.h)
 
 vtk_module_definitions(Parallax::Core PRIVATE
   PARALLAX_VERSION="${PROJECT_VERSION}"

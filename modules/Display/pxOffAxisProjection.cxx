@@ -2,6 +2,7 @@
 #include "pxOffAxisProjection.h"
 
 #include "pxError.h"
+#include "pxVectorMath.h"
 
 #include <cmath>
 #include <sstream>
@@ -10,32 +11,6 @@ namespace parallax
 {
 namespace
 {
-Vec3 sub(const Vec3& a, const Vec3& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-Vec3 add(const Vec3& a, const Vec3& b)
-{
-  return { a[0] + b[0], a[1] + b[1], a[2] + b[2] };
-}
-double dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-Vec3 cross(const Vec3& a, const Vec3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-double norm(const Vec3& a)
-{
-  return std::sqrt(dot(a, a));
-}
-Vec3 unit(const Vec3& a)
-{
-  const double n = norm(a);
-  return { a[0] / n, a[1] / n, a[2] / n };
-}
-
 /** Row-major 4x4 product for the seed's row-vector matrices: (A . B). */
 std::array<double, 16> mul(const std::array<double, 16>& a, const std::array<double, 16>& b)
 {
@@ -97,17 +72,17 @@ double Screen::height() const
 
 Vec3 Screen::right() const
 {
-  return unit(sub(this->LowerRight, this->LowerLeft));
+  return normalized(sub(this->LowerRight, this->LowerLeft));
 }
 
 Vec3 Screen::up() const
 {
-  return unit(sub(this->UpperLeft, this->LowerLeft));
+  return normalized(sub(this->UpperLeft, this->LowerLeft));
 }
 
 Vec3 Screen::normal() const
 {
-  return unit(cross(this->right(), this->up()));
+  return normalized(cross(this->right(), this->up()));
 }
 
 Transform Screen::frameAt(const Vec3& origin) const

@@ -1,25 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxPerception.h"
 
+#include "pxVectorMath.h"
+
 #include <cmath>
 
 namespace parallax
 {
 namespace
 {
-Vec3 sub(const Vec3& a, const Vec3& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-Vec3 addScaled(const Vec3& a, const Vec3& d, double s)
-{
-  return { a[0] + s * d[0], a[1] + s * d[1], a[2] + s * d[2] };
-}
-double dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
 /** Where the ray from eye through p meets the screen plane; false if parallel. */
 bool onScreen(const Screen& s, const Vec3& eye, const Vec3& p, Vec3& hit)
 {

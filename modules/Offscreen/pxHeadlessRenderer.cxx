@@ -48,6 +48,22 @@ struct HeadlessRenderer::Impl
     }
     return this->Window->window();
   }
+
+  /** Make renderer the window's only renderer and fill it with the scene's actors. */
+  void stage(vtkGenericOpenGLRenderWindow* window,
+    vtkRenderer* renderer,
+    SceneRenderer& sceneRenderer,
+    const Scene& scene,
+    bool strict)
+  {
+    window->GetRenderers()->RemoveAllItems();
+    window->AddRenderer(renderer);
+    sceneRenderer.build(scene);
+    if (strict && !sceneRenderer.errors().empty())
+    {
+      throw Error("", sceneRenderer.errors().front());
+    }
+  }
 };
 
 namespace
@@ -80,26 +96,10 @@ HeadlessRenderer::~HeadlessRenderer()
 vtkSmartPointer<vtkImageData> HeadlessRenderer::render(const Scene& scene,
   const RenderOptions& options)
 {
-  if (this->P->Window &&
-      (this->P->Window->width() != options.Width || this->P->Window->height() != options.Height))
-  {
-    this->P->Window.reset();
-  }
-  if (!this->P->Window)
-  {
-    this->P->Window = std::make_unique<OffscreenWindow>(options.Width, options.Height);
-  }
-  vtkGenericOpenGLRenderWindow* window = this->P->Window->window();
-  window->GetRenderers()->RemoveAllItems();
-
+  vtkGenericOpenGLRenderWindow* window = this->P->window(options.Width, options.Height);
   vtkNew<vtkRenderer> renderer;
-  window->AddRenderer(renderer);
   SceneRenderer sceneRenderer(renderer, this->P->Cache, this->P->Target);
-  sceneRenderer.build(scene);
-  if (options.Strict && !sceneRenderer.errors().empty())
-  {
-    throw Error("", sceneRenderer.errors().front());
-  }
+  this->P->stage(window, renderer, sceneRenderer, scene, options.Strict);
   // The same lights as the GUI's view: VTK's default headlight.
   if (options.Preset)
   {
@@ -158,15 +158,9 @@ std::vector<ScreenImage> HeadlessRenderer::renderViewerCentred(const Scene& scen
     int w = 0, h = 0;
     stereoImageSize(options.Mode, eyeW, eyeH, w, h);
     vtkGenericOpenGLRenderWindow* window = this->P->window(w, h);
-    window->GetRenderers()->RemoveAllItems();
     vtkNew<vtkRenderer> renderer;
-    window->AddRenderer(renderer);
     SceneRenderer sceneRenderer(renderer, this->P->Cache, this->P->Target);
-    sceneRenderer.build(scene);
-    if (options.Strict && !sceneRenderer.errors().empty())
-    {
-      throw Error("", sceneRenderer.errors().front());
-    }
+    this->P->stage(window, renderer, sceneRenderer, scene, options.Strict);
     sceneRenderer.applySettings(scene);
     if (!navigation)
     {

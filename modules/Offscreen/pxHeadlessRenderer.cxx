@@ -7,12 +7,15 @@
 #include "pxOffscreenWindow.h"
 #include "vtkPxStereoPass.h"
 
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 #include <vtkWindowToImageFilter.h>
@@ -100,6 +103,19 @@ vtkSmartPointer<vtkImageData> HeadlessRenderer::render(const Scene& scene,
   vtkNew<vtkRenderer> renderer;
   SceneRenderer sceneRenderer(renderer, this->P->Cache, this->P->Target);
   this->P->stage(window, renderer, sceneRenderer, scene, options.Strict);
+  if (options.FlatShading || options.BackfaceCulling)
+  {
+    vtkActorCollection* actors = renderer->GetActors();
+    actors->InitTraversal();
+    while (vtkActor* actor = actors->GetNextActor())
+    {
+      if (options.FlatShading)
+      {
+        actor->GetProperty()->SetInterpolationToFlat();
+      }
+      actor->GetProperty()->SetBackfaceCulling(options.BackfaceCulling);
+    }
+  }
   // The same lights as the GUI's view: VTK's default headlight.
   if (options.Preset)
   {

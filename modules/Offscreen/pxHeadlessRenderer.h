@@ -34,6 +34,10 @@ struct RenderOptions
   double Zoom = 1.0;
   /** Fail when an object of the scene cannot be loaded (else render the rest and warn). */
   bool Strict = true;
+  /** Flat shading (one normal per polygon, VTK_FLAT) instead of per-pixel Phong. */
+  bool FlatShading = false;
+  /** Backface culling (the lecture's II.3) for every object. */
+  bool BackfaceCulling = false;
 };
 
 /** Viewer-centred rendering for the screens of a display configuration. */

@@ -123,9 +123,15 @@ parallax_cli_test(render_scene_display_none 0
 parallax_cli_test(render_software 0
   ARGS render;${demo};--renderer;software;--shading;gouraud;--culling;off;--depth-bits;16;--threads;2;-s;160x90;-o;${out}/software.png
   CHECKS "-DEXPECT_FILE=${out}/software.png")
-parallax_cli_test(error_shading_needs_software 2
-  ARGS render;${demo};--shading;flat;-o;${out}/x.png
-  CHECKS "-DSTDERR_REGEX=options of the software renderer" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(error_gouraud_needs_software 2
+  ARGS render;${demo};--shading;gouraud;-o;${out}/x.png
+  CHECKS "-DSTDERR_REGEX=not implemented on the OpenGL path" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(error_depth_bits_needs_software 2
+  ARGS render;${demo};--depth-bits;16;-o;${out}/x.png
+  CHECKS "-DSTDERR_REGEX=options of the software" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(render_opengl_flat_culled 0
+  ARGS render;${demo};--shading;flat;--culling;on;-s;160x90;-o;${out}/flat.png
+  CHECKS "-DEXPECT_FILE=${out}/flat.png")
 parallax_cli_test(compare_shadings 0
   ARGS compare;${demo};-s;96x54;-o;${out}/compare.png
   CHECKS "-DEXPECT_FILE=${out}/compare.png" "-DSTDOUT_REGEX=gouraud.*phong +[0-9.]+ +0 +0 +0")

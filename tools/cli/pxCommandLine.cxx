@@ -987,14 +987,21 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
       }
 
       const bool software = renderBackend == "software";
-      if (!software && (render->count("--shading") || render->count("--culling") ||
-                         render->count("--depth-bits") || render->count("--threads")))
+      if (!software && (render->count("--depth-bits") || render->count("--threads")))
       {
-        err << "parallax: error: --shading, --culling, --depth-bits and --threads are options "
-               "of the software renderer (add --renderer software); the OpenGL path's shading "
-               "modes are not implemented yet\n";
+        err << "parallax: error: --depth-bits and --threads are options of the software "
+               "renderer (add --renderer software)\n";
         return ExitUsage;
       }
+      if (!software && (shading == "gouraud" || shading == "hybrid"))
+      {
+        err << "parallax: error: --shading " << shading
+            << ": true Gouraud and hybrid shading are not implemented on the OpenGL path yet "
+               "(VTK 9.1's Gouraud lights per pixel); use --renderer software\n";
+        return ExitUsage;
+      }
+      options.FlatShading = shading == "flat";
+      options.BackfaceCulling = culling == "on" && render->count("--culling") > 0;
       const auto start = std::chrono::steady_clock::now();
       const Scene scene = preloaded ? *preloaded : loadInput(renderInput);
       if (software)

@@ -114,21 +114,6 @@ bool sameCamera(const CameraSpec& a, const CameraSpec& b)
          close(a.ViewUp, b.ViewUp) && std::abs(a.ViewAngle - b.ViewAngle) < 1e-9;
 }
 
-QStringList localFiles(const QMimeData* data)
-{
-  QStringList files;
-  if (data && data->hasUrls())
-  {
-    for (const QUrl& url : data->urls())
-    {
-      if (url.isLocalFile())
-      {
-        files << url.toLocalFile();
-      }
-    }
-  }
-  return files;
-}
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent)
@@ -1708,7 +1693,7 @@ void MainWindow::closeEvent(QCloseEvent* event)
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event)
 {
-  if (!localFiles(event->mimeData()).isEmpty())
+  if (!SceneTreeModel::localFiles(event->mimeData()).isEmpty())
   {
     event->acceptProposedAction();
   }
@@ -1716,7 +1701,7 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event)
 
 void MainWindow::dropEvent(QDropEvent* event)
 {
-  const QStringList files = localFiles(event->mimeData());
+  const QStringList files = SceneTreeModel::localFiles(event->mimeData());
   if (files.isEmpty())
   {
     return;

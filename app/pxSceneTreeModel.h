@@ -31,6 +31,9 @@ class SceneTreeModel : public QAbstractItemModel
   Q_OBJECT
 
 public:
+  /** The local file paths of a drag's URLs (shared with the main window's drop target). */
+  static QStringList localFiles(const QMimeData* data);
+
   enum Column
   {
     NameColumn = 0,
@@ -97,7 +100,6 @@ private:
   void onSceneChanged(const SceneChange& change);
   void rebuildMirror();
   int rowOf(NodeId id) const;
-  static QStringList localFiles(const QMimeData* data);
   static std::vector<NodeId> decodeNodes(const QMimeData* data);
 
   SceneDocument& Document;

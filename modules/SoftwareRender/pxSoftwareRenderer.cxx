@@ -389,22 +389,27 @@ PreparedMesh prepare(const SoftwareMesh& mesh,
   std::set<std::pair<int, int>> edges;
   const bool wantEdges = options.Lines && (look.Style == Representation::SurfaceWithEdges ||
                                             look.Style == Representation::Wireframe);
+  // A polygon's triangles (unless only its edges or points are drawn) and its edges.
+  auto addCell = [&](vtkIdType count, const vtkIdType* cellIds)
+  {
+    if (look.Style != Representation::Wireframe && look.Style != Representation::Points)
+    {
+      triangulate(points, count, cellIds, m.Triangles);
+    }
+    if (wantEdges)
+    {
+      for (vtkIdType i = 0; i < count; ++i)
+      {
+        const int a = static_cast<int>(cellIds[i]), b = static_cast<int>(cellIds[(i + 1) % count]);
+        edges.insert({ std::min(a, b), std::max(a, b) });
+      }
+    }
+  };
   auto cells = vtk::TakeSmartPointer(polys->NewIterator());
   for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
   {
     cells->GetCurrentCell(n, ids);
-    if (look.Style != Representation::Wireframe && look.Style != Representation::Points)
-    {
-      triangulate(points, n, ids, m.Triangles);
-    }
-    if (wantEdges)
-    {
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        const int a = static_cast<int>(ids[i]), b = static_cast<int>(ids[(i + 1) % n]);
-        edges.insert({ std::min(a, b), std::max(a, b) });
-      }
-    }
+    addCell(n, ids);
   }
   vtkCellArray* strips = poly->GetStrips();
   if (strips->GetNumberOfCells() > 0)
@@ -421,18 +426,7 @@ PreparedMesh prepare(const SoftwareMesh& mesh,
     for (triCells->GoToFirstCell(); !triCells->IsDoneWithTraversal(); triCells->GoToNextCell())
     {
       triCells->GetCurrentCell(n, ids);
-      if (look.Style != Representation::Wireframe && look.Style != Representation::Points)
-      {
-        triangulate(points, n, ids, m.Triangles);
-      }
-      if (wantEdges)
-      {
-        for (vtkIdType i = 0; i < n; ++i)
-        {
-          const int a = static_cast<int>(ids[i]), b = static_cast<int>(ids[(i + 1) % n]);
-          edges.insert({ std::min(a, b), std::max(a, b) });
-        }
-      }
+      addCell(n, ids);
     }
   }
   m.Lines.assign(edges.begin(), edges.end());

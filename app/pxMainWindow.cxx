@@ -157,6 +157,12 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   this->createActions();
   this->createMenus();
   this->createStatusBar();
+  for (auto& extension : createGuiExtensions())
+  {
+    extension->install(*this);
+    this->Extensions.push_back(std::move(extension));
+  }
+  this->ToolsMenu->menuAction()->setVisible(!this->ToolsMenu->isEmpty());
 
   this->ListenerHandle =
     this->Document.addListener([this](const SceneChange& change) { this->onSceneChanged(change); });
@@ -169,6 +175,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
 
 MainWindow::~MainWindow()
 {
+  // Extensions may hold the document, the view and panels: they go first.
+  this->Extensions.clear();
   // The Display panel outlives this destructor's body (Qt deletes it later): nothing it says
   // may reach this window any more.
   disconnect(this->Display, nullptr, this, nullptr);
@@ -383,6 +391,14 @@ void MainWindow::createActions()
   this->Tree->addAction(this->AddGroupAction);
 }
 
+void MainWindow::addPanel(QDockWidget* dock, Qt::DockWidgetArea area)
+{
+  this->addDockWidget(area, dock);
+  QAction* toggle = dock->toggleViewAction();
+  toggle->setObjectName("actionToggle" + dock->objectName());
+  this->PanelsMenu->addAction(toggle);
+}
+
 void MainWindow::createMenus()
 {
   QMenu* file = this->menuBar()->addMenu(tr("&File"));
@@ -405,6 +421,7 @@ void MainWindow::createMenus()
   edit->addSeparator();
   QMenu* add = edit->addMenu(tr("&Add"));
   add->setObjectName("menuAdd");
+  this->AddMenu = add;
   for (const ProceduralSources::SourceInfo& source : ProceduralSources::all())
   {
     QString label = QString::fromStdString(source.Name);
@@ -463,6 +480,7 @@ void MainWindow::createMenus()
   view->addAction(this->ViewerCentredAction);
   view->addSeparator();
   QMenu* panels = view->addMenu(tr("&Panels"));
+  this->PanelsMenu = panels;
   for (QDockWidget* dock :
     { this->SceneDock, this->PropertiesDock, this->LogDock, this->DisplayDock, this->RoomDock })
   {
@@ -475,6 +493,9 @@ void MainWindow::createMenus()
   this->LogDock->toggleViewAction()->setShortcut(QKeySequence(QStringLiteral("Alt+3")));
   this->DisplayDock->toggleViewAction()->setShortcut(QKeySequence(QStringLiteral("Alt+4")));
   this->RoomDock->toggleViewAction()->setShortcut(QKeySequence(QStringLiteral("Alt+5")));
+
+  this->ToolsMenu = this->menuBar()->addMenu(tr("&Tools"));
+  this->ToolsMenu->setObjectName("menuTools");
 
   QMenu* help = this->menuBar()->addMenu(tr("&Help"));
   QAction* shortcuts = help->addAction(tr("&Keyboard Shortcuts"));

@@ -3,6 +3,7 @@
 #define pxMainWindow_h
 
 #include "pxGeometryCache.h"
+#include "pxGuiExtension.h"
 #include "pxGuiReporter.h"
 #include "pxSceneDocument.h"
 #include "pxSceneRenderer.h"
@@ -149,6 +150,16 @@ public:
   /** An action by object name ("actionSave", "actionUndo", ...). */
   QAction* action(const QString& objectName) const;
 
+  // --- Feature areas (app/extensions/, see pxGuiExtension.h) ---
+  /** Add a dock panel (object name required) with its toggle in View > Panels. */
+  void addPanel(QDockWidget* dock, Qt::DockWidgetArea area);
+  /** The Tools menu, for the feature areas' commands. */
+  QMenu* toolsMenu() const { return this->ToolsMenu; }
+  /** The Edit > Add menu (procedural sources and the feature areas' sources). */
+  QMenu* addMenu() const { return this->AddMenu; }
+  /** The extensions installed in this window. */
+  const std::vector<std::unique_ptr<GuiExtension>>& extensions() const { return this->Extensions; }
+
 signals:
   /** The 3D view finished rendering a frame. */
   void frameRendered();
@@ -232,6 +243,10 @@ private:
   QProgressBar* Progress = nullptr;
   QToolButton* CancelButton = nullptr;
   QMenu* RecentMenu = nullptr;
+  QMenu* PanelsMenu = nullptr;
+  QMenu* ToolsMenu = nullptr;
+  QMenu* AddMenu = nullptr;
+  std::vector<std::unique_ptr<GuiExtension>> Extensions;
   QActionGroup* NavigationGroup = nullptr;
 
   QAction* NewAction = nullptr;

@@ -17,6 +17,12 @@ PACKAGES=(
   libopenmesh-dev libpcl-dev libcgal-dev libopencv-dev libgeographiclib-dev libeigen3-dev
   # command line, JSON, tests and benchmarks
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # datasets: GDAL/OGR (GPX, GeoJSON, rasters), GDCM's VTK bridge (DICOM), GeographicLib data
+  libgdal-dev libvtkgdcm-dev
+  # collision peers for the benchmarks (FCL 0.7, Bullet 3.24)
+  libfcl-dev libbullet-dev
+  # 3-D acoustics: SOFA HRTFs (with the MIT KEMAR set), FFTs, sound files, sound card
+  libmysofa-dev libfftw3-dev libsndfile1-dev portaudio19-dev
   # formatting and static analysis
   clang-format-16 clang-tidy-16
 )

@@ -25,3 +25,12 @@ parallax_use_offscreen(px-bench-library)
 
 # px-bench-stereo: vtkPxStereoPass frame times (its own folder).
 add_subdirectory(stereo)
+
+# Benchmarks of the feature modules: tests/benchmarks/<Module>/ when Parallax::<Module> is built.
+file(GLOB parallax_module_bench_dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
+foreach(dir IN LISTS parallax_module_bench_dirs)
+  get_filename_component(module "${dir}" NAME)
+  if(IS_DIRECTORY "${dir}" AND EXISTS "${dir}/CMakeLists.txt" AND TARGET "Parallax::${module}")
+    add_subdirectory("${dir}")
+  endif()
+endforeach()

@@ -51,12 +51,26 @@ set(gui_cases
   DisplayPanel.PlaysHeadTrajectory
   DisplayPanel.SceneRoundTrip
   RoomView.ShowsEveryScreen)
-foreach(case IN LISTS gui_cases)
-  add_test(NAME gui.${case} COMMAND ParallaxGuiTests --gtest_filter=${case})
-  set_tests_properties(gui.${case} PROPERTIES
-    LABELS gui
-    TIMEOUT 120
-    ENVIRONMENT "PARALLAX_GUI_NONINTERACTIVE=1")
+# parallax_gui_cases(Suite.Case ...): one ctest test per gtest case of ParallaxGuiTests.
+function(parallax_gui_cases)
+  foreach(case IN LISTS ARGN)
+    add_test(NAME gui.${case} COMMAND ParallaxGuiTests --gtest_filter=${case})
+    set_tests_properties(gui.${case} PROPERTIES
+      LABELS gui
+      TIMEOUT 120
+      ENVIRONMENT "PARALLAX_GUI_NONINTERACTIVE=1")
+  endforeach()
+endfunction()
+parallax_gui_cases(${gui_cases})
+
+# GUI tests of the feature areas: tests/gui/<Module>/CMakeLists.txt, added when
+# Parallax::<Module> is built, adds its sources with target_sources(ParallaxGuiTests ...) and
+# its cases with parallax_gui_cases().
+foreach(module IN LISTS parallax_modules)
+  string(REPLACE "Parallax::" "" name "${module}")
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/CMakeLists.txt")
+    add_subdirectory(${name})
+  endif()
 endforeach()
 
 # Frame times of the viewer-centred main view are a benchmark, not a test (never run by

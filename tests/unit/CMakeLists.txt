@@ -17,3 +17,12 @@ parallax_add_gtest(DisplayTests LABEL unit
 target_compile_definitions(DisplayTests PRIVATE
   PARALLAX_DISPLAYS_DIR="${CMAKE_SOURCE_DIR}/data/displays")
 add_subdirectory(software)
+
+# Tests of the feature modules: tests/unit/<Module>/ is added when Parallax::<Module> is built.
+file(GLOB parallax_module_test_dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
+foreach(dir IN LISTS parallax_module_test_dirs)
+  get_filename_component(module "${dir}" NAME)
+  if(IS_DIRECTORY "${dir}" AND EXISTS "${dir}/CMakeLists.txt" AND TARGET "Parallax::${module}")
+    add_subdirectory("${dir}")
+  endif()
+endforeach()

@@ -2,6 +2,7 @@
 #include "pxCommandLine.h"
 
 #include "pxAtomicFile.h"
+#include "pxCliCommand.h"
 #include "pxDatasetInfo.h"
 #include "pxDisplayConfiguration.h"
 #include "pxError.h"
@@ -702,6 +703,15 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
   perception->add_option("--csv", percCsv, "Write the samples as CSV");
   perception->add_option("--plot", percPlot, "Write a chart of the deviations as PNG");
 
+  // Subcommands of the feature areas (tools/cli/commands/*.cxx).
+  std::vector<std::pair<std::unique_ptr<CliCommand>, CLI::App*>> extraCommands;
+  for (const auto& factory : cliCommandFactories())
+  {
+    std::unique_ptr<CliCommand> command = factory();
+    CLI::App* sub = command->setup(app);
+    extraCommands.emplace_back(std::move(command), sub);
+  }
+
   try
   {
     app.parse(argc, argv);
@@ -732,6 +742,14 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
 
   try
   {
+    runCliStartup();
+    for (auto& [command, sub] : extraCommands)
+    {
+      if (app.got_subcommand(sub))
+      {
+        return command->run(out, err, reporter);
+      }
+    }
     if (app.got_subcommand(view))
     {
       return launchGui(viewFiles, err);
@@ -800,6 +818,20 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
           else
           {
             out << describeScene(scene, file) << (infoFiles.size() > 1 ? "\n" : "");
+          }
+          continue;
+        }
+        if (const CliInfoProvider* provider = findCliInfoProvider(file))
+        {
+          const nlohmann::json facts = provider->Describe(file, reporter);
+          if (infoJson)
+          {
+            json.push_back(facts.dump(2));
+          }
+          else
+          {
+            out << (provider->Text ? provider->Text(facts) : facts.dump(2) + "\n")
+                << (infoFiles.size() > 1 ? "\n" : "");
           }
           continue;
         }

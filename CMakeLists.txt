@@ -37,7 +37,7 @@ set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonColor CommonComputationalGeometry CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
-  FiltersCore FiltersGeneral FiltersGeometry FiltersSources
+  FiltersCore FiltersGeneral FiltersGeometry FiltersModeling FiltersSources
   IOGeometry IOImage IOLegacy IOPLY IOXML ImagingCore
   InteractionStyle RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2

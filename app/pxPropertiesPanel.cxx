@@ -270,6 +270,9 @@ void PropertiesPanel::refresh()
     case ObjectSpec::Kind::Source:
       this->Shows->setText(tr("procedural %1").arg(QString::fromStdString(node->Object.Source)));
       break;
+    case ObjectSpec::Kind::Filter:
+      this->Shows->setText(tr("filter %1").arg(QString::fromStdString(node->Object.describe())));
+      break;
   }
 
   const TransformSpec& x = node->Xform;

@@ -167,13 +167,11 @@ LoadOutcome SceneLoader::run(const LoadRequest& request,
           outcome.Cancelled = true;
           return outcome;
         }
-        const std::string file =
-          node.Object.Type == ObjectSpec::Kind::File ? scene->resolvePath(node.Object.File) : "";
         reporter.progress(
           static_cast<double>(done - 1) / static_cast<double>(ids.size()), "Loading " + node.Name);
         try
         {
-          cache.object(node.Object, file, &reporter);
+          cache.object(node.Object, *scene, &reporter);
         }
         catch (const std::exception&)
         {

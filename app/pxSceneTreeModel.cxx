@@ -195,6 +195,8 @@ QVariant SceneTreeModel::data(const QModelIndex& index, int role) const
             return style->standardIcon(QStyle::SP_FileIcon);
           case ObjectSpec::Kind::Source:
             return style->standardIcon(QStyle::SP_ComputerIcon);
+          case ObjectSpec::Kind::Filter:
+            return style->standardIcon(QStyle::SP_FileDialogContentsView);
         }
         return {};
       }
@@ -212,6 +214,8 @@ QVariant SceneTreeModel::data(const QModelIndex& index, int role) const
         return QFileInfo(QString::fromStdString(object.File)).fileName();
       case ObjectSpec::Kind::Source:
         return QString::fromStdString(object.Source);
+      case ObjectSpec::Kind::Filter:
+        return QString::fromStdString(object.Filter);
     }
   }
   if (role == Qt::ToolTipRole)
@@ -225,6 +229,8 @@ QVariant SceneTreeModel::data(const QModelIndex& index, int role) const
           .arg(QString::fromStdString(this->Document.scene().resolvePath(object.File)));
       case ObjectSpec::Kind::Source:
         return tr("Procedural source: %1").arg(QString::fromStdString(object.Source));
+      case ObjectSpec::Kind::Filter:
+        return tr("Filter: %1").arg(QString::fromStdString(object.describe()));
     }
   }
   if (role == Qt::ForegroundRole && !this->Document.scene().visibleInWorld(node->Id))

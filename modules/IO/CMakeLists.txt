@@ -3,10 +3,12 @@ vtk_module_add_module(Parallax::IO
     vtkPxOpenMeshReader
     vtkPxPCDReader
   SOURCES
+    pxDataWriter.cxx
     pxDatasetInfo.cxx
     pxPlyCheck.cxx
     pxReaderRegistry.cxx
   HEADERS
+    pxDataWriter.h
     pxDatasetInfo.h
     pxPlyCheck.h
     pxReaderRegistry.h)

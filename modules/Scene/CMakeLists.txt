@@ -1,5 +1,6 @@
 vtk_module_add_module(Parallax::Scene
   SOURCES
+    pxFilterRegistry.cxx
     pxGeometryCache.cxx
     pxProceduralSources.cxx
     pxScene.cxx
@@ -7,6 +8,7 @@ vtk_module_add_module(Parallax::Scene
     pxSceneFile.cxx
     pxSceneRenderer.cxx
   HEADERS
+    pxFilterRegistry.h
     pxGeometryCache.h
     pxProceduralSources.h
     pxScene.h

@@ -84,26 +84,103 @@ vtkSmartPointer<vtkPolyData> GeometryCache::file(const std::string& absolutePath
   return this->Entries.emplace(absolutePath, surface).first->second;
 }
 
+std::string GeometryCache::key(const ObjectSpec& object, const Scene& scene)
+{
+  std::ostringstream key;
+  key.precision(17);
+  switch (object.Type)
+  {
+    case ObjectSpec::Kind::None:
+      break;
+    case ObjectSpec::Kind::File:
+      key << scene.resolvePath(object.File);
+      break;
+    case ObjectSpec::Kind::Source:
+      key << "source:" << object.Source;
+      for (const auto& [name, values] : object.Params)
+      {
+        key << ';' << name;
+        for (double v : values)
+        {
+          key << ',' << v;
+        }
+      }
+      break;
+    case ObjectSpec::Kind::Filter:
+      key << "filter:" << object.Filter;
+      for (const auto& [name, values] : object.FilterParams.Numbers)
+      {
+        key << ';' << name;
+        for (double v : values)
+        {
+          key << ',' << v;
+        }
+      }
+      for (const auto& [name, value] : object.FilterParams.Strings)
+      {
+        key << ';' << name << '=' << value.size() << ':' << value;
+      }
+      for (const auto& input : object.Inputs)
+      {
+        key << "(" << GeometryCache::key(input, scene) << ")";
+      }
+      break;
+  }
+  return key.str();
+}
+
+vtkSmartPointer<vtkDataObject> GeometryCache::data(const ObjectSpec& object,
+  const Scene& scene,
+  Reporter* reporter)
+{
+  switch (object.Type)
+  {
+    case ObjectSpec::Kind::None:
+      return nullptr;
+    case ObjectSpec::Kind::File:
+      return ReaderRegistry::instance().read(scene.resolvePath(object.File), reporter);
+    case ObjectSpec::Kind::Source:
+      return ProceduralSources::create(object.Source, object.Params);
+    case ObjectSpec::Kind::Filter:
+    {
+      if (object.Inputs.empty())
+      {
+        throw Error("filter " + object.Filter, "has no input");
+      }
+      vtkSmartPointer<vtkDataObject> input = data(object.Inputs.front(), scene, reporter);
+      return FilterRegistry::instance().apply(object.Filter, object.FilterParams, input, reporter);
+    }
+  }
+  return nullptr;
+}
+
 vtkSmartPointer<vtkPolyData> GeometryCache::object(const ObjectSpec& object,
-  const std::string& absolutePath,
+  const Scene& scene,
   Reporter* reporter)
 {
   if (object.Type == ObjectSpec::Kind::File)
   {
-    return this->file(absolutePath, reporter);
+    return this->file(scene.resolvePath(object.File), reporter);
+  }
+  if (object.Type == ObjectSpec::Kind::Filter)
+  {
+    const std::string key = GeometryCache::key(object, scene);
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      auto it = this->Entries.find(key);
+      if (it != this->Entries.end())
+      {
+        return it->second;
+      }
+    }
+    vtkSmartPointer<vtkPolyData> surface = toSurface(data(object, scene, reporter));
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    return this->Entries.emplace(key, surface).first->second;
   }
   if (object.Type == ObjectSpec::Kind::Source)
   {
     std::ostringstream key;
-    key << "source:" << object.Source;
-    for (const auto& [name, values] : object.Params)
-    {
-      key << ';' << name;
-      for (double v : values)
-      {
-        key << ',' << v;
-      }
-    }
+    key << GeometryCache::key(object, scene);
     {
       std::lock_guard<std::mutex> lock(this->Mutex);
       auto it = this->Entries.find(key.str());

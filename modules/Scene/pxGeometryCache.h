@@ -17,6 +17,7 @@ namespace parallax
 {
 class Reporter;
 struct ObjectSpec;
+class Scene;
 
 /**
  * Renderable surfaces for scene objects, computed once per file or source. A file goes
@@ -29,10 +30,23 @@ class PARALLAXSCENE_EXPORT GeometryCache
 public:
   /** Surface for an absolute file path; throws parallax::Error. */
   vtkSmartPointer<vtkPolyData> file(const std::string& absolutePath, Reporter* reporter = nullptr);
-  /** Surface for an object (file resolved against baseDir, or a procedural source). */
+  /**
+   * Surface for an object: a file (resolved against the scene's folder), a procedural source,
+   * or a filter applied to its input object (evaluated recursively on the input's full data,
+   * not its surface, so a contour of a volume works). Throws parallax::Error.
+   */
   vtkSmartPointer<vtkPolyData> object(const ObjectSpec& object,
-    const std::string& absolutePath,
+    const Scene& scene,
     Reporter* reporter = nullptr);
+  /**
+   * The object's data before surface extraction (a filter's raw output, a file as read); not
+   * cached. Throws parallax::Error.
+   */
+  static vtkSmartPointer<vtkDataObject> data(const ObjectSpec& object,
+    const Scene& scene,
+    Reporter* reporter = nullptr);
+  /** A key that identifies the object's content (absolute paths, parameters). */
+  static std::string key(const ObjectSpec& object, const Scene& scene);
   bool contains(const std::string& absolutePath) const;
   void clear();
   /** Turn any data object into renderable polydata (shared with tests and the CLI). */

@@ -227,6 +227,23 @@ bool Scene::visibleInWorld(NodeId id) const
   return true;
 }
 
+std::string ObjectSpec::describe() const
+{
+  switch (this->Type)
+  {
+    case Kind::None:
+      return "";
+    case Kind::File:
+      return this->File;
+    case Kind::Source:
+      return this->Source;
+    case Kind::Filter:
+      return this->Filter + "(" + (this->Inputs.empty() ? "" : this->Inputs.front().describe()) +
+             ")";
+  }
+  return "";
+}
+
 std::string Scene::resolvePath(const std::string& file) const
 {
   namespace fs = std::filesystem;

@@ -4,6 +4,7 @@
 
 #include "ParallaxSceneModule.h"
 
+#include "pxFilterRegistry.h"
 #include "pxTransform.h"
 #include "pxUnits.h"
 
@@ -18,14 +19,18 @@ namespace parallax
 using NodeId = int;
 constexpr NodeId NoNode = 0;
 
-/** What a node draws: nothing (a pure transform/group node), a data file, or a VTK source. */
+/**
+ * What a node draws: nothing (a pure transform/group node), a data file, a VTK source, or a
+ * filter (FilterRegistry) applied to another object.
+ */
 struct PARALLAXSCENE_EXPORT ObjectSpec
 {
   enum class Kind
   {
     None,
     File,
-    Source
+    Source,
+    Filter
   };
   Kind Type = Kind::None;
   /** Kind::File: the path as written in the scene file (relative to the scene's folder). */
@@ -35,10 +40,18 @@ struct PARALLAXSCENE_EXPORT ObjectSpec
   /** Source parameters: a number is a vector of one value. */
   std::map<std::string, std::vector<double>> Params;
 
+  /** Kind::Filter: the filter's name, its parameters and its input (one object). */
+  std::string Filter;
+  FilterParameters FilterParams;
+  std::vector<ObjectSpec> Inputs;
+
   bool operator==(const ObjectSpec& o) const
   {
-    return Type == o.Type && File == o.File && Source == o.Source && Params == o.Params;
+    return Type == o.Type && File == o.File && Source == o.Source && Params == o.Params &&
+           Filter == o.Filter && FilterParams == o.FilterParams && Inputs == o.Inputs;
   }
+  /** A one-line description: the file, "sphere", "clip(sphere)". */
+  std::string describe() const;
 };
 
 enum class Representation

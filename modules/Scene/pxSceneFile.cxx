@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxSceneFile.h"
 
+#include "pxFilterRegistry.h"
+
 #include "pxAtomicFile.h"
 #include "pxError.h"
 #include "pxProceduralSources.h"
@@ -257,13 +259,75 @@ Material readMaterial(const Reader& r, const json& j, const std::string& p)
   return m;
 }
 
-ObjectSpec readObject(const Reader& r, const json& j, const std::string& p)
+ObjectSpec readObject(const Reader& r, const json& j, const std::string& p, int depth = 0);
+
+ObjectSpec readFilterObject(const Reader& r, const json& j, const std::string& p, int depth)
 {
-  r.allowKeys(j, p, { "file", "source", "params" });
+  r.allowKeys(j, p, { "filter", "input", "params" });
+  ObjectSpec o;
+  o.Type = ObjectSpec::Kind::Filter;
+  o.Filter = r.string(j["filter"], p + "/filter");
+  const FilterRegistry& filters = FilterRegistry::instance();
+  const FilterEntry* entry = filters.find(o.Filter);
+  if (!entry)
+  {
+    r.fail(p + "/filter", filters.validate(o.Filter, {}));
+  }
+  if (!j.contains("input"))
+  {
+    r.fail(p, "a filter needs an \"input\" object (a file, a source or another filter)");
+  }
+  if (depth > 32)
+  {
+    r.fail(p + "/input", "filters are nested more than 32 deep");
+  }
+  if (j.contains("params"))
+  {
+    const json& params = j["params"];
+    if (!params.is_object())
+    {
+      r.fail(p + "/params", "must be an object");
+    }
+    for (auto it = params.begin(); it != params.end(); ++it)
+    {
+      const std::string pp = p + "/params/" + it.key();
+      const FilterProperty* property = entry->property(it.key());
+      if (property && (property->Kind == FilterProperty::Type::Text ||
+                        property->Kind == FilterProperty::Type::Choice))
+      {
+        o.FilterParams.Strings[it.key()] = r.string(*it, pp);
+      }
+      else if (it->is_boolean())
+      {
+        o.FilterParams.Numbers[it.key()] = { it->get<bool>() ? 1.0 : 0.0 };
+      }
+      else
+      {
+        o.FilterParams.Numbers[it.key()] =
+          it->is_number() ? std::vector<double>{ r.number(*it, pp) } : r.numbers(*it, pp, 0);
+      }
+    }
+  }
+  const std::string problem = filters.validate(o.Filter, o.FilterParams);
+  if (!problem.empty())
+  {
+    r.fail(p + "/params", problem);
+  }
+  o.Inputs.push_back(readObject(r, j["input"], p + "/input", depth + 1));
+  return o;
+}
+
+ObjectSpec readObject(const Reader& r, const json& j, const std::string& p, int depth)
+{
+  if (j.is_object() && j.contains("filter"))
+  {
+    return readFilterObject(r, j, p, depth);
+  }
+  r.allowKeys(j, p, { "file", "source", "params", "filter", "input" });
   ObjectSpec o;
   if (j.contains("file") == j.contains("source"))
   {
-    r.fail(p, "give exactly one of \"file\" or \"source\"");
+    r.fail(p, "give exactly one of \"file\", \"source\" or \"filter\"");
   }
   if (j.contains("file"))
   {
@@ -366,6 +430,64 @@ json writeVec(const Vec3& v)
   return json::array({ v[0], v[1], v[2] });
 }
 
+json writeObject(const Scene& scene, const ObjectSpec& o, const std::string& targetDir)
+{
+  namespace fs = std::filesystem;
+  json j = json::object();
+  if (o.Type == ObjectSpec::Kind::File)
+  {
+    // Keep the file findable from the new location: write it relative to targetDir.
+    const fs::path abs = scene.resolvePath(o.File);
+    std::error_code ec;
+    fs::path rel = targetDir.empty() ? abs : fs::relative(abs, fs::absolute(targetDir, ec), ec);
+    j["file"] = (ec || rel.empty() ? abs : rel).generic_string();
+  }
+  else if (o.Type == ObjectSpec::Kind::Source)
+  {
+    j["source"] = o.Source;
+    if (!o.Params.empty())
+    {
+      json params = json::object();
+      for (const auto& [k, v] : o.Params)
+      {
+        params[k] = v.size() == 1 ? json(v[0]) : json(v);
+      }
+      j["params"] = params;
+    }
+  }
+  else if (o.Type == ObjectSpec::Kind::Filter)
+  {
+    j["filter"] = o.Filter;
+    json params = json::object();
+    const FilterEntry* entry = FilterRegistry::instance().find(o.Filter);
+    for (const auto& [k, v] : o.FilterParams.Numbers)
+    {
+      const FilterProperty* property = entry ? entry->property(k) : nullptr;
+      if (property && property->Kind == FilterProperty::Type::Boolean && v.size() == 1)
+      {
+        params[k] = v[0] != 0.0;
+      }
+      else
+      {
+        params[k] = v.size() == 1 ? json(v[0]) : json(v);
+      }
+    }
+    for (const auto& [k, v] : o.FilterParams.Strings)
+    {
+      params[k] = v;
+    }
+    if (!params.empty())
+    {
+      j["params"] = params;
+    }
+    if (!o.Inputs.empty())
+    {
+      j["input"] = writeObject(scene, o.Inputs.front(), targetDir);
+    }
+  }
+  return j;
+}
+
 json writeNode(const Scene& scene, NodeId id, const std::string& targetDir)
 {
   namespace fs = std::filesystem;
@@ -396,26 +518,9 @@ json writeNode(const Scene& scene, NodeId id, const std::string& targetDir)
       j["transform"]["scale"] = writeVec(n.Xform.Scale);
     }
   }
-  if (n.Object.Type == ObjectSpec::Kind::File)
+  if (n.Object.Type != ObjectSpec::Kind::None)
   {
-    // Keep the file findable from the new location: write it relative to targetDir.
-    const fs::path abs = scene.resolvePath(n.Object.File);
-    std::error_code ec;
-    fs::path rel = targetDir.empty() ? abs : fs::relative(abs, fs::absolute(targetDir, ec), ec);
-    j["object"]["file"] = (ec || rel.empty() ? abs : rel).generic_string();
-  }
-  else if (n.Object.Type == ObjectSpec::Kind::Source)
-  {
-    j["object"]["source"] = n.Object.Source;
-    if (!n.Object.Params.empty())
-    {
-      json params = json::object();
-      for (const auto& [k, v] : n.Object.Params)
-      {
-        params[k] = v.size() == 1 ? json(v[0]) : json(v);
-      }
-      j["object"]["params"] = params;
-    }
+    j["object"] = writeObject(scene, n.Object, targetDir);
   }
   if (n.Object.Type != ObjectSpec::Kind::None || !(n.Look == Material()))
   {

@@ -70,9 +70,7 @@ SceneRenderer::~SceneRenderer()
 
 vtkSmartPointer<vtkActor> SceneRenderer::makeActor(const Scene& scene, const Node& node)
 {
-  const std::string path =
-    node.Object.Type == ObjectSpec::Kind::File ? scene.resolvePath(node.Object.File) : "";
-  vtkSmartPointer<vtkPolyData> poly = this->Cache.object(node.Object, path, this->Target);
+  vtkSmartPointer<vtkPolyData> poly = this->Cache.object(node.Object, scene, this->Target);
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(poly);
   auto actor = vtkSmartPointer<vtkActor>::New();

@@ -715,10 +715,8 @@ std::vector<SoftwareMesh> SoftwareRenderer::meshes(const Scene& scene,
     }
     try
     {
-      const std::string path =
-        node.Object.Type == ObjectSpec::Kind::File ? scene.resolvePath(node.Object.File) : "";
       SoftwareMesh m;
-      m.Surface = this->Cache->object(node.Object, path, this->Target);
+      m.Surface = this->Cache->object(node.Object, scene, this->Target);
       m.World = scene.worldTransform(id);
       m.Look = node.Look;
       m.Name = node.Name;

@@ -135,3 +135,22 @@ parallax_cli_test(render_opengl_flat_culled 0
 parallax_cli_test(compare_shadings 0
   ARGS compare;${demo};-s;96x54;-o;${out}/compare.png
   CHECKS "-DEXPECT_FILE=${out}/compare.png" "-DSTDOUT_REGEX=gouraud.*phong +[0-9.]+ +0 +0 +0")
+
+# Filters: the registry's listing and `apply` (results checked against the unit tests' numbers).
+parallax_cli_test(filters_json 0 ARGS filters;--json
+  CHECKS "-DSTDOUT_REGEX=\"name\": \"clip\".*\"name\": \"decimate\".*\"maximum\": 0\\.999")
+parallax_cli_test(apply_clip 0
+  ARGS apply;${data}/cube1.off;--filter;clip;--set;normal=0,0,1;-o;${out}/clip.vtp;--json
+  CHECKS "-DEXPECT_FILE=${out}/clip.vtp" "-DEXPECT_FILE_PREFIX=<?xml version" "-DSTDOUT_REGEX=\"format\": \"clip output\",.*\"points\": [1-9][0-9]+")
+parallax_cli_test(apply_decimate 0
+  ARGS apply;${data}/cube1.off;--filter;decimate;--set;reduction=0.5;-o;${out}/decimated.stl
+  CHECKS "-DEXPECT_FILE=${out}/decimated.stl" -DEXPECT_FILE_MIN_SIZE=10000)
+parallax_cli_test(apply_bad_property 2
+  ARGS apply;${data}/cube1.off;--filter;clip;--set;normal=0,0;-o;${out}/never.vtp
+  CHECKS "-DSTDERR_REGEX=takes 3 numbers, got 2" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(apply_unknown_filter 2
+  ARGS apply;${data}/cube1.off;--filter;warp;-o;${out}/never.vtp
+  CHECKS "-DSTDERR_REGEX=unknown filter 'warp' \\(expected one of: clip" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(apply_image_as_vti 2
+  ARGS apply;${data}/cube1.off;--filter;shrink;-o;${out}/never.vti
+  CHECKS "-DSTDERR_REGEX=only image data can be written as \\.vti" -DSTDERR_ONE_LINE=ON)

@@ -1,6 +1,7 @@
 # Runs one command and checks its exit code, output and files (ctest -P script).
 # -DCMD=<;-list> -DEXPECT_RC=N [-DSTDOUT_REGEX=re] [-DSTDERR_REGEX=re] [-DSTDERR_ONE_LINE=ON]
-# [-DEXPECT_FILE=path] [-DKEEP_FILE=path -DKEEP_CONTENT=text]
+# [-DEXPECT_FILE=path (a PNG, unless -DEXPECT_FILE_PREFIX=text or -DEXPECT_FILE_MIN_SIZE=bytes)]
+# [-DKEEP_FILE=path -DKEEP_CONTENT=text]
 if(DEFINED KEEP_FILE)
   file(WRITE "${KEEP_FILE}" "${KEEP_CONTENT}")
 endif()
@@ -31,9 +32,23 @@ if(DEFINED EXPECT_FILE)
   if(NOT EXISTS "${EXPECT_FILE}")
     message(FATAL_ERROR "expected ${EXPECT_FILE} to be written")
   endif()
-  file(READ "${EXPECT_FILE}" head LIMIT 8 HEX)
-  if(NOT head STREQUAL "89504e470d0a1a0a")
-    message(FATAL_ERROR "${EXPECT_FILE} is not a PNG (starts with ${head})")
+  if(DEFINED EXPECT_FILE_PREFIX)
+    # A text file that must start with this text (e.g. "<?xml" for VTK XML files).
+    file(READ "${EXPECT_FILE}" head LIMIT 256)
+    string(FIND "${head}" "${EXPECT_FILE_PREFIX}" at)
+    if(NOT at EQUAL 0)
+      message(FATAL_ERROR "${EXPECT_FILE} does not start with '${EXPECT_FILE_PREFIX}'")
+    endif()
+  elseif(DEFINED EXPECT_FILE_MIN_SIZE)
+    file(SIZE "${EXPECT_FILE}" size)
+    if(size LESS EXPECT_FILE_MIN_SIZE)
+      message(FATAL_ERROR "${EXPECT_FILE} has ${size} bytes, expected >= ${EXPECT_FILE_MIN_SIZE}")
+    endif()
+  else()
+    file(READ "${EXPECT_FILE}" head LIMIT 8 HEX)
+    if(NOT head STREQUAL "89504e470d0a1a0a")
+      message(FATAL_ERROR "${EXPECT_FILE} is not a PNG (starts with ${head})")
+    endif()
   endif()
 endif()
 if(DEFINED KEEP_FILE)

@@ -9,8 +9,9 @@ parallax_add_gtest(IOTests LABEL unit
     VTK::ImagingCore VTK::ImagingSources)
 parallax_add_gtest(SceneTests LABEL unit
   SOURCES TestScene.cxx TestSceneFile.cxx TestSceneDocument.cxx TestProceduralSources.cxx
+    TestFilterRegistry.cxx
   LIBRARIES Parallax::Scene Parallax::IO Parallax::Core VTK::CommonDataModel VTK::IOXML
-    VTK::FiltersSources VTK::FiltersCore)
+    VTK::FiltersSources VTK::FiltersCore VTK::FiltersGeneral)
 parallax_add_gtest(DisplayTests LABEL unit
   SOURCES TestOffAxisProjection.cxx TestDisplayConfiguration.cxx
   LIBRARIES Parallax::Display Parallax::Core)

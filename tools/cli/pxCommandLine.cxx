@@ -30,6 +30,7 @@
 #include <vtkRenderer.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -113,6 +114,10 @@ std::string describeScene(const Scene& scene, const std::string& path)
     {
       out << "  [" << n.Object.Source << "]";
     }
+    else if (n.Object.Type == ObjectSpec::Kind::Filter)
+    {
+      out << "  [filter " << n.Object.describe() << "]";
+    }
     if (!n.Visible)
     {
       out << "  (hidden)";
@@ -133,6 +138,11 @@ nlohmann::json nodeJson(const Scene& scene, NodeId id)
   else if (n.Object.Type == ObjectSpec::Kind::Source)
   {
     j["source"] = n.Object.Source;
+  }
+  else if (n.Object.Type == ObjectSpec::Kind::Filter)
+  {
+    j["filter"] = n.Object.Filter;
+    j["object"] = n.Object.describe();
   }
   if (!n.Children.empty())
   {
@@ -642,6 +652,27 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
   render->add_flag("--no-fit",
     noFit,
     "Viewer-centred: scene coordinates are room metres (default: fit the scene to the display)");
+  // Dataset exploration (Parallax::Exploration's render extension carries these out).
+  std::string colorBy, colorMap, colorRange, volumePreset;
+  std::vector<std::string> slices;
+  bool logScale = false, noScalarBar = false, volume = false;
+  render->add_option("--color-by",
+    colorBy,
+    "Colour by a point or cell array: [point:|cell:]NAME[:COMPONENT|magnitude]");
+  render->add_option("--colormap",
+    colorMap,
+    "Colour map: viridis, plasma, inferno, magma, cividis, cool-warm, blue-red, categorical, "
+    "grey (default viridis)");
+  render->add_option("--range", colorRange, "Custom colour range MIN,MAX (default: the data's)");
+  render->add_flag("--log", logScale, "Log10 colour scale (the range must be positive)");
+  render->add_flag("--no-scalar-bar", noScalarBar, "No scalar bar for --color-by");
+  render->add_flag("--volume", volume, "Volume-render image data (vtkSmartVolumeMapper)");
+  render->add_option("--volume-preset",
+    volumePreset,
+    "Transfer function: ct-bone, ct-soft-tissue, mr or auto (default: from the data range)");
+  render->add_option("--slice",
+    slices,
+    "Slice image data: x|y|z:POSITION in world units (repeat for several planes)");
 
   std::vector<std::string> infoFiles;
   bool infoJson = false;
@@ -912,6 +943,33 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
       }
       options.Zoom = zoom;
       options.Strict = !keepGoing;
+      options.ColorBy = colorBy;
+      options.ColorMap = colorMap;
+      options.LogScale = logScale;
+      options.ScalarBar = !noScalarBar;
+      options.Volume = volume || !volumePreset.empty();
+      options.VolumePreset = volumePreset;
+      options.Slices = slices;
+      if (!colorRange.empty())
+      {
+        double lo = 0.0, hi = 0.0;
+        char comma = 0, extra = 0;
+        std::istringstream in(colorRange);
+        if (!(in >> lo >> comma >> hi) || comma != ',' || (in >> extra) || !(lo < hi))
+        {
+          err << "parallax: error: --range: expected MIN,MAX with MIN < MAX, got '" << colorRange
+              << "'\n";
+          return ExitUsage;
+        }
+        options.ColorRange = std::array<double, 2>{ lo, hi };
+      }
+      if ((options.hasExploration() || !colorMap.empty() || !colorRange.empty() || logScale) &&
+          (!renderDisplay.empty() || renderBackend != "opengl"))
+      {
+        err << "parallax: error: --color-by, --colormap, --range, --log, --volume and --slice "
+               "work with the OpenGL renderer without --display\n";
+        return ExitUsage;
+      }
       if (!std::filesystem::is_directory(std::filesystem::absolute(renderOutput).parent_path()))
       {
         err << "parallax: error: " << renderOutput << ": the output folder does not exist\n";

@@ -71,6 +71,12 @@ struct HeadlessRenderer::Impl
 
 namespace
 {
+RenderExtension& renderExtension()
+{
+  static RenderExtension extension;
+  return extension;
+}
+
 /** The rendered RGB pixels, copied out of the window. */
 vtkSmartPointer<vtkImageData> grabImage(vtkGenericOpenGLRenderWindow* window)
 {
@@ -85,6 +91,16 @@ vtkSmartPointer<vtkImageData> grabImage(vtkGenericOpenGLRenderWindow* window)
   return image;
 }
 } // namespace
+
+void setRenderExtension(RenderExtension extension)
+{
+  renderExtension() = std::move(extension);
+}
+
+bool hasRenderExtension()
+{
+  return static_cast<bool>(renderExtension());
+}
 
 HeadlessRenderer::HeadlessRenderer(Reporter* reporter)
   : P(new Impl(reporter))
@@ -115,6 +131,17 @@ vtkSmartPointer<vtkImageData> HeadlessRenderer::render(const Scene& scene,
       }
       actor->GetProperty()->SetBackfaceCulling(options.BackfaceCulling);
     }
+  }
+  if (options.hasExploration())
+  {
+    if (!renderExtension())
+    {
+      window->RemoveRenderer(renderer);
+      throw Error("render",
+        "--color-by, --volume and --slice need the Parallax::Exploration module, which this "
+        "build leaves out");
+    }
+    renderExtension()(renderer, sceneRenderer, scene, options, this->P->Target);
   }
   // The same lights as the GUI's view: VTK's default headlight.
   if (options.Preset)

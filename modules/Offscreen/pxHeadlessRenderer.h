@@ -10,11 +10,14 @@
 
 #include <vtkSmartPointer.h>
 
+#include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 class vtkImageData;
+class vtkRenderer;
 
 namespace parallax
 {
@@ -38,7 +41,41 @@ struct RenderOptions
   bool FlatShading = false;
   /** Backface culling (the lecture's II.3) for every object. */
   bool BackfaceCulling = false;
+
+  /**
+   * Dataset exploration (carried out by the render extension, see setRenderExtension):
+   * colour every object that has it by this array, "[point:|cell:]NAME[:COMPONENT]".
+   */
+  std::string ColorBy;
+  /** Colour map preset for ColorBy, volumes and slices (empty: viridis). */
+  std::string ColorMap;
+  /** Custom colour range (else the data's) and a log10 scale. */
+  std::optional<std::array<double, 2>> ColorRange;
+  bool LogScale = false;
+  /** A scalar bar for ColorBy. */
+  bool ScalarBar = true;
+  /** Volume-render image data; VolumePreset "" or "auto" picks one from the data range. */
+  bool Volume = false;
+  std::string VolumePreset;
+  /** Axis-aligned slices of image data, "x|y|z:POSITION" in world units. */
+  std::vector<std::string> Slices;
+  bool hasExploration() const { return !ColorBy.empty() || Volume || !Slices.empty(); }
 };
+
+/**
+ * Adds what RenderOptions' exploration fields ask for to a staged render (after the scene's
+ * actors are in renderer, before the camera is set). The module that implements them
+ * (Parallax::Exploration, not linked into the renderer) installs it at start-up; without one,
+ * render() fails with a clear error when those fields are set.
+ */
+using RenderExtension = std::function<void(vtkRenderer* renderer,
+  const SceneRenderer& staged,
+  const Scene& scene,
+  const RenderOptions& options,
+  Reporter* reporter)>;
+/** Install (or, with an empty function, remove) the render extension. */
+void setRenderExtension(RenderExtension extension);
+bool hasRenderExtension();
 
 /** Viewer-centred rendering for the screens of a display configuration. */
 struct ViewerOptions

@@ -21,6 +21,11 @@ option(PARALLAX_BUILD_GUI "Build the Qt desktop shell" ON)
 option(PARALLAX_BUILD_TESTING "Build the tests" ON)
 option(PARALLAX_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
+# Before any add_test() (in-tree plugins register theirs before tests/ is added).
+if(PARALLAX_BUILD_TESTING)
+  enable_testing()
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs) # must come before vtk_module_build
 include(ParallaxCompilerSettings)
@@ -35,13 +40,14 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
 
-find_package(VTK 9.1 REQUIRED COMPONENTS
+set(PARALLAX_VTK_COMPONENTS
   CommonColor CommonComputationalGeometry CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersGeneral FiltersGeometry FiltersModeling FiltersSources
   IOGeometry IOImage IOLegacy IOPLY IOXML ImagingCore
   InteractionStyle RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2
   GUISupportQt)
+find_package(VTK 9.1 REQUIRED COMPONENTS ${PARALLAX_VTK_COMPONENTS})
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED CONFIG)
 # CGAL puts its own FindOpenMesh.cmake on the module path: ask for the config file explicitly.
@@ -78,14 +84,42 @@ vtk_module_build(
 
 # OSMesa glue for headless executables (not a VTK module: see modules/Offscreen/README.md).
 add_subdirectory(modules/Offscreen)
+# Plugins (app/pluginapi, app/pluginhost; docs/plugins/): the host is on Qt Core only, so the
+# CLI loads plugins too. In-tree plugins build into the build tree's plugin folder, where the
+# executables look by default (<bin>/../lib/parallax/plugins), as they do when installed.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core)
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/app/pluginapi/pxPluginApi.h" api_line
+  REGEX "^#define PARALLAX_PLUGIN_API_VERSION [0-9]+$")
+string(REGEX REPLACE ".* " "" PARALLAX_PLUGIN_API_VERSION "${api_line}")
+set(PARALLAX_PLUGIN_BUILD_DIR "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/parallax/plugins")
+include(ParallaxPlugin)
+add_subdirectory(app/pluginhost)
 add_subdirectory(tools/cli)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/plugins/CMakeLists.txt")
+  add_subdirectory(plugins)
+endif()
+
+# The SDK: find_package(Parallax REQUIRED COMPONENTS PluginSDK) against an installed tree.
+include(CMakePackageConfigHelpers)
+list(JOIN PARALLAX_VTK_COMPONENTS " " PARALLAX_SDK_VTK_COMPONENTS)
+configure_package_config_file(cmake/ParallaxConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/ParallaxConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/parallax")
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/ParallaxConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/ParallaxConfig.cmake"
+  "${CMAKE_BINARY_DIR}/ParallaxConfigVersion.cmake" cmake/ParallaxPlugin.cmake
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/parallax" COMPONENT development)
+set_target_properties(ParallaxPluginAPI PROPERTIES EXPORT_NAME PluginAPI)
+install(TARGETS ParallaxPluginAPI EXPORT ParallaxPluginSDK COMPONENT development)
+install(EXPORT ParallaxPluginSDK NAMESPACE Parallax:: FILE ParallaxPluginSDK-targets.cmake
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/parallax" COMPONENT development)
 if(PARALLAX_BUILD_GUI AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt")
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL Test)
   add_subdirectory(app)
 endif()
 
 if(PARALLAX_BUILD_TESTING)
-  enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()

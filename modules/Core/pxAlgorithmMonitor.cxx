@@ -6,6 +6,7 @@
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
+#include <vtkExecutive.h>
 
 namespace parallax
 {
@@ -20,14 +21,20 @@ AlgorithmMonitor::AlgorithmMonitor(vtkAlgorithm* algorithm, Reporter* reporter, 
   this->Tags[0] = algorithm->AddObserver(vtkCommand::ProgressEvent, this->Callback);
   this->Tags[1] = algorithm->AddObserver(vtkCommand::ErrorEvent, this->Callback);
   this->Tags[2] = algorithm->AddObserver(vtkCommand::WarningEvent, this->Callback);
+  // The executive reports "Algorithm ... returned failure for request" when RequestData
+  // returns 0; observed here it joins the errors (after the algorithm's own message) instead of
+  // going to the global output window as a second, cryptic error.
+  this->Executive = algorithm->GetExecutive();
+  this->Tags[3] = this->Executive->AddObserver(vtkCommand::ErrorEvent, this->Callback);
 }
 
 AlgorithmMonitor::~AlgorithmMonitor()
 {
-  for (unsigned long tag : this->Tags)
+  for (int i = 0; i < 3; ++i)
   {
-    this->Algorithm->RemoveObserver(tag);
+    this->Algorithm->RemoveObserver(this->Tags[i]);
   }
+  this->Executive->RemoveObserver(this->Tags[3]);
   this->Callback->Delete();
 }
 
@@ -69,9 +76,28 @@ std::string AlgorithmMonitor::cleanMessage(const std::string& vtkText)
   return text;
 }
 
-void AlgorithmMonitor::onEvent(vtkObject*, unsigned long eventId, void* clientData, void* callData)
+void AlgorithmMonitor::onEvent(vtkObject* caller,
+  unsigned long eventId,
+  void* clientData,
+  void* callData)
 {
   auto* self = static_cast<AlgorithmMonitor*>(clientData);
+  if (caller == self->Executive)
+  {
+    if (eventId == vtkCommand::ErrorEvent)
+    {
+      self->Errors.push_back(cleanMessage(callData ? static_cast<const char*>(callData) : ""));
+      // Only the first line ("Algorithm vtkX(0x...) returned failure for request: ...") says
+      // anything; the information dump after it does not.
+      std::string& text = self->Errors.back();
+      const auto dump = text.find(": vtkInformation");
+      if (dump != std::string::npos)
+      {
+        text.erase(dump);
+      }
+    }
+    return;
+  }
   switch (eventId)
   {
     case vtkCommand::ProgressEvent:

@@ -44,10 +44,11 @@ private:
   static void onEvent(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
 
   vtkAlgorithm* Algorithm;
+  vtkObject* Executive = nullptr;
   Reporter* Target;
   std::string Label;
   vtkCallbackCommand* Callback;
-  unsigned long Tags[3] = { 0, 0, 0 };
+  unsigned long Tags[4] = { 0, 0, 0, 0 };
   std::vector<std::string> Errors;
   std::vector<std::string> Warnings;
   bool Aborted = false;

@@ -213,7 +213,17 @@ vtkSmartPointer<vtkDataObject> ReaderRegistry::read(const std::string& path,
   }
   if (!monitor.errors().empty())
   {
-    throw Error(path, "cannot be read as " + entry->Name + ": " + monitor.firstError());
+    // Readers often start their message with the file name; the Error names it already.
+    std::string why = monitor.firstError();
+    for (const std::string& prefix : { path + ": ", fs::path(path).filename().string() + ": " })
+    {
+      if (why.rfind(prefix, 0) == 0)
+      {
+        why.erase(0, prefix.size());
+        break;
+      }
+    }
+    throw Error(path, "cannot be read as " + entry->Name + ": " + why);
   }
   vtkDataObject* output = reader->GetOutputDataObject(0);
   if (!hasData(output))

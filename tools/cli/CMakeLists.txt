@@ -1,7 +1,7 @@
 # The command-line front end: build/bin/parallax.
-add_executable(parallax main.cxx pxCommandLine.cxx pxCliCommand.cxx)
+add_executable(parallax main.cxx pxCommandLine.cxx pxCliCommand.cxx pxCliPlugins.cxx)
 target_link_libraries(parallax PRIVATE Parallax::SoftwareRender Parallax::Display Parallax::Scene Parallax::IO Parallax::Core CLI11::CLI11
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json ParallaxPluginHost)
 target_include_directories(parallax PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(parallax PRIVATE PARALLAX_GUI_EXECUTABLE="parallax-gui")
 

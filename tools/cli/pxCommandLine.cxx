@@ -3,6 +3,7 @@
 
 #include "pxAtomicFile.h"
 #include "pxCliCommand.h"
+#include "pxCliPlugins.h"
 #include "pxDatasetInfo.h"
 #include "pxDisplayConfiguration.h"
 #include "pxError.h"
@@ -583,6 +584,8 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
   app.fallthrough(); // global options (-v) may follow the subcommand
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "Print informational messages on stderr");
+  std::vector<std::string> pluginPaths;
+  app.add_option("--plugin-path", pluginPaths, "Also load plugins from this folder (repeatable)");
 
   std::vector<std::string> viewFiles;
   CLI::App* view = app.add_subcommand("view", "Open files or a scene in the desktop app");
@@ -774,6 +777,7 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
   try
   {
     runCliStartup();
+    loadCliPlugins(pluginPaths, reporter);
     for (auto& [command, sub] : extraCommands)
     {
       if (app.got_subcommand(sub))

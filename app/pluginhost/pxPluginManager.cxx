@@ -1,0 +1,369 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "pxPluginManager.h"
+
+#include "pxFilterRegistry.h"
+#include "pxReaderRegistry.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QPluginLoader>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include <unistd.h>
+
+namespace parallax
+{
+struct PluginManager::Loaders
+{
+  std::vector<std::unique_ptr<QPluginLoader>> List;
+};
+
+namespace
+{
+std::vector<std::string> strings(const QJsonValue& value)
+{
+  std::vector<std::string> out;
+  for (const QJsonValue& v : value.toArray())
+  {
+    out.push_back(v.toString().toStdString());
+  }
+  return out;
+}
+
+/** Collects a plugin's registrations; nothing reaches the registries unless all is well. */
+class StagingRegistrar : public PluginRegistrar
+{
+public:
+  void addReader(ReaderEntry entry) override { this->Readers.push_back(std::move(entry)); }
+  void addFilter(FilterEntry entry) override { this->Filters.push_back(std::move(entry)); }
+  void addPanel(PanelEntry entry) override { this->Panels.push_back(std::move(entry)); }
+  int apiVersion() const override { return PARALLAX_PLUGIN_API_VERSION; }
+
+  std::vector<ReaderEntry> Readers;
+  std::vector<FilterEntry> Filters;
+  std::vector<PanelEntry> Panels;
+};
+
+std::string executableDir()
+{
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : exe.parent_path().string();
+}
+} // namespace
+
+const char* pluginStateName(PluginRecord::State state)
+{
+  switch (state)
+  {
+    case PluginRecord::State::Available:
+      return "available";
+    case PluginRecord::State::Loaded:
+      return "loaded";
+    case PluginRecord::State::Failed:
+      return "failed";
+    case PluginRecord::State::Disabled:
+      return "disabled";
+  }
+  return "available";
+}
+
+PluginManager::PluginManager(ReaderRegistry& readers, FilterRegistry& filters)
+  : Readers(readers)
+  , Filters(filters)
+  , Libraries(new Loaders)
+{
+}
+
+// Loaded libraries stay mapped: the registries keep std::functions whose code lives there.
+PluginManager::~PluginManager()
+{
+  for (auto& loader : this->Libraries->List)
+  {
+    (void)loader.release();
+  }
+}
+
+std::string PluginManager::installedPluginDir()
+{
+  const std::string dir = executableDir();
+  if (dir.empty())
+  {
+    return "";
+  }
+  return (std::filesystem::path(dir) / ".." / "lib" / "parallax" / "plugins")
+    .lexically_normal()
+    .string();
+}
+
+std::vector<std::string> PluginManager::defaultSearchPaths()
+{
+  std::vector<std::string> paths;
+  if (const char* env = std::getenv("PARALLAX_PLUGIN_PATH"))
+  {
+    std::stringstream in(env);
+    std::string item;
+    while (std::getline(in, item, ':'))
+    {
+      if (!item.empty())
+      {
+        paths.push_back(item);
+      }
+    }
+  }
+  const std::string installed = installedPluginDir();
+  if (!installed.empty())
+  {
+    paths.push_back(installed);
+  }
+  return paths;
+}
+
+void PluginManager::addSearchPath(const std::string& folder)
+{
+  this->ExtraPaths.push_back(folder);
+}
+
+std::vector<std::string> PluginManager::searchPaths() const
+{
+  std::vector<std::string> paths = this->ExtraPaths;
+  for (const auto& p : defaultSearchPaths())
+  {
+    paths.push_back(p);
+  }
+  return paths;
+}
+
+void PluginManager::scan()
+{
+  std::vector<PluginRecord> found;
+  std::set<std::string> seenFiles;
+  for (const std::string& folder : this->searchPaths())
+  {
+    const QDir dir(QString::fromStdString(folder));
+    if (!dir.exists())
+    {
+      continue;
+    }
+    const QFileInfoList files =
+      dir.entryInfoList({ QStringLiteral("*.so") }, QDir::Files | QDir::Readable, QDir::Name);
+    for (const QFileInfo& file : files)
+    {
+      const std::string path = file.canonicalFilePath().toStdString();
+      if (!seenFiles.insert(path).second)
+      {
+        continue;
+      }
+      PluginRecord r;
+      r.Path = path;
+      r.Name = file.completeBaseName().toStdString();
+      QPluginLoader loader(file.absoluteFilePath());
+      const QJsonObject meta = loader.metaData();
+      if (meta.isEmpty())
+      {
+        r.Status = PluginRecord::State::Failed;
+        r.Error = "not a Qt plugin (the library has no plugin metadata)";
+        found.push_back(std::move(r));
+        continue;
+      }
+      r.Iid = meta.value(QStringLiteral("IID")).toString().toStdString();
+      const QJsonObject data = meta.value(QStringLiteral("MetaData")).toObject();
+      if (data.contains(QStringLiteral("name")))
+      {
+        r.Name = data.value(QStringLiteral("name")).toString().toStdString();
+      }
+      r.Version = data.value(QStringLiteral("version")).toString().toStdString();
+      r.Description = data.value(QStringLiteral("description")).toString().toStdString();
+      r.ApiVersion = data.value(QStringLiteral("sdk_version")).toInt(0);
+      const QJsonObject provides = data.value(QStringLiteral("provides")).toObject();
+      r.Readers = strings(provides.value(QStringLiteral("readers")));
+      r.Filters = strings(provides.value(QStringLiteral("filters")));
+      r.Panels = strings(provides.value(QStringLiteral("panels")));
+      const std::string prefix = "org.parallax.Plugin/";
+      if (r.Iid != ParallaxPlugin_iid)
+      {
+        r.Status = PluginRecord::State::Failed;
+        if (r.Iid.rfind(prefix, 0) == 0)
+        {
+          r.Error = "built for plugin API version " + r.Iid.substr(prefix.size()) +
+                    "; this Parallax provides version " +
+                    std::to_string(PARALLAX_PLUGIN_API_VERSION) +
+                    " (rebuild the plugin against this SDK)";
+        }
+        else
+        {
+          r.Error = "not a Parallax plugin (interface '" + r.Iid + "', expected '" +
+                    ParallaxPlugin_iid + "')";
+        }
+      }
+      else if (r.Name.empty())
+      {
+        r.Status = PluginRecord::State::Failed;
+        r.Error = "the plugin metadata has no name";
+      }
+      else
+      {
+        auto same = std::find_if(found.begin(),
+          found.end(),
+          [&](const PluginRecord& o)
+          { return o.Name == r.Name && o.Status != PluginRecord::State::Failed; });
+        if (same != found.end())
+        {
+          r.Status = PluginRecord::State::Failed;
+          r.Error = "another plugin named '" + r.Name + "' comes first on the search path (" +
+                    same->Path + ")";
+        }
+      }
+      found.push_back(std::move(r));
+    }
+  }
+  // Keep the state of plugins loaded before a rescan.
+  for (PluginRecord& r : found)
+  {
+    for (const PluginRecord& old : this->Records)
+    {
+      if (old.Path == r.Path && old.Status == PluginRecord::State::Loaded)
+      {
+        r = old;
+      }
+    }
+  }
+  this->Records = std::move(found);
+}
+
+int PluginManager::loadAll(const std::set<std::string>& disabled)
+{
+  int loaded = 0;
+  for (PluginRecord& r : this->Records)
+  {
+    if (r.Status != PluginRecord::State::Available && r.Status != PluginRecord::State::Disabled)
+    {
+      continue;
+    }
+    if (disabled.count(r.Name))
+    {
+      r.Status = PluginRecord::State::Disabled;
+      continue;
+    }
+    this->load(r);
+    loaded += r.Status == PluginRecord::State::Loaded ? 1 : 0;
+  }
+  return loaded;
+}
+
+void PluginManager::load(PluginRecord& r)
+{
+  auto loader = std::make_unique<QPluginLoader>(QString::fromStdString(r.Path));
+  // Resolve every symbol now: a missing one is an error here, not a crash later.
+  loader->setLoadHints(QLibrary::ResolveAllSymbolsHint);
+  if (!loader->load())
+  {
+    r.Status = PluginRecord::State::Failed;
+    r.Error = "cannot load: " + loader->errorString().toStdString();
+    return;
+  }
+  QObject* root = loader->instance();
+  Plugin* plugin = root ? qobject_cast<Plugin*>(root) : nullptr;
+  if (!plugin)
+  {
+    r.Status = PluginRecord::State::Failed;
+    r.Error = "the plugin's root object does not implement parallax::Plugin";
+    loader->unload();
+    return;
+  }
+  StagingRegistrar staged;
+  try
+  {
+    plugin->registerComponents(staged);
+  }
+  catch (const std::exception& e)
+  {
+    r.Status = PluginRecord::State::Failed;
+    r.Error = std::string("registration failed: ") + e.what();
+    this->Libraries->List.push_back(std::move(loader)); // its code may still be referenced
+    return;
+  }
+  catch (...)
+  {
+    r.Status = PluginRecord::State::Failed;
+    r.Error = "registration failed with an unknown exception";
+    this->Libraries->List.push_back(std::move(loader));
+    return;
+  }
+  // Duplicates: names another plugin registered, or repeated within this plugin.
+  std::set<std::string> readers, filters;
+  for (const auto& e : staged.Readers)
+  {
+    if (e.Name.empty() || !e.Create || this->ReaderNames.count(e.Name) ||
+        !readers.insert(e.Name).second)
+    {
+      r.Status = PluginRecord::State::Failed;
+      r.Error = e.Name.empty() || !e.Create
+                  ? "registration rejected: a reader without a name or factory"
+                  : "registration rejected: another plugin already registered a reader named '" +
+                      e.Name + "'";
+      this->Libraries->List.push_back(std::move(loader));
+      return;
+    }
+  }
+  for (const auto& e : staged.Filters)
+  {
+    if (e.Name.empty() || !e.Create || this->FilterNames.count(e.Name) ||
+        !filters.insert(e.Name).second)
+    {
+      r.Status = PluginRecord::State::Failed;
+      r.Error = e.Name.empty() || !e.Create
+                  ? "registration rejected: a filter without a name or factory"
+                  : "registration rejected: another plugin already registered a filter named '" +
+                      e.Name + "'";
+      this->Libraries->List.push_back(std::move(loader));
+      return;
+    }
+  }
+  for (const auto& p : staged.Panels)
+  {
+    for (const auto& existing : this->Panels)
+    {
+      if (existing.Name == p.Name)
+      {
+        r.Status = PluginRecord::State::Failed;
+        r.Error =
+          "registration rejected: another plugin already registered a panel named '" + p.Name + "'";
+        this->Libraries->List.push_back(std::move(loader));
+        return;
+      }
+    }
+  }
+  r.Readers.clear();
+  r.Filters.clear();
+  r.Panels.clear();
+  for (auto& e : staged.Readers)
+  {
+    r.Readers.push_back(e.Name);
+    this->ReaderNames.insert(e.Name);
+    this->Readers.add(std::move(e));
+  }
+  for (auto& e : staged.Filters)
+  {
+    r.Filters.push_back(e.Name);
+    this->FilterNames.insert(e.Name);
+    e.Provider = r.Name;
+    this->Filters.add(std::move(e));
+  }
+  for (auto& p : staged.Panels)
+  {
+    r.Panels.push_back(p.Name);
+    this->Panels.push_back(std::move(p));
+  }
+  r.Status = PluginRecord::State::Loaded;
+  r.Error.clear();
+  this->Libraries->List.push_back(std::move(loader));
+}
+} // namespace parallax

@@ -13,11 +13,13 @@ set(parallax_gui_classes
   pxDisplayCheck
   pxDisplayPanel
   pxExtensionEditCommand
+  pxFilterForm
   pxGuiReporter
   pxHeadTrajectory
   pxLogPanel
   pxMainWindow
   pxPropertiesPanel
+  pxPluginManagerDialog
   pxPropertyEditCommand
   pxQVTKRenderView
   pxQVTKStereoRenderView
@@ -88,6 +90,7 @@ target_link_libraries(ParallaxGui
     Parallax::Scene
     Parallax::IO
     Parallax::Core
+    ParallaxPluginHost
     VTK::GUISupportQt
     VTK::RenderingOpenGL2
     VTK::RenderingCore

@@ -63,6 +63,7 @@ int main(int argc, char* argv[])
   parallax::gui::DisplayCheck::release(); // Qt has its own connection now
 
   parallax::gui::MainWindow::Options windowOptions;
+  windowOptions.PluginPaths = options.PluginPaths;
   if (!options.Screenshot.isEmpty())
   {
     // A batch run: no dialogs, and the user's settings are neither used nor changed.

@@ -32,6 +32,10 @@ const std::vector<OptionSpec>& optionTable()
       "After the first frame is rendered, save a PNG of the 3D view and exit (status 2 if a "
       "file failed to load, the PNG is written anyway)." },
     { { "size" }, "WxH", "Window size in pixels, e.g. 1280x800." },
+    { { "plugin-path" },
+      "DIR",
+      "Also load plugins from DIR (repeatable; searched before PARALLAX_PLUGIN_PATH and the "
+      "installed plugin folder)." },
     { { "timing" },
       "",
       "Print \"first-frame-ms: N\" on stdout: milliseconds from program start to the first "
@@ -141,6 +145,7 @@ CommandLineOptions CommandLineOptions::parse(const QStringList& arguments)
       options.Error = "--screenshot needs a file name";
     }
   }
+  options.PluginPaths = parser.values("plugin-path");
   if (parser.isSet("size"))
   {
     options.Size = parseSize(parser.value("size"));

@@ -23,6 +23,7 @@ struct CommandLineOptions
   QString Screenshot; // --screenshot PNG: save the first frame and exit
   QSize Size;         // --size WxH: window size (invalid: remembered or default size)
   bool Timing = false;
+  QStringList PluginPaths; // --plugin-path DIR (repeatable)
   bool Help = false;
   bool Version = false;
   QString Error; // a usage error; empty if the command line is fine

@@ -5,7 +5,10 @@
 #include "pxAtomicFile.h"
 #include "pxDisplayPanel.h"
 #include "pxError.h"
+#include "pxFilterForm.h"
+#include "pxFilterRegistry.h"
 #include "pxLogPanel.h"
+#include "pxPluginManagerDialog.h"
 #include "pxProceduralSources.h"
 #include "pxPropertiesPanel.h"
 #include "pxQVTKRenderView.h"
@@ -29,6 +32,8 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
@@ -157,6 +162,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   this->createActions();
   this->createMenus();
   this->createStatusBar();
+  this->loadPlugins();
   for (auto& extension : createGuiExtensions())
   {
     extension->install(*this);
@@ -391,6 +397,235 @@ void MainWindow::createActions()
   this->Tree->addAction(this->AddGroupAction);
 }
 
+void MainWindow::loadPlugins()
+{
+  this->Plugins =
+    std::make_unique<PluginManager>(ReaderRegistry::instance(), FilterRegistry::instance());
+  if (!this->Settings.LoadPlugins)
+  {
+    return;
+  }
+  QStringList folders = this->Settings.PluginPaths;
+  if (this->Settings.UseSettings)
+  {
+    QSettings settings("Parallax", "Parallax");
+    folders += settings.value("plugins/paths").toStringList();
+    for (const QString& name : settings.value("plugins/disabled").toStringList())
+    {
+      this->DisabledPlugins.insert(name.toStdString());
+    }
+  }
+  for (const QString& folder : folders)
+  {
+    this->Plugins->addSearchPath(folder.toStdString());
+  }
+  this->Plugins->scan();
+  this->Plugins->loadAll(this->DisabledPlugins);
+  for (const PluginRecord& r : this->Plugins->plugins())
+  {
+    if (r.Status == PluginRecord::State::Failed)
+    {
+      this->Reporter.warning("plugin " + r.Path + ": " + r.Error);
+    }
+    else if (r.Status == PluginRecord::State::Loaded)
+    {
+      this->Reporter.info("plugin " + r.Name + " " + r.Version + " loaded from " + r.Path);
+    }
+  }
+  this->addPluginPanels();
+}
+
+void MainWindow::addPluginPanels()
+{
+  for (const PanelEntry& panel : this->Plugins->panels())
+  {
+    if (this->PluginDocks.count(panel.Name))
+    {
+      continue;
+    }
+    PanelContext context;
+    context.Parent = this;
+    context.Document = &this->Document;
+    context.RequestRender = [this]() { this->requestRender(); };
+    QWidget* widget = nullptr;
+    try
+    {
+      widget = panel.Create ? panel.Create(context) : nullptr;
+    }
+    catch (const std::exception& e)
+    {
+      this->Reporter.error("plugin panel " + panel.Name + ": " + e.what());
+      continue;
+    }
+    if (!widget)
+    {
+      this->Reporter.error("plugin panel " + panel.Name + ": the plugin created no widget");
+      continue;
+    }
+    auto* dock = new QDockWidget(QString::fromStdString(panel.Title), this);
+    dock->setObjectName(QString::fromStdString("PluginDock_" + panel.Name));
+    dock->setWidget(widget);
+    this->addPanel(dock, Qt::RightDockWidgetArea);
+    this->PluginDocks[panel.Name] = dock;
+  }
+}
+
+QDockWidget* MainWindow::pluginPanel(const std::string& name) const
+{
+  auto it = this->PluginDocks.find(name);
+  return it == this->PluginDocks.end() ? nullptr : it->second;
+}
+
+void MainWindow::showPluginManager()
+{
+  PluginManagerDialog dialog(*this->Plugins, this->DisabledPlugins, this);
+  connect(&dialog,
+    &PluginManagerDialog::loadAtStartChanged,
+    this,
+    [this](const QString& name, bool on)
+    {
+      if (on)
+      {
+        this->DisabledPlugins.erase(name.toStdString());
+      }
+      else
+      {
+        this->DisabledPlugins.insert(name.toStdString());
+      }
+      if (this->Settings.UseSettings)
+      {
+        QStringList disabled;
+        for (const auto& n : this->DisabledPlugins)
+        {
+          disabled << QString::fromStdString(n);
+        }
+        QSettings("Parallax", "Parallax").setValue("plugins/disabled", disabled);
+      }
+      this->statusBar()->showMessage(
+        tr("%1 will %2 at the next start").arg(name, on ? tr("load") : tr("not load")), 5000);
+    });
+  connect(&dialog, &PluginManagerDialog::folderAdded, this, &MainWindow::addPluginFolder);
+  if (qEnvironmentVariableIsSet("PARALLAX_GUI_NONINTERACTIVE"))
+  {
+    dialog.show();
+    QCoreApplication::processEvents();
+    return;
+  }
+  dialog.exec();
+}
+
+void MainWindow::addPluginFolder(const QString& folder)
+{
+  this->Plugins->addSearchPath(folder.toStdString());
+  if (this->Settings.UseSettings)
+  {
+    QSettings settings("Parallax", "Parallax");
+    QStringList paths = settings.value("plugins/paths").toStringList();
+    if (!paths.contains(folder))
+    {
+      paths << folder;
+      settings.setValue("plugins/paths", paths);
+    }
+  }
+  this->Plugins->scan();
+  this->Plugins->loadAll(this->DisabledPlugins);
+  for (const PluginRecord& r : this->Plugins->plugins())
+  {
+    if (r.Status == PluginRecord::State::Failed && r.Path.rfind(folder.toStdString(), 0) == 0)
+    {
+      this->Reporter.warning("plugin " + r.Path + ": " + r.Error);
+    }
+  }
+  this->addPluginPanels();
+}
+
+void MainWindow::populateFiltersMenu()
+{
+  this->FiltersMenu->clear();
+  const Node* selected = this->Document.scene().find(this->selectedNode());
+  const bool usable = selected && selected->Object.Type != ObjectSpec::Kind::None;
+  for (const FilterEntry& entry : FilterRegistry::instance().entries())
+  {
+    QAction* a = this->FiltersMenu->addAction(QString::fromStdString(entry.Label));
+    a->setObjectName(QString::fromStdString("actionFilter_" + entry.Name));
+    a->setStatusTip(QString::fromStdString(entry.Help));
+    a->setToolTip(QString::fromStdString(entry.Help));
+    a->setEnabled(usable);
+    const std::string name = entry.Name;
+    connect(a, &QAction::triggered, this, [this, name]() { this->showFilterDialog(name); });
+  }
+}
+
+void MainWindow::showFilterDialog(const std::string& filter)
+{
+  const NodeId input = this->selectedNode();
+  const FilterEntry* entry = FilterRegistry::instance().find(filter);
+  if (!entry || !this->Document.scene().find(input))
+  {
+    return;
+  }
+  QDialog dialog(this);
+  dialog.setObjectName("filterDialog");
+  dialog.setWindowTitle(tr("Apply %1").arg(QString::fromStdString(entry->Label)));
+  auto* layout = new QVBoxLayout(&dialog);
+  auto* help = new QLabel(QString::fromStdString(entry->Help), &dialog);
+  help->setWordWrap(true);
+  auto* form = new FilterForm(&dialog);
+  form->setFilter(filter);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  layout->addWidget(help);
+  layout->addWidget(form);
+  layout->addWidget(buttons);
+  if (qEnvironmentVariableIsSet("PARALLAX_GUI_NONINTERACTIVE"))
+  {
+    this->applyFilter(filter, form->values(), input); // the defaults, as OK would
+    return;
+  }
+  if (dialog.exec() == QDialog::Accepted)
+  {
+    this->applyFilter(filter, form->values(), input);
+  }
+}
+
+NodeId MainWindow::applyFilter(const std::string& filter,
+  const FilterParameters& parameters,
+  NodeId input)
+{
+  const Node* source = this->Document.scene().find(input);
+  if (!source || source->Object.Type == ObjectSpec::Kind::None)
+  {
+    this->reportError(tr("Apply filter"), tr("Select an object to filter first."));
+    return NoNode;
+  }
+  const std::string problem = FilterRegistry::instance().validate(filter, parameters);
+  if (!problem.empty())
+  {
+    this->reportError(tr("Apply filter"), QString::fromStdString(problem));
+    return NoNode;
+  }
+  const FilterEntry* entry = FilterRegistry::instance().find(filter);
+  Node node;
+  node.Name = this->uniqueName(entry->Label + " of " + source->Name);
+  node.Object.Type = ObjectSpec::Kind::Filter;
+  node.Object.Filter = filter;
+  node.Object.FilterParams = parameters;
+  node.Object.Inputs.push_back(source->Object);
+  node.Xform = source->Xform;
+  node.Look = source->Look;
+  const NodeId parent = source->Parent;
+  const auto& siblings = this->Document.scene().children(parent);
+  const auto at = std::find(siblings.begin(), siblings.end(), input);
+  const int index = at == siblings.end() ? -1 : static_cast<int>(at - siblings.begin()) + 1;
+  const std::size_t errorsBefore = this->Renderer->errors().size();
+  const NodeId id = this->Document.addNode(node, parent, index);
+  this->Document.setVisible(input, false);
+  this->selectNode(id);
+  this->reportRendererErrors(errorsBefore, tr("Apply filter"));
+  return id;
+}
+
 void MainWindow::addPanel(QDockWidget* dock, Qt::DockWidgetArea area)
 {
   this->addDockWidget(area, dock);
@@ -494,8 +729,18 @@ void MainWindow::createMenus()
   this->DisplayDock->toggleViewAction()->setShortcut(QKeySequence(QStringLiteral("Alt+4")));
   this->RoomDock->toggleViewAction()->setShortcut(QKeySequence(QStringLiteral("Alt+5")));
 
+  this->FiltersMenu = this->menuBar()->addMenu(tr("Fi&lters"));
+  this->FiltersMenu->setObjectName("menuFilters");
+  connect(this->FiltersMenu, &QMenu::aboutToShow, this, &MainWindow::populateFiltersMenu);
+  this->populateFiltersMenu();
+
   this->ToolsMenu = this->menuBar()->addMenu(tr("&Tools"));
   this->ToolsMenu->setObjectName("menuTools");
+  QAction* pluginsAction = this->ToolsMenu->addAction(tr("&Plugins..."));
+  pluginsAction->setObjectName("actionPlugins");
+  pluginsAction->setStatusTip(tr("Loaded and available plugins, their errors, load at start"));
+  connect(pluginsAction, &QAction::triggered, this, &MainWindow::showPluginManager);
+  this->ToolsMenu->addSeparator();
 
   QMenu* help = this->menuBar()->addMenu(tr("&Help"));
   QAction* shortcuts = help->addAction(tr("&Keyboard Shortcuts"));

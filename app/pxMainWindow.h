@@ -5,6 +5,7 @@
 #include "pxGeometryCache.h"
 #include "pxGuiExtension.h"
 #include "pxGuiReporter.h"
+#include "pxPluginManager.h"
 #include "pxSceneDocument.h"
 #include "pxSceneRenderer.h"
 #include "pxViewNavigation.h"
@@ -13,8 +14,10 @@
 #include <QStringList>
 
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
+#include <set>
 
 class QAction;
 class QActionGroup;
@@ -63,6 +66,10 @@ public:
   {
     /** Read and write QSettings (geometry, docks, recent files, navigation, last folder). */
     bool UseSettings = true;
+    /** Load plugins (the search path, see PluginManager) at start. */
+    bool LoadPlugins = true;
+    /** More plugin folders, searched first (--plugin-path). */
+    QStringList PluginPaths;
   };
 
   explicit MainWindow(QWidget* parent = nullptr);
@@ -150,6 +157,21 @@ public:
   /** An action by object name ("actionSave", "actionUndo", ...). */
   QAction* action(const QString& objectName) const;
 
+  // --- Filters and plugins ---
+  /**
+   * Apply a filter to a node's object (Filters menu): a new node next to the input with the
+   * filter's output, the input hidden (two undo steps). Returns the new node, or NoNode with
+   * the reason reported (no object, invalid parameters).
+   */
+  NodeId applyFilter(const std::string& filter, const FilterParameters& parameters, NodeId input);
+  PluginManager& plugins() { return *this->Plugins; }
+  /** The dock of a plugin panel by its name, or nullptr. */
+  QDockWidget* pluginPanel(const std::string& name) const;
+  /** Tools > Plugins (modal). */
+  void showPluginManager();
+  /** Add a folder to the plugin search path (remembered), rescan and load new plugins. */
+  void addPluginFolder(const QString& folder);
+
   // --- Feature areas (app/extensions/, see pxGuiExtension.h) ---
   /** Add a dock panel (object name required) with its toggle in View > Panels. */
   void addPanel(QDockWidget* dock, Qt::DockWidgetArea area);
@@ -176,6 +198,10 @@ private:
   void createActions();
   void createMenus();
   void createStatusBar();
+  void loadPlugins();
+  void addPluginPanels();
+  void populateFiltersMenu();
+  void showFilterDialog(const std::string& filter);
   void readSettings();
   void writeSettings();
 
@@ -247,6 +273,10 @@ private:
   QMenu* ToolsMenu = nullptr;
   QMenu* AddMenu = nullptr;
   std::vector<std::unique_ptr<GuiExtension>> Extensions;
+  std::unique_ptr<PluginManager> Plugins;
+  std::set<std::string> DisabledPlugins;
+  std::map<std::string, QDockWidget*> PluginDocks;
+  QMenu* FiltersMenu = nullptr;
   QActionGroup* NavigationGroup = nullptr;
 
   QAction* NewAction = nullptr;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxPropertiesPanel.h"
 
+#include "pxFilterForm.h"
+#include "pxFilterRegistry.h"
 #include "pxPropertyEditCommand.h"
 #include "pxSceneDocument.h"
 
@@ -174,6 +176,19 @@ PropertiesPanel::PropertiesPanel(SceneDocument& document, QWidget* parent)
   materialForm->addRow(tr("Opacity"), opacityRow);
   materialForm->addRow(tr("Representation"), this->Style);
   layout->addWidget(this->MaterialGroup);
+
+  // Filter: an editor generated from the filter's declared properties.
+  this->FilterGroup = new QGroupBox(tr("Filter"), this);
+  this->FilterGroup->setObjectName("FilterGroup");
+  auto* filterLayout = new QVBoxLayout(this->FilterGroup);
+  this->FilterHelp = new QLabel(this->FilterGroup);
+  this->FilterHelp->setWordWrap(true);
+  this->Filter = new FilterForm(this->FilterGroup);
+  this->Filter->setObjectName("FilterForm");
+  filterLayout->addWidget(this->FilterHelp);
+  filterLayout->addWidget(this->Filter);
+  layout->addWidget(this->FilterGroup);
+  connect(this->Filter, &FilterForm::edited, this, &PropertiesPanel::onFilterEdited);
   layout->addStretch(1);
 
   connect(this->Name, &QLineEdit::editingFinished, this, &PropertiesPanel::onNameEdited);
@@ -224,10 +239,49 @@ void PropertiesPanel::onSceneChanged(const SceneChange& change)
   }
 }
 
+void PropertiesPanel::onFilterEdited()
+{
+  const Node* node = this->Document.scene().find(this->Current);
+  if (!node || node->Object.Type != ObjectSpec::Kind::Filter)
+  {
+    return;
+  }
+  ObjectSpec object = node->Object;
+  object.FilterParams = this->Filter->values();
+  const std::string problem =
+    FilterRegistry::instance().validate(object.Filter, object.FilterParams);
+  if (!problem.empty())
+  {
+    emit this->editFailed(QString::fromStdString(problem));
+    this->refresh();
+    return;
+  }
+  if (!(object == node->Object))
+  {
+    this->Document.breakMerge();
+    this->Document.setObject(this->Current, object);
+  }
+}
+
 void PropertiesPanel::refresh()
 {
   const Node* node = this->Document.scene().find(this->Current);
   const bool have = node != nullptr;
+  const bool filter = have && node->Object.Type == ObjectSpec::Kind::Filter;
+  this->FilterGroup->setVisible(filter);
+  if (filter)
+  {
+    const FilterEntry* entry = FilterRegistry::instance().find(node->Object.Filter);
+    this->FilterGroup->setTitle(
+      tr("Filter: %1").arg(QString::fromStdString(entry ? entry->Label : node->Object.Filter)));
+    this->FilterHelp->setText(entry ? QString::fromStdString(entry->Help)
+                                    : tr("This filter is not available (a missing plugin?)."));
+    if (this->Filter->filter() != node->Object.Filter)
+    {
+      this->Filter->setFilter(node->Object.Filter);
+    }
+    this->Filter->setValues(node->Object.FilterParams);
+  }
   this->NodeGroup->setEnabled(have);
   this->TransformGroup->setEnabled(have);
   this->MaterialGroup->setEnabled(have && node->Object.Type != ObjectSpec::Kind::None);

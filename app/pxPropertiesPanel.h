@@ -25,6 +25,7 @@ struct SceneChange;
 
 namespace gui
 {
+class FilterForm;
 /**
  * The "Properties" dock: name, visibility, translate/rotate/scale and material of the
  * selected node. Every change goes through the SceneDocument (rename and visibility with its
@@ -56,6 +57,8 @@ public:
   QPushButton* colorButton() const { return this->Color; }
   QSlider* opacitySlider() const { return this->Opacity; }
   QComboBox* representationCombo() const { return this->Style; }
+  /** The generated editor of a filter node's properties (hidden for other nodes). */
+  FilterForm* filterForm() const { return this->Filter; }
 
 signals:
   /** An edit was refused; the text says why. */
@@ -72,6 +75,7 @@ private:
   void onVisibleToggled(bool on);
   void onOpacityChanged(int percent);
   void onStyleChosen(int index);
+  void onFilterEdited();
 
   SceneDocument& Document;
   int ListenerHandle = 0;
@@ -92,6 +96,9 @@ private:
   QSlider* Opacity = nullptr;
   QLabel* OpacityValue = nullptr;
   QComboBox* Style = nullptr;
+  QGroupBox* FilterGroup = nullptr;
+  QLabel* FilterHelp = nullptr;
+  FilterForm* Filter = nullptr;
 
   // Gesture tracking for undo merging.
   int Gesture = 0;

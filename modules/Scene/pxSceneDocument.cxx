@@ -142,13 +142,15 @@ public:
       this->HaveBefore = true;
     }
     n.*(this->Member) = this->After;
-    return { SceneChange::Kind::Node, this->Id };
+    return { this->Change, this->Id };
   }
   SceneChange undo(Scene& scene) override
   {
     scene.at(this->Id).*(this->Member) = this->Before;
-    return { SceneChange::Kind::Node, this->Id };
+    return { this->Change, this->Id };
   }
+  /** What listeners hear (an object edit rebuilds the node's geometry: Structure). */
+  SceneChange::Kind Change = SceneChange::Kind::Node;
   bool mergeWith(const SceneCommand& next) override
   {
     auto* other = dynamic_cast<const NodeFieldCommand<T>*>(&next);
@@ -314,6 +316,17 @@ void SceneDocument::setMaterial(NodeId id, const Material& look)
 {
   const std::string what = "Change material of " + this->Current.at(id).Name;
   this->execute(std::make_unique<NodeFieldCommand<Material>>(id, &Node::Look, look, what));
+}
+
+void SceneDocument::setObject(NodeId id, const ObjectSpec& object)
+{
+  const Node& n = this->Current.at(id);
+  const std::string what =
+    "Edit " + (object.Type == ObjectSpec::Kind::Filter ? object.Filter + " of " : std::string()) +
+    n.Name;
+  auto command = std::make_unique<NodeFieldCommand<ObjectSpec>>(id, &Node::Object, object, what);
+  command->Change = SceneChange::Kind::Structure;
+  this->execute(std::move(command));
 }
 
 void SceneDocument::setCamera(const CameraSpec& camera)

@@ -67,6 +67,11 @@ public:
   void setVisible(NodeId id, bool visible);
   void setTransform(NodeId id, const TransformSpec& xform);
   void setMaterial(NodeId id, const Material& look);
+  /**
+   * Replace what a node draws (a filter's parameters, its input, the file); listeners hear a
+   * Structure change so views rebuild the node's geometry. Consecutive edits merge.
+   */
+  void setObject(NodeId id, const ObjectSpec& object);
   void setCamera(const CameraSpec& camera);
   void setBackground(const Background& background);
 

@@ -14,12 +14,16 @@ add_executable(ParallaxGuiTests
   pxGuiTestUtilities.h
   TestDisplayPanel.cxx
   TestGuiParts.cxx
-  TestMainWindow.cxx)
+  TestMainWindow.cxx
+  TestPlugins.cxx)
 target_link_libraries(ParallaxGuiTests PRIVATE
   ParallaxGui VTK::IOXML VTK::FiltersSources Qt5::Test GTest::gtest)
 target_compile_definitions(ParallaxGuiTests PRIVATE
   PARALLAX_GUI_TEST_OUTPUT_DIR="${gui_out}"
-  PARALLAX_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
+  PARALLAX_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
+  PARALLAX_EXAMPLE_PLUGIN_DATA="${CMAKE_SOURCE_DIR}/plugins/example/data"
+  PARALLAX_BAD_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins/bad")
+add_dependencies(ParallaxGuiTests example parallax_bad_plugins)
 vtk_module_autoinit(TARGETS ParallaxGuiTests
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 
@@ -50,7 +54,10 @@ set(gui_cases
   DisplayPanel.InvalidFilesReported
   DisplayPanel.PlaysHeadTrajectory
   DisplayPanel.SceneRoundTrip
-  RoomView.ShowsEveryScreen)
+  RoomView.ShowsEveryScreen
+  Plugins.ExamplePluginReaderFilterAndPanel
+  Plugins.BuiltinFilterEditsRebuildGeometry
+  Plugins.BadPluginsReportedAppKeepsRunning)
 # parallax_gui_cases(Suite.Case ...): one ctest test per gtest case of ParallaxGuiTests.
 function(parallax_gui_cases)
   foreach(case IN LISTS ARGN)

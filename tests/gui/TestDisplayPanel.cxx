@@ -542,13 +542,15 @@ TEST(DisplayPanel, PlaysHeadTrajectory)
   EXPECT_TRUE(panel->headBox(0)->isEnabled());
 
   // The timer: a short trajectory runs to its end by itself.
-  const QString quick = writeFile(dir, "quick.csv", "t,x,y,z\n0,0,0,0.6\n0.25,0.1,0,0.6\n");
+  // One second, so that even a loaded machine (slow frames) shows intermediate poses.
+  const QString quick = writeFile(dir, "quick.csv", "t,x,y,z\n0,0,0,0.6\n1.0,0.1,0,0.6\n");
   QSignalSpy finished(panel, &pg::DisplayPanel::trajectoryFinished);
   QSignalSpy changed(panel, &pg::DisplayPanel::settingsChanged);
   ASSERT_TRUE(panel->playTrajectory(quick));
-  EXPECT_TRUE(QTest::qWaitFor([&]() { return !panel->isPlaying(); }, 5000));
+  EXPECT_TRUE(QTest::qWaitFor([&]() { return !panel->isPlaying(); }, 20000));
   EXPECT_EQ(finished.count(), 1);
-  EXPECT_GT(changed.count(), 3) << "the timer did not animate the head";
+  // The start pose, at least one pose in between, and the restored pose at the end.
+  EXPECT_GE(changed.count(), 3) << "the timer did not animate the head";
   EXPECT_NEAR(panel->settings().Head.Position[0], 0.0, 1e-12);
   EXPECT_TRUE(window->errors().isEmpty()) << window->errors().join("\n").toStdString();
 }

@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Plugins and filters in the desktop app: the example plugin's reader, filter and panel, the
+// generated filter editor with undo, and bad plugins reported while the app keeps running.
+#include "pxGuiTestUtilities.h"
+
+#include "pxFilterForm.h"
+#include "pxMainWindow.h"
+#include "pxPluginManager.h"
+#include "pxPropertiesPanel.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QMenu>
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+namespace px = parallax;
+namespace pg = parallax::gui;
+using namespace parallax::gui::test;
+
+namespace
+{
+const px::PluginRecord* record(pg::MainWindow& window, const std::string& name)
+{
+  for (const auto& r : window.plugins().plugins())
+  {
+    if (r.Name == name)
+    {
+      return &r;
+    }
+  }
+  return nullptr;
+}
+} // namespace
+
+TEST(Plugins, ExamplePluginReaderFilterAndPanel)
+{
+  auto window = makeWindow();
+  const px::PluginRecord* example = record(*window, "example");
+  ASSERT_NE(example, nullptr) << "the in-tree example plugin was not found";
+  EXPECT_EQ(example->Status, px::PluginRecord::State::Loaded) << example->Error;
+
+  // Its panel is a dock that follows the document.
+  QDockWidget* dock = window->pluginPanel("example_panel");
+  ASSERT_NE(dock, nullptr);
+  auto* summary = dock->findChild<QLabel*>("exampleSummary");
+  ASSERT_NE(summary, nullptr);
+  EXPECT_TRUE(summary->text().startsWith("0 nodes")) << summary->text().toStdString();
+
+  // Its reader opens a file through the GUI.
+  window->openFiles({ QStringLiteral(PARALLAX_EXAMPLE_PLUGIN_DATA "/triangle.pxpts") });
+  ASSERT_TRUE(window->waitUntilIdle());
+  EXPECT_TRUE(window->errors().isEmpty()) << window->errors().join("\n").toStdString();
+  const auto& scene = window->document().scene();
+  ASSERT_EQ(scene.roots().size(), 1u);
+  const px::NodeId points = scene.roots().front();
+  EXPECT_EQ(summary->text().toStdString(), "1 nodes, 1 objects");
+
+  // Its filter through the Filters menu (non-interactive: the dialog's defaults).
+  window->selectNode(points);
+  QMenu* filters = window->findChild<QMenu*>("menuFilters");
+  ASSERT_NE(filters, nullptr);
+  emit filters->aboutToShow();
+  QAction* wave = window->findChild<QAction*>("actionFilter_example_wave");
+  ASSERT_NE(wave, nullptr);
+  ASSERT_TRUE(wave->isEnabled());
+  wave->trigger();
+  ASSERT_EQ(scene.roots().size(), 2u);
+  const px::NodeId filtered = window->selectedNode();
+  ASSERT_NE(filtered, points);
+  EXPECT_EQ(scene.at(filtered).Object.Type, px::ObjectSpec::Kind::Filter);
+  EXPECT_EQ(scene.at(filtered).Object.Filter, "example_wave");
+  EXPECT_FALSE(scene.at(points).Visible) << "the input is hidden";
+  EXPECT_TRUE(window->errors().isEmpty()) << window->errors().join("\n").toStdString();
+
+  // The Properties panel shows the generated editor; an edit is one undo step.
+  pg::FilterForm* form = window->propertiesPanel()->filterForm();
+  ASSERT_TRUE(form->isVisibleTo(window->propertiesPanel()));
+  auto* amplitude = qobject_cast<QDoubleSpinBox*>(form->editor("amplitude"));
+  ASSERT_NE(amplitude, nullptr);
+  EXPECT_DOUBLE_EQ(amplitude->value(), 0.1);
+  amplitude->setValue(2.5);
+  EXPECT_DOUBLE_EQ(scene.at(filtered).Object.FilterParams.number("amplitude"), 2.5);
+  window->document().undo();
+  EXPECT_DOUBLE_EQ(scene.at(filtered).Object.FilterParams.number("amplitude"), 0.1);
+  EXPECT_DOUBLE_EQ(amplitude->value(), 0.1) << "the editor follows undo";
+  window->document().undo(); // hide
+  window->document().undo(); // add
+  EXPECT_EQ(scene.roots().size(), 1u);
+  EXPECT_TRUE(scene.at(points).Visible);
+}
+
+TEST(Plugins, BuiltinFilterEditsRebuildGeometry)
+{
+  auto window = makeDemoWindow();
+  const px::NodeId spot = findNode(window->document().scene(), "Spot");
+  ASSERT_NE(spot, px::NoNode);
+  px::FilterParameters p;
+  p.Numbers["reduction"] = { 0.5 };
+  const px::NodeId id = window->applyFilter("decimate", p, spot);
+  ASSERT_NE(id, px::NoNode);
+  QApplication::processEvents();
+  const QImage decimated = frame(*window);
+  // Invalid parameters are refused with a message, nothing is added.
+  const std::size_t nodes = window->document().scene().size();
+  p.Numbers["reduction"] = { 7 };
+  window->clearErrors();
+  EXPECT_EQ(window->applyFilter("decimate", p, spot), px::NoNode);
+  EXPECT_EQ(window->document().scene().size(), nodes);
+  ASSERT_EQ(window->errors().size(), 1);
+  EXPECT_TRUE(window->errors().front().contains("must lie in"))
+    << window->errors().front().toStdString();
+  EXPECT_EQ(window->applyFilter("decimate", {}, px::NoNode), px::NoNode);
+  EXPECT_GT(distinctColors(decimated), 8);
+}
+
+TEST(Plugins, BadPluginsReportedAppKeepsRunning)
+{
+  pg::MainWindow::Options options;
+  options.UseSettings = false;
+  options.PluginPaths = QStringList(QStringLiteral(PARALLAX_BAD_PLUGIN_DIR));
+  pg::MainWindow window(options);
+  window.resize(900, 650);
+  window.show();
+  const char* bad[] = { "bad_throws",
+    "bad_duplicate_b",
+    "bad_missing_symbol",
+    "bad_missing_library",
+    "bad_old_api",
+    "not_a_plugin" };
+  const QStringList log = window.reporter().history();
+  for (const char* name : bad)
+  {
+    const px::PluginRecord* r = record(window, name);
+    ASSERT_NE(r, nullptr) << name;
+    EXPECT_EQ(r->Status, px::PluginRecord::State::Failed) << name;
+    EXPECT_FALSE(r->Error.empty()) << name;
+    const QString file = QString::fromStdString(r->Path);
+    EXPECT_TRUE(
+      std::any_of(log.begin(), log.end(), [&](const QString& line) { return line.contains(file); }))
+      << "no log line names " << r->Path;
+  }
+  const px::PluginRecord* example = record(window, "example");
+  ASSERT_NE(example, nullptr);
+  EXPECT_EQ(example->Status, px::PluginRecord::State::Loaded);
+  // The manager dialog lists them all (non-interactive: shown, then closed).
+  window.showPluginManager();
+  window.openStartupFiles({});
+  EXPECT_TRUE(window.waitUntilIdle());
+  EXPECT_GT(window.document().scene().size(), 3u) << "the app works after the bad plugins";
+}

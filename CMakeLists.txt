@@ -20,6 +20,7 @@ option(PARALLAX_WERROR "Treat warnings in Parallax code as errors" OFF)
 option(PARALLAX_BUILD_GUI "Build the Qt desktop shell" ON)
 option(PARALLAX_BUILD_TESTING "Build the tests" ON)
 option(PARALLAX_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(PARALLAX_WRAP_PYTHON "Build the Python package (import parallax)" ON)
 
 # Before any add_test() (in-tree plugins register theirs before tests/ is added).
 if(PARALLAX_BUILD_TESTING)
@@ -81,6 +82,15 @@ vtk_module_build(
   HIERARCHY_DESTINATION "${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/parallax"
   VERSION "${PROJECT_VERSION}"
   SOVERSION 1)
+
+if(PARALLAX_WRAP_PYTHON)
+  # The Python Debian's VTK is built for (python3-vtk9), not another python3 on PATH.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  add_subdirectory(python)
+endif()
 
 # OSMesa glue for headless executables (not a VTK module: see modules/Offscreen/README.md).
 add_subdirectory(modules/Offscreen)

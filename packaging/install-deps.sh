@@ -8,7 +8,7 @@ PACKAGES=(
   # compiler and build tools
   build-essential cmake ninja-build ccache pkg-config git file
   # VTK 9.1, its Qt integration and Python wrapping
-  libvtk9-dev libvtk9-qt-dev python3-vtk9
+  libvtk9-dev libvtk9-qt-dev python3-vtk9 python3-dev
   # Qt 5 desktop shell
   qtbase5-dev libqt5opengl5-dev qttools5-dev-tools
   # offscreen rendering and GUI tests

@@ -8,7 +8,8 @@ vtk_module_add_module(Parallax::Core
     pxResources.cxx
     pxTransform.cxx
     pxUnits.cxx
-  HEADERS
+  # Plain C++ (namespace parallax): installed, not wrapped for Python.
+  NOWRAP_HEADERS
     pxAlgorithmMonitor.h
     pxAtomicFile.h
     pxError.h

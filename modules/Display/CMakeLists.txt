@@ -5,7 +5,8 @@ vtk_module_add_module(Parallax::Display
     pxOffAxisProjection.cxx
     pxPerception.cxx
     pxViewerSetup.cxx
-  HEADERS
+  # Plain C++ (namespace parallax): installed, not wrapped for Python.
+  NOWRAP_HEADERS
     pxDisplayConfiguration.h
     pxHeadPose.h
     pxOffAxisProjection.h

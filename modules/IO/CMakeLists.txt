@@ -7,7 +7,8 @@ vtk_module_add_module(Parallax::IO
     pxDatasetInfo.cxx
     pxPlyCheck.cxx
     pxReaderRegistry.cxx
-  HEADERS
+  # Plain C++ (namespace parallax): installed, not wrapped for Python.
+  NOWRAP_HEADERS
     pxDataWriter.h
     pxDatasetInfo.h
     pxPlyCheck.h

@@ -3,5 +3,6 @@ vtk_module_add_module(Parallax::Rendering
     vtkPxStereoPass
   SOURCES
     pxStereoMode.cxx
-  HEADERS
+  # Plain C++ (namespace parallax): installed, not wrapped for Python.
+  NOWRAP_HEADERS
     pxStereoMode.h)

@@ -1,4 +1,7 @@
 vtk_module_add_module(Parallax::Scene
+  CLASSES
+    vtkPxFileReader
+    vtkPxRegistryFilter
   SOURCES
     pxFilterRegistry.cxx
     pxGeometryCache.cxx
@@ -7,7 +10,8 @@ vtk_module_add_module(Parallax::Scene
     pxSceneDocument.cxx
     pxSceneFile.cxx
     pxSceneRenderer.cxx
-  HEADERS
+  # Plain C++ (namespace parallax): installed, not wrapped for Python.
+  NOWRAP_HEADERS
     pxFilterRegistry.h
     pxGeometryCache.h
     pxProceduralSources.h

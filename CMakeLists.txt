@@ -141,4 +141,11 @@ include(packaging/CPackConfig.cmake)
 if(PARALLAX_BUILD_GUI)
   install(FILES packaging/parallax.desktop
     DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/applications" COMPONENT runtime)
+  install(FILES packaging/org.parallax.Parallax.metainfo.xml
+    DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/metainfo" COMPONENT runtime)
+  install(FILES packaging/icons/parallax.svg
+    DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/icons/hicolor/scalable/apps" COMPONENT runtime)
 endif()
+install(FILES packaging/parallax-mime.xml DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/mime/packages"
+  RENAME parallax.xml COMPONENT runtime)
+install(DIRECTORY docs/ DESTINATION "${CMAKE_INSTALL_DOCDIR}" COMPONENT runtime)

@@ -25,6 +25,8 @@ PACKAGES=(
   libmysofa-dev libfftw3-dev libsndfile1-dev portaudio19-dev
   # formatting and static analysis
   clang-format-16 clang-tidy-16
+  # Debian packages: shlibdeps, AppStream and desktop-file validation
+  dpkg-dev appstream desktop-file-utils
 )
 
 if [[ "${1:-}" == "--print" ]]; then

@@ -7,7 +7,8 @@ set_target_properties(ParallaxPluginHost PROPERTIES POSITION_INDEPENDENT_CODE ON
 target_include_directories(ParallaxPluginHost PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/../pluginapi")
 target_link_libraries(ParallaxPluginHost PUBLIC Parallax::Scene Parallax::IO Qt5::Core)
-target_compile_definitions(ParallaxPluginHost PUBLIC QT_NO_CAST_FROM_BYTEARRAY)
+target_compile_definitions(ParallaxPluginHost PUBLIC QT_NO_CAST_FROM_BYTEARRAY
+  PRIVATE PARALLAX_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 
 # Headers-only target for plugins built in this tree (the SDK exports the same as
 # Parallax::PluginAPI).

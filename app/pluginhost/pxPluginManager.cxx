@@ -98,7 +98,7 @@ std::string PluginManager::installedPluginDir()
   {
     return "";
   }
-  return (std::filesystem::path(dir) / ".." / "lib" / "parallax" / "plugins")
+  return (std::filesystem::path(dir) / ".." / PARALLAX_INSTALL_LIBDIR / "parallax" / "plugins")
     .lexically_normal()
     .string();
 }

@@ -45,7 +45,7 @@ const char* pluginStateName(PluginRecord::State state);
  *
  * Search paths, in order: folders added with addSearchPath() (--plugin-path, the GUI's plugin
  * manager), then PARALLAX_PLUGIN_PATH (colon-separated), then the installed plugin folder
- * (<executable>/../lib/parallax/plugins, the same in the build tree). scan() reads the JSON
+ * (<executable>/../<libdir>/parallax/plugins, the same in the build tree). scan() reads the JSON
  * metadata of every *.so without loading it; loadAll() loads them. A bad plugin (not a Parallax
  * plugin, another API version, a missing library or symbol, an exception or a duplicate name
  * during registration) is marked Failed with the reason and never stops the others. Loaded

@@ -16,7 +16,8 @@ vtk_module_add_module(Parallax::SoftwareRender
     pxSoftwareLight.cxx
     pxSoftwareOptions.cxx
     pxSoftwareRenderer.cxx
-  HEADERS
+  # Plain C++ (namespace parallax): installed, not wrapped for Python.
+  NOWRAP_HEADERS
     pxBackfaceCuller.h
     pxBresenhamLine.h
     pxClipVertex.h

@@ -25,6 +25,8 @@ parallax_use_offscreen(px-bench-library)
 
 # px-bench-stereo: vtkPxStereoPass frame times (its own folder).
 add_subdirectory(stereo)
+# Plugin start-up cost (20 generated plugins).
+add_subdirectory(plugins)
 
 # Benchmarks of the feature modules: tests/benchmarks/<Module>/ when Parallax::<Module> is built.
 file(GLOB parallax_module_bench_dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")

@@ -6,6 +6,7 @@ vtk_module_add_module(Parallax::Core
     pxAtomicFile.cxx
     pxReporter.cxx
     pxResources.cxx
+    pxShadingModel.cxx
     pxTransform.cxx
     pxUnits.cxx
   # Plain C++ (namespace parallax): installed, not wrapped for Python.
@@ -15,6 +16,7 @@ vtk_module_add_module(Parallax::Core
     pxError.h
     pxReporter.h
     pxResources.h
+    pxShadingModel.h
     pxTransform.h
     pxUnits.h
     pxVectorMath.h)

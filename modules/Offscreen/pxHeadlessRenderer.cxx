@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxHeadlessRenderer.h"
 
+#include "pxGpuShading.h"
+
 #include "pxAtomicFile.h"
 #include "pxError.h"
 #include "pxGeometryCache.h"
@@ -119,12 +121,22 @@ vtkSmartPointer<vtkImageData> HeadlessRenderer::render(const Scene& scene,
   vtkNew<vtkRenderer> renderer;
   SceneRenderer sceneRenderer(renderer, this->P->Cache, this->P->Target);
   this->P->stage(window, renderer, sceneRenderer, scene, options.Strict);
-  if (options.FlatShading || options.BackfaceCulling)
+  ShadingModel shading = ShadingModel::Phong;
+  if (!options.Shading.empty() && !parseShadingModel(options.Shading, shading))
+  {
+    window->RemoveRenderer(renderer);
+    throw Error("render", "unknown shading model '" + options.Shading + "'");
+  }
+  if (options.FlatShading || options.BackfaceCulling || !options.Shading.empty())
   {
     vtkActorCollection* actors = renderer->GetActors();
     actors->InitTraversal();
     while (vtkActor* actor = actors->GetNextActor())
     {
+      if (!options.Shading.empty())
+      {
+        applyShadingModel(actor, shading);
+      }
       if (options.FlatShading)
       {
         actor->GetProperty()->SetInterpolationToFlat();

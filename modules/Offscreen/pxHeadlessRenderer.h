@@ -39,6 +39,8 @@ struct RenderOptions
   bool Strict = true;
   /** Flat shading (one normal per polygon, VTK_FLAT) instead of per-pixel Phong. */
   bool FlatShading = false;
+  /** GPU shading model (flat, gouraud, phong, hybrid; see pxShadingModel.h); "" = the scene's. */
+  std::string Shading;
   /** Backface culling (the lecture's II.3) for every object. */
   bool BackfaceCulling = false;
 

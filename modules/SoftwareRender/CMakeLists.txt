@@ -14,7 +14,6 @@ vtk_module_add_module(Parallax::SoftwareRender
     pxSoftwareCamera.cxx
     pxSoftwareImageComparison.cxx
     pxSoftwareLight.cxx
-    pxSoftwareOptions.cxx
     pxSoftwareRenderer.cxx
   # Plain C++ (namespace parallax): installed, not wrapped for Python.
   NOWRAP_HEADERS

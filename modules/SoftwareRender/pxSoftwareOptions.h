@@ -5,6 +5,7 @@
 #include "ParallaxSoftwareRenderModule.h"
 
 #include "pxPhongReflection.h"
+#include "pxShadingModel.h"
 #include "pxSoftwareLight.h"
 
 #include <string>
@@ -12,17 +13,7 @@
 
 namespace parallax
 {
-/** Stage 7b: how the reflection model is applied to a polygon (seed III.2). */
-enum class ShadingModel
-{
-  Flat,    // one colour per polygon, from its face normal N_p (III.2.1)
-  Gouraud, // lighting at the corners, colours interpolated (III.2.2)
-  Phong,   // normals interpolated, lighting at every pixel (III.2.3)
-  Hybrid   // the seed's speed-up: Phong at every 2nd pixel of a span, colours in between
-};
-PARALLAXSOFTWARERENDER_EXPORT const char* shadingModelName(ShadingModel m);
-/** "flat", "gouraud", "phong", "hybrid"; false if unknown. */
-PARALLAXSOFTWARERENDER_EXPORT bool parseShadingModel(const std::string& text, ShadingModel& out);
+// Stage 7b, how the reflection model is applied to a polygon: ShadingModel (Core).
 
 /** Everything SoftwareRenderer::render() can be told besides the scene and the camera. */
 struct PARALLAXSOFTWARERENDER_EXPORT SoftwareOptions

@@ -123,9 +123,12 @@ parallax_cli_test(render_scene_display_none 0
 parallax_cli_test(render_software 0
   ARGS render;${demo};--renderer;software;--shading;gouraud;--culling;off;--depth-bits;16;--threads;2;-s;160x90;-o;${out}/software.png
   CHECKS "-DEXPECT_FILE=${out}/software.png")
-parallax_cli_test(error_gouraud_needs_software 2
-  ARGS render;${demo};--shading;gouraud;-o;${out}/x.png
-  CHECKS "-DSTDERR_REGEX=not implemented on the OpenGL path" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(render_gpu_gouraud 0
+  ARGS render;${demo};--shading;gouraud;-s;160x90;-o;${out}/gpu-gouraud.png
+  CHECKS "-DEXPECT_FILE=${out}/gpu-gouraud.png")
+parallax_cli_test(render_gpu_hybrid 0
+  ARGS render;${demo};--shading;hybrid;-s;160x90;-o;${out}/gpu-hybrid.png
+  CHECKS "-DEXPECT_FILE=${out}/gpu-hybrid.png")
 parallax_cli_test(error_depth_bits_needs_software 2
   ARGS render;${demo};--depth-bits;16;-o;${out}/x.png
   CHECKS "-DSTDERR_REGEX=options of the software" -DSTDERR_ONE_LINE=ON)

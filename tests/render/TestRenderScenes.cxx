@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
 #include <memory>
 #include <set>
 
@@ -154,4 +156,68 @@ TEST_F(Render, SoftwarePipelineAgreesWithOpenGLAwayFromEdges)
     frame.Image, gl, SoftwareImageComparison::objectIds(frame), 16, 1);
   EXPECT_LT(cmp.Fraction, 0.01) << cmp.Differing << " of " << cmp.Compared << " pixels differ";
   EXPECT_GT(cmp.Compared, 320u * 180u / 2);
+}
+
+TEST_F(Render, GpuShadingModelsAgreeWithTheSoftwarePipeline)
+{
+  // True Gouraud, hybrid and flat on the GPU (shader replacements) against the software
+  // pipeline's implementation of the same models, with the same camera and lights.
+  const Scene demo = SceneFile::load(PARALLAX_DEMO_SCENE);
+  SoftwareRenderer software;
+  RenderOptions o = size(320, 180);
+  std::map<std::string, vtkSmartPointer<vtkImageData>> gpu;
+  for (ShadingModel model :
+    { ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::Hybrid })
+  {
+    o.Shading = shadingModelName(model);
+    gpu[o.Shading] = R.render(demo, o);
+    SoftwareOptions options;
+    options.TriangleIds = true;
+    options.Shading = model;
+    const SoftwareFrame frame = software.render(demo, software.camera(demo, 320, 180), options);
+    const auto cmp = SoftwareImageComparison::compare(
+      frame.Image, gpu[o.Shading], SoftwareImageComparison::objectIds(frame), 16, 1);
+    EXPECT_LT(cmp.Fraction, 0.01) << o.Shading << ": " << cmp.Differing << " of " << cmp.Compared
+                                  << " pixels differ";
+  }
+  // Phong is VTK's own path: the same image as without a shading option.
+  const auto plain = R.render(demo, size(320, 180));
+  EXPECT_LT(ImageComparison::difference(plain, gpu["phong"]), 1e-9);
+  // Gouraud misses highlights inside polygons: it differs from Phong; the hybrid is closer.
+  auto meanAbsolute = [](vtkImageData* a, vtkImageData* b)
+  {
+    auto* pa = static_cast<unsigned char*>(a->GetScalarPointer());
+    auto* pb = static_cast<unsigned char*>(b->GetScalarPointer());
+    const vtkIdType n = a->GetNumberOfPoints() * a->GetNumberOfScalarComponents();
+    double sum = 0.0;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      sum += std::abs(static_cast<int>(pa[i]) - static_cast<int>(pb[i]));
+    }
+    return sum / static_cast<double>(n);
+  };
+  EXPECT_GT(meanAbsolute(gpu["gouraud"], gpu["phong"]), 0.01) << "Gouraud looks like Phong";
+
+  // A coarse shiny sphere: the highlight falls inside polygons, Gouraud loses it, the hybrid
+  // (Phong at every second pixel) keeps it.
+  Scene ball;
+  Node n;
+  n.Name = "ball";
+  n.Object.Type = ObjectSpec::Kind::Source;
+  n.Object.Source = "sphere";
+  n.Object.Params = { { "theta_resolution", { 10 } }, { "phi_resolution", { 6 } } };
+  n.Look.Specular = 1.0;
+  ball.add(n);
+  RenderOptions b = size(200, 200);
+  b.Preset = CameraPreset::Front;
+  std::map<std::string, vtkSmartPointer<vtkImageData>> shiny;
+  for (const char* model : { "gouraud", "phong", "hybrid" })
+  {
+    b.Shading = model;
+    shiny[model] = R.render(ball, b);
+  }
+  const double gouraud = meanAbsolute(shiny["gouraud"], shiny["phong"]);
+  const double hybrid = meanAbsolute(shiny["hybrid"], shiny["phong"]);
+  EXPECT_GT(gouraud, 1.0) << "Gouraud should lose the highlight of a coarse sphere";
+  EXPECT_LT(hybrid, 0.5 * gouraud) << "the hybrid should be much closer to Phong";
 }

@@ -639,7 +639,7 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
   render
     ->add_option("--shading",
       shading,
-      "Software renderer: flat, gouraud (lighting per vertex), phong or hybrid")
+      "flat, gouraud (lighting per vertex), phong (per pixel) or hybrid (every 2nd pixel)")
     ->check(CLI::IsMember({ "flat", "gouraud", "phong", "hybrid" }))
     ->capture_default_str();
   render->add_option("--culling", culling, "Software renderer: backface culling on or off")
@@ -1087,14 +1087,11 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
                "renderer (add --renderer software)\n";
         return ExitUsage;
       }
-      if (!software && (shading == "gouraud" || shading == "hybrid"))
+      // The GPU path has the four models too (shader replacements, pxGpuShading.h).
+      if (render->count("--shading"))
       {
-        err << "parallax: error: --shading " << shading
-            << ": true Gouraud and hybrid shading are not implemented on the OpenGL path yet "
-               "(VTK 9.1's Gouraud lights per pixel); use --renderer software\n";
-        return ExitUsage;
+        options.Shading = shading;
       }
-      options.FlatShading = shading == "flat";
       options.BackfaceCulling = culling == "on" && render->count("--culling") > 0;
       const auto start = std::chrono::steady_clock::now();
       const Scene scene = preloaded ? *preloaded : loadInput(renderInput);

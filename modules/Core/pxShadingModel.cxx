@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "pxSoftwareOptions.h"
+#include "pxShadingModel.h"
 
 namespace parallax
 {
@@ -13,9 +13,10 @@ const char* shadingModelName(ShadingModel m)
       return "gouraud";
     case ShadingModel::Phong:
       return "phong";
-    default:
+    case ShadingModel::Hybrid:
       return "hybrid";
   }
+  return "phong";
 }
 
 bool parseShadingModel(const std::string& text, ShadingModel& out)

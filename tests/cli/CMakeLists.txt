@@ -157,3 +157,8 @@ parallax_cli_test(apply_unknown_filter 2
 parallax_cli_test(apply_image_as_vti 2
   ARGS apply;${data}/cube1.off;--filter;shrink;-o;${out}/never.vti
   CHECKS "-DSTDERR_REGEX=only image data can be written as \\.vti" -DSTDERR_ONE_LINE=ON)
+parallax_cli_test(depth_precision_json 0
+  ARGS depth-precision;--format;16;--near;0.1;--json
+  CHECKS "-DSTDOUT_REGEX=\"format\": \"16\".*\"ratio\": (0\\.[7-9]|1\\.[0-4])")
+parallax_cli_test(depth_precision_bad_format 2 ARGS depth-precision;--format;8
+  CHECKS "-DSTDERR_REGEX=expected 16, 24, 32 or 32f" -DSTDERR_ONE_LINE=ON)

@@ -1,5 +1,5 @@
 parallax_add_gtest(RenderTests LABEL render OFFSCREEN
-  SOURCES TestRenderScenes.cxx TestStereo.cxx pxImageComparison.cxx
+  SOURCES TestRenderScenes.cxx TestStereo.cxx TestDepthPrecision.cxx pxImageComparison.cxx
   LIBRARIES Parallax::SoftwareRender Parallax::Rendering Parallax::Display Parallax::Scene Parallax::IO Parallax::Core VTK::ImagingCore VTK::IOImage
     VTK::RenderingOpenGL2)
 target_compile_definitions(RenderTests PRIVATE PARALLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -30,6 +30,7 @@ set(parallax_gui_classes
   pxSceneTreeModel
   pxSceneTreeView
   pxSelectionHighlight
+  pxShadingComparison
   pxShortcutsDialog
   pxStartupController
   pxUserPrompts

@@ -22,6 +22,7 @@
 #include "pxSceneTreeModel.h"
 #include "pxSceneTreeView.h"
 #include "pxSelectionHighlight.h"
+#include "pxShadingComparison.h"
 #include "pxShortcutsDialog.h"
 #include "pxUserPrompts.h"
 #include "pxViewerCentredMode.h"
@@ -466,6 +467,7 @@ void MainWindow::addPluginPanels()
     dock->setObjectName(QString::fromStdString("PluginDock_" + panel.Name));
     dock->setWidget(widget);
     this->addPanel(dock, Qt::RightDockWidgetArea);
+    dock->hide(); // View > Panels shows it (and the window state remembers it)
     this->PluginDocks[panel.Name] = dock;
   }
 }
@@ -474,6 +476,15 @@ QDockWidget* MainWindow::pluginPanel(const std::string& name) const
 {
   auto it = this->PluginDocks.find(name);
   return it == this->PluginDocks.end() ? nullptr : it->second;
+}
+
+ShadingComparison* MainWindow::showShadingComparison()
+{
+  auto* dialog = new ShadingComparison(this->Document.scene(), this->Cache, &this->Reporter, this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->show();
+  dialog->refresh();
+  return dialog;
 }
 
 void MainWindow::showPluginManager()
@@ -711,6 +722,11 @@ void MainWindow::createMenus()
   view->addSeparator();
   view->addAction(this->TrackballAction);
   view->addAction(this->FlyAction);
+  view->addSeparator();
+  QAction* compare = view->addAction(tr("Shading &Comparison..."));
+  compare->setObjectName("actionShadingComparison");
+  compare->setStatusTip(tr("Flat, Gouraud, Phong and hybrid side by side, with heat maps"));
+  connect(compare, &QAction::triggered, this, [this]() { this->showShadingComparison(); });
   view->addSeparator();
   view->addAction(this->ViewerCentredAction);
   view->addSeparator();

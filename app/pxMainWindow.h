@@ -43,6 +43,7 @@ class SceneLoader;
 class SceneTreeModel;
 class SceneTreeView;
 class SelectionHighlight;
+class ShadingComparison;
 class ViewerCentredMode;
 struct LoadOutcome;
 struct LoadRequest;
@@ -167,6 +168,8 @@ public:
   PluginManager& plugins() { return *this->Plugins; }
   /** The dock of a plugin panel by its name, or nullptr. */
   QDockWidget* pluginPanel(const std::string& name) const;
+  /** View > Shading Comparison: a non-modal window on the current scene (deleted on close). */
+  ShadingComparison* showShadingComparison();
   /** Tools > Plugins (modal). */
   void showPluginManager();
   /** Add a folder to the plugin search path (remembered), rescan and load new plugins. */

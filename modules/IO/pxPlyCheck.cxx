@@ -3,6 +3,7 @@
 
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -48,6 +49,10 @@ std::string checkPlyFile(const std::string& path)
   std::string format;
   long long minimumBytes = 0;
   long long elementCount = 0;
+  long long totalElements = 0; // ASCII: one line per element instance
+  std::string element;
+  std::set<std::string> vertexProperties;
+  bool faceHasIndices = true;
   bool inElement = false;
   std::streamoff headerBytes = static_cast<std::streamoff>(line.size()) + 1;
   for (int n = 2; std::getline(in, line); ++n)
@@ -79,6 +84,12 @@ std::string checkPlyFile(const std::string& path)
       {
         return "header line " + std::to_string(n) + ": bad element declaration";
       }
+      element = name;
+      totalElements += elementCount;
+      if (name == "face" && elementCount > 0)
+      {
+        faceHasIndices = false;
+      }
       inElement = true;
     }
     else if (key == "property")
@@ -98,6 +109,12 @@ std::string checkPlyFile(const std::string& path)
           return "header line " + std::to_string(n) + ": bad list property";
         }
         minimumBytes += elementCount * typeSize(countType);
+        std::string name;
+        words >> name;
+        if (element == "face" && (name == "vertex_indices" || name == "vertex_index"))
+        {
+          faceHasIndices = true;
+        }
       }
       else
       {
@@ -107,6 +124,12 @@ std::string checkPlyFile(const std::string& path)
                  type.substr(0, 32) + "'";
         }
         minimumBytes += elementCount * typeSize(type);
+        std::string name;
+        words >> name;
+        if (element == "vertex")
+        {
+          vertexProperties.insert(name);
+        }
       }
     }
     else if (key == "end_header")
@@ -115,7 +138,30 @@ std::string checkPlyFile(const std::string& path)
       {
         return "the header has no format line";
       }
-      if (format != "ascii")
+      // VTK's PLY reader crashes on these instead of reporting them.
+      if (!vertexProperties.count("x") || !vertexProperties.count("y") ||
+          !vertexProperties.count("z"))
+      {
+        return "the vertex element lacks an x, y or z property";
+      }
+      if (!faceHasIndices)
+      {
+        return "the face element has no vertex_indices list";
+      }
+      if (format == "ascii")
+      {
+        long long lines = 0;
+        while (lines < totalElements && std::getline(in, line))
+        {
+          lines += line.find_first_not_of(" \t\r") != std::string::npos ? 1 : 0;
+        }
+        if (lines < totalElements)
+        {
+          return "the ASCII data is truncated (" + std::to_string(lines) +
+                 " lines, the header declares " + std::to_string(totalElements) + " elements)";
+        }
+      }
+      else
       {
         in.clear();
         in.seekg(0, std::ios::end);

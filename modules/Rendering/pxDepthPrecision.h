@@ -21,9 +21,10 @@ namespace parallax
  * reversed mapping, which VTK 9.1 does not use).
  *
  * Experiment: two parallel squares at distance z (tilted by 10 degrees so that their depth
- * spans many buffer levels), the back one a separation s behind the front one, rendered into an own framebuffer
- * (vtkFramebufferPass) with the chosen depth format and an explicit clipping range. Below the
- * resolution both land in the same depth value and the back square shows through (z-fighting).
+ * spans many buffer levels), the back one a separation s behind the front one, rendered into an own
+ * framebuffer (vtkFramebufferPass) with the chosen depth format and an explicit clipping range.
+ * Below the resolution both land in the same depth value and the back square shows through
+ * (z-fighting).
  *
  * Why an earlier demo's threshold did not move with the near plane: VTK replaces the camera's
  * clipping range with one fitted to the visible bounds whenever ResetCamera() or

@@ -69,7 +69,7 @@ void applyShadingModel(vtkActor* actor, ShadingModel model)
   // The replacements assume lit triangles with normals: VTK draws edges, wireframes and
   // points with other shader variants, so those keep VTK's per-pixel path.
   if ((model == ShadingModel::Gouraud || model == ShadingModel::Hybrid) &&
-    (property->GetEdgeVisibility() || property->GetRepresentation() != VTK_SURFACE))
+      (property->GetEdgeVisibility() || property->GetRepresentation() != VTK_SURFACE))
   {
     property->SetInterpolationToPhong();
     return;

@@ -24,6 +24,8 @@ target_compile_definitions(ParallaxGuiTests PRIVATE
   PARALLAX_EXAMPLE_PLUGIN_DATA="${CMAKE_SOURCE_DIR}/plugins/example/data"
   PARALLAX_BAD_PLUGIN_DIR="${CMAKE_BINARY_DIR}/tests/plugins/bad")
 add_dependencies(ParallaxGuiTests example parallax_bad_plugins)
+# Feature-area tests in tests/gui/<Module>/ include pxGuiTestUtilities.h from here.
+target_include_directories(ParallaxGuiTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_autoinit(TARGETS ParallaxGuiTests
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 
@@ -57,7 +59,8 @@ set(gui_cases
   RoomView.ShowsEveryScreen
   Plugins.ExamplePluginReaderFilterAndPanel
   Plugins.BuiltinFilterEditsRebuildGeometry
-  Plugins.BadPluginsReportedAppKeepsRunning)
+  Plugins.BadPluginsReportedAppKeepsRunning
+  ShadingComparison.FourModelsOneCameraAndTheSeedsDemos)
 # parallax_gui_cases(Suite.Case ...): one ctest test per gtest case of ParallaxGuiTests.
 function(parallax_gui_cases)
   foreach(case IN LISTS ARGN)

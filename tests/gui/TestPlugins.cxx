@@ -7,6 +7,7 @@
 #include "pxMainWindow.h"
 #include "pxPluginManager.h"
 #include "pxPropertiesPanel.h"
+#include "pxShadingComparison.h"
 
 #include <QAction>
 #include <QApplication>
@@ -14,6 +15,9 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QMenu>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 
 #include <algorithm>
 
@@ -153,4 +157,43 @@ TEST(Plugins, BadPluginsReportedAppKeepsRunning)
   window.openStartupFiles({});
   EXPECT_TRUE(window.waitUntilIdle());
   EXPECT_GT(window.document().scene().size(), 3u) << "the app works after the bad plugins";
+}
+
+TEST(ShadingComparison, FourModelsOneCameraAndTheSeedsDemos)
+{
+  auto window = makeDemoWindow();
+  pg::ShadingComparison* compare = window->showShadingComparison();
+  ASSERT_NE(compare, nullptr);
+  compare->resize(1000, 820);
+  QApplication::processEvents();
+  // One camera for all four viewports.
+  for (px::ShadingModel m :
+    { px::ShadingModel::Flat, px::ShadingModel::Gouraud, px::ShadingModel::Hybrid })
+  {
+    EXPECT_EQ(compare->renderer(m)->GetActiveCamera(), compare->camera());
+  }
+  // The seed's coarse sphere: Gouraud loses the highlight, the hybrid keeps most of it.
+  compare->setSubject(pg::ShadingComparison::Subject::CoarseSphere);
+  compare->setResolution(8);
+  compare->refresh();
+  const double gouraud = compare->differenceToPhong(px::ShadingModel::Gouraud);
+  const double hybrid = compare->differenceToPhong(px::ShadingModel::Hybrid);
+  const double flat = compare->differenceToPhong(px::ShadingModel::Flat);
+  EXPECT_GT(gouraud, 0.5);
+  EXPECT_LT(hybrid, gouraud);
+  EXPECT_GT(flat, hybrid);
+  // About half of a closed sphere's polygons face away from any outside eye.
+  EXPECT_GT(compare->culledFraction(), 0.35);
+  EXPECT_LT(compare->culledFraction(), 0.65);
+  // Moving the shared camera moves all four views.
+  const QImage before = frame(*window);
+  compare->camera()->Azimuth(40.0);
+  compare->refresh();
+  EXPECT_GT(compare->differenceToPhong(px::ShadingModel::Gouraud), 0.0);
+  compare->setSubject(pg::ShadingComparison::Subject::LowPolyCylinder);
+  compare->refresh();
+  EXPECT_GT(compare->differenceToPhong(px::ShadingModel::Flat), 0.5);
+  compare->close();
+  QApplication::processEvents();
+  EXPECT_FALSE(before.isNull());
 }

@@ -242,6 +242,20 @@ TEST(ReaderErrors, NameTheFileAndTheReason)
   in.read(head.data(), 2000);
   writeFile(dir / "truncated.ply", head);
   EXPECT_FALSE(errorOf((dir / "truncated.ply").string()).empty());
+
+  // ASCII PLY files VTK's reader crashes on: truncated data, no x/y/z, faces without indices.
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\n";
+  writeFile(dir / "short.ply",
+    header + "property float x\nproperty float y\nproperty float z\n"
+             "end_header\n1 2 3\n");
+  EXPECT_NE(errorOf((dir / "short.ply").string()).find("ASCII data is truncated (1 lines"),
+    std::string::npos);
+  writeFile(dir / "nox.ply", header + "property float y\nend_header\n1\n2\n3\n");
+  EXPECT_NE(errorOf((dir / "nox.ply").string()).find("lacks an x, y or z"), std::string::npos);
+  writeFile(dir / "noindex.ply",
+    header + "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+             "property list uchar int corners\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_NE(errorOf((dir / "noindex.ply").string()).find("no vertex_indices"), std::string::npos);
 }
 
 TEST(ReaderErrors, CancelledLoadIsReported)

@@ -1,5 +1,22 @@
 vtk_module_add_module(Parallax::Mocap
+  CLASSES
+    vtkPxBvhReader
+    vtkPxMarkerTrialReader
   SOURCES
+    pxBvhFile.cxx
+    pxC3DFile.cxx
+    pxC3DReader.cxx
+    pxC3DWriter.cxx
+    pxMappedFile.cxx
+    pxMarkerCsv.cxx
     pxMarkerTrial.cxx
+    pxTrcFile.cxx
   HEADERS
-    pxMarkerTrial.h)
+    pxBvhFile.h
+    pxC3DFile.h
+    pxMappedFile.h
+    pxMarkerCsv.h
+    pxMarkerTrial.h
+    pxTrcFile.h
+  PRIVATE_HEADERS
+    pxMocapText.h)

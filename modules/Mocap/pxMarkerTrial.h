@@ -64,12 +64,13 @@ struct PARALLAXMOCAP_EXPORT MarkerTrial
 };
 
 /**
- * Read the markers of a C3D, TRC or marker-CSV file (chosen by extension). Throws
+ * Read the markers of a C3D, TRC or marker-CSV file (chosen by extension; a .bvh gives its joint
+ * positions by forward kinematics, End Sites as "<joint>_EndSite"). Throws
  * parallax::Error naming the file and the reason; warnings (file quirks) go to warnings when
  * given.
  */
-PARALLAXMOCAP_EXPORT MarkerTrial readMarkerTrial(
-  const std::string& path, std::vector<std::string>* warnings = nullptr);
+PARALLAXMOCAP_EXPORT MarkerTrial readMarkerTrial(const std::string& path,
+  std::vector<std::string>* warnings = nullptr);
 } // namespace parallax
 
 #endif

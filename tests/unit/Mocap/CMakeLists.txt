@@ -1,0 +1,84 @@
+# Unit tests of Parallax::Mocap: the readers against the shared files' PROVENANCE values, the
+# writers' round trips, forward kinematics, the VTK readers; and `parallax info/export` end to end.
+parallax_add_gtest(MocapTests LABEL unit
+  SOURCES
+    TestBvhFile.cxx
+    TestC3DReader.cxx
+    TestC3DWriter.cxx
+    TestMarkerText.cxx
+    TestMocapVtkReaders.cxx
+  LIBRARIES Parallax::Mocap Parallax::IO VTK::CommonCore VTK::CommonDataModel
+    VTK::CommonExecutionModel)
+
+# CLI end to end (same runner as tests/cli): cli.mocap.<name>.
+set(mocap_out "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-mocap")
+file(MAKE_DIRECTORY "${mocap_out}")
+set(mocap_data "${PARALLAX_TEST_DATA_DIR}/Mocap")
+set(mocap_shared "${PARALLAX_SHARED_DATA_DIR}/mocap")
+
+# mocap_cli_test(name RC n ARGS a;b;c [CHECKS -D...] [NEEDS file])
+function(mocap_cli_test name rc)
+  cmake_parse_arguments(arg "" "NEEDS" "ARGS;CHECKS" ${ARGN})
+  if(arg_NEEDS AND NOT EXISTS "${arg_NEEDS}")
+    return() # shared file absent
+  endif()
+  string(REPLACE ";" "|" cmd "$<TARGET_FILE:parallax>;${arg_ARGS}")
+  add_test(NAME cli.mocap.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" -DEXPECT_RC=${rc} ${arg_CHECKS}
+      -P "${CMAKE_SOURCE_DIR}/tests/cli/RunAndCheck.cmake")
+  set_tests_properties(cli.mocap.${name} PROPERTIES LABELS cli ENVIRONMENT "DISPLAY=" TIMEOUT 120)
+endfunction()
+
+mocap_cli_test(info_c3d_json 0 ARGS info;--json;${mocap_data}/Eb015si.c3d
+  CHECKS "-DSTDOUT_REGEX=\"analog_channels\": 16.*\"analog_rate\": 200.0.*\"events\": \\[.*\"RIC\".*\"first_frame\": 1.*\"format\": \"c3d\".*\"frames\": 450.*\"groups\": {.*\"FPLOC\".*\"labels\": \\[.*\"RFT1\".*\"last_frame\": 450.*\"point_rate\": 50.0.*\"points\": 26.*\"processor\": \"mips\".*\"storage\": \"int16\".*\"warnings\": \\[")
+mocap_cli_test(info_c3d_dec 0 ARGS info;--json;${mocap_data}/Eb015vi.c3d
+  CHECKS "-DSTDOUT_REGEX=\"processor\": \"dec\"")
+mocap_cli_test(info_c3d_text 0 ARGS info;${mocap_data}/MyCube.c3d
+  CHECKS "-DSTDOUT_REGEX=Format: C3D \\(intel, float\\).*Points: 14.*Frames: 1 ")
+mocap_cli_test(info_c3d_quirks 0 ARGS info;--json;${mocap_shared}/BTKData/MACsample.c3d
+  NEEDS "${mocap_shared}/BTKData/MACsample.c3d"
+  CHECKS "-DSTDOUT_REGEX=\"warnings\": \\[[^]]*scale-mismatch")
+mocap_cli_test(info_trc_json 0 ARGS info;--json;${mocap_shared}/opensim-models/subject01_walk1.trc
+  NEEDS "${mocap_shared}/opensim-models/subject01_walk1.trc"
+  CHECKS "-DSTDOUT_REGEX=\"format\": \"trc\".*\"frames\": 151.*\"points\": 41")
+mocap_cli_test(info_bvh_json 0 ARGS info;--json;${mocap_shared}/bvh-python/test_freebvh.bvh
+  NEEDS "${mocap_shared}/bvh-python/test_freebvh.bvh"
+  CHECKS "-DSTDOUT_REGEX=\"channels\": 168.*\"format\": \"bvh\".*\"frames\": 69.*\"joints\": 55")
+mocap_cli_test(export_csv 0
+  ARGS export;${mocap_data}/Eb015vi.c3d;--format;csv;--output;${mocap_out}/eb015.csv)
+mocap_cli_test(export_csv_to_trc 0
+  ARGS export;${mocap_out}/eb015.csv;--format;trc;--output;${mocap_out}/eb015-from-csv.trc)
+set_tests_properties(cli.mocap.export_csv_to_trc PROPERTIES DEPENDS cli.mocap.export_csv)
+mocap_cli_test(export_csv_check 0 ARGS info;--json;${mocap_out}/eb015-from-csv.trc
+  CHECKS "-DSTDOUT_REGEX=\"frames\": 450.*\"invalid_samples\": 226.*\"labels\": \\[[^]]*\"RFT1\"")
+set_tests_properties(cli.mocap.export_csv_check PROPERTIES DEPENDS cli.mocap.export_csv_to_trc)
+mocap_cli_test(export_c3d 0
+  ARGS export;${mocap_data}/Eb015si.c3d;-o;${mocap_out}/eb015.c3d)
+mocap_cli_test(export_c3d_check 0 ARGS info;--json;${mocap_out}/eb015.c3d
+  CHECKS "-DSTDOUT_REGEX=\"frames\": 450.*\"processor\": \"intel\".*\"storage\": \"float\"")
+set_tests_properties(cli.mocap.export_c3d_check PROPERTIES DEPENDS cli.mocap.export_c3d)
+mocap_cli_test(export_trc 0
+  ARGS export;${mocap_data}/MyCube.c3d;--format;trc;--output;${mocap_out}/cube.trc)
+mocap_cli_test(export_trc_check 0 ARGS info;--json;${mocap_out}/cube.trc
+  CHECKS "-DSTDOUT_REGEX=\"format\": \"trc\".*\"points\": 14")
+set_tests_properties(cli.mocap.export_trc_check PROPERTIES DEPENDS cli.mocap.export_trc)
+mocap_cli_test(render_c3d 0
+  ARGS render;${mocap_data}/Eb015pi.c3d;--output;${mocap_out}/eb015.png;--size;160x120
+  CHECKS "-DEXPECT_FILE=${mocap_out}/eb015.png")
+
+# Bad files: exit 2, one line naming the file and the reason.
+mocap_cli_test(error_empty 2 ARGS info;--json;${mocap_data}/Empty.c3d
+  CHECKS "-DSTDERR_REGEX=Empty.c3d: .*empty" -DSTDERR_ONE_LINE=ON)
+mocap_cli_test(error_bad_offset 2 ARGS info;${mocap_data}/badParameterOffset.c3d
+  CHECKS "-DSTDERR_REGEX=badParameterOffset.c3d: bad parameter offset" -DSTDERR_ONE_LINE=ON)
+mocap_cli_test(error_truncated_trc 2 ARGS info;${mocap_data}/Truncated.trc
+  CHECKS "-DSTDERR_REGEX=Truncated.trc: truncated TRC header" -DSTDERR_ONE_LINE=ON)
+mocap_cli_test(error_export_truncated_trc 2
+  ARGS export;${mocap_data}/Truncated.trc;-o;${mocap_out}/never.csv
+  CHECKS "-DSTDERR_REGEX=Truncated.trc: truncated" -DSTDERR_ONE_LINE=ON)
+mocap_cli_test(error_render_bad_c3d 2
+  ARGS render;${mocap_data}/badParameterOffset.c3d;-o;${mocap_out}/never.png
+  CHECKS "-DSTDERR_REGEX=badParameterOffset.c3d: .*bad parameter offset")
+mocap_cli_test(error_export_format 2
+  ARGS export;${mocap_data}/MyCube.c3d;-o;${mocap_out}/cube.xyz
+  CHECKS "-DSTDERR_REGEX=cube.xyz: cannot tell the export format" -DSTDERR_ONE_LINE=ON)

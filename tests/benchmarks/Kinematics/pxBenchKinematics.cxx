@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Throughput of Parallax::Kinematics: rigid fits of 4-marker segments (segment-frames per
+// second, both rotation methods, and the whole fitSegment loop over a MarkerTrial) and DLT
+// triangulation (points per second, 2 and 4 views, and OpenCV's two-view triangulatePoints).
+#include "pxMarkerTrial.h"
+#include "pxRigidFit.h"
+#include "pxSegmentFitter.h"
+#include "pxSyntheticRig.h"
+#include "pxTriangulation.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace
+{
+using namespace parallax;
+
+constexpr std::size_t Frames = 100000;
+
+/** Local markers and Frames frames of noisy lab positions of a 4-marker cluster. */
+struct FitData
+{
+  std::vector<double> X;
+  std::vector<double> Y;
+  FitData()
+  {
+    X = { 0, 0, 0, 100, 0, 0, 0, 80, 0, 20, 30, 60 };
+    std::mt19937 rng(1);
+    std::normal_distribution<double> noise(0.0, 0.5);
+    Y.resize(Frames * 12);
+    for (std::size_t f = 0; f < Frames; ++f)
+    {
+      const double a = 0.001 * static_cast<double>(f);
+      const double c = std::cos(a);
+      const double s = std::sin(a);
+      for (int m = 0; m < 4; ++m)
+      {
+        const double* x = &X[3 * m];
+        double* y = &Y[f * 12 + 3 * m];
+        y[0] = c * x[0] - s * x[1] + 500 + noise(rng);
+        y[1] = s * x[0] + c * x[1] - 200 + noise(rng);
+        y[2] = x[2] + 950 + noise(rng);
+      }
+    }
+  }
+};
+
+const FitData& fitData()
+{
+  static const FitData data;
+  return data;
+}
+
+void fitLoop(benchmark::State& state, RigidFitMethod method)
+{
+  const FitData& d = fitData();
+  RigidFitOptions options;
+  options.Method = method;
+  std::size_t f = 0;
+  for (auto _ : state)
+  {
+    const RigidFit fit = fitRigid(d.X.data(), &d.Y[f * 12], nullptr, 4, options);
+    benchmark::DoNotOptimize(fit.R[0]);
+    f = (f + 1) % Frames;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  state.counters["segment_frames_per_s"] =
+    benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_FitRigidFast(benchmark::State& state)
+{
+  fitLoop(state, RigidFitMethod::Fast);
+}
+void BM_FitRigidSvd(benchmark::State& state)
+{
+  fitLoop(state, RigidFitMethod::Svd);
+}
+
+/** The whole per-trial path: label lookup, float gather, fit, per-marker residuals. */
+void BM_FitSegmentTrial(benchmark::State& state)
+{
+  const FitData& d = fitData();
+  MarkerTrial trial;
+  trial.Labels = { "A", "B", "C", "D" };
+  trial.resize(Frames, 4);
+  for (std::size_t i = 0; i < d.Y.size(); ++i)
+  {
+    trial.Positions[i] = static_cast<float>(d.Y[i]);
+  }
+  SegmentModel model;
+  model.Definition.Name = "s";
+  model.Definition.Markers = trial.Labels;
+  model.Definition.Weights.assign(4, 1.0);
+  for (int m = 0; m < 4; ++m)
+  {
+    model.Local.push_back({ d.X[3 * m], d.X[3 * m + 1], d.X[3 * m + 2] });
+  }
+  for (auto _ : state)
+  {
+    const SegmentTrajectory t = fitSegment(trial, model);
+    benchmark::DoNotOptimize(t.Frames.back().R[0]);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * Frames));
+  state.counters["segment_frames_per_s"] = benchmark::Counter(
+    static_cast<double>(state.iterations() * Frames), benchmark::Counter::kIsRate);
+}
+
+struct TriangulationData
+{
+  std::vector<Camera> Cameras;
+  std::vector<std::vector<ImageObservation>> Observations;
+  TriangulationData()
+  {
+    Cameras = makeRingRig();
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<double> xy(-800.0, 800.0);
+    std::uniform_real_distribution<double> z(100.0, 1900.0);
+    unsigned seed = 1;
+    while (Observations.size() < 10000)
+    {
+      auto obs = observePoint(Cameras, { xy(rng), xy(rng), z(rng) }, 0.5, ++seed);
+      if (obs.size() == 4)
+      {
+        Observations.push_back(obs);
+      }
+    }
+  }
+};
+
+const TriangulationData& triangulationData()
+{
+  static const TriangulationData data;
+  return data;
+}
+
+void BM_TriangulateDlt(benchmark::State& state)
+{
+  const TriangulationData& d = triangulationData();
+  const auto views = static_cast<std::size_t>(state.range(0));
+  std::vector<std::vector<ImageObservation>> obs;
+  for (const auto& o : d.Observations)
+  {
+    obs.emplace_back(o.begin(), o.begin() + static_cast<std::ptrdiff_t>(views));
+  }
+  std::size_t i = 0;
+  for (auto _ : state)
+  {
+    const TriangulatedPoint p = triangulateDlt(d.Cameras, obs[i]);
+    benchmark::DoNotOptimize(p.X[0]);
+    i = (i + 1) % obs.size();
+  }
+  state.counters["points_per_s"] =
+    benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_TriangulateOpenCv(benchmark::State& state)
+{
+  const TriangulationData& d = triangulationData();
+  std::size_t i = 0;
+  for (auto _ : state)
+  {
+    const auto& o = d.Observations[i];
+    const TriangulatedPoint p = triangulateOpenCv(d.Cameras, o[0], o[1]);
+    benchmark::DoNotOptimize(p.X[0]);
+    i = (i + 1) % d.Observations.size();
+  }
+  state.counters["points_per_s"] =
+    benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+} // namespace
+
+BENCHMARK(BM_FitRigidFast);
+BENCHMARK(BM_FitRigidSvd);
+BENCHMARK(BM_FitSegmentTrial)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TriangulateDlt)->Arg(2)->Arg(4);
+BENCHMARK(BM_TriangulateOpenCv);
+BENCHMARK_MAIN();

@@ -1,0 +1,112 @@
+# Unit tests of Parallax::Kinematics (segment fitting, joint angles, gap filling,
+# triangulation, blobs, calibration) and the end-to-end tests of `parallax fit` and
+# `parallax triangulate`.
+find_package(OpenCV REQUIRED COMPONENTS core calib3d)
+find_package(Eigen3 REQUIRED NO_MODULE)
+parallax_add_gtest(KinematicsTests LABEL unit
+  SOURCES TestRigidFit.cxx TestSegmentFitter.cxx TestCardanAngles.cxx TestGapFilling.cxx
+    TestTriangulation.cxx TestSharedTrials.cxx TestSegmentAxesSource.cxx
+  LIBRARIES Parallax::Kinematics Parallax::Mocap Parallax::Core nlohmann_json::nlohmann_json
+    VTK::CommonTransforms VTK::CommonMath VTK::CommonDataModel opencv_core opencv_calib3d Eigen3::Eigen)
+
+# End-to-end tests of the real executable (label cli).
+set(kin_out "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-kinematics")
+file(MAKE_DIRECTORY "${kin_out}")
+set(kin_data "${PARALLAX_TEST_DATA_DIR}/Kinematics")
+set(kin_mocap "${PARALLAX_SHARED_DATA_DIR}/mocap")
+set(kin_calib "${PARALLAX_SHARED_DATA_DIR}/datasets/calibration")
+
+# kinematics_cli_test(name rc ARGS a;b;c [CHECKS -D...] [SHARED]): SHARED tests need the shared
+# data folder and are skipped (exit 77 is not used: they are simply not added) without it.
+function(kinematics_cli_test name rc)
+  cmake_parse_arguments(arg "SHARED" "" "ARGS;CHECKS" ${ARGN})
+  if(arg_SHARED AND NOT EXISTS "${PARALLAX_SHARED_DATA_DIR}")
+    return()
+  endif()
+  string(REPLACE ";" "|" cmd "$<TARGET_FILE:parallax>;${arg_ARGS}")
+  add_test(NAME cli.kinematics.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" -DEXPECT_RC=${rc} ${arg_CHECKS}
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/RunAndCheckOutput.cmake")
+  set_tests_properties(cli.kinematics.${name} PROPERTIES LABELS cli ENVIRONMENT "DISPLAY="
+    TIMEOUT 120)
+endfunction()
+
+set(kin_header "frame,time,segment,valid,degenerate,n_markers,r00,r01,r02,r10,r11,r12,r20,r21,r22,px,py,pz,rms\n")
+# OpenSim subject01: 151 frames x 5 segments; frame 1 of the right thigh has the shared Kabsch
+# vector's rms 0.16015 mm.
+kinematics_cli_test(fit_opensim 0 SHARED
+  ARGS fit;--static;${kin_mocap}/opensim-models/subject01_static.trc;--dynamic;${kin_mocap}/opensim-models/subject01_walk1.trc;--segments;${kin_data}/opensim_legs.segments.json;--output;${kin_out}/opensim.csv;--json;--joints-output;${kin_out}/opensim-joints.csv
+  CHECKS "-DOUTPUT_FILE=${kin_out}/opensim.csv" -DOUTPUT_LINES=756
+    "-DOUTPUT_REGEX=^${kin_header}1,0,r_thigh,1,0,3,0\\.977185[0-9]*,0\\.14168[0-9]*,[^\n]*,0\\.16015[0-9]*\n"
+    "-DSTDOUT_REGEX=\"valid_frames\": 151")
+# BTK sample28 (C3D, float, BTS quirks): invalid frames leave the pose cells empty.
+kinematics_cli_test(fit_btk 0 SHARED
+  ARGS fit;--static;${kin_mocap}/BTKData/standing.C3D;--dynamic;${kin_mocap}/BTKData/dynamic.C3D;--segments;${kin_data}/btk_sample28.segments.json;-o;${kin_out}/btk.csv
+  CHECKS "-DOUTPUT_FILE=${kin_out}/btk.csv" -DOUTPUT_LINES=1481
+    "-DOUTPUT_REGEX=\n[0-9]+,[0-9.]+,pelvis,0,0,[0-2],,,,,,,,,,,,,\n"
+    "-DSTDERR_REGEX=segment-frames had fewer than 3 usable markers")
+kinematics_cli_test(fit_missing_marker 2 SHARED
+  ARGS fit;--static;${kin_mocap}/opensim-models/subject01_static.trc;--dynamic;${kin_mocap}/opensim-models/subject01_walk1.trc;--segments;${kin_data}/btk_sample28.segments.json;-o;${kin_out}/never.csv
+  CHECKS "-DSTDERR_REGEX=subject01_static.trc: segment 'pelvis': marker 'r asis' is not in the trial"
+    -DSTDERR_ONE_LINE=ON "-DNO_OUTPUT_FILE=${kin_out}/never.csv")
+kinematics_cli_test(fit_truncated 2 SHARED
+  ARGS fit;--static;${kin_mocap}/BTKData/Empty.c3d;--dynamic;${kin_mocap}/BTKData/dynamic.C3D;--segments;${kin_data}/btk_sample28.segments.json;-o;${kin_out}/never.csv
+  CHECKS "-DSTDERR_REGEX=Empty.c3d" -DSTDERR_ONE_LINE=ON "-DNO_OUTPUT_FILE=${kin_out}/never.csv")
+kinematics_cli_test(fit_bad_segments 2
+  ARGS fit;--static;${kin_data}/ring4.cameras.yml;--dynamic;${kin_data}/ring4.cameras.yml;--segments;${kin_data}/ring4.observations.csv;-o;${kin_out}/never.csv
+  CHECKS "-DSTDERR_REGEX=ring4.observations.csv: not valid JSON" -DSTDERR_ONE_LINE=ON)
+
+# A four-camera ring with known points (written by makeRingRig/observePoint, see README.md).
+kinematics_cli_test(triangulate_ring 0
+  ARGS triangulate;--cameras;${kin_data}/ring4.cameras.yml;--observations;${kin_data}/ring4.observations.csv;--output;${kin_out}/ring4.csv;--json
+  CHECKS "-DOUTPUT_FILE=${kin_out}/ring4.csv" -DOUTPUT_LINES=7
+    "-DOUTPUT_REGEX=\n1,M2,250(\\.0000[0-9]*)?,-120(\\.0000[0-9]*)?,1500(\\.0000[0-9]*)?,4,[0-9.e-]+,[0-9.e-]+\n.*\n2,M3,,,,1,,\n"
+    "-DSTDOUT_REGEX=\"valid\": 5"
+    "-DSTDERR_REGEX=1 points could not be triangulated")
+kinematics_cli_test(triangulate_bad_camera 2
+  ARGS triangulate;--cameras;${kin_data}/opensim_legs.segments.json;--observations;${kin_data}/ring4.observations.csv;-o;${kin_out}/never.csv
+  CHECKS "-DSTDERR_REGEX=opensim_legs.segments.json: " -DSTDERR_ONE_LINE=ON
+    "-DNO_OUTPUT_FILE=${kin_out}/never.csv")
+kinematics_cli_test(triangulate_bad_observations 2
+  ARGS triangulate;--cameras;${kin_data}/ring4.cameras.yml;--observations;${kin_data}/opensim_legs.segments.json;-o;${kin_out}/never.csv
+  CHECKS "-DSTDERR_REGEX=opensim_legs.segments.json: line 1: expected the header" -DSTDERR_ONE_LINE=ON)
+kinematics_cli_test(calibrate_stereo 0 SHARED
+  ARGS calibrate;${kin_calib}/left01.jpg;${kin_calib}/left02.jpg;${kin_calib}/left03.jpg;${kin_calib}/left04.jpg;${kin_calib}/left05.jpg;--right;${kin_calib}/right01.jpg;${kin_calib}/right02.jpg;${kin_calib}/right03.jpg;${kin_calib}/right04.jpg;${kin_calib}/right05.jpg;--square;25;-o;${kin_out}/stereo.yml;--json
+  CHECKS "-DOUTPUT_FILE=${kin_out}/stereo.yml" "-DOUTPUT_REGEX=cameras:.*name: left.*name: right"
+    "-DSTDOUT_REGEX=\"used\": 5")
+kinematics_cli_test(calibrate_bad_board 2 SHARED
+  ARGS calibrate;${kin_calib}/left01.jpg;--board;9by6;-o;${kin_out}/never.yml
+  CHECKS "-DSTDERR_REGEX=--board: expected COLUMNSxROWS" -DSTDERR_ONE_LINE=ON)
+kinematics_cli_test(fit_reference_pose_not_rotation 2 SHARED
+  ARGS fit;--static;${kin_mocap}/opensim-models/subject01_static.trc;--dynamic;${kin_mocap}/opensim-models/subject01_walk1.trc;--segments;${kin_data}/opensim_legs.segments.json;-o;${kin_out}/never.csv;--reference-pose;1,0,0,0,1,0,0,0,-1,0,0,0
+  CHECKS "-DSTDERR_REGEX=subject01_static.trc: segment 'r_thigh': R_ref is not a rotation matrix"
+    -DSTDERR_ONE_LINE=ON "-DNO_OUTPUT_FILE=${kin_out}/never.csv")
+# With R_ref = I and p_ref = (100, 0, 0) the local coordinates shift by -100 mm in x, so every
+# fitted p is the default's plus R (100, 0, 0): frame 1 of the right thigh gets
+# px = -84.48872 + 100 * 0.97719 = 13.22985.
+kinematics_cli_test(fit_reference_pose 0 SHARED
+  ARGS fit;--static;${kin_mocap}/opensim-models/subject01_static.trc;--dynamic;${kin_mocap}/opensim-models/subject01_walk1.trc;--segments;${kin_data}/opensim_legs.segments.json;-o;${kin_out}/refpose.csv;--reference-pose;1,0,0,0,1,0,0,0,1,100,0,0
+  CHECKS "-DOUTPUT_FILE=${kin_out}/refpose.csv"
+    "-DOUTPUT_REGEX=\n1,0,r_thigh,1,0,3,0\\.977185[0-9]*,[^\n]*,13\\.22985[0-9]*,[^\n]*,0\\.16015[0-9]*\n")
+kinematics_cli_test(fit_bad_reference_pose 2 SHARED
+  ARGS fit;--static;${kin_mocap}/opensim-models/subject01_static.trc;--dynamic;${kin_mocap}/opensim-models/subject01_walk1.trc;--segments;${kin_data}/opensim_legs.segments.json;-o;${kin_out}/never.csv;--reference-pose;1,0,0
+  CHECKS "-DSTDERR_REGEX=--reference-pose: expected 12" -DSTDERR_ONE_LINE=ON)
+
+# `parallax fill` on gaps_dynamic.markers.csv (a rotating 4-marker cluster and a marker L on a
+# straight line, see tests/data/Kinematics/README.md): T2 is missing in frames 6-10 and comes
+# back exactly from the rigid fill; L's 3-frame gap (frames 11-13) is filled exactly by the
+# spline (a straight line); its trailing gap (frames 18-20) stays empty.
+kinematics_cli_test(fill_rigid_and_spline 0
+  ARGS fill;${kin_data}/gaps_dynamic.markers.csv;--static;${kin_data}/gaps_static.markers.csv;--segments;${kin_data}/gaps.segments.json;--max-gap;5;-o;${kin_out}/filled.csv;--json
+  CHECKS "-DOUTPUT_FILE=${kin_out}/filled.csv"
+    "-DOUTPUT_REGEX=\n8,0\\.07[0-9]*,[^,]*,[^,]*,[^,]*,188\\.114[0-9]*,90\\.254[0-9]*,880(\\.0+)?,[^\n]*\n.*\n12,[^\n]*,110(\\.0+)?,-22(\\.0+)?,5(\\.0+)?\n.*\n20,[^\n]*,,,\n"
+    "-DSTDOUT_REGEX=\"rigid_filled\": 5.*\"spline_filled\": 3.*\"still_missing\": 3")
+kinematics_cli_test(fill_nothing_to_do 2
+  ARGS fill;${kin_data}/gaps_dynamic.markers.csv;-o;${kin_out}/never.csv
+  CHECKS "-DSTDERR_REGEX=nothing to do" -DSTDERR_ONE_LINE=ON)
+kinematics_cli_test(fill_bad_output 2
+  ARGS fill;${kin_data}/gaps_dynamic.markers.csv;--max-gap;3;-o;${kin_out}/never.xyz
+  CHECKS "-DSTDERR_REGEX=never.xyz: unsupported output type '.xyz'" -DSTDERR_ONE_LINE=ON)
+kinematics_cli_test(triangulate_empty_cameras 2 SHARED
+  ARGS triangulate;--cameras;${kin_mocap}/BTKData/Empty.c3d;--observations;${kin_data}/ring4.observations.csv;-o;${kin_out}/never.csv
+  CHECKS "-DSTDERR_REGEX=Empty.c3d: empty file" -DSTDERR_ONE_LINE=ON)

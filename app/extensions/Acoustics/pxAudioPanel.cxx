@@ -1,0 +1,478 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "pxAudioPanel.h"
+
+#include "pxExtensionEditCommand.h"
+#include "pxHrtfSet.h"
+#include "pxMainWindow.h"
+#include "pxRenderView.h"
+#include "pxReporter.h"
+#include "pxSceneDocument.h"
+#include "pxSoundFile.h"
+#include "pxSoundScene.h"
+#include "vtkPxHrtfDirectionsSource.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMetaObject>
+#include <QPointer>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QVBoxLayout>
+#include <QWidget>
+
+#include <nlohmann/json.hpp>
+
+#include <vtkActor.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+
+#include <cmath>
+#include <map>
+
+namespace parallax
+{
+namespace gui
+{
+namespace
+{
+using nlohmann::json;
+
+/** Progress of the worker, forwarded to the panel's bar on the GUI thread. */
+class BarReporter : public Reporter
+{
+public:
+  explicit BarReporter(QProgressBar* bar)
+    : Bar(bar)
+  {
+  }
+  void message(Severity, const std::string&) override {}
+  void progress(double fraction, const std::string&) override
+  {
+    QPointer<QProgressBar> bar = this->Bar;
+    const int value = static_cast<int>(std::lround(fraction * 100));
+    QMetaObject::invokeMethod(
+      bar.data(),
+      [bar, value]
+      {
+        if (bar)
+        {
+          bar->setValue(value);
+        }
+      },
+      Qt::QueuedConnection);
+  }
+  bool cancelled() const override { return this->Cancelled.load(); }
+  std::atomic<bool> Cancelled{ false };
+
+private:
+  QPointer<QProgressBar> Bar;
+};
+} // namespace
+
+struct AudioPanel::Job
+{
+  SoundScene Sounds;
+  std::map<std::string, Vec3> Nodes;
+  bool Ctc = false;
+  double Gain = 1;
+  std::string Path;
+  std::unique_ptr<BarReporter> Reporter;
+  std::string Error;
+
+  bool run()
+  {
+    try
+    {
+      SoundBuffer out = this->Sounds.render(
+        this->Ctc,
+        [this](const std::string& name) -> std::optional<Vec3>
+        {
+          const auto it = this->Nodes.find(name);
+          return it == this->Nodes.end() ? std::nullopt : std::optional<Vec3>(it->second);
+        },
+        this->Reporter.get());
+      for (auto& c : out.Channels)
+      {
+        for (float& v : c)
+        {
+          v *= static_cast<float>(this->Gain);
+        }
+      }
+      SoundFile::write(this->Path, out);
+      return true;
+    }
+    catch (const std::exception& e)
+    {
+      this->Error = e.what();
+      return false;
+    }
+  }
+};
+
+AudioPanel::AudioPanel(MainWindow& window)
+  : QDockWidget(QObject::tr("Audio"), &window)
+  , Window(window)
+{
+  this->setObjectName("AudioPanel");
+  auto* body = new QWidget(this);
+  auto* form = new QFormLayout;
+  this->Hrtf = new QLineEdit(QString::fromStdString(HrtfSet::defaultPath()), body);
+  this->Hrtf->setObjectName("audioHrtf");
+  auto* browse = new QPushButton(QObject::tr("..."), body);
+  auto* hrtfRow = new QHBoxLayout;
+  hrtfRow->addWidget(this->Hrtf);
+  hrtfRow->addWidget(browse);
+  form->addRow(QObject::tr("HRTF (SOFA)"), hrtfRow);
+  this->Mode = new QComboBox(body);
+  this->Mode->setObjectName("audioMode");
+  this->Mode->addItems(
+    { QObject::tr("Headphones (binaural)"), QObject::tr("Loudspeakers (crosstalk cancellation)") });
+  form->addRow(QObject::tr("Output"), this->Mode);
+  this->Gain = new QDoubleSpinBox(body);
+  this->Gain->setObjectName("audioGain");
+  this->Gain->setRange(-60, 20);
+  this->Gain->setSuffix(" dB");
+  form->addRow(QObject::tr("Gain"), this->Gain);
+  this->Directions = new QCheckBox(QObject::tr("Show HRTF measurement directions"), body);
+  form->addRow(this->Directions);
+  this->Sources = new QLabel(body);
+  form->addRow(QObject::tr("Sounds"), this->Sources);
+  auto* attachFile = new QPushButton(QObject::tr("Attach sound file to selection..."), body);
+  auto* attachTone = new QPushButton(QObject::tr("Attach tone to selection"), body);
+  form->addRow(attachFile);
+  form->addRow(attachTone);
+  this->Render = new QPushButton(QObject::tr("Render to file..."), body);
+  this->Render->setObjectName("audioRender");
+  this->Cancel = new QPushButton(QObject::tr("Cancel"), body);
+  this->Cancel->setEnabled(false);
+  auto* renderRow = new QHBoxLayout;
+  renderRow->addWidget(this->Render);
+  renderRow->addWidget(this->Cancel);
+  form->addRow(renderRow);
+  this->Progress = new QProgressBar(body);
+  this->Progress->setRange(0, 100);
+  this->Progress->setValue(0);
+  form->addRow(this->Progress);
+  this->Status = new QLabel(body);
+  this->Status->setWordWrap(true);
+  form->addRow(this->Status);
+  body->setLayout(form);
+  this->setWidget(body);
+
+  QObject::connect(browse,
+    &QPushButton::clicked,
+    this,
+    [this]
+    {
+      const QString f = QFileDialog::getOpenFileName(
+        this, QObject::tr("HRTF file"), this->Hrtf->text(), QObject::tr("SOFA files (*.sofa)"));
+      if (!f.isEmpty())
+      {
+        this->Hrtf->setText(f);
+        if (this->Directions->isChecked())
+        {
+          this->showDirections(true);
+        }
+      }
+    });
+  QObject::connect(
+    this->Directions, &QCheckBox::toggled, this, [this](bool on) { this->showDirections(on); });
+  QObject::connect(attachFile,
+    &QPushButton::clicked,
+    this,
+    [this]
+    {
+      const QString f = QFileDialog::getOpenFileName(this,
+        QObject::tr("Sound file"),
+        QString(),
+        QObject::tr("Sound files (*.wav *.flac *.aiff *.ogg)"));
+      if (!f.isEmpty())
+      {
+        this->attachSound(this->Window.selectedNode(), f);
+      }
+    });
+  QObject::connect(attachTone,
+    &QPushButton::clicked,
+    this,
+    [this] { this->attachSound(this->Window.selectedNode(), QString(), "sine"); });
+  QObject::connect(this->Render,
+    &QPushButton::clicked,
+    this,
+    [this]
+    {
+      const QString f = QFileDialog::getSaveFileName(this,
+        QObject::tr("Render sounds to"),
+        QStringLiteral("sounds.wav"),
+        QObject::tr("Sound files (*.wav *.flac)"));
+      if (!f.isEmpty())
+      {
+        this->startRender(f);
+      }
+    });
+  QObject::connect(this->Cancel,
+    &QPushButton::clicked,
+    this,
+    [this]
+    {
+      if (this->Running && this->Running->Reporter)
+      {
+        this->Running->Reporter->Cancelled = true;
+      }
+    });
+  QPointer<AudioPanel> self(this);
+  this->Window.document().addListener(
+    [self](const SceneChange&)
+    {
+      if (self)
+      {
+        self->refresh();
+      }
+    });
+  this->refresh();
+}
+
+AudioPanel::~AudioPanel()
+{
+  if (this->Running && this->Running->Reporter)
+  {
+    this->Running->Reporter->Cancelled = true;
+  }
+  // Qt deletes this dock after the window's view and document: touch neither here (the
+  // renderer keeps its own reference to the directions actor).
+  this->join();
+}
+
+void AudioPanel::join()
+{
+  if (this->Worker.joinable())
+  {
+    this->Worker.join();
+  }
+}
+
+void AudioPanel::refresh()
+{
+  const Scene& scene = this->Window.document().scene();
+  const auto it = scene.Extensions.find("sounds");
+  int count = 0;
+  if (it != scene.Extensions.end())
+  {
+    const json j = json::parse(it->second, nullptr, false);
+    if (j.is_object() && j.contains("sources") && j["sources"].is_array())
+    {
+      count = static_cast<int>(j["sources"].size());
+    }
+  }
+  this->Sources->setText(count == 0 ? QObject::tr("none (attach one to a scene object)")
+                                    : QObject::tr("%1 source(s) in the scene").arg(count));
+}
+
+bool AudioPanel::attachSound(NodeId node, const QString& file, const QString& signal)
+{
+  const Scene& scene = this->Window.document().scene();
+  const Node* n = scene.find(node);
+  if (!n)
+  {
+    this->Window.reporter().warning("Audio: select a scene object to attach a sound to");
+    return false;
+  }
+  json section = json::object();
+  const auto it = scene.Extensions.find("sounds");
+  if (it != scene.Extensions.end())
+  {
+    section = json::parse(it->second, nullptr, false);
+    if (!section.is_object())
+    {
+      section = json::object();
+    }
+  }
+  if (!section.contains("sources") || !section["sources"].is_array())
+  {
+    section["sources"] = json::array();
+  }
+  json src;
+  src["name"] = n->Name;
+  src["node"] = n->Name;
+  if (!file.isEmpty())
+  {
+    src["file"] = file.toStdString();
+    // The scene's rate must match the file's.
+    try
+    {
+      section["sample_rate"] = SoundFile::read(file.toStdString()).SampleRate;
+    }
+    catch (const std::exception& e)
+    {
+      this->Window.reporter().error(e.what());
+      return false;
+    }
+  }
+  else
+  {
+    src["signal"] = { { "type", signal.isEmpty() ? "sine" : signal.toStdString() },
+      { "frequency", 440 },
+      { "level_db", -20 } };
+  }
+  section["sources"].push_back(src);
+  ExtensionEditCommand::Sections change;
+  change["sounds"] = section.dump(2);
+  this->Window.document().execute(
+    std::make_unique<ExtensionEditCommand>(change, "Attach sound to " + n->Name, -1));
+  return true;
+}
+
+std::shared_ptr<AudioPanel::Job> AudioPanel::prepare(const QString& path, QString* why)
+{
+  const Scene& scene = this->Window.document().scene();
+  const auto it = scene.Extensions.find("sounds");
+  auto job = std::make_shared<Job>();
+  try
+  {
+    if (it == scene.Extensions.end())
+    {
+      throw std::runtime_error("the scene has no sounds: attach one to a scene object first");
+    }
+    job->Sounds = SoundScene::parse(it->second, "scene", scene.BaseDir);
+    job->Sounds.Hrtf = this->Hrtf->text().toStdString();
+  }
+  catch (const std::exception& e)
+  {
+    if (why)
+    {
+      *why = QString::fromStdString(e.what());
+    }
+    return nullptr;
+  }
+  for (NodeId id : scene.depthFirst())
+  {
+    job->Nodes.emplace(scene.at(id).Name, scene.worldTransform(id).applyPoint({ 0, 0, 0 }));
+  }
+  job->Ctc = this->Mode->currentIndex() == 1;
+  job->Gain = std::pow(10.0, this->Gain->value() / 20.0);
+  job->Path = path.toStdString();
+  job->Reporter = std::make_unique<BarReporter>(this->Progress);
+  return job;
+}
+
+bool AudioPanel::renderToFile(const QString& path, QString* why)
+{
+  auto job = this->prepare(path, why);
+  if (!job)
+  {
+    return false;
+  }
+  const bool ok = job->run();
+  if (!ok && why)
+  {
+    *why = QString::fromStdString(job->Error);
+  }
+  this->Progress->setValue(ok ? 100 : 0);
+  this->Status->setText(
+    ok ? QObject::tr("Wrote %1").arg(path) : QString::fromStdString(job->Error));
+  return ok;
+}
+
+void AudioPanel::startRender(const QString& path)
+{
+  if (this->rendering())
+  {
+    return;
+  }
+  this->join();
+  QString why;
+  auto job = this->prepare(path, &why);
+  if (!job)
+  {
+    this->Status->setText(why);
+    this->Window.reporter().error("Audio: " + why.toStdString());
+    return;
+  }
+  this->Running = job;
+  this->Done = false;
+  this->Render->setEnabled(false);
+  this->Cancel->setEnabled(true);
+  this->Progress->setValue(0);
+  this->Status->setText(QObject::tr("Rendering..."));
+  QPointer<AudioPanel> self(this);
+  this->Worker = std::thread(
+    [self, job, this]
+    {
+      const bool ok = job->run();
+      this->Done = true;
+      QMetaObject::invokeMethod(
+        this,
+        [self, job, ok]
+        {
+          if (!self)
+          {
+            return;
+          }
+          self->Render->setEnabled(true);
+          self->Cancel->setEnabled(false);
+          self->Progress->setValue(ok ? 100 : 0);
+          const QString text = ok ? QObject::tr("Wrote %1").arg(QString::fromStdString(job->Path))
+                                  : QString::fromStdString(job->Error);
+          self->Status->setText(text);
+          if (ok)
+          {
+            self->Window.reporter().info("Audio: " + text.toStdString());
+          }
+          else
+          {
+            self->Window.reporter().error("Audio: " + text.toStdString());
+          }
+        },
+        Qt::QueuedConnection);
+    });
+}
+
+vtkActor* AudioPanel::directionsActor() const
+{
+  return this->DirectionsActor;
+}
+
+void AudioPanel::showDirections(bool on)
+{
+  vtkRenderer* renderer = this->Window.view().renderer();
+  if (this->DirectionsActor)
+  {
+    renderer->RemoveActor(this->DirectionsActor);
+    this->DirectionsActor = nullptr;
+  }
+  if (on)
+  {
+    vtkNew<vtkPxHrtfDirectionsSource> source;
+    source->SetFileName(this->Hrtf->text().toStdString().c_str());
+    source->Update();
+    if (!source->ErrorText().empty())
+    {
+      this->Status->setText(QString::fromStdString(source->ErrorText()));
+      this->Window.reporter().error(source->ErrorText());
+    }
+    else
+    {
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputConnection(source->GetOutputPort());
+      mapper->SetScalarRange(-0.75, 0.75);
+      this->DirectionsActor = vtkSmartPointer<vtkActor>::New();
+      this->DirectionsActor->SetMapper(mapper);
+      this->DirectionsActor->GetProperty()->SetPointSize(6);
+      this->DirectionsActor->GetProperty()->SetRenderPointsAsSpheres(true);
+      renderer->AddActor(this->DirectionsActor);
+      this->Status->setText(QObject::tr("%1 measurement directions (colour: ITD)")
+                              .arg(source->GetOutput()->GetNumberOfPoints()));
+    }
+  }
+  this->Window.requestRender();
+}
+} // namespace gui
+} // namespace parallax

@@ -1,0 +1,479 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "pxCollisionPanel.h"
+
+#include "pxBroadPhase.h"
+#include "pxCollisionMesh.h"
+#include "pxCollisionSimulation.h"
+#include "pxMainWindow.h"
+#include "pxMeshFile.h"
+#include "pxNarrowPhase.h"
+#include "pxRenderView.h"
+#include "pxReporter.h"
+#include "pxSceneDocument.h"
+#include "pxSceneRenderer.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QPointer>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTimer>
+#include <QWidget>
+
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkMapper.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkTriangleFilter.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <exception>
+#include <set>
+
+namespace parallax
+{
+namespace gui
+{
+/** An object's surface in world coordinates, rebuilt when its surface or placement changes. */
+struct CollisionPanel::Cached
+{
+  vtkPolyData* Data = nullptr;
+  vtkMTimeType DataTime = 0;
+  std::array<double, 16> Matrix{};
+  std::shared_ptr<CollisionMesh> Mesh;
+};
+
+CollisionPanel::CollisionPanel(MainWindow& window)
+  : QDockWidget(QObject::tr("Collision"), &window)
+  , Window(window)
+{
+  this->setObjectName("CollisionPanel");
+  auto* body = new QWidget(this);
+  auto* form = new QFormLayout(body);
+  this->Enabled = new QCheckBox(QObject::tr("Detect collisions"), body);
+  this->Enabled->setObjectName("collisionEnabled");
+  this->Method = new QComboBox(body);
+  this->Method->setObjectName("collisionBroadPhase");
+  for (BroadPhase method : allBroadPhases())
+  {
+    this->Method->addItem(QString::fromLatin1(broadPhaseName(method)));
+  }
+  this->Method->setCurrentText("grid");
+  this->Budget = new QDoubleSpinBox(body);
+  this->Budget->setObjectName("collisionBudget");
+  this->Budget->setRange(0.0, 1000.0);
+  this->Budget->setDecimals(2);
+  this->Budget->setSuffix(" ms");
+  this->Budget->setSpecialValueText(QObject::tr("none (exact)"));
+  this->Statistics = new QLabel(QObject::tr("Off."), body);
+  this->Statistics->setObjectName("collisionStatistics");
+  this->Statistics->setWordWrap(true);
+  form->addRow(this->Enabled);
+  form->addRow(QObject::tr("Broad phase"), this->Method);
+  form->addRow(QObject::tr("Budget"), this->Budget);
+  form->addRow(this->Statistics);
+  this->DemoObjects = new QSpinBox(body);
+  this->DemoObjects->setObjectName("collisionDemoObjects");
+  this->DemoObjects->setRange(2, 5000);
+  this->DemoObjects->setValue(200);
+  this->DemoButton = new QPushButton(QObject::tr("Run demo"), body);
+  this->DemoButton->setObjectName("collisionDemoButton");
+  this->DemoStatistics = new QLabel(body);
+  this->DemoStatistics->setObjectName("collisionDemoStatistics");
+  this->DemoStatistics->setWordWrap(true);
+  form->addRow(QObject::tr("Demo objects"), this->DemoObjects);
+  form->addRow(this->DemoButton);
+  form->addRow(this->DemoStatistics);
+  this->setWidget(body);
+  // Edits that move an object into contact are taken back (after the edit has finished).
+  QPointer<CollisionPanel> self(this);
+  window.document().addListener(
+    [self](const SceneChange& change)
+    {
+      if (self && change.What == SceneChange::Kind::Node && self->Enabled->isChecked() &&
+          !self->Reverting)
+      {
+        const NodeId id = change.Id;
+        QTimer::singleShot(0, self, [self, id] { self->nodeChanged(id); });
+      }
+    });
+  this->DemoTimer = new QTimer(this);
+  this->DemoTimer->setInterval(16);
+  QObject::connect(this->DemoTimer, &QTimer::timeout, this, [this] { this->stepDemo(); });
+  QObject::connect(this->DemoButton,
+    &QPushButton::clicked,
+    this,
+    [this]
+    {
+      if (this->Demo)
+      {
+        this->stopDemo();
+      }
+      else
+      {
+        this->startDemo(this->DemoObjects->value());
+      }
+    });
+  QObject::connect(this->Enabled,
+    &QCheckBox::toggled,
+    this,
+    [this](bool on)
+    {
+      if (on)
+      {
+        this->detect();
+        this->Window.requestRender();
+      }
+      else
+      {
+        this->clear();
+        this->Statistics->setText(QObject::tr("Off."));
+        this->Window.requestRender();
+      }
+    });
+  // Every rendered frame (a drag, an animation, an edit) re-runs detection while it is on;
+  // the highlight is shown by one more frame, queued (this signal comes from inside a render).
+  QObject::connect(&window,
+    &MainWindow::frameRendered,
+    this,
+    [this]
+    {
+      if (!this->Enabled->isChecked())
+      {
+        return;
+      }
+      if (this->Busy)
+      {
+        this->Busy = false; // the frame that shows the highlight
+        return;
+      }
+      this->detect();
+      this->Busy = true;
+      this->Window.requestRender();
+    });
+}
+
+CollisionPanel::~CollisionPanel() = default;
+
+void CollisionPanel::nodeChanged(NodeId id)
+{
+  const Node* node = this->Window.document().scene().find(id);
+  vtkActor* actor = this->Window.sceneRenderer().actor(id);
+  const auto last = this->LastFree.find(id);
+  const bool known = last != this->LastFree.end();
+  const TransformSpec previous = known ? last->second : TransformSpec{};
+  if (!node || !actor || this->detect() == 0 || !this->CollidingActors.count(actor) || !known ||
+      previous == node->Xform)
+  {
+    this->Window.requestRender();
+    return;
+  }
+  // Into contact: back to the last placement where it touched nothing.
+  this->Reverting = true;
+  this->Window.document().setTransform(id, previous);
+  this->Reverting = false;
+  this->Window.reporter().info("collision: '" + node->Name + "' stopped at contact");
+  this->detect();
+  this->Window.requestRender();
+}
+
+vtkActor* CollisionPanel::demoActor() const
+{
+  return this->DemoActor;
+}
+
+void CollisionPanel::startDemo(int objects)
+{
+  this->stopDemo();
+  SimulationOptions options;
+  options.Objects = objects;
+  options.Method = parseBroadPhase(this->Method->currentText().toStdString());
+  options.BudgetMs = this->Budget->value();
+  this->Demo = std::make_unique<CollisionSimulation>(options);
+  this->DemoActor = vtkSmartPointer<vtkActor>::New();
+  vtkNew<vtkPolyDataMapper> mapper;
+  this->DemoActor->SetMapper(mapper);
+  this->DemoActor->PickableOff();
+  this->Window.view().renderer()->AddActor(this->DemoActor);
+  this->stepDemo();
+  this->Window.view().renderer()->ResetCamera();
+  this->DemoButton->setText(QObject::tr("Stop demo"));
+  this->DemoTimer->start();
+}
+
+void CollisionPanel::stopDemo()
+{
+  this->DemoTimer->stop();
+  if (this->DemoActor)
+  {
+    this->Window.view().renderer()->RemoveActor(this->DemoActor);
+    this->DemoActor = nullptr;
+  }
+  this->Demo.reset();
+  this->DemoButton->setText(QObject::tr("Run demo"));
+  this->Window.requestRender();
+}
+
+bool CollisionPanel::stepDemo()
+{
+  if (!this->Demo || !this->DemoActor)
+  {
+    return false;
+  }
+  const FrameStats stats = this->Demo->frame();
+  // All bodies as one surface, colliding ones red.
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  colours->SetName("Colours");
+  std::size_t colliding = 0;
+  for (const RigidBody& body : this->Demo->bodies())
+  {
+    const vtkIdType offset = points->GetNumberOfPoints();
+    for (const auto& p : body.Mesh->mesh().Points)
+    {
+      points->InsertNextPoint(body.Where.apply(p).data());
+    }
+    const unsigned char red[3] = { 230, 40, 40 };
+    const unsigned char grey[3] = { 170, 175, 185 };
+    colliding += body.Colliding ? 1 : 0;
+    for (const auto& t : body.Mesh->mesh().Triangles)
+    {
+      const vtkIdType ids[3] = { offset + t[0], offset + t[1], offset + t[2] };
+      cells->InsertNextCell(3, ids);
+      colours->InsertNextTypedTuple(body.Colliding ? red : grey);
+    }
+  }
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(points);
+  surface->SetPolys(cells);
+  surface->GetCellData()->SetScalars(colours);
+  vtkPolyDataMapper::SafeDownCast(this->DemoActor->GetMapper())->SetInputData(surface);
+  this->DemoStatistics->setText(
+    QObject::tr("Demo: %1 objects, %2 ms per frame, %3 detection steps, %4 pairs tested, "
+                "%5 collisions (%6 maybe), %7 objects in contact")
+      .arg(this->Demo->bodies().size())
+      .arg(stats.Milliseconds, 0, 'f', 2)
+      .arg(stats.DetectionSteps)
+      .arg(stats.PairsTested)
+      .arg(stats.Collisions)
+      .arg(stats.Maybe)
+      .arg(colliding));
+  this->Window.requestRender();
+  return true;
+}
+
+void CollisionPanel::clear()
+{
+  for (const auto& actor : this->Highlights)
+  {
+    this->Window.view().renderer()->RemoveActor(actor);
+  }
+  this->Highlights.clear();
+}
+
+int CollisionPanel::detect()
+{
+  const auto start = std::chrono::steady_clock::now();
+  this->clear();
+  // The scene's visible surfaces, in world coordinates.
+  std::vector<vtkActor*> actors;
+  std::vector<std::shared_ptr<CollisionMesh>> meshes;
+  vtkActorCollection* all = this->Window.view().renderer()->GetActors();
+  all->InitTraversal();
+  std::set<vtkActor*> seen;
+  while (vtkActor* actor = all->GetNextActor())
+  {
+    if (!actor->GetVisibility() || this->Window.sceneRenderer().nodeOf(actor) == NoNode)
+    {
+      continue;
+    }
+    auto* surface =
+      actor->GetMapper() ? vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput()) : nullptr;
+    if (!surface || surface->GetNumberOfPolys() + surface->GetNumberOfStrips() == 0)
+    {
+      continue;
+    }
+    seen.insert(actor);
+    std::array<double, 16> matrix{};
+    vtkMatrix4x4* m = actor->GetMatrix();
+    std::copy(m->GetData(), m->GetData() + 16, matrix.begin());
+    auto& cached = this->Cache[actor];
+    if (!cached || cached->Data != surface || cached->DataTime != surface->GetMTime() ||
+        cached->Matrix != matrix)
+    {
+      cached = std::make_shared<Cached>();
+      cached->Data = surface;
+      cached->DataTime = surface->GetMTime();
+      cached->Matrix = matrix;
+      try
+      {
+        vtkNew<vtkTriangleFilter> triangles;
+        triangles->SetInputData(surface);
+        triangles->PassVertsOff();
+        triangles->PassLinesOff();
+        triangles->Update();
+        TriangleMesh mesh = meshFromPolyData(triangles->GetOutput());
+        for (auto& p : mesh.Points)
+        {
+          const double x[4] = { p[0], p[1], p[2], 1.0 };
+          double y[4];
+          m->MultiplyPoint(x, y);
+          p = { y[0], y[1], y[2] };
+        }
+        cached->Mesh = std::make_shared<CollisionMesh>(std::move(mesh), "object");
+      }
+      catch (const std::exception&)
+      {
+        cached->Mesh.reset(); // not a usable surface (all degenerate, NaN, ...): left out
+      }
+    }
+    if (cached->Mesh)
+    {
+      actors.push_back(actor);
+      meshes.push_back(cached->Mesh);
+    }
+  }
+  for (auto it = this->Cache.begin(); it != this->Cache.end();)
+  {
+    it = seen.count(it->first) ? std::next(it) : this->Cache.erase(it);
+  }
+  // Broad phase over the world boxes, then the narrow phase per candidate pair.
+  std::vector<Aabb> boxes;
+  for (const auto& mesh : meshes)
+  {
+    boxes.push_back(mesh->mesh().bounds());
+  }
+  const BroadPhase method = parseBroadPhase(this->Method->currentText().toStdString());
+  const auto candidates = findOverlappingPairs(boxes, method);
+  const double budget = this->Budget->value();
+  const auto deadline = budget > 0.0
+                          ? start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double, std::milli>(budget))
+                          : std::chrono::steady_clock::time_point::max();
+  std::map<std::size_t, std::set<int>> hitTriangles;
+  int colliding = 0;
+  int maybe = 0;
+  for (const auto& [i, j] : candidates)
+  {
+    const CollisionMesh& a = *meshes[static_cast<std::size_t>(i)];
+    const CollisionMesh& b = *meshes[static_cast<std::size_t>(j)];
+    if (budget > 0.0)
+    {
+      RefinementBudget limit;
+      limit.Deadline = deadline;
+      const InterruptibleResult r = collideInterruptible(a, Pose(), b, Pose(), limit);
+      if (r.Result == Answer::No)
+      {
+        continue;
+      }
+      if (r.Result == Answer::Maybe)
+      {
+        ++maybe;
+        ++colliding;
+        hitTriangles[static_cast<std::size_t>(i)];
+        hitTriangles[static_cast<std::size_t>(j)];
+        continue;
+      }
+    }
+    const MeshContact c = collide(a, Pose(), b, Pose());
+    if (!c.Collide)
+    {
+      continue;
+    }
+    ++colliding;
+    auto& ta = hitTriangles[static_cast<std::size_t>(i)];
+    auto& tb = hitTriangles[static_cast<std::size_t>(j)];
+    for (const auto& pair : c.TrianglePairs)
+    {
+      ta.insert(pair.first);
+      tb.insert(pair.second);
+    }
+  }
+  this->CollidingActors.clear();
+  for (const auto& entry : hitTriangles)
+  {
+    this->CollidingActors.insert(actors[entry.first]);
+  }
+  for (vtkActor* actor : actors)
+  {
+    const NodeId id = this->Window.sceneRenderer().nodeOf(actor);
+    const Node* node = this->Window.document().scene().find(id);
+    if (node && !this->CollidingActors.count(actor))
+    {
+      this->LastFree[id] = node->Xform;
+    }
+  }
+  // Highlights: the intersecting triangles in red (the whole object when contained or maybe).
+  for (const auto& [index, triangles] : hitTriangles)
+  {
+    const TriangleMesh& mesh = meshes[index]->mesh();
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    for (const auto& p : mesh.Points)
+    {
+      points->InsertNextPoint(p.data());
+    }
+    vtkNew<vtkCellArray> cells;
+    auto add = [&cells, &mesh](int t)
+    {
+      const auto& tri = mesh.Triangles[static_cast<std::size_t>(t)];
+      const vtkIdType ids[3] = { tri[0], tri[1], tri[2] };
+      cells->InsertNextCell(3, ids);
+    };
+    if (triangles.empty())
+    {
+      for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
+      {
+        add(static_cast<int>(t));
+      }
+    }
+    for (int t : triangles)
+    {
+      add(t);
+    }
+    vtkNew<vtkPolyData> overlay;
+    overlay->SetPoints(points);
+    overlay->SetPolys(cells);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(overlay);
+    mapper->SetResolveCoincidentTopologyToPolygonOffset();
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(1.0, 0.1, 0.1);
+    actor->GetProperty()->SetLighting(false);
+    actor->PickableOff();
+    this->Window.view().renderer()->AddActor(actor);
+    this->Highlights.push_back(actor);
+  }
+  const double ms =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  this->Statistics->setText(
+    QObject::tr("Broad phase %1: %2 objects, %3 pairs tested, %4 colliding (%5 maybe), "
+                "%6 ms per frame%7")
+      .arg(this->Method->currentText())
+      .arg(meshes.size())
+      .arg(candidates.size())
+      .arg(colliding)
+      .arg(maybe)
+      .arg(ms, 0, 'f', 2)
+      .arg(budget > 0.0 ? QObject::tr(", budget %1 ms").arg(budget) : QString()));
+  return colliding;
+}
+} // namespace gui
+} // namespace parallax

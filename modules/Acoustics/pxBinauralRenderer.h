@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef pxBinauralRenderer_h
+#define pxBinauralRenderer_h
+
+#include "ParallaxAcousticsModule.h"
+
+#include "pxAlignedVector.h"
+#include "pxTransform.h"
+
+#include <memory>
+#include <vector>
+
+namespace parallax
+{
+class HrtfLookup;
+class DelayLine;
+class PartitionedConvolver;
+
+/** Where a scene position lies for a listener: SOFA azimuth/elevation (degrees), distance. */
+struct PARALLAXACOUSTICS_EXPORT SourceDirection
+{
+  double Azimuth = 0;
+  double Elevation = 0;
+  double Distance = 1;
+  /**
+   * Direction of world point p for a head whose frame (x right, y up, -z forward, the
+   * Display module's head and camera convention) is headToWorld.
+   */
+  static SourceDirection of(const Vec3& p, const Transform& worldToHead);
+};
+
+/**
+ * Block-wise binaural rendering of point sources for one listener (headphones). Per source
+ * and block: direction and distance from the listener's head pose; HRTF interpolated in the
+ * frequency domain from the time-aligned responses of HrtfLookup (three nearest measured
+ * directions); each ear's delay (propagation r/c plus the interpolated HRIR delay) applied by
+ * a fractional delay line whose delay ramps linearly over the block; gain 1/r (reference
+ * distance, clamped at a minimum distance) ramped too; uniformly partitioned overlap-save
+ * convolution (PartitionedConvolver's frequency-domain delay lines).
+ *
+ * Filter changes are crossfaded over one block (cos^2): the spectra of all sources are summed
+ * per ear into an "old filter" and a "new filter" accumulator (sources that did not change
+ * into a third), so the cost per block is a few inverse FFTs per ear whatever the number of
+ * sources.
+ */
+class PARALLAXACOUSTICS_EXPORT BinauralRenderer
+{
+public:
+  struct Settings
+  {
+    int BlockSize = 128;
+    double SpeedOfSound = 343.0;
+    /** Distance at which the gain is 1. */
+    double ReferenceDistance = 1.0;
+    /** Closer sources are treated as being at this distance (no 1/r blow-up). */
+    double MinimumDistance = 0.2;
+    /** Longest propagation path the delay lines hold, metres. */
+    double MaximumDistance = 200.0;
+    bool PropagationDelay = true;
+    bool DistanceAttenuation = true;
+  };
+
+  /** lookup must stay alive; its rate is the output rate. */
+  BinauralRenderer(const HrtfLookup& lookup, const Settings& settings);
+  ~BinauralRenderer();
+  BinauralRenderer(const BinauralRenderer&) = delete;
+  BinauralRenderer& operator=(const BinauralRenderer&) = delete;
+
+  double sampleRate() const;
+  int blockSize() const { return this->Config.BlockSize; }
+  int addSource(const Vec3& position, double gain = 1.0);
+  int sourceCount() const { return static_cast<int>(this->Sources.size()); }
+  void setSourcePosition(int source, const Vec3& position);
+  void setSourceGain(int source, double gain);
+  /** The head pose: head frame (x right, y up, -z forward) to world. */
+  void setListener(const Transform& headToWorld);
+  /** Current direction of a source for the listener. */
+  SourceDirection direction(int source) const;
+
+  /**
+   * Render one block: inputs[s] holds blockSize() samples of source s; left and right
+   * receive blockSize() samples. Positions and the head pose set since the last call are
+   * reached at the end of this block.
+   */
+  void process(const float* const* inputs, float* left, float* right);
+  /** Number of blocks whose filters changed (crossfaded) so far, for diagnostics. */
+  long long crossfades() const { return this->Crossfades; }
+
+private:
+  struct Source;
+  void spectraFor(const SourceDirection& d,
+    std::complex<float>* left,
+    std::complex<float>* right,
+    double& delayLeft,
+    double& delayRight,
+    std::array<int, 3>& index,
+    std::array<float, 3>& weight,
+    const std::array<int, 3>* unchangedIf = nullptr,
+    const std::array<float, 3>* unchangedWeights = nullptr) const;
+
+  const HrtfLookup& Lookup;
+  Settings Config;
+  std::unique_ptr<PartitionedConvolver> Proto;
+  AlignedComplex Bank; // per direction and ear, partitioned spectra of the aligned HRIRs
+  std::vector<std::unique_ptr<Source>> Sources;
+  Transform WorldToHead;
+  AlignedComplex Acc[3][2];
+  AlignedFloats Scratch[3];
+  AlignedFloats EarIn[2];
+  long long Crossfades = 0;
+};
+} // namespace parallax
+
+#endif

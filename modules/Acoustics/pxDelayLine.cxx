@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "pxDelayLine.h"
+
+#include "pxError.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace parallax
+{
+DelayLine::DelayLine(int maxDelaySamples)
+{
+  if (maxDelaySamples < 4 || maxDelaySamples > (1 << 26))
+  {
+    throw Error("delay line", "maximum delay must be 4 to 2^26 samples");
+  }
+  int size = 1;
+  while (size < maxDelaySamples + 8 + 4096)
+  {
+    size *= 2;
+  }
+  this->Buffer.assign(static_cast<std::size_t>(size), 0.0f);
+  this->Mask = size - 1;
+  this->MaxDelay = maxDelaySamples;
+}
+
+void DelayLine::clear()
+{
+  std::fill(this->Buffer.begin(), this->Buffer.end(), 0.0f);
+  this->Written = 0;
+}
+
+void DelayLine::write(const float* in, int n)
+{
+  for (int i = 0; i < n; ++i)
+  {
+    this->Buffer[static_cast<std::size_t>((this->Written + i) & this->Mask)] = in[i];
+  }
+  this->Written += n;
+}
+
+float DelayLine::tap(double position) const
+{
+  // Lagrange interpolation through x[m-1], x[m], x[m+1], x[m+2] at m + f.
+  const double fl = std::floor(position);
+  const long long m = static_cast<long long>(fl);
+  const double f = position - fl;
+  auto x = [&](long long k)
+  { return k < 0 ? 0.0f : this->Buffer[static_cast<std::size_t>(k & this->Mask)]; };
+  const double xm1 = x(m - 1), x0 = x(m), x1 = x(m + 1), x2 = x(m + 2);
+  const double c0 = -f * (f - 1) * (f - 2) / 6.0;
+  const double c1 = (f + 1) * (f - 1) * (f - 2) / 2.0;
+  const double c2 = -(f + 1) * f * (f - 2) / 2.0;
+  const double c3 = (f + 1) * f * (f - 1) / 6.0;
+  return static_cast<float>(c0 * xm1 + c1 * x0 + c2 * x1 + c3 * x2);
+}
+
+float DelayLine::at(double delay) const
+{
+  const double d = std::clamp(delay, minimumDelay(), this->MaxDelay);
+  return this->tap(static_cast<double>(this->Written - 1) - d);
+}
+
+void DelayLine::read(float* out, int n, double d0, double d1) const
+{
+  if (n > 4096)
+  {
+    throw Error("delay line", "blocks of at most 4096 samples");
+  }
+  const long long first = this->Written - n;
+  for (int i = 0; i < n; ++i)
+  {
+    const double d = std::clamp(d0 + (d1 - d0) * (i + 1) / n, minimumDelay(), this->MaxDelay);
+    out[i] = this->tap(static_cast<double>(first + i) - d);
+  }
+}
+} // namespace parallax

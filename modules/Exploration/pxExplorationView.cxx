@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "pxExplorationView.h"
+
+#include "pxColorMap.h"
+#include "pxColorMapping.h"
+#include "pxError.h"
+#include "pxImageSlice.h"
+#include "pxVolumePresets.h"
+
+#include <vtkActor.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkLookupTable.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkOutlineFilter.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkVolume.h>
+
+namespace parallax
+{
+ExplorationView::Outcome ExplorationView::apply(vtkRenderer* renderer,
+  vtkActor* actor,
+  vtkDataObject* data,
+  bool addScalarBar) const
+{
+  Outcome outcome;
+  auto* mapper = actor ? vtkPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+  if (!mapper)
+  {
+    outcome.Skipped = "no surface mapper";
+    return outcome;
+  }
+  vtkPolyData* surface = mapper->GetInput();
+  std::optional<::parallax::ColorBy> spec;
+  if (!this->ColorBy.empty())
+  {
+    spec = ::parallax::ColorBy::parse(this->ColorBy);
+    spec->Map = this->ColorMap.empty() ? "viridis" : this->ColorMap;
+    spec->Range = this->Range;
+    spec->LogScale = this->LogScale;
+  }
+  else
+  {
+    ColorMap::preset(this->ColorMap.empty() ? "viridis" : this->ColorMap); // validate the name
+  }
+  vtkMatrix4x4* matrix = actor->GetUserMatrix();
+  std::optional<ColorMapping> used;
+
+  auto* image = vtkImageData::SafeDownCast(data);
+  if (this->needsData())
+  {
+    if (!image || !image->GetPointData()->GetScalars())
+    {
+      outcome.Skipped = "not image data with scalars (volumes and slices need a volume)";
+    }
+    else
+    {
+      if (spec && !image->GetPointData()->GetArray(spec->Array.c_str()))
+      {
+        ColorMapping::findArray(image, *spec); // throws, listing the arrays
+      }
+      vtkNew<vtkOutlineFilter> outline;
+      outline->SetInputData(image);
+      outline->Update();
+      auto frame = vtkSmartPointer<vtkPolyData>::New();
+      frame->ShallowCopy(outline->GetOutput());
+      mapper->SetInputData(frame);
+      mapper->ScalarVisibilityOff();
+      actor->GetProperty()->SetColor(0.8, 0.8, 0.8);
+      actor->GetProperty()->SetRepresentationToWireframe();
+      actor->GetProperty()->LightingOff();
+      if (this->Volume)
+      {
+        vtkSmartPointer<vtkImageData> source = image;
+        if (spec)
+        {
+          source = vtkSmartPointer<vtkImageData>::New();
+          source->ShallowCopy(image);
+          source->GetPointData()->SetActiveScalars(spec->Array.c_str());
+        }
+        vtkSmartPointer<vtkVolume> volume =
+          TransferFunctionPreset::makeVolume(source, this->VolumePreset);
+        volume->SetUserMatrix(matrix);
+        renderer->AddVolume(volume);
+        outcome.Props.push_back(volume);
+        outcome.Volume = true;
+      }
+      for (const std::string& text : this->Slices)
+      {
+        const SliceSpec slice = SliceSpec::parse(text);
+        vtkSmartPointer<vtkPolyData> cut = slice.cut(image);
+        vtkNew<vtkPolyDataMapper> sliceMapper;
+        sliceMapper->SetInputData(cut);
+        ::parallax::ColorBy sliceSpec;
+        if (spec)
+        {
+          sliceSpec = *spec;
+        }
+        else
+        {
+          sliceSpec.Array = image->GetPointData()->GetScalars()->GetName()
+                              ? image->GetPointData()->GetScalars()->GetName()
+                              : "";
+          sliceSpec.Map = this->ColorMap.empty() ? "grey" : this->ColorMap;
+          sliceSpec.Range = this->Range;
+          sliceSpec.LogScale = this->LogScale;
+          if (sliceSpec.Array.empty())
+          {
+            image->GetPointData()->GetScalars()->SetName("scalars");
+            sliceSpec.Array = "scalars";
+          }
+        }
+        // The slice's range is the volume's, so all slices (and the bar) agree.
+        if (!sliceSpec.Range)
+        {
+          sliceSpec.Range = ColorMapping::dataRange(
+            ColorMapping::findArray(image, sliceSpec), sliceSpec.Component, sliceSpec.LogScale);
+        }
+        ColorMapping m = ColorMapping::apply(sliceMapper, cut, sliceSpec);
+        auto sliceActor = vtkSmartPointer<vtkActor>::New();
+        sliceActor->SetMapper(sliceMapper);
+        sliceActor->SetUserMatrix(matrix);
+        sliceActor->GetProperty()->LightingOff();
+        renderer->AddActor(sliceActor);
+        outcome.Props.push_back(sliceActor);
+        ++outcome.Slices;
+        used = m;
+      }
+    }
+  }
+  if (spec && !this->needsData())
+  {
+    bool cell = false;
+    try
+    {
+      ColorMapping::findArray(surface, *spec, &cell);
+    }
+    catch (const Error& e)
+    {
+      outcome.Skipped = e.reason();
+      return outcome;
+    }
+    used = ColorMapping::apply(mapper, surface, *spec);
+    outcome.Colored = true;
+  }
+  else if (spec && outcome.Slices > 0)
+  {
+    outcome.Colored = true;
+  }
+  if (used && addScalarBar && this->ScalarBar)
+  {
+    vtkSmartPointer<vtkScalarBarActor> bar = used->makeScalarBar();
+    renderer->AddViewProp(bar);
+    outcome.Props.push_back(bar);
+  }
+  return outcome;
+}
+} // namespace parallax

@@ -1,0 +1,27 @@
+vtk_module_add_module(Parallax::Modeling
+  CLASSES
+    vtkPxBooleanFilter
+    vtkPxImplicitShapeFunction
+  SOURCES
+    pxCsgTree.cxx
+    pxImplicitShape.cxx
+    pxMeshBoolean.cxx
+    pxMeshMeasures.cxx
+    pxPolyDataWriter.cxx
+    pxSplineSurface.cxx
+    pxTeapot.cxx
+  HEADERS
+    pxCsgTree.h
+    pxImplicitShape.h
+    pxMeshBoolean.h
+    pxMeshMeasures.h
+    pxPolyDataWriter.h
+    pxSplineSurface.h)
+
+# CGAL stays inside pxMeshBoolean.cxx (the one CGAL translation unit of this module);
+# nlohmann-json inside the .cxx files that parse descriptions.
+vtk_module_find_package(PRIVATE PACKAGE CGAL)
+vtk_module_find_package(PRIVATE PACKAGE nlohmann_json)
+vtk_module_link(Parallax::Modeling PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json)
+# GCC 12 reports false maybe-uninitialized warnings inside CGAL's inlined templates.
+set_source_files_properties(pxMeshBoolean.cxx PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")

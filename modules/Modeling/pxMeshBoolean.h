@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef pxMeshBoolean_h
+#define pxMeshBoolean_h
+
+#include "ParallaxModelingModule.h"
+
+#include <vtkSmartPointer.h>
+#include <vtkType.h>
+
+#include <string>
+
+class vtkPolyData;
+
+namespace parallax
+{
+/** The three CSG operations on solids bounded by closed meshes. */
+enum class BooleanOperation
+{
+  Union,
+  Intersection,
+  Difference ///< first minus second
+};
+
+/** "union", "intersection", "difference" (also "minus"); throws parallax::Error otherwise. */
+PARALLAXMODELING_EXPORT BooleanOperation parseBooleanOperation(const std::string& name);
+PARALLAXMODELING_EXPORT const char* booleanOperationName(BooleanOperation operation);
+
+/** What checkSolid found out about one input mesh (after merging points, triangulating). */
+struct PARALLAXMODELING_EXPORT SolidCheck
+{
+  vtkIdType Triangles = 0;
+  vtkIdType BoundaryEdges = 0;
+  bool Closed = false;
+  bool SelfIntersectionsChecked = false;
+  bool SelfIntersecting = false;
+  double Volume = 0.0; ///< signed; negative for an inward-facing mesh
+};
+
+struct PARALLAXMODELING_EXPORT BooleanOptions
+{
+  /**
+   * Test each input for self-intersections over the whole mesh before the operation (CGAL's
+   * does_self_intersect). When off, only the triangles near the intersection curve are checked
+   * (the corefinement's own test), which is faster but misses self-intersections elsewhere.
+   */
+  bool CheckSelfIntersections = true;
+  /**
+   * Compute the intersection points exactly (CGAL's Epeck kernel, default) and round them to
+   * doubles at the end. Off: double-precision constructions (Epick), faster, but nearly
+   * degenerate inputs (coplanar faces, vertices on the other surface) can then give
+   * self-intersecting or degenerate output.
+   */
+  bool ExactConstructions = true;
+  /** Test the result for self-intersections too (reported in BooleanResult). */
+  bool CheckResult = false;
+};
+
+struct PARALLAXMODELING_EXPORT BooleanResult
+{
+  vtkSmartPointer<vtkPolyData> Mesh;
+  vtkIdType Triangles = 0;
+  double Volume = 0.0;
+  bool Closed = false;
+  bool ResultChecked = false;
+  bool SelfIntersecting = false;
+  /** Zero-area triangles removed from the inputs before the operation. */
+  vtkIdType RepairedInputTriangles = 0;
+  /**
+   * Zero-area triangles removed from the result after rounding its exact points to doubles
+   * (edges shorter than the rounding, where the inputs nearly touch).
+   */
+  vtkIdType RepairedResultTriangles = 0;
+  /**
+   * Seconds spent in conversion to CGAL, input checks (the second input is converted and
+   * checked on a second thread meanwhile), corefinement, conversion back.
+   */
+  double ConvertSeconds = 0.0;
+  double CheckSeconds = 0.0;
+  double CorefineSeconds = 0.0;
+  double OutputSeconds = 0.0;
+};
+
+/**
+ * Checks one mesh the way booleanOperation does and returns the facts without throwing for
+ * a bad mesh (it throws parallax::Error only for an empty mesh or non-manifold connectivity).
+ */
+PARALLAXMODELING_EXPORT SolidCheck checkSolid(vtkPolyData* mesh,
+  const std::string& name,
+  bool checkSelfIntersections = true);
+
+/**
+ * first OP second with CGAL's corefinement (Polygon_mesh_processing, exact predicates).
+ * Inputs: triangles or polygons (triangulated), points merged by exact position; each must be
+ * closed, manifold and free of self-intersections, or parallax::Error names the input
+ * (nameFirst/nameSecond) and the problem. Zero-area triangles are removed first (CGAL's
+ * remove_degenerate_faces; counted in the result). An inward-facing
+ * input (negative volume) is reoriented. The result is a closed triangle mesh with outward
+ * normals (possibly empty, e.g. the intersection of disjoint solids).
+ */
+PARALLAXMODELING_EXPORT BooleanResult booleanOperation(vtkPolyData* first,
+  vtkPolyData* second,
+  BooleanOperation operation,
+  const BooleanOptions& options = BooleanOptions(),
+  const std::string& nameFirst = "first mesh",
+  const std::string& nameSecond = "second mesh");
+} // namespace parallax
+
+#endif

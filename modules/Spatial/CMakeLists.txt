@@ -1,0 +1,22 @@
+vtk_module_add_module(Parallax::Spatial
+  CLASSES
+    vtkPxBSPDepthSortFilter
+    vtkPxBSPTree
+    vtkPxOctreeFilter
+    vtkPxPointCloudLODFilter
+  SOURCES
+    pxBSPTree.cxx
+    pxMeshInsideTest.cxx
+    pxPointOctree.cxx
+    pxRegionOctree.cxx
+    pxSpatialFiles.cxx
+  HEADERS
+    pxBSPTree.h
+    pxMeshInsideTest.h
+    pxPointOctree.h
+    pxRegionOctree.h
+    pxSpatialFiles.h)
+
+# CGAL stays inside pxMeshInsideTest.cxx (exact predicates for inside/outside of a closed mesh).
+vtk_module_find_package(PRIVATE PACKAGE CGAL)
+vtk_module_link(Parallax::Spatial PRIVATE CGAL::CGAL)

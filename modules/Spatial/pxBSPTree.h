@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef pxBSPTree_h
+#define pxBSPTree_h
+
+#include "ParallaxSpatialModule.h"
+#include "pxMeshInsideTest.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace parallax
+{
+/**
+ * A binary space partitioning tree over triangles (seed I.4.2 b) for exact painter's order.
+ *
+ * Autopartition: the splitting plane of a node is the plane of one of its polygons, chosen
+ * among Candidates random polygons by the score SplitWeight * (polygons it splits) +
+ * |front - back| (evaluated on at most ScoreSample polygons), which trades the number of
+ * split polygons against the depth of the tree. A purely autopartitioning tree of a convex
+ * cluster (every polygon in front of all others) degenerates into a chain of O(n^2) work, so
+ * with FreePlanes axis-aligned planes at the 35, 50 and 65 % quantiles of the node's vertex
+ * coordinates (x, y, z: nine planes) compete as well and win when they score better. Straddling
+ * polygons are split and every fragment is kept (convex polygons with the source triangle's id);
+ * polygons in a node's plane are stored at the node. Vertices within Tolerance (relative to the
+ * bounding-box diagonal; default 1e-6, above float precision, so float meshes' planar quads stay
+ * whole) of a plane count as on it.
+ *
+ * backToFront(eye) walks the tree far side first: for any eye the fragments come out in an
+ * order in which no fragment is hidden by one drawn before it (the painter's order).
+ */
+class PARALLAXSPATIAL_EXPORT BSPTree
+{
+public:
+  struct Options
+  {
+    int Candidates = 8;
+    double SplitWeight = 8.0;
+    int ScoreSample = 200;
+    bool FreePlanes = true;
+    double Tolerance = 1e-6;
+    unsigned Seed = 1;
+  };
+
+  struct Fragment
+  {
+    std::uint32_t First = 0; ///< into vertices()
+    std::uint32_t Count = 0;
+    std::int64_t Source = -1; ///< the input triangle
+  };
+
+  struct Node
+  {
+    std::array<double, 4> Plane{ { 0, 0, 1, 0 } }; ///< n.x + d, n unit; front is > 0
+    std::int32_t Front = -1;
+    std::int32_t Back = -1;
+    std::uint32_t First = 0; ///< into nodeFragments(): the fragments in this plane
+    std::uint32_t Count = 0;
+    bool FreePlane = false; ///< an axis-aligned plane, not a polygon's
+  };
+
+  /** Throws parallax::Error for non-finite points or bad indices. */
+  void build(const TriangleMesh& mesh, const Options& options);
+  void build(const TriangleMesh& mesh) { this->build(mesh, Options()); }
+
+  const std::vector<Node>& nodes() const { return this->Nodes; }
+  const std::vector<Fragment>& fragments() const { return this->Fragments; }
+  const std::vector<std::array<double, 3>>& vertices() const { return this->Vertices; }
+  const std::vector<std::uint32_t>& nodeFragments() const { return this->NodeFragments; }
+  /** Input triangles that were split at least once. */
+  std::int64_t numberOfSplitPolygons() const { return this->SplitPolygons; }
+  std::int64_t numberOfInputPolygons() const { return this->InputPolygons; }
+  /** Deepest node level (root = 1; 0 for an empty tree). */
+  int depth() const { return this->Depth; }
+
+  /** Fragment ids, far to near as seen from eye (each fragment once). */
+  void backToFront(const double eye[3], std::vector<std::uint32_t>& order) const;
+
+private:
+  std::vector<Node> Nodes;
+  std::vector<Fragment> Fragments;
+  std::vector<std::array<double, 3>> Vertices;
+  std::vector<std::uint32_t> NodeFragments;
+  std::int64_t SplitPolygons = 0;
+  std::int64_t InputPolygons = 0;
+  int Depth = 0;
+};
+} // namespace parallax
+
+#endif

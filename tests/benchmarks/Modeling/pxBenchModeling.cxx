@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// CSG union of two offset lat-long spheres of N triangles each (N = 20k, 100k), side by side:
+//  - Parallax: vtkPxBooleanFilter (vtkPolyData in and out, conversions and input checks
+//    included), exact constructions (default) and --fast (Epick), with and without the
+//    whole-mesh self-intersection test of the inputs;
+//  - CGAL alone: corefine_and_compute_union on prebuilt Surface_meshes (copies not timed),
+//    Epick and Epeck;
+//  - VTK: vtkBooleanOperationPolyDataFilter and vtkLoopBooleanPolyDataFilter.
+// Times: wall and process CPU (all threads; our filter checks the second input on a second
+// thread). Counters: result triangles, closed (1/0, edges after merging coincident points), and for
+// VTK the boundary and non-manifold edge counts.
+#include "pxMeshMeasures.h"
+#include "vtkPxBooleanFilter.h"
+
+#include <vtkBooleanOperationPolyDataFilter.h>
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkLoopBooleanPolyDataFilter.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+#include <vtkTriangleFilter.h>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> sphere(double x, double y, double z, int triangles)
+{
+  // vtkSphereSource gives 2 theta (phi - 1) triangles; theta = phi - 1 = sqrt(N / 2).
+  const int t = static_cast<int>(std::lround(std::sqrt(triangles / 2.0)));
+  vtkNew<vtkSphereSource> s;
+  s->SetCenter(x, y, z);
+  s->SetRadius(1.0);
+  s->SetThetaResolution(t);
+  s->SetPhiResolution(t + 1);
+  s->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputConnection(s->GetOutputPort());
+  tri->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(tri->GetOutput());
+  return out;
+}
+
+struct Inputs
+{
+  vtkSmartPointer<vtkPolyData> A, B;
+};
+
+const Inputs& inputs(int triangles)
+{
+  static Inputs small{ sphere(0, 0, 0, 20000), sphere(0.5, 0.1, 0.05, 20000) };
+  static Inputs large{ sphere(0, 0, 0, 100000), sphere(0.5, 0.1, 0.05, 100000) };
+  return triangles <= 20000 ? small : large;
+}
+
+void report(benchmark::State& state, vtkPolyData* result)
+{
+  const parallax::MeshMeasures m = parallax::measureMesh(result);
+  state.counters["triangles"] = static_cast<double>(m.Triangles);
+  state.counters["closed"] = m.closed() ? 1 : 0;
+  state.counters["boundary_edges"] = static_cast<double>(m.BoundaryEdges);
+  state.counters["nonmanifold_edges"] = static_cast<double>(m.NonManifoldEdges);
+}
+
+void ours(benchmark::State& state, bool exact, bool inputCheck)
+{
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  vtkNew<vtkPxBooleanFilter> filter;
+  filter->SetInputData(0, in.A);
+  filter->SetInputData(1, in.B);
+  filter->SetOperationToUnion();
+  filter->SetCheckSelfIntersections(inputCheck);
+  filter->SetExactConstructions(exact);
+  for (auto _ : state)
+  {
+    filter->Modified();
+    filter->Update();
+  }
+  report(state, filter->GetOutput());
+}
+
+template<class Kernel>
+void cgalAlone(benchmark::State& state)
+{
+  using Mesh = CGAL::Surface_mesh<typename Kernel::Point_3>;
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  auto build = [](vtkPolyData* p)
+  {
+    Mesh m;
+    for (vtkIdType i = 0; i < p->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      p->GetPoint(i, x);
+      m.add_vertex(typename Kernel::Point_3(x[0], x[1], x[2]));
+    }
+    auto iter = vtk::TakeSmartPointer(p->GetPolys()->NewIterator());
+    for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      iter->GetCurrentCell(n, ids);
+      m.add_face(typename Mesh::Vertex_index(static_cast<unsigned>(ids[0])),
+        typename Mesh::Vertex_index(static_cast<unsigned>(ids[1])),
+        typename Mesh::Vertex_index(static_cast<unsigned>(ids[2])));
+    }
+    return m;
+  };
+  const Mesh a0 = build(in.A), b0 = build(in.B);
+  size_t faces = 0;
+  bool closed = false;
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    Mesh a = a0, b = b0, out;
+    state.ResumeTiming();
+    CGAL::Polygon_mesh_processing::corefine_and_compute_union(a, b, out);
+    faces = out.number_of_faces();
+    closed = CGAL::is_closed(out);
+  }
+  state.counters["triangles"] = static_cast<double>(faces);
+  state.counters["closed"] = closed ? 1 : 0;
+}
+
+void vtkBoolean(benchmark::State& state)
+{
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  vtkNew<vtkBooleanOperationPolyDataFilter> filter;
+  filter->SetInputData(0, in.A);
+  filter->SetInputData(1, in.B);
+  filter->SetOperationToUnion();
+  for (auto _ : state)
+  {
+    filter->Modified();
+    filter->Update();
+  }
+  report(state, filter->GetOutput());
+}
+
+void vtkLoopBoolean(benchmark::State& state)
+{
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  vtkNew<vtkLoopBooleanPolyDataFilter> filter;
+  filter->SetInputData(0, in.A);
+  filter->SetInputData(1, in.B);
+  filter->SetOperationToUnion();
+  for (auto _ : state)
+  {
+    filter->Modified();
+    filter->Update();
+  }
+  report(state, filter->GetOutput());
+}
+
+void sizes(benchmark::internal::Benchmark* b)
+{
+  b->Arg(20000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+}
+void slowSizes(benchmark::internal::Benchmark* b)
+{
+  b->Arg(20000)
+    ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
+}
+} // namespace
+
+BENCHMARK_CAPTURE(ours, exact_checked, true, true)->Apply(sizes);
+BENCHMARK_CAPTURE(ours, exact_local_check, true, false)->Apply(sizes);
+BENCHMARK_CAPTURE(ours, fast_checked, false, true)->Apply(sizes);
+BENCHMARK_CAPTURE(ours, fast_local_check, false, false)->Apply(sizes);
+BENCHMARK_TEMPLATE(cgalAlone, CGAL::Exact_predicates_inexact_constructions_kernel)->Apply(sizes);
+BENCHMARK_TEMPLATE(cgalAlone, CGAL::Exact_predicates_exact_constructions_kernel)->Apply(sizes);
+BENCHMARK(vtkBoolean)->Apply(slowSizes);
+BENCHMARK(vtkLoopBoolean)->Apply(slowSizes);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,430 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Benchmarks of Parallax::Spatial, side by side with the peers in one run (see
+// docs/benchmarks/Spatial.md). Single thread. Counters: points/s for builds, queries/s for
+// searches, fragments/input for the BSP.
+#include "pxBSPTree.h"
+#include "pxPointOctree.h"
+#include "pxRegionOctree.h"
+
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkOctreePointLocator.h>
+#include <vtkPLYReader.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <vtkSphereSource.h>
+#include <vtkStaticPointLocator.h>
+#include <vtkTriangleFilter.h>
+
+#include <pcl/octree/octree_search.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <random>
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kQueries = 20000;
+constexpr double kNeighbours = 30; // expected points per radius query
+
+/** n uniform points in the unit cube (float, as point clouds are), and query points. */
+struct Cloud
+{
+  std::vector<float> Xyz;
+  std::vector<float> Queries;
+  double Radius = 0;
+};
+
+const Cloud& cloud(std::size_t n)
+{
+  static std::map<std::size_t, std::unique_ptr<Cloud>> cache;
+  auto& c = cache[n];
+  if (!c)
+  {
+    c = std::make_unique<Cloud>();
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<float> u(0.f, 1.f);
+    c->Xyz.resize(3 * n);
+    for (float& v : c->Xyz)
+    {
+      v = u(rng);
+    }
+    std::uniform_real_distribution<float> q(0.05f, 0.95f);
+    c->Queries.resize(3 * kQueries);
+    for (float& v : c->Queries)
+    {
+      v = q(rng);
+    }
+    c->Radius = std::cbrt(kNeighbours / (static_cast<double>(n) * 4.0 / 3.0 * kPi));
+  }
+  return *c;
+}
+
+vtkSmartPointer<vtkPolyData> vtkCloud(const Cloud& c)
+{
+  vtkNew<vtkFloatArray> data;
+  data->SetNumberOfComponents(3);
+  data->SetArray(const_cast<float*>(c.Xyz.data()), static_cast<vtkIdType>(c.Xyz.size()), 1);
+  vtkNew<vtkPoints> points;
+  points->SetData(data);
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  return poly;
+}
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr pclCloud(const Cloud& c)
+{
+  pcl::PointCloud<pcl::PointXYZ>::Ptr p(new pcl::PointCloud<pcl::PointXYZ>);
+  p->resize(c.Xyz.size() / 3);
+  for (std::size_t i = 0; i < p->size(); ++i)
+  {
+    (*p)[i] = pcl::PointXYZ(c.Xyz[3 * i], c.Xyz[3 * i + 1], c.Xyz[3 * i + 2]);
+  }
+  return p;
+}
+
+// PCL's resolution is the leaf voxel size; about 16 points per leaf.
+double pclResolution(std::size_t n)
+{
+  return std::cbrt(16.0 / static_cast<double>(n));
+}
+
+int leafSize()
+{
+  const char* s = std::getenv("PX_LEAF_SIZE");
+  return s ? std::atoi(s) : 32;
+}
+
+void setCounters(benchmark::State& state, double perIteration, const char* name)
+{
+  state.counters[name] = benchmark::Counter(
+    perIteration * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// ---- builds ----------------------------------------------------------------------------------
+void BuildParallax(benchmark::State& state)
+{
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Cloud& c = cloud(n);
+  for (auto _ : state)
+  {
+    parallax::PointOctree tree;
+    tree.build(c.Xyz.data(), n, leafSize());
+    benchmark::DoNotOptimize(tree.nodes().data());
+  }
+  setCounters(state, static_cast<double>(n), "points/s");
+}
+
+void BuildPCL(benchmark::State& state)
+{
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto points = pclCloud(cloud(n));
+  for (auto _ : state)
+  {
+    pcl::octree::OctreePointCloudSearch<pcl::PointXYZ> tree(pclResolution(n));
+    tree.setInputCloud(points);
+    tree.addPointsFromInputCloud();
+    benchmark::DoNotOptimize(tree.getLeafCount());
+  }
+  setCounters(state, static_cast<double>(n), "points/s");
+}
+
+template<typename Locator>
+void BuildVtk(benchmark::State& state)
+{
+  const auto n = static_cast<std::size_t>(state.range(0));
+  auto poly = vtkCloud(cloud(n));
+  for (auto _ : state)
+  {
+    vtkNew<Locator> locator;
+    locator->SetDataSet(poly);
+    locator->BuildLocator();
+    benchmark::DoNotOptimize(locator.GetPointer());
+  }
+  setCounters(state, static_cast<double>(n), "points/s");
+}
+
+// ---- radius queries (built once, outside the timing) -----------------------------------------
+void RadiusParallax(benchmark::State& state)
+{
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Cloud& c = cloud(n);
+  parallax::PointOctree tree;
+  tree.build(c.Xyz.data(), n, leafSize());
+  std::vector<std::uint32_t> found;
+  std::size_t hits = 0;
+  for (auto _ : state)
+  {
+    for (int q = 0; q < kQueries; ++q)
+    {
+      const double p[3] = { c.Queries[3 * q], c.Queries[3 * q + 1], c.Queries[3 * q + 2] };
+      tree.radiusSearch(p, c.Radius, found);
+      hits += found.size();
+    }
+  }
+  setCounters(state, kQueries, "queries/s");
+  state.counters["neighbours"] =
+    static_cast<double>(hits) / static_cast<double>(kQueries * state.iterations());
+}
+
+void RadiusPCL(benchmark::State& state)
+{
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Cloud& c = cloud(n);
+  const auto points = pclCloud(c);
+  pcl::octree::OctreePointCloudSearch<pcl::PointXYZ> tree(pclResolution(n));
+  tree.setInputCloud(points);
+  tree.addPointsFromInputCloud();
+  pcl::Indices indices;
+  std::vector<float> distances;
+  std::size_t hits = 0;
+  for (auto _ : state)
+  {
+    for (int q = 0; q < kQueries; ++q)
+    {
+      const pcl::PointXYZ p(c.Queries[3 * q], c.Queries[3 * q + 1], c.Queries[3 * q + 2]);
+      hits += static_cast<std::size_t>(tree.radiusSearch(p, c.Radius, indices, distances));
+    }
+  }
+  setCounters(state, kQueries, "queries/s");
+  state.counters["neighbours"] =
+    static_cast<double>(hits) / static_cast<double>(kQueries * state.iterations());
+}
+
+template<typename Locator>
+void RadiusVtk(benchmark::State& state)
+{
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Cloud& c = cloud(n);
+  auto poly = vtkCloud(c);
+  vtkNew<Locator> locator;
+  locator->SetDataSet(poly);
+  locator->BuildLocator();
+  vtkNew<vtkIdList> ids;
+  std::size_t hits = 0;
+  for (auto _ : state)
+  {
+    for (int q = 0; q < kQueries; ++q)
+    {
+      const double p[3] = { c.Queries[3 * q], c.Queries[3 * q + 1], c.Queries[3 * q + 2] };
+      locator->FindPointsWithinRadius(c.Radius, p, ids);
+      hits += static_cast<std::size_t>(ids->GetNumberOfIds());
+    }
+  }
+  setCounters(state, kQueries, "queries/s");
+  state.counters["neighbours"] =
+    static_cast<double>(hits) / static_cast<double>(kQueries * state.iterations());
+}
+
+// ---- BSP -------------------------------------------------------------------------------------
+parallax::TriangleMesh meshOf(vtkPolyData* input)
+{
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputData(input);
+  tri->Update();
+  parallax::TriangleMesh m;
+  vtkPolyData* t = tri->GetOutput();
+  m.Points.resize(3 * static_cast<std::size_t>(t->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < t->GetNumberOfPoints(); ++i)
+  {
+    t->GetPoint(i, &m.Points[3 * static_cast<std::size_t>(i)]);
+  }
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  for (t->GetPolys()->InitTraversal(); t->GetPolys()->GetNextCell(npts, pts);)
+  {
+    m.Triangles.insert(m.Triangles.end(), { pts[0], pts[1], pts[2] });
+  }
+  return m;
+}
+
+/** 0: a sphere of 100,000 triangles; 1: the first 100,000 triangles of the turbine blade. */
+const parallax::TriangleMesh& bspMesh(int which)
+{
+  static std::map<int, parallax::TriangleMesh> cache;
+  auto it = cache.find(which);
+  if (it != cache.end())
+  {
+    return it->second;
+  }
+  parallax::TriangleMesh m;
+  if (which == 0)
+  {
+    vtkNew<vtkSphereSource> s;
+    s->SetThetaResolution(250);
+    s->SetPhiResolution(201);
+    s->Update();
+    m = meshOf(s->GetOutput());
+  }
+  else
+  {
+    const std::string path =
+      std::string(PARALLAX_SHARED_DATA_DIR) + "/datasets/meshes/turbineblade.ply";
+    if (std::filesystem::exists(path))
+    {
+      vtkNew<vtkPLYReader> r;
+      r->SetFileName(path.c_str());
+      r->Update();
+      parallax::TriangleMesh full = meshOf(r->GetOutput());
+      m.Points = full.Points;
+      for (std::size_t t = 0; t < full.numberOfTriangles() && m.numberOfTriangles() < 100000;
+           t += 2)
+      {
+        m.Triangles.insert(m.Triangles.end(),
+          full.Triangles.begin() + static_cast<std::ptrdiff_t>(3 * t),
+          full.Triangles.begin() + static_cast<std::ptrdiff_t>(3 * t + 3));
+      }
+    }
+  }
+  return cache.emplace(which, std::move(m)).first->second;
+}
+
+void BSPBuild(benchmark::State& state)
+{
+  const auto& mesh = bspMesh(static_cast<int>(state.range(0)));
+  if (mesh.Triangles.empty())
+  {
+    state.SkipWithError("turbineblade.ply is not there");
+    return;
+  }
+  parallax::BSPTree::Options options;
+  options.SplitWeight = static_cast<double>(state.range(1));
+  options.Candidates = static_cast<int>(state.range(2));
+  if (const char* s = std::getenv("PX_BSP_SAMPLE"))
+  {
+    options.ScoreSample = std::atoi(s);
+  }
+  if (const char* s = std::getenv("PX_BSP_TOLERANCE"))
+  {
+    options.Tolerance = std::atof(s);
+  }
+  parallax::BSPTree tree;
+  for (auto _ : state)
+  {
+    tree.build(mesh, options);
+    benchmark::DoNotOptimize(tree.nodes().data());
+  }
+  state.counters["triangles"] = static_cast<double>(mesh.numberOfTriangles());
+  state.counters["fragments/input"] = static_cast<double>(tree.nodeFragments().size()) /
+                                      static_cast<double>(mesh.numberOfTriangles());
+  state.counters["depth"] = tree.depth();
+}
+
+void BSPTraversal(benchmark::State& state)
+{
+  const auto& mesh = bspMesh(static_cast<int>(state.range(0)));
+  if (mesh.Triangles.empty())
+  {
+    state.SkipWithError("turbineblade.ply is not there");
+    return;
+  }
+  parallax::BSPTree tree;
+  tree.build(mesh);
+  std::vector<std::uint32_t> order;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-5, 5);
+  for (auto _ : state)
+  {
+    const double eye[3] = { u(rng), u(rng), u(rng) };
+    tree.backToFront(eye, order);
+    benchmark::DoNotOptimize(order.data());
+  }
+  state.counters["fragments"] = static_cast<double>(order.size());
+}
+
+// ---- region octree of a 1 M-triangle closed mesh ---------------------------------------------
+void RegionOctreeMesh(benchmark::State& state)
+{
+  static parallax::TriangleMesh mesh;
+  if (mesh.Triangles.empty())
+  {
+    vtkNew<vtkSphereSource> s;
+    s->SetThetaResolution(1000);
+    s->SetPhiResolution(502);
+    s->Update();
+    mesh = meshOf(s->GetOutput());
+  }
+  const int depth = static_cast<int>(state.range(0));
+  double partial = 0;
+  for (auto _ : state)
+  {
+    parallax::MeshRegionClassifier classifier(mesh, "sphere");
+    parallax::RegionOctree tree;
+    const double b[6] = { -0.5, 0.5, -0.5, 0.5, -0.5, 0.5 };
+    tree.build(parallax::cubicDomain(b, 0.02), depth, classifier);
+    partial = static_cast<double>(tree.statistics().PartialLeaves);
+  }
+  state.counters["triangles"] = static_cast<double>(mesh.numberOfTriangles());
+  state.counters["partial_leaves"] = partial;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  // Single thread for everyone: VTK's locators would otherwise use vtkSMPTools' threads, whose
+  // time the CPU-time counters do not see.
+  vtkSMPTools::Initialize(1);
+  benchmark::AddCustomContext("vtk_smp_backend", vtkSMPTools::GetBackend());
+  benchmark::AddCustomContext(
+    "vtk_smp_threads", std::to_string(vtkSMPTools::GetEstimatedNumberOfThreads()));
+  for (long n : { 1000000L, 10000000L })
+  {
+    benchmark::RegisterBenchmark("PointBuild/parallax", BuildParallax)
+      ->Arg(n)
+      ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("PointBuild/pcl", BuildPCL)->Arg(n)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(
+      "PointBuild/vtkOctreePointLocator", BuildVtk<vtkOctreePointLocator>)
+      ->Arg(n)
+      ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(
+      "PointBuild/vtkStaticPointLocator", BuildVtk<vtkStaticPointLocator>)
+      ->Arg(n)
+      ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("PointRadius/parallax", RadiusParallax)
+      ->Arg(n)
+      ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("PointRadius/pcl", RadiusPCL)
+      ->Arg(n)
+      ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(
+      "PointRadius/vtkOctreePointLocator", RadiusVtk<vtkOctreePointLocator>)
+      ->Arg(n)
+      ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(
+      "PointRadius/vtkStaticPointLocator", RadiusVtk<vtkStaticPointLocator>)
+      ->Arg(n)
+      ->Unit(benchmark::kMillisecond);
+  }
+  for (int mesh : { 0, 1 })
+  {
+    // Arguments: mesh, split weight, candidates; the first is the default.
+    for (const std::vector<std::int64_t>& args :
+      { std::vector<std::int64_t>{ mesh, 8, 8 }, { mesh, 4, 8 }, { mesh, 16, 8 }, { mesh, 8, 32 } })
+    {
+      benchmark::RegisterBenchmark("BSPBuild", BSPBuild)->Args(args)->Unit(benchmark::kMillisecond);
+    }
+    benchmark::RegisterBenchmark("BSPTraversal", BSPTraversal)
+      ->Arg(mesh)
+      ->Unit(benchmark::kMillisecond);
+  }
+  benchmark::RegisterBenchmark("RegionOctreeMesh", RegionOctreeMesh)
+    ->Arg(8)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

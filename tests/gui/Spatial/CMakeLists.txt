@@ -1,0 +1,3 @@
+# GUI tests of the Octree dock (Tools > Octree of selected object), under Xvfb.
+target_sources(ParallaxGuiTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/TestSpatialGui.cxx)
+parallax_gui_cases(SpatialGui.OctreeOfSelectedSphere SpatialGui.OctreeNeedsAClosedSelection)

@@ -1,0 +1,111 @@
+# Parallax::Exploration: readers, colour maps, probes, transfer functions, slices, geo.
+parallax_add_gtest(ExplorationTests LABEL unit
+  SOURCES TestExplorationReaders.cxx TestGeo.cxx TestProbeAndColor.cxx
+  LIBRARIES Parallax::Exploration Parallax::IO Parallax::Core VTK::CommonDataModel
+    VTK::RenderingCore VTK::RenderingVolume VTK::CommonColor)
+
+# Renders through the CLI's render extension (its source compiled in), against baselines.
+parallax_add_gtest(ExplorationRenderTests LABEL render OFFSCREEN
+  SOURCES TestExplorationRender.cxx
+    "${CMAKE_SOURCE_DIR}/tools/cli/pxCliCommand.cxx"
+    "${CMAKE_SOURCE_DIR}/tools/cli/commands/Exploration/pxExplorationStartup.cxx"
+    "${CMAKE_SOURCE_DIR}/tests/render/pxImageComparison.cxx"
+  LIBRARIES Parallax::Exploration Parallax::Scene Parallax::IO Parallax::Core
+    nlohmann_json::nlohmann_json VTK::ImagingCore VTK::IOImage VTK::RenderingOpenGL2)
+target_include_directories(ExplorationRenderTests PRIVATE
+  "${CMAKE_SOURCE_DIR}/tools/cli" "${CMAKE_SOURCE_DIR}/tests/render")
+
+# End-to-end tests of `parallax` for the exploration formats and commands (label cli).
+set(ex_out "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-exploration")
+file(MAKE_DIRECTORY "${ex_out}")
+set(ex_data "${PARALLAX_TEST_DATA_DIR}/Exploration")
+set(ex_shared "${PARALLAX_SHARED_DATA_DIR}/datasets")
+set(ex_run_and_check "${CMAKE_SOURCE_DIR}/tests/cli/RunAndCheck.cmake")
+
+# exploration_cli_test(name RC n ARGS a;b;c [CHECKS extra -D options])
+function(exploration_cli_test name rc)
+  cmake_parse_arguments(arg "" "" "ARGS;CHECKS" ${ARGN})
+  string(REPLACE ";" "|" cmd "$<TARGET_FILE:parallax>;${arg_ARGS}")
+  add_test(NAME cli.exploration.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" -DEXPECT_RC=${rc} ${arg_CHECKS}
+      -P "${ex_run_and_check}")
+  set_tests_properties(cli.exploration.${name} PROPERTIES LABELS cli ENVIRONMENT "DISPLAY="
+    TIMEOUT 120)
+endfunction()
+
+exploration_cli_test(info_las 0 ARGS info;${ex_data}/simple.las
+  CHECKS "-DSTDOUT_REGEX=LAS point cloud.*Points: +1065.*\"Classification\".*range \\[1, 2\\]")
+exploration_cli_test(info_mhd_json 0 ARGS info;--json;${ex_data}/HeadMRVolume.mhd
+  CHECKS "-DSTDOUT_REGEX=\"points\": 124992")
+exploration_cli_test(probe_point 0 ARGS probe;${ex_data}/HeadMRVolume.mhd;--point;40,80,120
+  CHECKS "-DSTDOUT_REGEX=MetaImage: 32\n")
+exploration_cli_test(probe_point_json 0
+  ARGS probe;${ex_data}/HeadMRVolume.mhd;--point;42,80,120;--json
+  CHECKS "-DSTDOUT_REGEX=\"valid\": true")
+exploration_cli_test(probe_line_csv 0
+  ARGS probe;${ex_data}/HeadMRVolume.mhd;--line;0,0,0:188,244,164;--samples;5;--csv;${ex_out}/line.csv
+  CHECKS "-DEXPECT_FILE=${ex_out}/line.csv" "-DEXPECT_FILE_PREFIX=distance,x,y,z,valid,MetaImage\n0,0,0,0,1,")
+exploration_cli_test(probe_outside 0 ARGS probe;${ex_data}/HeadMRVolume.mhd;--point;-50,0,0
+  CHECKS "-DSTDOUT_REGEX=outside the data")
+exploration_cli_test(error_probe_bad_point 2 ARGS probe;${ex_data}/HeadMRVolume.mhd;--point;1,2
+  CHECKS "-DSTDERR_REGEX=--point: expected x,y,z" -DSTDERR_ONE_LINE=ON)
+exploration_cli_test(error_probe_nothing 2 ARGS probe;${ex_data}/HeadMRVolume.mhd
+  CHECKS "-DSTDERR_REGEX=give --point" -DSTDERR_ONE_LINE=ON)
+exploration_cli_test(geo_csv 0
+  ARGS geo;${ex_out}/in.csv;--origin;46.43,13.74,1615;--output;${ex_out}/enu.csv
+  CHECKS "-DKEEP_FILE=${ex_out}/in.csv" "-DKEEP_CONTENT=lat,lon,h\n46.43,13.74,1615\n46.44,13.74,1615\n"
+    "-DEXPECT_FILE=${ex_out}/enu.csv" "-DEXPECT_FILE_PREFIX=x,y,z\n0.0000,0.0000,0.0000\n0.0000,1111.")
+exploration_cli_test(geo_vtp_json 0
+  ARGS geo;${ex_out}/in2.csv;--output;${ex_out}/enu.vtp;--json
+  CHECKS "-DKEEP_FILE=${ex_out}/in2.csv" "-DKEEP_CONTENT=lat,lon,h\n46.43,13.74,1615\n"
+    "-DEXPECT_FILE=${ex_out}/enu.vtp" "-DEXPECT_FILE_PREFIX=<VTKFile" "-DSTDOUT_REGEX=\"points\": 1")
+exploration_cli_test(error_geo_header 2 ARGS geo;${ex_out}/bad.csv;--output;${ex_out}/bad-out.csv
+  CHECKS "-DKEEP_FILE=${ex_out}/bad.csv" "-DKEEP_CONTENT=latitude,longitude\n1,2\n"
+    "-DSTDERR_REGEX=bad.csv: a geo CSV needs the header 'lat,lon,h'" -DSTDERR_ONE_LINE=ON)
+exploration_cli_test(error_geo_output 2 ARGS geo;${ex_out}/in.csv;--output;${ex_out}/x.obj
+  CHECKS "-DSTDERR_REGEX=must be .vtp or .csv" -DSTDERR_ONE_LINE=ON)
+exploration_cli_test(render_color_by 0
+  ARGS render;${ex_data}/simple.las;--color-by;Classification;--colormap;categorical;-o;${ex_out}/las.png;-s;200x150
+  CHECKS "-DEXPECT_FILE=${ex_out}/las.png")
+exploration_cli_test(render_volume 0
+  ARGS render;${ex_data}/HeadMRVolume.mhd;--volume;-o;${ex_out}/volume.png;-s;200x150
+  CHECKS "-DEXPECT_FILE=${ex_out}/volume.png")
+exploration_cli_test(render_slice 0
+  ARGS render;${ex_data}/HeadMRVolume.mhd;--slice;z:80;--slice;x:90;-o;${ex_out}/slice.png;-s;200x150
+  CHECKS "-DEXPECT_FILE=${ex_out}/slice.png")
+exploration_cli_test(error_render_colormap 2
+  ARGS render;${ex_data}/simple.las;--color-by;Intensity;--colormap;jet;-o;${ex_out}/x.png
+  CHECKS "-DSTDERR_REGEX=unknown colour map 'jet'" -DSTDERR_ONE_LINE=ON)
+exploration_cli_test(error_render_array 2
+  ARGS render;${ex_data}/simple.las;--color-by;Pressure;-o;${ex_out}/x.png
+  CHECKS "-DSTDERR_REGEX=--color-by: no object could be coloured.*Intensity" -DSTDERR_ONE_LINE=ON)
+exploration_cli_test(error_render_slice_outside 2
+  ARGS render;${ex_data}/HeadMRVolume.mhd;--slice;z:999;-o;${ex_out}/x.png
+  CHECKS "-DSTDERR_REGEX=--slice: the plane z = 999 misses the data" -DSTDERR_ONE_LINE=ON)
+exploration_cli_test(error_render_software 2
+  ARGS render;${ex_data}/simple.las;--color-by;Intensity;--renderer;software;-o;${ex_out}/x.png
+  CHECKS "-DSTDERR_REGEX=work with the OpenGL renderer" -DSTDERR_ONE_LINE=ON)
+# Shared files (registered only where the collection is present).
+if(EXISTS "${ex_shared}/volumes/DICOM_Stack/1-1.dcm")
+  exploration_cli_test(info_dicom 0 ARGS info;${ex_shared}/volumes/DICOM_Stack/1-2.dcm
+    CHECKS "-DSTDOUT_REGEX=DICOM series.*Dimensions: 512 x 512 x 3.*range \\[0, 346\\]")
+endif()
+if(EXISTS "${ex_shared}/volumes/headsq/quarter.nhdr")
+  exploration_cli_test(info_nrrd 0 ARGS info;${ex_shared}/volumes/headsq/quarter.nhdr
+    CHECKS "-DSTDOUT_REGEX=NRRD.*Dimensions: 64 x 64 x 93.*range \\[0, 3926\\]")
+endif()
+if(EXISTS "${ex_shared}/geo/korita-zbevnica.gpx")
+  exploration_cli_test(geo_gpx_json 0
+    ARGS geo;${ex_shared}/geo/korita-zbevnica.gpx;--origin;45.4,14.1,800;--json
+    CHECKS "-DSTDOUT_REGEX=\"driver\": \"GPX\".*\"points\": 873")
+endif()
+exploration_cli_test(geo_utm_csv 0
+  ARGS geo;${ex_out}/utm.csv;--utm;31N;--origin;0,3,0;--output;${ex_out}/utm-enu.csv
+  CHECKS "-DKEEP_FILE=${ex_out}/utm.csv" "-DKEEP_CONTENT=easting,northing,h\n500000,0,0\n"
+    "-DEXPECT_FILE=${ex_out}/utm-enu.csv" "-DEXPECT_FILE_PREFIX=x,y,z\n0.0000,0.0000,0.0000\n")
+exploration_cli_test(error_geo_utm_zone 2 ARGS geo;${ex_out}/utm.csv;--utm;33X;--json
+  CHECKS "-DSTDERR_REGEX=--utm: expected ZONE and N or S" -DSTDERR_ONE_LINE=ON)
+exploration_cli_test(stats_json 0 ARGS stats;${ex_data}/simple.las;--array;Classification;--bins;2;--json
+  CHECKS "-DSTDOUT_REGEX=\"count\": 1065.*\"histogram\": \\[[^]]*[0-9]+,[^]]*[0-9]+[^]]*\\].*\"max\": 2\\.0.*\"min\": 1\\.0")
+exploration_cli_test(error_stats_array 2 ARGS stats;${ex_data}/simple.las;--array;Nope
+  CHECKS "-DSTDERR_REGEX=no array 'Nope'" -DSTDERR_ONE_LINE=ON)

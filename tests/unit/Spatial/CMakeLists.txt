@@ -1,0 +1,77 @@
+# Unit tests of Parallax::Spatial (region octrees, the point-cloud octree, BSP trees) and the
+# end-to-end tests of `parallax octree` and `parallax bsp`.
+parallax_add_gtest(SpatialTests LABEL unit
+  SOURCES TestRegionOctree.cxx TestPointOctree.cxx TestBSPTree.cxx
+  LIBRARIES Parallax::Spatial Parallax::Core VTK::CommonCore VTK::CommonDataModel
+    VTK::CommonComputationalGeometry VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersHybrid
+    VTK::FiltersSources VTK::IOGeometry
+    VTK::IOPLY VTK::IOXML VTK::RenderingCore)
+
+set(spatial_out "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-spatial")
+file(MAKE_DIRECTORY "${spatial_out}")
+set(spatial_data "${PARALLAX_TEST_DATA_DIR}")
+set(spatial_check "${CMAKE_SOURCE_DIR}/tests/cli/RunAndCheck.cmake")
+
+# spatial_cli_test(name RC n ARGS a;b;c [CHECKS -D options])
+function(spatial_cli_test name rc)
+  cmake_parse_arguments(arg "" "" "ARGS;CHECKS" ${ARGN})
+  string(REPLACE ";" "|" cmd "$<TARGET_FILE:parallax>;${arg_ARGS}")
+  add_test(NAME cli.spatial.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" -DEXPECT_RC=${rc} ${arg_CHECKS} -P "${spatial_check}")
+  set_tests_properties(cli.spatial.${name} PROPERTIES LABELS cli ENVIRONMENT "DISPLAY=" TIMEOUT 120)
+endfunction()
+
+# The hand-worked 8 x 8 quadtree (tests/data/Spatial/quadtree8x8.vti, see its README).
+spatial_cli_test(octree_quadtree_json 0
+  ARGS octree;${spatial_data}/Spatial/quadtree8x8.vti;--threshold;100;--depth;8;--json
+  CHECKS "-DSTDOUT_REGEX=\"black\": 2,.*\"partial\": 0,.*\"white\": 8.*\"inside\": 4.25")
+spatial_cli_test(octree_mesh_text 0
+  ARGS octree;${spatial_data}/cube1.off;--depth;4
+  CHECKS "-DSTDOUT_REGEX=Leaves: +[0-9]+ white, [0-9]+ black, [0-9]+ partial")
+spatial_cli_test(octree_writes_htg 0
+  ARGS octree;${spatial_data}/42400-IDGH.stl;--depth;5;--output;${spatial_out}/part.htg;--json
+  CHECKS "-DSTDOUT_REGEX=\"depth\": 5")
+spatial_cli_test(octree_writes_vtu 0
+  ARGS octree;${spatial_data}/cube1.off;--depth;3;--output;${spatial_out}/cube.vtu
+  CHECKS "-DSTDOUT_REGEX=Wrote .*cube.vtu")
+spatial_cli_test(octree_output_readable 0
+  ARGS info;--json;${spatial_out}/cube.vtu
+  CHECKS "-DSTDOUT_REGEX=\"cells\": [1-9]")
+set_tests_properties(cli.spatial.octree_writes_vtu PROPERTIES FIXTURES_SETUP spatial_vtu)
+set_tests_properties(cli.spatial.octree_output_readable PROPERTIES FIXTURES_REQUIRED spatial_vtu)
+spatial_cli_test(octree_point_cloud_json 0
+  ARGS octree;${spatial_data}/cloud_bin_0.pcd;--json
+  CHECKS "-DSTDOUT_REGEX=\"kind\": \"point octree\".*\"points\": 3903")
+spatial_cli_test(error_octree_open_surface 2
+  ARGS octree;${spatial_data}/color.ply
+  CHECKS "-DSTDERR_REGEX=color.ply: the surface is not closed: [0-9]+ boundary edges" -DSTDERR_ONE_LINE=ON)
+spatial_cli_test(error_octree_image_needs_threshold 2
+  ARGS octree;${spatial_data}/ironProt.vtk
+  CHECKS "-DSTDERR_REGEX=ironProt.vtk: an image needs --threshold" -DSTDERR_ONE_LINE=ON)
+spatial_cli_test(error_octree_bad_output 2
+  ARGS octree;${spatial_data}/cube1.off;--output;${spatial_out}/x.png
+  CHECKS "-DSTDERR_REGEX=x.png: the output must be .htg or .vtu" -DSTDERR_ONE_LINE=ON)
+spatial_cli_test(error_octree_keeps_old_output 2
+  ARGS octree;${spatial_data}/color.ply;--output;${spatial_out}/keep.vtu
+  CHECKS "-DKEEP_FILE=${spatial_out}/keep.vtu" "-DKEEP_CONTENT=old" -DSTDERR_ONE_LINE=ON)
+
+spatial_cli_test(bsp_json 0
+  ARGS bsp;${spatial_data}/cube1.off;--json
+  CHECKS "-DSTDOUT_REGEX=\"nodes\": [1-9][0-9]*.*\"split_polygons\": [0-9]+")
+spatial_cli_test(bsp_writes_sorted 0
+  ARGS bsp;${spatial_data}/owl_decimated.vtp;--eye;0,0,5;--output;${spatial_out}/owl-sorted.vtp
+  CHECKS "-DSTDOUT_REGEX=Fragments: +[0-9]+")
+spatial_cli_test(bsp_output_readable 0
+  ARGS info;--json;${spatial_out}/owl-sorted.vtp
+  CHECKS "-DSTDOUT_REGEX=\"polys\": [1-9]")
+set_tests_properties(cli.spatial.bsp_writes_sorted PROPERTIES FIXTURES_SETUP spatial_bsp)
+set_tests_properties(cli.spatial.bsp_output_readable PROPERTIES FIXTURES_REQUIRED spatial_bsp)
+spatial_cli_test(error_bsp_output_needs_eye 2
+  ARGS bsp;${spatial_data}/cube1.off;--output;${spatial_out}/y.vtp
+  CHECKS "-DSTDERR_REGEX=--output: needs --eye" -DSTDERR_ONE_LINE=ON)
+spatial_cli_test(error_bsp_bad_eye 2
+  ARGS bsp;${spatial_data}/cube1.off;--eye;1,2
+  CHECKS "-DSTDERR_REGEX=--eye: expected x,y,z" -DSTDERR_ONE_LINE=ON)
+spatial_cli_test(error_bsp_point_cloud 2
+  ARGS bsp;${spatial_data}/cloud_bin_0.pcd
+  CHECKS "-DSTDERR_REGEX=cloud_bin_0.pcd: .*no polygons" -DSTDERR_ONE_LINE=ON)

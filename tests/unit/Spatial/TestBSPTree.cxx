@@ -1,0 +1,387 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// BSP trees: exact painter's order from random eyes (checked pairwise along rays), kept
+// fragments, the depth-sort filter, and vtkDepthSortPolyData's centroid order for contrast.
+#include "pxBSPTree.h"
+#include "pxError.h"
+#include "vtkPxBSPDepthSortFilter.h"
+#include "vtkPxBSPTree.h"
+
+#include <vtkAppendPolyData.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDepthSortPolyData.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSphereSource.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <random>
+
+using namespace parallax;
+
+namespace
+{
+using V3 = std::array<double, 3>;
+using Polygon = std::vector<V3>;
+
+V3 sub(const V3& a, const V3& b)
+{
+  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+}
+V3 cross(const V3& a, const V3& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+double dot(const V3& a, const V3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/** Ray eye + t (p - eye) against triangle (a, b, c): t, or -1 when it misses. */
+double rayHit(const V3& eye, const V3& dir, const V3& a, const V3& b, const V3& c)
+{
+  const V3 e1 = sub(b, a);
+  const V3 e2 = sub(c, a);
+  const V3 h = cross(dir, e2);
+  const double det = dot(e1, h);
+  if (std::abs(det) < 1e-14)
+  {
+    return -1;
+  }
+  const V3 s = sub(eye, a);
+  const double u = dot(s, h) / det;
+  const V3 q = cross(s, e1);
+  const double v = dot(dir, q) / det;
+  // Strictly inside: hits on shared edges of fragments are not occlusion.
+  if (u <= 1e-9 || v <= 1e-9 || u + v >= 1 - 1e-9)
+  {
+    return -1;
+  }
+  return dot(e2, q) / det;
+}
+
+/**
+ * Violations of the painter's order: sample points of each polygon, and for every polygon
+ * drawn after it, a hit farther along the eye ray than the sample (a later polygon that is
+ * behind an earlier one would be painted over it).
+ */
+int painterViolations(const std::vector<Polygon>& order, const V3& eye)
+{
+  int violations = 0;
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    const Polygon& pi = order[i];
+    V3 centre{ 0, 0, 0 };
+    for (const V3& v : pi)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        centre[static_cast<std::size_t>(k)] +=
+          v[static_cast<std::size_t>(k)] / static_cast<double>(pi.size());
+      }
+    }
+    std::vector<V3> samples{ centre };
+    for (const V3& v : pi)
+    {
+      samples.push_back({ 0.7 * centre[0] + 0.3 * v[0],
+        0.7 * centre[1] + 0.3 * v[1],
+        0.7 * centre[2] + 0.3 * v[2] });
+    }
+    for (const V3& p : samples)
+    {
+      const V3 dir = sub(p, eye);
+      for (std::size_t j = i + 1; j < order.size(); ++j)
+      {
+        const Polygon& pj = order[j];
+        for (std::size_t k = 1; k + 1 < pj.size(); ++k)
+        {
+          const double t = rayHit(eye, dir, pj[0], pj[k], pj[k + 1]);
+          if (t > 1 + 1e-5)
+          {
+            ++violations;
+          }
+        }
+      }
+    }
+  }
+  return violations;
+}
+
+/** Random, large triangles in the unit cube: they interpenetrate everywhere. */
+TriangleMesh randomSoup(int count, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  TriangleMesh m;
+  for (int t = 0; t < count; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      m.Points.insert(m.Points.end(), { u(rng), u(rng), u(rng) });
+      m.Triangles.push_back(static_cast<std::int64_t>(3 * t + k));
+    }
+  }
+  return m;
+}
+
+std::vector<Polygon> orderedPolygons(const BSPTree& tree, const V3& eye)
+{
+  std::vector<std::uint32_t> order;
+  tree.backToFront(eye.data(), order);
+  std::vector<Polygon> out;
+  for (std::uint32_t f : order)
+  {
+    const auto& fr = tree.fragments()[f];
+    out.emplace_back(
+      tree.vertices().begin() + fr.First, tree.vertices().begin() + fr.First + fr.Count);
+  }
+  return out;
+}
+
+double area(const Polygon& p)
+{
+  V3 n{ 0, 0, 0 };
+  for (std::size_t k = 1; k + 1 < p.size(); ++k)
+  {
+    const V3 c = cross(sub(p[k], p[0]), sub(p[k + 1], p[0]));
+    n = { n[0] + c[0], n[1] + c[1], n[2] + c[2] };
+  }
+  return 0.5 * std::sqrt(dot(n, n));
+}
+
+vtkSmartPointer<vtkPolyData> polyOf(const TriangleMesh& m)
+{
+  vtkNew<vtkPoints> pts;
+  for (std::size_t i = 0; i < m.numberOfPoints(); ++i)
+  {
+    pts->InsertNextPoint(&m.Points[3 * i]);
+  }
+  vtkNew<vtkCellArray> tris;
+  for (std::size_t t = 0; t < m.numberOfTriangles(); ++t)
+  {
+    const vtkIdType ids[3] = { m.Triangles[3 * t], m.Triangles[3 * t + 1], m.Triangles[3 * t + 2] };
+    tris->InsertNextCell(3, ids);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(pts);
+  poly->SetPolys(tris);
+  return poly;
+}
+} // namespace
+
+TEST(BSPTree, PainterOrderIsExactFromRandomEyes)
+{
+  const TriangleMesh soup = randomSoup(40, 17);
+  BSPTree tree;
+  tree.build(soup);
+  EXPECT_GT(tree.numberOfSplitPolygons(), 0); // interpenetrating: splits are unavoidable
+  EXPECT_GT(tree.nodeFragments().size(), soup.numberOfTriangles());
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-2, 3);
+  for (int e = 0; e < 40; ++e)
+  {
+    // Eyes outside and inside the cloud of triangles.
+    const V3 eye =
+      e % 4 == 0 ? V3{ 0.2 + 0.6 * u(rng) / 5, 0.5, 0.45 } : V3{ u(rng), u(rng), u(rng) };
+    const auto order = orderedPolygons(tree, eye);
+    ASSERT_EQ(order.size(), tree.nodeFragments().size());
+    EXPECT_EQ(painterViolations(order, eye), 0)
+      << "eye " << eye[0] << " " << eye[1] << " " << eye[2];
+  }
+}
+
+TEST(BSPTree, FragmentsTileTheirSourceTriangles)
+{
+  const TriangleMesh soup = randomSoup(60, 3);
+  BSPTree tree;
+  tree.build(soup);
+  std::vector<double> pieces(soup.numberOfTriangles(), 0.0);
+  std::vector<int> count(soup.numberOfTriangles(), 0);
+  for (std::uint32_t f : tree.nodeFragments())
+  {
+    const auto& fr = tree.fragments()[f];
+    pieces[static_cast<std::size_t>(fr.Source)] += area(
+      Polygon(tree.vertices().begin() + fr.First, tree.vertices().begin() + fr.First + fr.Count));
+    ++count[static_cast<std::size_t>(fr.Source)];
+  }
+  std::int64_t split = 0;
+  for (std::size_t t = 0; t < soup.numberOfTriangles(); ++t)
+  {
+    const double* p = &soup.Points[9 * t];
+    const double whole = area({ { p[0], p[1], p[2] }, { p[3], p[4], p[5] }, { p[6], p[7], p[8] } });
+    EXPECT_NEAR(pieces[t], whole, 1e-9 * std::max(1.0, whole)) << "triangle " << t;
+    split += count[t] > 1;
+  }
+  EXPECT_EQ(split, tree.numberOfSplitPolygons());
+}
+
+TEST(BSPTree, ConvexSurfaceNeedsNoSplitsWithoutFreePlanes)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(16);
+  sphere->SetPhiResolution(10);
+  sphere->Update();
+  vtkNew<vtkPxBSPTree> tree;
+  tree->FreePlanesOff();
+  ASSERT_TRUE(tree->BuildTree(sphere->GetOutput()));
+  // Every polygon of a convex surface is behind all the others: no splits, a chain.
+  EXPECT_EQ(tree->GetNumberOfSplitPolygons(), 0);
+  EXPECT_EQ(tree->GetNumberOfFragments(), tree->GetNumberOfInputPolygons());
+  EXPECT_EQ(tree->GetDepth(), tree->GetNumberOfNodes());
+  // With free planes the tree is shallow and the fragments stay few.
+  vtkNew<vtkSphereSource> fine;
+  fine->SetThetaResolution(128);
+  fine->SetPhiResolution(64);
+  fine->Update();
+  vtkNew<vtkPxBSPTree> balanced;
+  ASSERT_TRUE(balanced->BuildTree(fine->GetOutput()));
+  EXPECT_LT(balanced->GetDepth(), balanced->GetNumberOfInputPolygons() / 10);
+  EXPECT_LE(balanced->GetNumberOfFragments(), 3 * balanced->GetNumberOfInputPolygons() / 2);
+  const double eye[3] = { 0.1, 0.2, 3 };
+  vtkNew<vtkIdList> order;
+  balanced->BackToFront(eye, order);
+  EXPECT_EQ(order->GetNumberOfIds(), balanced->GetNumberOfFragments());
+}
+
+TEST(BSPTree, DepthSortFilterIsExactWhereCentroidSortingFails)
+{
+  // Two long triangles crossing each other: whichever is drawn first, part of it is in
+  // front of the other. Centroid sorting cannot order them; the BSP splits one.
+  TriangleMesh m;
+  m.Points = { -1,
+    0,
+    0,
+    1,
+    0,
+    0,
+    0,
+    0.2,
+    3, // lies near y = 0 and leans towards +z
+    -1,
+    -0.5,
+    1.5,
+    1,
+    -0.5,
+    1.5,
+    0,
+    1.5,
+    1.4 };
+  m.Triangles = { 0, 1, 2, 3, 4, 5 };
+  auto poly = polyOf(m);
+  vtkNew<vtkIntArray> tag;
+  tag->SetName("tag");
+  tag->InsertNextValue(10);
+  tag->InsertNextValue(20);
+  poly->GetCellData()->AddArray(tag);
+
+  vtkNew<vtkPxBSPDepthSortFilter> bsp;
+  bsp->SetInputData(poly);
+  vtkNew<vtkDepthSortPolyData> centroid;
+  centroid->SetInputData(poly);
+  centroid->SetDirectionToSpecifiedVector();
+  centroid->SetDepthSortModeToParametricCenter();
+  int centroidFailures = 0;
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-4, 4);
+  for (int e = 0; e < 60; ++e)
+  {
+    const V3 eye{ u(rng), u(rng), u(rng) };
+    bsp->SetEyePosition(eye.data());
+    bsp->Update();
+    vtkPolyData* out = bsp->GetOutput();
+    std::vector<Polygon> order;
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      vtkIdType npts = 0;
+      const vtkIdType* pts = nullptr;
+      out->GetCellPoints(c, npts, pts);
+      Polygon p;
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        const double* x = out->GetPoint(pts[k]);
+        p.push_back({ x[0], x[1], x[2] });
+      }
+      order.push_back(p);
+      // Cell data follows the source cell.
+      const vtkIdType source =
+        static_cast<vtkIdType>(out->GetCellData()->GetArray("SourceCellId")->GetTuple1(c));
+      EXPECT_EQ(out->GetCellData()->GetArray("tag")->GetTuple1(c), source == 0 ? 10 : 20);
+    }
+    EXPECT_EQ(painterViolations(order, eye), 0);
+
+    // vtkDepthSortPolyData, far to near along the view direction towards the scene centre.
+    const V3 centre{ 0, 0.3, 1.5 };
+    const V3 dir = sub(centre, eye);
+    centroid->SetOrigin(eye[0], eye[1], eye[2]);
+    centroid->SetVector(dir[0], dir[1], dir[2]);
+    centroid->Update();
+    vtkPolyData* sorted = centroid->GetOutput();
+    std::vector<Polygon> corder;
+    for (vtkIdType c = 0; c < sorted->GetNumberOfCells(); ++c)
+    {
+      vtkIdType npts = 0;
+      const vtkIdType* pts = nullptr;
+      sorted->GetCellPoints(c, npts, pts);
+      Polygon p;
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        const double* x = sorted->GetPoint(pts[k]);
+        p.push_back({ x[0], x[1], x[2] });
+      }
+      corder.push_back(p);
+    }
+    centroidFailures += painterViolations(corder, eye) > 0;
+  }
+  EXPECT_GT(centroidFailures, 10); // interpenetration defeats any order of whole triangles
+  EXPECT_GT(bsp->GetTree()->GetNumberOfSplitPolygons(), 0);
+}
+
+TEST(BSPTree, CameraChangeReusesTheTree)
+{
+  const TriangleMesh soup = randomSoup(30, 8);
+  auto poly = polyOf(soup);
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(5, 0, 0);
+  vtkNew<vtkPxBSPDepthSortFilter> bsp;
+  bsp->SetInputData(poly);
+  bsp->SetCamera(camera);
+  bsp->Update();
+  const vtkMTimeType built = bsp->GetTree()->GetMTime();
+  const vtkIdType cells = bsp->GetOutput()->GetNumberOfCells();
+  EXPECT_GE(cells, 30);
+  camera->SetPosition(0, 5, 0);
+  bsp->Update();
+  EXPECT_EQ(bsp->GetTree()->GetMTime(), built);
+  EXPECT_EQ(bsp->GetOutput()->GetNumberOfCells(), cells);
+  bsp->GetTree()->SetSplitWeight(1.0); // a new parameter rebuilds
+  bsp->Update();
+  EXPECT_GT(bsp->GetTree()->GetMTime(), built);
+}
+
+TEST(BSPTree, BadInputIsAnError)
+{
+  TriangleMesh m;
+  m.Points = { 0, 0, 0, 1, 0, 0, 0, 1, 0 };
+  m.Triangles = { 0, 1, 7 };
+  BSPTree tree;
+  EXPECT_THROW(tree.build(m), Error);
+  m.Points[4] = std::nan("");
+  m.Triangles = { 0, 1, 2 };
+  EXPECT_THROW(tree.build(m), Error);
+  vtkNew<vtkPolyData> empty;
+  vtkNew<vtkPoints> pts;
+  empty->SetPoints(pts);
+  vtkNew<vtkPxBSPTree> vtree;
+  testing::internal::CaptureStderr();
+  EXPECT_FALSE(vtree->BuildTree(empty));
+  testing::internal::GetCapturedStderr();
+  EXPECT_NE(vtree->GetErrorMessage().find("no polygons"), std::string::npos);
+}

@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `parallax simulate --objects N --broadphase all|grid|octree|bsp|sap [--budget-ms X]
+// [--steps S] [--json]`: the time-critical detection loop on a generated scene.
+#include "pxCliCommand.h"
+#include "pxCollisionSimulation.h"
+#include "pxError.h"
+#include "pxReporter.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <iomanip>
+
+namespace
+{
+class SimulateCommand : public parallax::CliCommand
+{
+public:
+  CLI::App* setup(CLI::App& app) override
+  {
+    CLI::App* c = app.add_subcommand("simulate",
+      "Run the time-critical collision loop on a generated scene of moving objects and print "
+      "frame times, pairs tested and collisions");
+    c->add_option("--objects", this->Objects, "Number of moving objects")
+      ->required()
+      ->check(CLI::Range(1, 10000000));
+    c->add_option("--broadphase", this->Method, "Broad phase: all, grid, octree, bsp or sap")
+      ->check(CLI::IsMember({ "all", "grid", "octree", "bsp", "sap" }))
+      ->capture_default_str();
+    c->add_option("--budget-ms",
+       this->Budget,
+       "Frame budget in ms for interruptible detection (default: none, every pair exact)")
+      ->check(CLI::PositiveNumber);
+    c->add_option("--steps", this->Frames, "Rendering steps (frames) to run")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+    c->add_option("--substeps", this->SubSteps, "Initial detection steps per frame (m)")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+    c->add_flag("--fixed-step", this->Fixed, "Keep m detection steps (no adaptive dt_d)");
+    c->add_option("--seed", this->Seed, "Random seed of the scene")->capture_default_str();
+    c->add_flag("--json", this->Json, "Print JSON");
+    return c;
+  }
+
+  int run(std::ostream& out, std::ostream&, parallax::Reporter&) override
+  {
+    parallax::SimulationOptions options;
+    options.Objects = this->Objects;
+    options.Method = parallax::parseBroadPhase(this->Method);
+    options.BudgetMs = this->Budget;
+    options.DetectionSteps = this->SubSteps;
+    options.MaxDetectionSteps = std::max(16, this->SubSteps);
+    options.Adaptive = !this->Fixed;
+    options.Seed = this->Seed;
+    parallax::CollisionSimulation simulation(options);
+    const auto frames = simulation.run(this->Frames);
+    const auto s = parallax::CollisionSimulation::summarize(frames, this->Budget);
+    if (this->Json)
+    {
+      nlohmann::json j = { { "objects", this->Objects },
+        { "broadphase", this->Method },
+        { "budget_ms", this->Budget > 0 ? nlohmann::json(this->Budget) : nlohmann::json() },
+        { "frames", s.Frames },
+        { "frame_ms_median", s.MedianMs },
+        { "frame_ms_mean", s.MeanMs },
+        { "frame_ms_p95", s.P95Ms },
+        { "frame_ms_max", s.MaxMs },
+        { "detection_steps_mean", s.MeanDetectionSteps },
+        { "candidate_pairs", s.CandidatePairs },
+        { "pairs_tested", s.PairsTested },
+        { "collisions", s.Collisions },
+        { "maybe", s.Maybe },
+        { "sent_back_untested", s.Conservative },
+        { "frame_cpu_ms_median", s.MedianCpuMs },
+        { "frame_cpu_ms_max", s.MaxCpuMs },
+        { "frames_over_budget", s.OverBudget },
+        { "frames_over_budget_cpu", s.OverBudgetCpu } };
+      out << j.dump(2) << '\n';
+      return 0;
+    }
+    out << std::fixed << std::setprecision(3);
+    out << "objects: " << this->Objects << "\nbroad phase: " << this->Method << "\nbudget: ";
+    if (this->Budget > 0)
+    {
+      out << this->Budget << " ms\n";
+    }
+    else
+    {
+      out << "none (exact)\n";
+    }
+    out << "frames: " << s.Frames << " (mean " << s.MeanDetectionSteps << " detection steps each)\n"
+        << "frame ms: median " << s.MedianMs << ", mean " << s.MeanMs << ", p95 " << s.P95Ms
+        << ", max " << s.MaxMs << " (CPU time: median " << s.MedianCpuMs << ", max " << s.MaxCpuMs
+        << ")\n"
+        << "candidate pairs: " << s.CandidatePairs << "\npairs tested: " << s.PairsTested
+        << "\ncollisions found: " << s.Collisions << " (still maybe at the deadline: " << s.Maybe
+        << ")\npairs sent back untested after the deadline: " << s.Conservative << '\n';
+    if (this->Budget > 0)
+    {
+      out << "frames over 1.1 x budget: " << s.OverBudget << " (by CPU time: " << s.OverBudgetCpu
+          << ")\n";
+    }
+    return 0;
+  }
+
+private:
+  int Objects = 0;
+  std::string Method = "grid";
+  double Budget = 0.0;
+  int Frames = 60;
+  int SubSteps = 2;
+  bool Fixed = false;
+  unsigned Seed = 1;
+  bool Json = false;
+};
+
+const bool registered =
+  parallax::registerCliCommand([] { return std::make_unique<SimulateCommand>(); });
+} // namespace

@@ -138,16 +138,6 @@ std::string checkPlyFile(const std::string& path)
       {
         return "the header has no format line";
       }
-      // VTK's PLY reader crashes on these instead of reporting them.
-      if (!vertexProperties.count("x") || !vertexProperties.count("y") ||
-          !vertexProperties.count("z"))
-      {
-        return "the vertex element lacks an x, y or z property";
-      }
-      if (!faceHasIndices)
-      {
-        return "the face element has no vertex_indices list";
-      }
       if (format == "ascii")
       {
         long long lines = 0;
@@ -171,6 +161,16 @@ std::string checkPlyFile(const std::string& path)
           return "the binary data is truncated (" + std::to_string(dataBytes) +
                  " bytes, the header needs at least " + std::to_string(minimumBytes) + ")";
         }
+      }
+      // VTK's PLY reader crashes on these instead of reporting them.
+      if (!vertexProperties.count("x") || !vertexProperties.count("y") ||
+          !vertexProperties.count("z"))
+      {
+        return "the vertex element lacks an x, y or z property";
+      }
+      if (!faceHasIndices)
+      {
+        return "the face element has no vertex_indices list";
       }
       return {};
     }

@@ -119,7 +119,9 @@ vtkSmartPointer<vtkImageData> HeadlessRenderer::render(const Scene& scene,
 {
   vtkGenericOpenGLRenderWindow* window = this->P->window(options.Width, options.Height);
   vtkNew<vtkRenderer> renderer;
-  SceneRenderer sceneRenderer(renderer, this->P->Cache, this->P->Target);
+  // Strict: the first failure is thrown (and reported once, by the caller); lenient: every
+  // failure is reported as it happens and the rest renders.
+  SceneRenderer sceneRenderer(renderer, this->P->Cache, options.Strict ? nullptr : this->P->Target);
   this->P->stage(window, renderer, sceneRenderer, scene, options.Strict);
   ShadingModel shading = ShadingModel::Phong;
   if (!options.Shading.empty() && !parseShadingModel(options.Shading, shading))
@@ -214,7 +216,8 @@ std::vector<ScreenImage> HeadlessRenderer::renderViewerCentred(const Scene& scen
     stereoImageSize(options.Mode, eyeW, eyeH, w, h);
     vtkGenericOpenGLRenderWindow* window = this->P->window(w, h);
     vtkNew<vtkRenderer> renderer;
-    SceneRenderer sceneRenderer(renderer, this->P->Cache, this->P->Target);
+    SceneRenderer sceneRenderer(
+      renderer, this->P->Cache, options.Strict ? nullptr : this->P->Target);
     this->P->stage(window, renderer, sceneRenderer, scene, options.Strict);
     sceneRenderer.applySettings(scene);
     if (!navigation)

@@ -7,7 +7,8 @@ set(PARALLAX_PYTHON_SITE "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE S
   "Python package folder under the prefix (Debian: lib/python3/dist-packages)")
 # Modules to wrap (those in this build): a module joins once its public headers are checked
 # to wrap cleanly (plain C++ headers must be NOWRAP_HEADERS).
-set(parallax_python_candidates Core IO Scene Display Rendering)
+set(parallax_python_candidates Core IO Scene Display Rendering SoftwareRender
+  Mocap Kinematics Collision Spatial Modeling Acoustics Exploration)
 set(parallax_python_modules)
 foreach(name IN LISTS parallax_python_candidates)
   if(TARGET "Parallax::${name}")

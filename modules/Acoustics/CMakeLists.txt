@@ -14,7 +14,8 @@ vtk_module_add_module(Parallax::Acoustics
     pxPartitionedConvolver.cxx
     pxSoundFile.cxx
     pxSoundScene.cxx
-  HEADERS
+  # Plain C++ (namespace parallax): installed, not wrapped for Python.
+  NOWRAP_HEADERS
     pxAlignedVector.h
     pxBinauralRenderer.h
     pxCrosstalkCanceller.h

@@ -10,7 +10,8 @@ vtk_module_add_module(Parallax::Collision
     pxMeshFile.cxx
     pxNarrowPhase.cxx
     pxTriangleMesh.cxx
-  HEADERS
+  # Plain C++ (namespace parallax): installed, not wrapped for Python.
+  NOWRAP_HEADERS
     pxAabb.h
     pxBroadPhase.h
     pxBvh.h

@@ -12,7 +12,8 @@ vtk_module_add_module(Parallax::Kinematics
     pxSegmentFitter.cxx
     pxSyntheticRig.cxx
     pxTriangulation.cxx
-  HEADERS
+  # Plain C++ (namespace parallax): installed, not wrapped for Python.
+  NOWRAP_HEADERS
     pxBlobDetection.h
     pxCamera.h
     pxCameraCalibration.h

@@ -11,7 +11,8 @@ vtk_module_add_module(Parallax::Mocap
     pxMarkerCsv.cxx
     pxMarkerTrial.cxx
     pxTrcFile.cxx
-  HEADERS
+  # Plain C++ (namespace parallax): installed, not wrapped for Python.
+  NOWRAP_HEADERS
     pxBvhFile.h
     pxC3DFile.h
     pxMappedFile.h

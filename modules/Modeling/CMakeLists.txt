@@ -10,7 +10,8 @@ vtk_module_add_module(Parallax::Modeling
     pxPolyDataWriter.cxx
     pxSplineSurface.cxx
     pxTeapot.cxx
-  HEADERS
+  # Plain C++ (namespace parallax): installed, not wrapped for Python.
+  NOWRAP_HEADERS
     pxCsgTree.h
     pxImplicitShape.h
     pxMeshBoolean.h

@@ -10,7 +10,8 @@ vtk_module_add_module(Parallax::Spatial
     pxPointOctree.cxx
     pxRegionOctree.cxx
     pxSpatialFiles.cxx
-  HEADERS
+  # Plain C++ (namespace parallax): installed, not wrapped for Python.
+  NOWRAP_HEADERS
     pxBSPTree.h
     pxMeshInsideTest.h
     pxPointOctree.h

@@ -229,7 +229,8 @@ void registerExplorationReaders(ReaderRegistry& registry)
       vtkSmartPointer<vtkImageData> image = DicomSeries::find(path).read();
       return producerOf(image);
     },
-    nullptr });
+    nullptr,
+    true }); // a folder is a series
   registry.add({ "LAS point cloud",
     { ".las" },
     [](const std::string& path)

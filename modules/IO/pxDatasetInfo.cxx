@@ -123,7 +123,12 @@ std::string DatasetInfo::toText() const
   out << std::setprecision(6);
   if (!this->File.empty())
   {
-    out << "File:       " << this->File << " (" << this->FileSize << " bytes)\n";
+    out << "File:       " << this->File;
+    if (this->FileSize > 0)
+    {
+      out << " (" << this->FileSize << " bytes)";
+    }
+    out << "\n";
   }
   if (!this->Format.empty())
   {

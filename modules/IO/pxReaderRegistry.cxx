@@ -116,6 +116,19 @@ std::string ReaderRegistry::extensionOf(const std::string& path)
 
 const ReaderEntry* ReaderRegistry::find(const std::string& path) const
 {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+  {
+    // A folder is one dataset for readers that say so (the last registered wins).
+    for (auto it = this->Entries.rbegin(); it != this->Entries.rend(); ++it)
+    {
+      if (it->Folders)
+      {
+        return &*it;
+      }
+    }
+    return nullptr;
+  }
   const std::string ext = extensionOf(path);
   for (auto it = this->Entries.rbegin(); it != this->Entries.rend(); ++it)
   {
@@ -171,13 +184,16 @@ vtkSmartPointer<vtkDataObject> ReaderRegistry::read(const std::string& path,
   }
   if (fs::is_directory(status))
   {
-    throw Error(path, "is a directory, not a file");
+    if (!this->find(path))
+    {
+      throw Error(path, "is a directory, not a file");
+    }
   }
-  if (!std::ifstream(path, std::ios::binary).good())
+  else if (!std::ifstream(path, std::ios::binary).good())
   {
     throw Error(path, "cannot be opened for reading (permission denied?)");
   }
-  if (fs::file_size(path, ec) == 0)
+  else if (fs::file_size(path, ec) == 0)
   {
     throw Error(path, "the file is empty");
   }

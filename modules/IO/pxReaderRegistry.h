@@ -26,6 +26,8 @@ struct PARALLAXIO_EXPORT ReaderEntry
   std::function<vtkSmartPointer<vtkAlgorithm>(const std::string& path)> Create;
   /** Optional check run before the reader: returns "" or why the file cannot be read. */
   std::function<std::string(const std::string& path)> Check;
+  /** The reader also reads a folder as one dataset (a DICOM series); Create gets its path. */
+  bool Folders = false;
 };
 
 /**
@@ -48,7 +50,8 @@ public:
   static void registerBuiltins(ReaderRegistry& registry);
 
   void add(ReaderEntry entry);
-  /** The entry for path's extension (case-insensitive), or nullptr. */
+  /** The entry for path's extension (case-insensitive; for a folder, a folder reader), or nullptr.
+   */
   const ReaderEntry* find(const std::string& path) const;
   const std::vector<ReaderEntry>& entries() const { return this->Entries; }
   /** All extensions, sorted and unique (".obj", ".off", ...). */

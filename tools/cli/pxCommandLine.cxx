@@ -875,7 +875,10 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
         facts.File = file;
         facts.Format = ReaderRegistry::instance().find(file)->Name;
         std::error_code ec;
-        facts.FileSize = static_cast<long long>(std::filesystem::file_size(file, ec));
+        if (std::filesystem::is_regular_file(file, ec))
+        {
+          facts.FileSize = static_cast<long long>(std::filesystem::file_size(file, ec));
+        }
         if (infoJson)
         {
           json.push_back(facts.toJson());

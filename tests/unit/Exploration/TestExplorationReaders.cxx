@@ -139,6 +139,10 @@ TEST(ExplorationReaders, DicomSeriesThroughGdcm)
   // Any file of the series, or the folder, gives the same series.
   EXPECT_EQ(DicomSeries::find(shared("volumes/DICOM_Stack/1-3.dcm")).Files, series.Files);
   EXPECT_EQ(DicomSeries::find(shared("volumes/DICOM_Stack")).Files, series.Files);
+  // The registry opens the folder itself (CLI, scene files, Python).
+  auto folder = readImage(shared("volumes/DICOM_Stack"));
+  ASSERT_NE(folder, nullptr);
+  expectImage(folder, 512, 512, 3, 0.9765625, 0.9765625, 12.0, 0, 346, VTK_UNSIGNED_SHORT);
 }
 
 TEST(ExplorationReaders, DicomErrors)

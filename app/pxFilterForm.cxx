@@ -45,6 +45,14 @@ FilterForm::FilterForm(QWidget* parent)
   this->Form->setContentsMargins(0, 0, 0, 0);
 }
 
+void FilterForm::onEditorChanged()
+{
+  if (!this->Updating)
+  {
+    emit this->edited();
+  }
+}
+
 void FilterForm::setFilter(const std::string& filter)
 {
   this->Filter = filter;
@@ -76,13 +84,7 @@ void FilterForm::setFilter(const std::string& filter)
         connect(box,
           QOverload<double>::of(&QDoubleSpinBox::valueChanged),
           this,
-          [this]()
-          {
-            if (!this->Updating)
-            {
-              emit this->edited();
-            }
-          });
+          &FilterForm::onEditorChanged);
         row.Editors.push_back(box);
         field = box;
         break;
@@ -93,16 +95,8 @@ void FilterForm::setFilter(const std::string& filter)
         box->setRange(
           static_cast<int>(boundOf(p.Minimum, -1e9)), static_cast<int>(boundOf(p.Maximum, 1e9)));
         box->setKeyboardTracking(false);
-        connect(box,
-          QOverload<int>::of(&QSpinBox::valueChanged),
-          this,
-          [this]()
-          {
-            if (!this->Updating)
-            {
-              emit this->edited();
-            }
-          });
+        connect(
+          box, QOverload<int>::of(&QSpinBox::valueChanged), this, &FilterForm::onEditorChanged);
         row.Editors.push_back(box);
         field = box;
         break;
@@ -110,16 +104,7 @@ void FilterForm::setFilter(const std::string& filter)
       case FilterProperty::Type::Boolean:
       {
         auto* check = new QCheckBox(this);
-        connect(check,
-          &QCheckBox::toggled,
-          this,
-          [this]()
-          {
-            if (!this->Updating)
-            {
-              emit this->edited();
-            }
-          });
+        connect(check, &QCheckBox::toggled, this, &FilterForm::onEditorChanged);
         row.Editors.push_back(check);
         field = check;
         break;
@@ -136,13 +121,7 @@ void FilterForm::setFilter(const std::string& filter)
           connect(box,
             QOverload<double>::of(&QDoubleSpinBox::valueChanged),
             this,
-            [this]()
-            {
-              if (!this->Updating)
-              {
-                emit this->edited();
-              }
-            });
+            &FilterForm::onEditorChanged);
           h->addWidget(box);
           row.Editors.push_back(box);
         }
@@ -159,13 +138,7 @@ void FilterForm::setFilter(const std::string& filter)
         connect(combo,
           QOverload<int>::of(&QComboBox::currentIndexChanged),
           this,
-          [this]()
-          {
-            if (!this->Updating)
-            {
-              emit this->edited();
-            }
-          });
+          &FilterForm::onEditorChanged);
         row.Editors.push_back(combo);
         field = combo;
         break;
@@ -173,16 +146,7 @@ void FilterForm::setFilter(const std::string& filter)
       case FilterProperty::Type::Text:
       {
         auto* edit = new QLineEdit(this);
-        connect(edit,
-          &QLineEdit::editingFinished,
-          this,
-          [this]()
-          {
-            if (!this->Updating)
-            {
-              emit this->edited();
-            }
-          });
+        connect(edit, &QLineEdit::editingFinished, this, &FilterForm::onEditorChanged);
         row.Editors.push_back(edit);
         field = edit;
         break;

@@ -44,6 +44,7 @@ signals:
   void edited();
 
 private:
+  void onEditorChanged();
   struct Row
   {
     FilterProperty Property;

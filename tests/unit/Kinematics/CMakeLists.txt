@@ -26,7 +26,7 @@ function(kinematics_cli_test name rc)
   string(REPLACE ";" "|" cmd "$<TARGET_FILE:parallax>;${arg_ARGS}")
   add_test(NAME cli.kinematics.${name}
     COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" -DEXPECT_RC=${rc} ${arg_CHECKS}
-      -P "${CMAKE_CURRENT_SOURCE_DIR}/RunAndCheckOutput.cmake")
+      -P "${CMAKE_SOURCE_DIR}/tests/cli/RunAndCheck.cmake")
   set_tests_properties(cli.kinematics.${name} PROPERTIES LABELS cli ENVIRONMENT "DISPLAY="
     TIMEOUT 120)
 endfunction()

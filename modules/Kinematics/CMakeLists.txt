@@ -6,7 +6,9 @@ vtk_module_add_module(Parallax::Kinematics
     pxCamera.cxx
     pxCameraCalibration.cxx
     pxCardanAngles.cxx
+    pxDltCalibration.cxx
     pxGapFilling.cxx
+    pxMarkerMatching.cxx
     pxRigidFit.cxx
     pxSegmentDefinition.cxx
     pxSegmentFitter.cxx
@@ -18,7 +20,9 @@ vtk_module_add_module(Parallax::Kinematics
     pxCamera.h
     pxCameraCalibration.h
     pxCardanAngles.h
+    pxDltCalibration.h
     pxGapFilling.h
+    pxMarkerMatching.h
     pxRigidFit.h
     pxSegmentDefinition.h
     pxSegmentFitter.h
@@ -32,5 +36,5 @@ vtk_module_find_package(PRIVATE PACKAGE nlohmann_json)
 vtk_module_link(Parallax::Kinematics PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json
   opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
 # GCC 12 reports false maybe-uninitialized warnings inside Eigen's inlined JacobiSVD.
-set_source_files_properties(pxRigidFit.cxx pxTriangulation.cxx PROPERTIES
+set_source_files_properties(pxRigidFit.cxx pxTriangulation.cxx pxDltCalibration.cxx PROPERTIES
   COMPILE_OPTIONS "-Wno-maybe-uninitialized")

@@ -10,6 +10,7 @@ vtk_module_add_module(Parallax::Mocap
     pxMappedFile.cxx
     pxMarkerCsv.cxx
     pxMarkerTrial.cxx
+    pxMocapReaders.cxx
     pxTrcFile.cxx
   # Plain C++ (namespace parallax): installed, not wrapped for Python.
   NOWRAP_HEADERS
@@ -18,6 +19,7 @@ vtk_module_add_module(Parallax::Mocap
     pxMappedFile.h
     pxMarkerCsv.h
     pxMarkerTrial.h
+    pxMocapReaders.h
     pxTrcFile.h
   PRIVATE_HEADERS
     pxMocapText.h)

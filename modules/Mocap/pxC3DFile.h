@@ -67,6 +67,40 @@ struct PARALLAXMOCAP_EXPORT C3DEvent
 };
 
 /**
+ * The samples of a ROTATION group (6-DoF segment poses as written by Theia3D, Vicon, ezc3d):
+ * ROTATION:USED 4x4 homogeneous matrices per sample, ROTATION:RATIO samples per point frame
+ * (or ROTATION:RATE / POINT:RATE), stored from block ROTATION:DATA_START on as 16 floats in
+ * column-major order and a reliability float per matrix. A negative reliability marks an
+ * invalid sample: its 16 values are NaN here.
+ */
+struct PARALLAXMOCAP_EXPORT C3DRotations
+{
+  std::vector<std::string> Labels;
+  std::vector<std::string> Descriptions;
+  /** Samples per second (point rate x ratio). */
+  double Rate = 0.0;
+  /** Samples per point frame. */
+  std::size_t Ratio = 1;
+  /** Samples of each rotation (point frames x Ratio). */
+  std::size_t Samples = 0;
+  /** Row-major 4x4 matrices: Matrices[(s * count() + r) * 16 + 4 * i + j] = M_ij. */
+  std::vector<float> Matrices;
+  /** Samples x rotations: the reliability (negative = invalid). */
+  std::vector<float> Reliability;
+
+  std::size_t count() const { return this->Labels.size(); }
+  bool empty() const { return this->Labels.empty(); }
+  const float* matrix(std::size_t sample, std::size_t rotation) const
+  {
+    return &this->Matrices[(sample * this->count() + rotation) * 16];
+  }
+  bool valid(std::size_t sample, std::size_t rotation) const
+  {
+    return this->Reliability[sample * this->count() + rotation] >= 0.0f;
+  }
+};
+
+/**
  * A whole C3D file: the markers (as a MarkerTrial, with the camera masks beside), the analog
  * channels, events and every parameter group. Produced by readC3D() and written by
  * writeC3D().
@@ -98,6 +132,9 @@ struct PARALLAXMOCAP_EXPORT C3DFile
   std::size_t AnalogSamplesPerFrame = 1;
   /** Scaled analog values, sample-major: Analog[s * channels + c], s < frames * per frame. */
   std::vector<float> Analog;
+
+  /** The ROTATION group's samples (empty when the file has none). */
+  C3DRotations Rotations;
 
   std::vector<C3DEvent> Events;
   std::vector<C3DGroup> Groups;
@@ -136,13 +173,33 @@ struct PARALLAXMOCAP_EXPORT C3DReadOptions
  */
 PARALLAXMOCAP_EXPORT C3DFile readC3D(const std::string& path, const C3DReadOptions& options = {});
 
+/** Options of writeC3D(). */
+struct PARALLAXMOCAP_EXPORT C3DWriteOptions
+{
+  /** "intel" (little-endian IEEE), "dec" (VAX F floats, little-endian words) or "mips". */
+  std::string Processor = "intel";
+  /** true: float storage; false: scaled int16 (coordinates as round(x / scale)). */
+  bool FloatStorage = true;
+  /**
+   * int16 storage: |POINT:SCALE|, the length per count. 0: the file's PointScale when every
+   * coordinate fits in 16 bits, else max |coordinate| / 32767.
+   */
+  double Scale = 0.0;
+};
+
 /**
- * Write file as an Intel float C3D (atomically). POINT, ANALOG, TRIAL and EVENT parameters
- * are brought in line with the data (USED, FRAMES, RATE, SCALE, LABELS, DESCRIPTIONS, UNITS,
- * DATA_START, ACTUAL_START_FIELD/END_FIELD, ...); every other parameter and group is written
- * as it is. Throws parallax::Error naming path.
+ * Write file as a C3D (atomically; Intel float unless options say otherwise). POINT, ANALOG,
+ * TRIAL, EVENT and ROTATION parameters are brought in line with the data (USED, FRAMES, RATE,
+ * SCALE, LABELS, DESCRIPTIONS, UNITS, DATA_START, ACTUAL_START_FIELD/END_FIELD, ...); every
+ * other parameter and group is written as it is. int16 storage: camera masks keep 7 bits
+ * (the 8th would make the residual word negative, i.e. invalid); an analog channel whose raw
+ * values would overflow 16 bits gets a larger ANALOG:SCALE (offset 0). Rotations are written
+ * after the point data (floats in the chosen processor format). Throws parallax::Error
+ * naming path.
  */
-PARALLAXMOCAP_EXPORT void writeC3D(const std::string& path, const C3DFile& file);
+PARALLAXMOCAP_EXPORT void writeC3D(const std::string& path,
+  const C3DFile& file,
+  const C3DWriteOptions& options = {});
 
 /** A C3DFile holding trial's markers only (no analog), ready for writeC3D(). */
 PARALLAXMOCAP_EXPORT C3DFile makeC3DFile(const MarkerTrial& trial);

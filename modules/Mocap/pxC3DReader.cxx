@@ -127,6 +127,7 @@ private:
   void readHeaderEvents();
   void readEventGroup();
   void layoutAndDecode();
+  void readRotations();
   template<Processor P, bool Float>
   void decode(std::size_t dataOffset,
     std::size_t frameBytes,
@@ -195,6 +196,103 @@ void Reader::run()
   this->readHeaderEvents();
   this->readEventGroup();
   this->layoutAndDecode();
+  this->readRotations();
+}
+
+void Reader::readRotations()
+{
+  C3DFile& file = this->File;
+  const C3DGroup* g = file.group("ROTATION");
+  if (!g)
+  {
+    return;
+  }
+  const C3DParameter* used = g->find("USED");
+  const C3DParameter* start = g->find("DATA_START");
+  const std::size_t count = used ? static_cast<std::size_t>(used->unsignedValue()) : 0;
+  if (count == 0)
+  {
+    this->warn("rotation-group", "the ROTATION group has no USED rotations; nothing decoded");
+    return;
+  }
+  if (!start || start->unsignedValue() < 1)
+  {
+    this->warn("rotation-group",
+      "the ROTATION group has " + std::to_string(count) +
+        " rotations but no DATA_START; its samples are not decoded");
+    return;
+  }
+  C3DRotations& rot = file.Rotations;
+  const double pointRate = file.Points.Rate;
+  std::size_t ratio = 1;
+  if (const C3DParameter* r = g->find("RATIO"); r && r->value() >= 1.0)
+  {
+    ratio = static_cast<std::size_t>(std::lround(r->value()));
+  }
+  else if (const C3DParameter* rate = g->find("RATE");
+           rate && rate->value() > 0.0 && pointRate > 0.0)
+  {
+    ratio = std::max<long>(1, std::lround(rate->value() / pointRate));
+  }
+  rot.Ratio = ratio;
+  rot.Rate = pointRate * static_cast<double>(ratio);
+  rot.Labels = this->numberedStrings("ROTATION", "LABELS");
+  rot.Descriptions = this->numberedStrings("ROTATION", "DESCRIPTIONS");
+  if (rot.Labels.size() > count)
+  {
+    rot.Labels.resize(count);
+  }
+  for (std::size_t i = rot.Labels.size(); i < count; ++i)
+  {
+    rot.Labels.push_back("R" + std::to_string(i + 1));
+  }
+  rot.Descriptions.resize(count);
+  std::size_t samples = file.Points.Frames * ratio;
+  const std::size_t offset = (static_cast<std::size_t>(start->unsignedValue()) - 1) * BlockSize;
+  constexpr std::size_t MatrixBytes = 17 * 4; // 16 floats and the reliability
+  const std::size_t available =
+    offset < this->Size ? (this->Size - offset) / (count * MatrixBytes) : 0;
+  if (available < samples)
+  {
+    this->warn("rotation-truncated",
+      "the ROTATION data at block " + std::to_string(start->unsignedValue()) + " holds " +
+        std::to_string(available) + " of " + std::to_string(samples) +
+        " samples; the rest are invalid");
+  }
+  rot.Samples = samples;
+  this->warn("rotation-group",
+    "the file has a non-standard ROTATION group (6-DoF data): " + std::to_string(count) +
+      " 4x4 matrices x " + std::to_string(ratio) + " per frame at " + number(rot.Rate) +
+      " Hz, decoded from block " + std::to_string(start->unsignedValue()));
+  if (this->Options.ParametersOnly)
+  {
+    return;
+  }
+  rot.Matrices.assign(samples * count * 16, NaN);
+  rot.Reliability.assign(samples * count, -1.0f);
+  samples = std::min(samples, available);
+  const unsigned char* p = this->Bytes + offset;
+  for (std::size_t s = 0; s < samples; ++s)
+  {
+    for (std::size_t r = 0; r < count; ++r, p += MatrixBytes)
+    {
+      const float reliability = loadF32(p + 64, this->Proc);
+      const std::size_t i = s * count + r;
+      rot.Reliability[i] = std::isnan(reliability) ? -1.0f : reliability;
+      if (!(reliability >= 0.0f))
+      {
+        continue; // invalid: NaN
+      }
+      float* m = &rot.Matrices[i * 16];
+      for (std::size_t column = 0; column < 4; ++column)
+      {
+        for (std::size_t row = 0; row < 4; ++row)
+        {
+          m[4 * row + column] = loadF32(p + 4 * (4 * column + row), this->Proc);
+        }
+      }
+    }
+  }
 }
 
 void Reader::readParameters(std::size_t base)
@@ -359,13 +457,6 @@ void Reader::readParameters(std::size_t base)
   for (int id : groupOrder)
   {
     this->File.Groups.push_back(std::move(groups[id]));
-  }
-  if (this->File.group("ROTATION"))
-  {
-    this->warn("rotation-group",
-      "the file has a non-standard ROTATION group (6-DoF "
-      "rotations); its parameters are kept, its samples are not "
-      "decoded");
   }
 }
 
@@ -553,7 +644,17 @@ void Reader::layoutAndDecode()
                " lies beyond the end of the file (" + std::to_string(this->Size) + " bytes)");
   }
   const std::size_t dataOffset = (dataStart - 1) * BlockSize;
-  const std::size_t dataBytes = this->Size - dataOffset;
+  // Rotation samples (ROTATION:DATA_START) follow the point data: the point data ends there.
+  std::size_t dataEnd = this->Size;
+  if (const C3DParameter* rStart = file.parameter("ROTATION", "DATA_START"))
+  {
+    const auto block = static_cast<std::size_t>(rStart->unsignedValue());
+    if (block > dataStart && (block - 1) * BlockSize <= this->Size)
+    {
+      dataEnd = (block - 1) * BlockSize;
+    }
+  }
+  const std::size_t dataBytes = dataEnd - dataOffset;
 
   // Analog channels from the parameters.
   const C3DParameter* aUsed = file.parameter("ANALOG", "USED");

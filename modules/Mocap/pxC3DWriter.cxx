@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The C3D writer: Intel float storage, header + parameter section + data, written atomically.
+// The C3D writer: Intel, DEC (VAX floats) or MIPS (big-endian) processor formats, float or
+// scaled int16 storage; header + parameter section + data, written atomically.
 #include "pxAtomicFile.h"
 #include "pxC3DFile.h"
 #include "pxError.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <memory>
 
 namespace parallax
@@ -16,17 +19,76 @@ namespace
 {
 constexpr std::size_t BlockSize = 512;
 
-void putU16(std::vector<unsigned char>& b, std::size_t at, long long v)
+enum class Proc
+{
+  Intel,
+  Dec,
+  Mips
+};
+
+/** 16-bit word in the processor's byte order (MIPS big-endian, Intel and DEC little). */
+void storeU16(unsigned char* at, long long v, Proc proc)
 {
   const auto u = static_cast<std::uint16_t>(v & 0xffff);
-  b[at] = static_cast<unsigned char>(u & 0xff);
-  b[at + 1] = static_cast<unsigned char>(u >> 8);
+  const auto lo = static_cast<unsigned char>(u & 0xff);
+  const auto hi = static_cast<unsigned char>(u >> 8);
+  at[0] = proc == Proc::Mips ? hi : lo;
+  at[1] = proc == Proc::Mips ? lo : hi;
 }
 
-void putF32(std::vector<unsigned char>& b, std::size_t at, double v)
+/**
+ * 32-bit float in the processor's format. DEC: VAX F_floating, the IEEE bit pattern with the
+ * exponent 2 higher (the same value) and the 16-bit halves swapped; NaN becomes the VAX
+ * reserved operand (sign set, exponent 0), IEEE denormals become 0.
+ */
+void storeF32(unsigned char* at, double value, Proc proc)
 {
-  const auto f = static_cast<float>(v);
-  std::memcpy(&b[at], &f, 4);
+  const auto f = static_cast<float>(value);
+  std::uint32_t v;
+  std::memcpy(&v, &f, 4);
+  if (proc == Proc::Intel)
+  {
+    std::memcpy(at, &v, 4);
+    return;
+  }
+  if (proc == Proc::Mips)
+  {
+    v = __builtin_bswap32(v);
+    std::memcpy(at, &v, 4);
+    return;
+  }
+  const std::uint32_t exponent = (v >> 23) & 0xffu;
+  if (std::isnan(f))
+  {
+    v = 0x80000000u;
+  }
+  else if (exponent == 0)
+  {
+    v = 0; // zero and IEEE denormals
+  }
+  else if (exponent >= 254)
+  {
+    // |f| >= 2^127 (and infinity) has no VAX F value: the largest one of that sign.
+    v = (v & 0x80000000u) | 0x7fffffffu;
+  }
+  else
+  {
+    v += 2u << 23;
+  }
+  at[0] = static_cast<unsigned char>((v >> 16) & 0xff);
+  at[1] = static_cast<unsigned char>(v >> 24);
+  at[2] = static_cast<unsigned char>(v & 0xff);
+  at[3] = static_cast<unsigned char>((v >> 8) & 0xff);
+}
+
+void putU16(std::vector<unsigned char>& b, std::size_t at, long long v, Proc proc)
+{
+  storeU16(&b[at], v, proc);
+}
+
+void putF32(std::vector<unsigned char>& b, std::size_t at, double v, Proc proc)
+{
+  storeF32(&b[at], v, proc);
 }
 
 C3DParameter& set(C3DGroup& g, const std::string& name, int type, const std::string& description)
@@ -197,9 +259,13 @@ void appendDescription(std::vector<unsigned char>& out, const std::string& d)
 
 std::vector<unsigned char> parameterSection(const std::string& path,
   const C3DFile& file,
-  std::size_t& blocks)
+  std::size_t& blocks,
+  Proc proc)
 {
-  std::vector<unsigned char> out = { 1, 0x50, 0, 84 };
+  // The 4th byte names the processor: 84 Intel, 85 DEC, 86 MIPS.
+  std::vector<unsigned char> out = {
+    1, 0x50, 0, static_cast<unsigned char>(84 + static_cast<int>(proc))
+  };
   std::size_t lastOffset = 0;
   auto finish = [&](std::size_t offsetAt)
   {
@@ -209,7 +275,7 @@ std::vector<unsigned char> parameterSection(const std::string& path,
     {
       throw Error(path, "a C3D parameter record is larger than 32 KB");
     }
-    putU16(out, offsetAt, static_cast<long long>(distance));
+    putU16(out, offsetAt, static_cast<long long>(distance), proc);
   };
   if (file.Groups.size() > 127)
   {
@@ -307,12 +373,12 @@ std::vector<unsigned char> parameterSection(const std::string& path,
           {
             out.push_back(0);
             out.push_back(0);
-            putU16(out, out.size() - 2, std::llround(v));
+            putU16(out, out.size() - 2, std::llround(v), proc);
           }
           else
           {
             out.resize(out.size() + 4);
-            putF32(out, out.size() - 4, v);
+            putF32(out, out.size() - 4, v, proc);
           }
         }
       }
@@ -322,7 +388,7 @@ std::vector<unsigned char> parameterSection(const std::string& path,
   }
   if (lastOffset)
   {
-    putU16(out, lastOffset, 0);
+    putU16(out, lastOffset, 0, proc);
   }
   out.push_back(0);
   out.push_back(0);
@@ -337,8 +403,23 @@ std::vector<unsigned char> parameterSection(const std::string& path,
 }
 } // namespace
 
-void writeC3D(const std::string& path, const C3DFile& input)
+void writeC3D(const std::string& path, const C3DFile& input, const C3DWriteOptions& options)
 {
+  Proc proc = Proc::Intel;
+  if (options.Processor == "dec")
+  {
+    proc = Proc::Dec;
+  }
+  else if (options.Processor == "mips")
+  {
+    proc = Proc::Mips;
+  }
+  else if (options.Processor != "intel")
+  {
+    throw Error(path,
+      "cannot write C3D: unknown processor type '" + options.Processor + "' (intel, dec or mips)");
+  }
+  const bool floats = options.FloatStorage;
   C3DFile file = input; // parameters are brought in line with the data on a copy
   const MarkerTrial& trial = file.Points;
   const std::size_t points = trial.markerCount();
@@ -359,7 +440,34 @@ void writeC3D(const std::string& path, const C3DFile& input)
   {
     throw Error(path, "cannot write C3D: more than 65535 points or analog words per frame");
   }
-  const double scale = file.PointScale > 0.0 ? file.PointScale : 1.0;
+  double scale = file.PointScale > 0.0 ? file.PointScale : 1.0;
+  if (!floats)
+  {
+    // int16: every coordinate must be a count in [-32767, 32767].
+    double largest = 0.0;
+    for (float v : trial.Positions)
+    {
+      if (std::isfinite(v))
+      {
+        largest = std::max(largest, std::abs(static_cast<double>(v)));
+      }
+    }
+    if (options.Scale > 0.0)
+    {
+      scale = options.Scale;
+      if (largest / scale > 32767.0)
+      {
+        throw Error(path,
+          "cannot write C3D as int16: a coordinate of " + std::to_string(largest) +
+            " does not fit 16 bits with the scale " + std::to_string(scale));
+      }
+    }
+    else if (!(file.PointScale > 0.0) || largest / file.PointScale > 32767.0)
+    {
+      scale = largest > 0.0 ? largest / 32767.0 : 1.0;
+    }
+  }
+
   const long long first = std::max<long long>(trial.FirstFrame, 1);
   const long long last = first + static_cast<long long>(frames) - 1;
 
@@ -374,6 +482,19 @@ void writeC3D(const std::string& path, const C3DFile& input)
   {
     file.ensureGroup(name);
   }
+  const C3DRotations& rotations = file.Rotations;
+  const std::size_t rotationCount = rotations.count();
+  const std::size_t ratio = std::max<std::size_t>(1, rotations.Ratio);
+  if (rotationCount > 0)
+  {
+    if (rotations.Matrices.size() != frames * ratio * rotationCount * 16 ||
+        rotations.Reliability.size() != frames * ratio * rotationCount)
+    {
+      throw Error(
+        path, "cannot write C3D: the rotation arrays do not match frames x ratio x rotations");
+    }
+    file.ensureGroup("ROTATION");
+  }
   const bool writeEventGroup = !groupEvents.empty() || file.group("EVENT");
   if (writeEventGroup)
   {
@@ -381,7 +502,7 @@ void writeC3D(const std::string& path, const C3DFile& input)
   }
   C3DGroup& point = *file.group("POINT");
   setNumber(point, "USED", 2, static_cast<double>(points), "Number of 3D points");
-  setNumber(point, "SCALE", 4, -scale, "3D scale factor (negative: float)");
+  setNumber(point, "SCALE", 4, floats ? -scale : scale, "3D scale factor (negative: float)");
   setNumber(point, "RATE", 4, trial.Rate, "3D frame rate (Hz)");
   setNumber(point,
     "FRAMES",
@@ -411,6 +532,32 @@ void writeC3D(const std::string& path, const C3DFile& input)
     if (c < file.AnalogOffsets.size())
     {
       offsets[c] = std::round(file.AnalogOffsets[c]);
+    }
+  }
+  if (!floats && channels > 0)
+  {
+    // int16: a channel whose raw counts would leave [-32767, 32767] gets a larger scale.
+    const double gen = file.AnalogGeneralScale != 0.0 ? file.AnalogGeneralScale : 1.0;
+    for (std::size_t c = 0; c < channels; ++c)
+    {
+      double largestRaw = 0.0;
+      double largest = 0.0;
+      const double factor = scales[c] * gen;
+      for (std::size_t i = c; i < file.Analog.size(); i += channels)
+      {
+        const double v = file.Analog[i];
+        if (std::isfinite(v))
+        {
+          largest = std::max(largest, std::abs(v));
+          largestRaw =
+            std::max(largestRaw, std::abs(factor != 0.0 ? v / factor + offsets[c] : offsets[c]));
+        }
+      }
+      if (largestRaw > 32767.0 || factor == 0.0)
+      {
+        scales[c] = largest > 0.0 ? largest / (32767.0 * gen) : 1.0;
+        offsets[c] = 0.0;
+      }
     }
   }
   setNumbersKeepingTail(analog, "SCALE", 4, scales, "Channel scale factors");
@@ -469,38 +616,78 @@ void writeC3D(const std::string& path, const C3DFile& input)
     setStrings(event, "DESCRIPTIONS", descs, "Event descriptions");
   }
 
+  C3DGroup* rotationGroup = file.group("ROTATION");
+  if (rotationGroup && rotationCount == 0)
+  {
+    // Parameters without samples (nothing to write): no rotations in the new file.
+    setNumber(*rotationGroup, "USED", 2, 0.0, "Number of rotations");
+  }
+  else if (rotationGroup)
+  {
+    setNumber(*rotationGroup, "USED", 2, static_cast<double>(rotationCount), "Number of rotations");
+    setNumber(*rotationGroup, "RATIO", 2, static_cast<double>(ratio), "Rotation samples per frame");
+    setNumber(
+      *rotationGroup, "RATE", 4, trial.Rate * static_cast<double>(ratio), "Rotation rate (Hz)");
+    setNumberedStringsKeepingTail(*rotationGroup, "LABELS", rotations.Labels, "Rotation labels");
+    std::vector<std::string> rd = rotations.Descriptions;
+    rd.resize(rotationCount);
+    setNumberedStringsKeepingTail(
+      *rotationGroup, "DESCRIPTIONS", rd, "Rotation descriptions", true);
+    setNumber(*rotationGroup, "DATA_START", 2, 0.0, "First block of the rotation data");
+  }
+
   // The data start is known only once the parameter section is laid out; it does not change
   // the section's size (a fixed-size int16).
   setNumber(point, "DATA_START", 2, 0.0, "First block of the 3D data");
   std::size_t blocks = 0;
-  parameterSection(path, file, blocks);
+  parameterSection(path, file, blocks, proc);
   const std::size_t dataStart = 2 + blocks;
   if (dataStart > 65535)
   {
     throw Error(path, "cannot write C3D: the data start block exceeds 65535");
   }
-  setNumber(point, "DATA_START", 2, static_cast<double>(dataStart), "First block of the 3D data");
-  const std::vector<unsigned char> params = parameterSection(path, file, blocks);
+  setNumber(*file.group("POINT"),
+    "DATA_START",
+    2,
+    static_cast<double>(dataStart),
+    "First block of the 3D data");
+  const std::size_t word = floats ? 4 : 2;
+  const std::size_t frameWords = 4 * points + channels * perFrame;
+  const std::size_t pointBlocks = (frames * frameWords * word + BlockSize - 1) / BlockSize;
+  if (rotationCount > 0)
+  {
+    const std::size_t rotationStart = dataStart + pointBlocks;
+    if (rotationStart > 65535)
+    {
+      throw Error(path, "cannot write C3D: the rotation data would start beyond block 65535");
+    }
+    setNumber(*file.group("ROTATION"),
+      "DATA_START",
+      2,
+      static_cast<double>(rotationStart),
+      "First block of the rotation data");
+  }
+  const std::vector<unsigned char> params = parameterSection(path, file, blocks, proc);
 
   std::vector<unsigned char> header(BlockSize, 0);
   header[0] = 2;
   header[1] = 0x50;
-  putU16(header, 2, static_cast<long long>(points));
-  putU16(header, 4, static_cast<long long>(channels * perFrame));
-  putU16(header, 6, std::min<long long>(first, 65535));
-  putU16(header, 8, std::min<long long>(last, 65535));
-  putU16(header, 10, file.MaxInterpolationGap);
-  putF32(header, 12, -scale);
-  putU16(header, 16, static_cast<long long>(dataStart));
-  putU16(header, 18, static_cast<long long>(perFrame));
-  putF32(header, 20, trial.Rate);
+  putU16(header, 2, static_cast<long long>(points), proc);
+  putU16(header, 4, static_cast<long long>(channels * perFrame), proc);
+  putU16(header, 6, std::min<long long>(first, 65535), proc);
+  putU16(header, 8, std::min<long long>(last, 65535), proc);
+  putU16(header, 10, file.MaxInterpolationGap, proc);
+  putF32(header, 12, floats ? -scale : scale, proc);
+  putU16(header, 16, static_cast<long long>(dataStart), proc);
+  putU16(header, 18, static_cast<long long>(perFrame), proc);
+  putF32(header, 20, trial.Rate, proc);
   if (!headerEvents.empty())
   {
-    putU16(header, 298, 12345);
-    putU16(header, 300, static_cast<long long>(headerEvents.size()));
+    putU16(header, 298, 12345, proc);
+    putU16(header, 300, static_cast<long long>(headerEvents.size()), proc);
     for (std::size_t i = 0; i < headerEvents.size(); ++i)
     {
-      putF32(header, 304 + 4 * i, headerEvents[i]->Time);
+      putF32(header, 304 + 4 * i, headerEvents[i]->Time, proc);
       header[376 + i] = headerEvents[i]->Displayed ? 0 : 1;
       std::string label = headerEvents[i]->Label;
       label.resize(4, ' ');
@@ -518,48 +705,96 @@ void writeC3D(const std::string& path, const C3DFile& input)
       }
       bool ok = std::fwrite(header.data(), 1, header.size(), out.get()) == header.size() &&
                 std::fwrite(params.data(), 1, params.size(), out.get()) == params.size();
-      const std::size_t frameFloats = 4 * points + channels * perFrame;
-      std::vector<float> frame(frameFloats);
+      std::vector<unsigned char> frame(frameWords * word);
       std::vector<double> factor(channels);
       for (std::size_t c = 0; c < channels; ++c)
       {
         factor[c] = scales[c] * file.AnalogGeneralScale;
       }
+      auto put = [&](unsigned char* at, double v)
+      {
+        if (floats)
+        {
+          storeF32(at, v, proc);
+        }
+        else
+        {
+          storeU16(at, std::clamp<long long>(std::llround(v), -32768, 32767), proc);
+        }
+      };
+      const bool masks = file.CameraMasks.size() == frames * points;
       std::size_t written = 0;
       for (std::size_t f = 0; ok && f < frames; ++f)
       {
-        float* w = frame.data();
-        for (std::size_t m = 0; m < points; ++m, w += 4)
+        unsigned char* w = frame.data();
+        for (std::size_t m = 0; m < points; ++m, w += 4 * word)
         {
           const float* p = trial.position(f, m);
           const bool valid = !std::isnan(p[0]) && !std::isnan(p[1]) && !std::isnan(p[2]);
           const float r = trial.Residuals.empty() ? 0.0f : trial.Residuals[f * points + m];
           if (!valid || r < 0.0f)
           {
-            w[0] = w[1] = w[2] = 0.0f;
-            w[3] = -1.0f;
+            put(w, 0.0);
+            put(w + word, 0.0);
+            put(w + 2 * word, 0.0);
+            put(w + 3 * word, -1.0);
+            continue;
           }
-          else
+          const long residual = std::clamp(std::lround(r / scale), 0L, 255L);
+          // int16: the 8th camera bit would make the word negative (invalid).
+          const long mask =
+            masks ? static_cast<long>(file.CameraMasks[f * points + m]) & (floats ? 0xff : 0x7f)
+                  : 0L;
+          const double factorPoint = floats ? 1.0 : 1.0 / scale;
+          for (int k = 0; k < 3; ++k)
           {
-            const long residual = std::clamp(std::lround(r / scale), 0L, 255L);
-            const long mask = file.CameraMasks.size() == frames * points
-                                ? static_cast<long>(file.CameraMasks[f * points + m])
-                                : 0L;
-            w[0] = p[0];
-            w[1] = p[1];
-            w[2] = p[2];
-            w[3] = static_cast<float>((mask << 8) | residual);
+            put(w + static_cast<std::size_t>(k) * word, static_cast<double>(p[k]) * factorPoint);
           }
+          put(w + 3 * word, static_cast<double>((mask << 8) | residual));
         }
         const float* a = file.Analog.data() + f * perFrame * channels;
-        for (std::size_t i = 0; i < perFrame * channels; ++i)
+        for (std::size_t i = 0; i < perFrame * channels; ++i, w += word)
         {
           const std::size_t c = i % channels;
           const double v = a[i];
-          w[i] = static_cast<float>(factor[c] != 0.0 ? v / factor[c] + offsets[c] : offsets[c]);
+          put(w, factor[c] != 0.0 ? v / factor[c] + offsets[c] : offsets[c]);
         }
-        ok = std::fwrite(frame.data(), sizeof(float), frameFloats, out.get()) == frameFloats;
-        written += frameFloats * sizeof(float);
+        ok = std::fwrite(frame.data(), 1, frame.size(), out.get()) == frame.size();
+        written += frame.size();
+      }
+      if (rotationCount > 0)
+      {
+        // The point data is padded to its blocks; the rotations follow at ROTATION:DATA_START.
+        const std::size_t pad = (BlockSize - written % BlockSize) % BlockSize;
+        const std::vector<unsigned char> zeros(pad, 0);
+        ok = ok && std::fwrite(zeros.data(), 1, pad, out.get()) == pad;
+        written = 0;
+        std::vector<unsigned char> sample(rotationCount * 17 * 4);
+        for (std::size_t s = 0; ok && s < frames * ratio; ++s)
+        {
+          unsigned char* w = sample.data();
+          for (std::size_t r = 0; r < rotationCount; ++r, w += 17 * 4)
+          {
+            const float* m = rotations.matrix(s, r);
+            const float reliability = rotations.Reliability[s * rotationCount + r];
+            for (std::size_t column = 0; column < 4; ++column)
+            {
+              for (std::size_t row = 0; row < 4; ++row)
+              {
+                // Invalid samples: NaN as ezc3d writes them; VAX floats have no NaN (the
+                // reserved operand is no number to other readers), so DEC gets 0.
+                storeF32(w + 4 * (4 * column + row),
+                  reliability >= 0.0f ? static_cast<double>(m[4 * row + column])
+                  : proc == Proc::Dec ? 0.0
+                                      : std::numeric_limits<double>::quiet_NaN(),
+                  proc);
+              }
+            }
+            storeF32(w + 64, reliability >= 0.0f ? reliability : -1.0f, proc);
+          }
+          ok = std::fwrite(sample.data(), 1, sample.size(), out.get()) == sample.size();
+          written += sample.size();
+        }
       }
       const std::size_t pad = (BlockSize - written % BlockSize) % BlockSize;
       const std::vector<unsigned char> zeros(pad, 0);

@@ -81,6 +81,57 @@ bool endsWith(const std::string& s, const char* suffix)
 }
 } // namespace
 
+bool isMarkerCsv(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!in || !std::getline(in, line))
+  {
+    return false;
+  }
+  if (line.size() >= 3 && line.compare(0, 3, "\xEF\xBB\xBF") == 0)
+  {
+    line.erase(0, 3);
+  }
+  if (!line.empty() && line.back() == '\r')
+  {
+    line.pop_back();
+  }
+  if (line.rfind("# parallax-markers", 0) == 0)
+  {
+    return true;
+  }
+  const std::vector<std::string> fields = csvFields(line);
+  if (fields.size() < 5 || (fields.size() - 2) % 3 != 0 || fields[0] != "frame" ||
+      fields[1] != "time")
+  {
+    return false;
+  }
+  for (std::size_t i = 2; i < fields.size(); i += 3)
+  {
+    const char* axes[3] = { "_x", "_y", "_z" };
+    std::string label;
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      const std::string& f = fields[i + k];
+      if (f.size() < 3 || f.compare(f.size() - 2, 2, axes[k]) != 0)
+      {
+        return false;
+      }
+      const std::string name = f.substr(0, f.size() - 2);
+      if (k == 0)
+      {
+        label = name;
+      }
+      else if (name != label)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 MarkerTrial readMarkerCsv(const std::string& path, std::vector<std::string>* warnings)
 {
   MappedFile map(path);

@@ -19,6 +19,15 @@ namespace parallax
 PARALLAXMOCAP_EXPORT MarkerTrial readMarkerCsv(const std::string& path,
   std::vector<std::string>* warnings = nullptr);
 
+/**
+ * The header sniff that tells a marker CSV from any other CSV (used by the reader registry):
+ * true when the first line (after an optional UTF-8 byte-order mark) starts with
+ * "# parallax-markers", or when it is a header row whose first two columns are `frame` and
+ * `time` followed by at least one triple `<label>_x,<label>_y,<label>_z` with the same label
+ * in each triple and nothing else. Only the first line is read; false for unreadable files.
+ */
+PARALLAXMOCAP_EXPORT bool isMarkerCsv(const std::string& path);
+
 /** Write trial as marker CSV (atomically), the comment line included. */
 PARALLAXMOCAP_EXPORT void writeMarkerCsv(const std::string& path, const MarkerTrial& trial);
 } // namespace parallax

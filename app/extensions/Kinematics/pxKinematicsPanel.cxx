@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxKinematicsPanel.h"
 
+#include "extensions/Mocap/pxMocapChart.h"
+#include "extensions/Mocap/pxMocapPanel.h"
 #include "pxError.h"
 #include "pxGuiReporter.h"
 #include "pxMainWindow.h"
@@ -25,6 +27,8 @@
 #include <vtkRenderer.h>
 
 #include <cmath>
+#include <filesystem>
+#include <limits>
 
 namespace parallax
 {
@@ -69,6 +73,10 @@ KinematicsPanel::KinematicsPanel(MainWindow& window)
   this->Table->horizontalHeader()->setStretchLastSection(true);
   this->Table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   layout->addWidget(this->Table, 1);
+  this->Chart = new MocapChart(body);
+  this->Chart->setObjectName("segmentResidualChart");
+  this->Chart->setTitle(tr("Segment residuals"));
+  layout->addWidget(this->Chart, 1);
   this->setWidget(body);
 
   auto* mapper = vtkPolyDataMapper::New();
@@ -86,7 +94,16 @@ KinematicsPanel::KinematicsPanel(MainWindow& window)
   connect(this->Frame,
     QOverload<int>::of(&QSpinBox::valueChanged),
     this,
-    [this](int) { this->showFrame(); });
+    [this](int frame)
+    {
+      this->showFrame();
+      // The Frame box moves the shared timeline too.
+      if (this->Timeline && this->Timeline->currentFrame() != frame &&
+          frame < this->Timeline->frameCount())
+      {
+        this->Timeline->setFrame(frame);
+      }
+    });
 }
 
 KinematicsPanel::~KinematicsPanel()
@@ -194,9 +211,94 @@ bool KinematicsPanel::fit(const QString& staticTrial,
   this->Frame->blockSignals(false);
   this->Frame->setEnabled(trial.Frames > 0);
   this->Actor->SetVisibility(true);
+  this->Chart->clear();
+  const QColor colors[] = { QColor(31, 119, 180),
+    QColor(255, 127, 14),
+    QColor(44, 160, 44),
+    QColor(214, 39, 40),
+    QColor(148, 103, 189),
+    QColor(140, 86, 75),
+    QColor(227, 119, 194),
+    QColor(127, 127, 127) };
+  for (std::size_t s = 0; s < this->Fitted->Fits.size(); ++s)
+  {
+    const SegmentTrajectory& t = this->Fitted->Fits[s];
+    MocapChart::Series series{ QString::fromStdString(t.Segment), colors[s % 8], {}, {} };
+    for (std::size_t f = 0; f < t.Frames.size(); ++f)
+    {
+      series.X.push_back(trial.time(f));
+      series.Y.push_back(
+        t.Frames[f].Valid ? t.Frames[f].Rms : std::numeric_limits<double>::quiet_NaN());
+    }
+    this->Chart->addSeries(std::move(series));
+  }
+  this->Chart->setTitle(tr("Segment residuals (rms, %1)").arg(QString::fromStdString(trial.Units)));
+  this->Chart->setValueLabel(QString::fromStdString(trial.Units));
   this->showFrame();
+  this->followTimeline(dynamicTrial);
   this->Window.reporter().info(this->Status->text().toStdString());
   return true;
+}
+
+void KinematicsPanel::followTimeline(const QString& dynamicTrial)
+{
+  auto* timeline = this->Window.findChild<MocapPanel*>(QStringLiteral("MocapPanel"));
+  if (!timeline)
+  {
+    return; // a build without the Motion capture dock: the Frame box alone
+  }
+  if (timeline != this->Timeline)
+  {
+    QObject::disconnect(this->TimelineConnection);
+    this->Timeline = timeline;
+    this->TimelineConnection = connect(timeline,
+      &MocapPanel::frameChanged,
+      this,
+      [this](int frame, double)
+      {
+        if (this->Fitted && frame >= 0 && frame < this->frameCount())
+        {
+          this->setFrame(frame);
+        }
+      });
+  }
+  std::error_code ec;
+  const bool same =
+    !timeline->filePath().isEmpty() &&
+    std::filesystem::equivalent(timeline->filePath().toStdString(), dynamicTrial.toStdString(), ec);
+  if (!same && !timeline->openTrial(dynamicTrial))
+  {
+    return;
+  }
+  this->setFrame(std::min(timeline->currentFrame(), std::max(0, this->frameCount() - 1)));
+}
+
+MocapPanel* KinematicsPanel::timeline() const
+{
+  return this->Timeline.data();
+}
+
+bool KinematicsPanel::pose(int segment, int frame, double R[9], double p[3], double& rms) const
+{
+  if (!this->Fitted || segment < 0 || frame < 0 ||
+      static_cast<std::size_t>(segment) >= this->Fitted->Fits.size() ||
+      static_cast<std::size_t>(frame) >=
+        this->Fitted->Fits[static_cast<std::size_t>(segment)].Frames.size())
+  {
+    return false;
+  }
+  const RigidFit& fit =
+    this->Fitted->Fits[static_cast<std::size_t>(segment)].Frames[static_cast<std::size_t>(frame)];
+  for (int i = 0; i < 9; ++i)
+  {
+    R[i] = fit.R[i];
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    p[i] = fit.p[i];
+  }
+  rms = fit.Rms;
+  return fit.Valid;
 }
 
 void KinematicsPanel::setFrame(int frame)
@@ -232,6 +334,7 @@ void KinematicsPanel::showFrame()
         fit.Valid ? QString::number(fit.Rms, 'f', 3) + (fit.Degenerate ? "*" : "") : tr("invalid"));
     }
   }
+  this->Chart->setCursorTime(this->Fitted->Trial.time(f));
   this->Window.requestRender();
 }
 } // namespace gui

@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The desktop app's motion-capture part: the Motion capture dock and Tools > Open
-// motion-capture trial...; the C3D/TRC/BVH readers join the reader registry.
+// motion-capture trial...; the C3D/TRC/BVH/marker-CSV readers join the reader registry.
 #include "pxGuiExtension.h"
 #include "pxMainWindow.h"
 #include "pxMocapPanel.h"
+#include "pxMocapReaders.h"
 #include "pxReaderRegistry.h"
-#include "vtkPxBvhReader.h"
-#include "vtkPxMarkerTrialReader.h"
 
 #include <QAction>
 #include <QFileDialog>
@@ -28,24 +27,7 @@ public:
     auto& registry = ReaderRegistry::instance();
     if (!registry.find("x.c3d"))
     {
-      auto trial = [](const std::string& path) -> vtkSmartPointer<vtkAlgorithm>
-      {
-        vtkNew<vtkPxMarkerTrialReader> reader;
-        reader->SetFileName(path.c_str());
-        reader->ReadTablesOff();
-        return vtkSmartPointer<vtkAlgorithm>(reader.GetPointer());
-      };
-      registry.add({ "C3D motion capture", { ".c3d" }, trial, nullptr });
-      registry.add({ "TRC marker trajectories", { ".trc" }, trial, nullptr });
-      registry.add({ "BVH skeleton animation",
-        { ".bvh" },
-        [](const std::string& path) -> vtkSmartPointer<vtkAlgorithm>
-        {
-          vtkNew<vtkPxBvhReader> reader;
-          reader->SetFileName(path.c_str());
-          return vtkSmartPointer<vtkAlgorithm>(reader.GetPointer());
-        },
-        nullptr });
+      registerMocapReaders(registry);
     }
     auto* panel = new MocapPanel(window);
     // At the bottom (a timeline), hidden until a trial is opened, so the window's layout and

@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxMocapPanel.h"
 
+#include "pxC3DFile.h"
 #include "pxGuiReporter.h"
 #include "pxMainWindow.h"
 #include "pxMarkerTrial.h"
+#include "pxMocapChart.h"
 #include "pxRenderView.h"
 #include "vtkPxBvhReader.h"
 #include "vtkPxMarkerTrialReader.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -16,24 +19,32 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSlider>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
 
 #include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
+#include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkStringArray.h>
+#include <vtkTextProperty.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace parallax
 {
@@ -91,7 +102,49 @@ MocapPanel::MocapPanel(MainWindow& window)
   this->Table->verticalHeader()->setVisible(false);
   this->Table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   this->Table->setMinimumHeight(60);
-  layout->addWidget(this->Table, 1);
+
+  auto* choices = new QHBoxLayout();
+  choices->addWidget(new QLabel(tr("Marker"), body));
+  this->MarkerChoice = new QComboBox(body);
+  this->MarkerChoice->setObjectName("MocapChartMarker");
+  this->MarkerChoice->setToolTip(tr("The marker whose coordinates and residual are charted"));
+  choices->addWidget(this->MarkerChoice, 1);
+  choices->addWidget(new QLabel(tr("Analog"), body));
+  this->AnalogChoice = new QComboBox(body);
+  this->AnalogChoice->setObjectName("MocapChartAnalog");
+  choices->addWidget(this->AnalogChoice, 1);
+  choices->addWidget(new QLabel(tr("Trail"), body));
+  this->TrailFrames = new QSpinBox(body);
+  this->TrailFrames->setObjectName("MocapTrailFrames");
+  this->TrailFrames->setRange(0, 100000);
+  this->TrailFrames->setValue(30);
+  this->TrailFrames->setSuffix(tr(" frames"));
+  this->TrailFrames->setToolTip(tr("Marker trails: the last N frames as lines (0: off)"));
+  choices->addWidget(this->TrailFrames);
+  this->ShowLabels = new QCheckBox(tr("Labels"), body);
+  this->ShowLabels->setObjectName("MocapLabels");
+  this->ShowLabels->setChecked(true);
+  this->ShowLabels->setToolTip(tr("Marker labels in the 3D view"));
+  choices->addWidget(this->ShowLabels);
+  layout->addLayout(choices);
+
+  this->Charts = new QTabWidget(body);
+  this->Charts->setObjectName("MocapCharts");
+  this->CoordinateChart = new MocapChart(this->Charts);
+  this->CoordinateChart->setObjectName("MocapCoordinateChart");
+  this->ResidualChart = new MocapChart(this->Charts);
+  this->ResidualChart->setObjectName("MocapResidualChart");
+  this->AnalogChart = new MocapChart(this->Charts);
+  this->AnalogChart->setObjectName("MocapAnalogChart");
+  this->Charts->addTab(this->CoordinateChart, tr("Coordinates"));
+  this->Charts->addTab(this->ResidualChart, tr("Residual"));
+  this->Charts->addTab(this->AnalogChart, tr("Analog"));
+  auto* split = new QSplitter(Qt::Horizontal, body);
+  split->addWidget(this->Table);
+  split->addWidget(this->Charts);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 2);
+  layout->addWidget(split, 1);
   this->setWidget(body);
 
   this->Timer = new QTimer(this);
@@ -101,6 +154,34 @@ MocapPanel::MocapPanel(MainWindow& window)
     this,
     [this] { this->isPlaying() ? this->pause() : this->play(); });
   connect(back, &QPushButton::clicked, this, [this] { this->step(-1); });
+  connect(this->MarkerChoice,
+    QOverload<int>::of(&QComboBox::currentIndexChanged),
+    this,
+    [this](int) { this->updateMarkerCharts(); });
+  connect(this->AnalogChoice,
+    QOverload<int>::of(&QComboBox::currentIndexChanged),
+    this,
+    [this](int) { this->updateAnalogChart(); });
+  connect(this->TrailFrames,
+    QOverload<int>::of(&QSpinBox::valueChanged),
+    this,
+    [this](int)
+    {
+      this->updateTrails();
+      this->Window.requestRender();
+    });
+  connect(this->ShowLabels,
+    &QCheckBox::toggled,
+    this,
+    [this](bool)
+    {
+      this->updateLabels(this->Reader->GetOutput());
+      this->Window.requestRender();
+    });
+  connect(this->Table,
+    &QTableWidget::cellClicked,
+    this,
+    [this](int row, int) { this->selectMarker(row); });
   connect(forward, &QPushButton::clicked, this, [this] { this->step(1); });
   connect(this->Slider,
     &QSlider::valueChanged,
@@ -138,6 +219,14 @@ MocapPanel::MocapPanel(MainWindow& window)
   this->SkeletonActor->GetProperty()->SetLineWidth(3.0f);
   this->SkeletonActor->GetProperty()->SetColor(0.4, 0.8, 1.0);
   this->SkeletonActor->VisibilityOff();
+  this->TrailMapper->SetInputData(this->Trails);
+  this->TrailMapper->ScalarVisibilityOff();
+  this->TrailActor->SetMapper(this->TrailMapper);
+  this->TrailActor->GetProperty()->SetLineWidth(2.0f);
+  this->TrailActor->GetProperty()->SetColor(0.95, 0.55, 0.15);
+  this->TrailActor->GetProperty()->LightingOff();
+  this->TrailActor->SetPickable(false);
+  this->TrailActor->VisibilityOff();
 }
 
 MocapPanel::~MocapPanel()
@@ -148,6 +237,11 @@ MocapPanel::~MocapPanel()
   {
     this->Renderer->RemoveActor(this->Actor);
     this->Renderer->RemoveActor(this->SkeletonActor);
+    this->Renderer->RemoveActor(this->TrailActor);
+    for (const auto& label : this->Labels)
+    {
+      this->Renderer->RemoveActor(label);
+    }
   }
 }
 
@@ -180,6 +274,38 @@ bool MocapPanel::openTrial(const QString& path)
     }
     return false;
   }
+  // The samples behind the charts and trails (the reader gives one frame at a time).
+  auto trial = std::make_unique<MarkerTrial>();
+  this->AnalogLabels.clear();
+  this->AnalogUnits.clear();
+  this->Analog.clear();
+  this->AnalogPerFrame = 1;
+  this->AnalogRate = 0.0;
+  try
+  {
+    if (QFileInfo(path).suffix().toLower() == QLatin1String("c3d"))
+    {
+      C3DFile c3d = readC3D(path.toStdString());
+      *trial = std::move(c3d.Points);
+      this->AnalogLabels = std::move(c3d.AnalogLabels);
+      this->AnalogUnits = std::move(c3d.AnalogUnits);
+      this->Analog = std::move(c3d.Analog);
+      this->AnalogPerFrame = std::max<std::size_t>(1, c3d.AnalogSamplesPerFrame);
+      this->AnalogRate = c3d.AnalogRate;
+    }
+    else
+    {
+      *trial = readMarkerTrial(path.toStdString());
+    }
+  }
+  catch (const std::exception& e)
+  {
+    this->Window.reporter().error(e.what());
+    this->FileText->setText(QString::fromStdString(e.what()));
+    return false;
+  }
+  this->Trial = std::move(trial);
+  this->Path = path;
   this->Reader->SetFileName(path.toStdString().c_str());
   this->Reader->UpdateInformation();
   for (const auto& w : this->Reader->GetWarnings())
@@ -210,8 +336,43 @@ bool MocapPanel::openTrial(const QString& path)
     this->Renderer = this->Window.view().renderer();
     this->Renderer->AddActor(this->Actor);
     this->Renderer->AddActor(this->SkeletonActor);
+    this->Renderer->AddActor(this->TrailActor);
   }
   this->Actor->VisibilityOn();
+  for (const auto& label : this->Labels)
+  {
+    this->Renderer->RemoveActor(label);
+  }
+  this->Labels.clear();
+  for (const std::string& name : this->Trial->Labels)
+  {
+    vtkNew<vtkBillboardTextActor3D> label;
+    label->SetInput(name.c_str());
+    label->GetTextProperty()->SetFontSize(12);
+    label->GetTextProperty()->SetColor(1.0, 0.9, 0.6);
+    label->SetDisplayOffset(6, 6);
+    label->SetPickable(false);
+    label->VisibilityOff();
+    this->Renderer->AddActor(label);
+    this->Labels.emplace_back(label.GetPointer());
+  }
+  {
+    const QSignalBlocker blockMarkers(this->MarkerChoice);
+    const QSignalBlocker blockAnalog(this->AnalogChoice);
+    this->MarkerChoice->clear();
+    for (const std::string& label : this->Trial->Labels)
+    {
+      this->MarkerChoice->addItem(QString::fromStdString(label));
+    }
+    this->AnalogChoice->clear();
+    for (const std::string& label : this->AnalogLabels)
+    {
+      this->AnalogChoice->addItem(QString::fromStdString(label));
+    }
+    this->AnalogChoice->setEnabled(!this->AnalogLabels.empty());
+  }
+  this->updateMarkerCharts();
+  this->updateAnalogChart();
   this->IsBvh = QFileInfo(path).suffix().toLower() == QLatin1String("bvh");
   if (this->IsBvh)
   {
@@ -289,7 +450,219 @@ void MocapPanel::showFrame()
     const QSignalBlocker block(this->Slider);
     this->Slider->setValue(this->Frame);
   }
+  for (MocapChart* chart : { this->CoordinateChart, this->ResidualChart, this->AnalogChart })
+  {
+    chart->setCursorTime(t);
+  }
+  this->updateTrails();
+  this->updateLabels(markers);
   this->Window.requestRender();
+  Q_EMIT this->frameChanged(this->Frame, t);
+}
+
+void MocapPanel::selectMarker(int marker)
+{
+  if (marker >= 0 && marker < this->MarkerChoice->count())
+  {
+    this->MarkerChoice->setCurrentIndex(marker);
+  }
+}
+
+int MocapPanel::selectedMarker() const
+{
+  return this->MarkerChoice->currentIndex();
+}
+
+void MocapPanel::selectAnalogChannel(int channel)
+{
+  if (channel >= 0 && channel < this->AnalogChoice->count())
+  {
+    this->AnalogChoice->setCurrentIndex(channel);
+  }
+}
+
+int MocapPanel::selectedAnalogChannel() const
+{
+  return this->AnalogChoice->currentIndex();
+}
+
+void MocapPanel::setTrailLength(int frames)
+{
+  this->TrailFrames->setValue(frames);
+  this->updateTrails();
+}
+
+int MocapPanel::trailLength() const
+{
+  return this->TrailFrames->value();
+}
+
+void MocapPanel::setLabelsVisible(bool visible)
+{
+  this->ShowLabels->setChecked(visible);
+  this->updateLabels(this->Reader->GetOutput());
+}
+
+vtkBillboardTextActor3D* MocapPanel::labelActor(int i) const
+{
+  return i >= 0 && i < this->labelCount() ? this->Labels[static_cast<std::size_t>(i)].Get()
+                                          : nullptr;
+}
+
+void MocapPanel::updateLabels(vtkPolyData* markers)
+{
+  vtkDataArray* valid = markers ? markers->GetPointData()->GetArray("Valid") : nullptr;
+  const bool show = this->ShowLabels->isChecked();
+  for (std::size_t i = 0; i < this->Labels.size(); ++i)
+  {
+    const auto id = static_cast<vtkIdType>(i);
+    const bool ok =
+      show && valid && id < markers->GetNumberOfPoints() && valid->GetTuple1(id) > 0.5;
+    if (ok)
+    {
+      double p[3];
+      markers->GetPoint(id, p);
+      this->Labels[i]->SetPosition(p);
+    }
+    this->Labels[i]->SetVisibility(ok);
+  }
+}
+
+void MocapPanel::updateTrails()
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  const int length = this->TrailFrames->value();
+  if (this->Trial && length > 0 && this->Frame >= 0 &&
+      static_cast<std::size_t>(this->Frame) < this->Trial->Frames)
+  {
+    const MarkerTrial& trial = *this->Trial;
+    const auto last = static_cast<std::size_t>(this->Frame);
+    const std::size_t first = last + 1 >= static_cast<std::size_t>(length)
+                                ? last + 1 - static_cast<std::size_t>(length)
+                                : 0;
+    std::vector<vtkIdType> run;
+    auto flush = [&]
+    {
+      if (run.size() >= 2)
+      {
+        lines->InsertNextCell(static_cast<vtkIdType>(run.size()), run.data());
+      }
+      run.clear();
+    };
+    for (std::size_t m = 0; m < trial.markerCount(); ++m)
+    {
+      for (std::size_t f = first; f <= last; ++f)
+      {
+        if (!trial.valid(f, m))
+        {
+          flush(); // a gap breaks the trail
+          continue;
+        }
+        const float* p = trial.position(f, m);
+        run.push_back(points->InsertNextPoint(p[0], p[1], p[2]));
+      }
+      flush();
+    }
+  }
+  this->Trails->SetPoints(points);
+  this->Trails->SetLines(lines);
+  this->Trails->Modified();
+  this->TrailActor->SetVisibility(this->Trial && length > 0 && lines->GetNumberOfCells() > 0);
+}
+
+void MocapPanel::updateMarkerCharts()
+{
+  this->CoordinateChart->clear();
+  this->ResidualChart->clear();
+  const int marker = this->MarkerChoice->currentIndex();
+  if (!this->Trial || marker < 0 || static_cast<std::size_t>(marker) >= this->Trial->markerCount())
+  {
+    this->CoordinateChart->setTitle(tr("No marker"));
+    this->ResidualChart->setTitle(tr("No marker"));
+    return;
+  }
+  const MarkerTrial& trial = *this->Trial;
+  const auto m = static_cast<std::size_t>(marker);
+  const QString label = QString::fromStdString(trial.Labels[m]);
+  const QString units = QString::fromStdString(trial.Units);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> times(trial.Frames);
+  for (std::size_t f = 0; f < trial.Frames; ++f)
+  {
+    times[f] = trial.time(f);
+  }
+  const char* axes[3] = { "x", "y", "z" };
+  const QColor colors[3] = { QColor(214, 39, 40), QColor(44, 160, 44), QColor(31, 119, 180) };
+  for (int k = 0; k < 3; ++k)
+  {
+    MocapChart::Series series{ QString::fromLatin1(axes[k]), colors[k], times, {} };
+    series.Y.resize(trial.Frames);
+    for (std::size_t f = 0; f < trial.Frames; ++f)
+    {
+      series.Y[f] = trial.valid(f, m) ? static_cast<double>(trial.position(f, m)[k]) : nan;
+    }
+    this->CoordinateChart->addSeries(std::move(series));
+  }
+  this->CoordinateChart->setTitle(tr("%1: position (%2)").arg(label, units));
+  this->CoordinateChart->setValueLabel(units);
+  if (trial.Residuals.size() == trial.Frames * trial.markerCount() && trial.Frames > 0)
+  {
+    MocapChart::Series series{ tr("residual"), QColor(148, 103, 189), times, {} };
+    series.Y.resize(trial.Frames);
+    for (std::size_t f = 0; f < trial.Frames; ++f)
+    {
+      const float r = trial.Residuals[f * trial.markerCount() + m];
+      series.Y[f] = r >= 0.0f ? static_cast<double>(r) : nan; // invalid: a gap
+    }
+    this->ResidualChart->addSeries(std::move(series));
+    this->ResidualChart->setTitle(
+      tr("%1: residual (%2; gaps are invalid samples)").arg(label, units));
+  }
+  else
+  {
+    this->ResidualChart->setTitle(tr("%1: the file has no residuals").arg(label));
+  }
+  this->ResidualChart->setValueLabel(units);
+  const double t = this->Frame >= 0 ? trial.time(static_cast<std::size_t>(this->Frame)) : nan;
+  this->CoordinateChart->setCursorTime(t);
+  this->ResidualChart->setCursorTime(t);
+}
+
+void MocapPanel::updateAnalogChart()
+{
+  this->AnalogChart->clear();
+  const int channel = this->AnalogChoice->currentIndex();
+  const std::size_t channels = this->AnalogLabels.size();
+  if (channels == 0 || channel < 0 || static_cast<std::size_t>(channel) >= channels ||
+      this->AnalogRate <= 0.0)
+  {
+    this->AnalogChart->setTitle(tr("The trial has no analog channels"));
+    return;
+  }
+  const auto c = static_cast<std::size_t>(channel);
+  const std::size_t samples = this->Analog.size() / channels;
+  MocapChart::Series series{
+    QString::fromStdString(this->AnalogLabels[c]), QColor(255, 127, 14), {}, {}
+  };
+  series.X.resize(samples);
+  series.Y.resize(samples);
+  for (std::size_t s = 0; s < samples; ++s)
+  {
+    series.X[s] = static_cast<double>(s) / this->AnalogRate;
+    series.Y[s] = static_cast<double>(this->Analog[s * channels + c]);
+  }
+  const QString units =
+    c < this->AnalogUnits.size() ? QString::fromStdString(this->AnalogUnits[c]) : QString();
+  this->AnalogChart->addSeries(std::move(series));
+  this->AnalogChart->setTitle(tr("Analog %1 (%2, %3 Hz)")
+                                .arg(QString::fromStdString(this->AnalogLabels[c]), units)
+                                .arg(this->AnalogRate));
+  this->AnalogChart->setValueLabel(units);
+  if (this->Trial && this->Frame >= 0)
+  {
+    this->AnalogChart->setCursorTime(this->Trial->time(static_cast<std::size_t>(this->Frame)));
+  }
 }
 
 void MocapPanel::play()

@@ -8,7 +8,15 @@
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+class QComboBox;
 class QLabel;
+class QSpinBox;
+class QTabWidget;
 class QPushButton;
 class QSlider;
 class QTableWidget;
@@ -16,6 +24,8 @@ class QTimer;
 class QDoubleSpinBox;
 class QCheckBox;
 class vtkActor;
+class vtkBillboardTextActor3D;
+class vtkPolyData;
 class vtkPolyDataMapper;
 class vtkPxBvhReader;
 class vtkPxMarkerTrialReader;
@@ -23,15 +33,20 @@ class vtkRenderer;
 
 namespace parallax
 {
+struct MarkerTrial;
 namespace gui
 {
 class MainWindow;
+class MocapChart;
 
 /**
  * The motion-capture dock: open a trial (C3D, TRC, marker CSV, BVH), show its markers in the 3D
  * view (valid markers as spheres; a BVH's joints with its skeleton as lines), a timeline
  * (play/pause, step, scrub, speed, loop; frame number and time shown) and a marker table (label,
- * valid, x, y, z of the current frame).
+ * valid, x, y, z of the current frame), marker labels, marker trails (the last N frames of every
+ * marker as polylines in the 3D view) and charts of the selected marker's coordinates and residual
+ * and of the analog channels, with a cursor at the current time. frameChanged() tells other docks
+ * (the Segments dock) where the timeline is.
  */
 class MocapPanel : public QDockWidget
 {
@@ -60,9 +75,41 @@ public:
   /** BVH trials: the skeleton (one line per bone); hidden for marker trials. */
   vtkActor* skeletonActor() const { return this->SkeletonActor; }
 
+  /** The open trial's markers (as readMarkerTrial gives them), or nullptr. */
+  const MarkerTrial* trial() const { return this->Trial.get(); }
+  /** The open file (empty if none). */
+  QString filePath() const { return this->Path; }
+  /** Select the marker whose coordinates and residual are charted (index into the labels). */
+  void selectMarker(int marker);
+  int selectedMarker() const;
+  /** Select the analog channel that is charted (C3D files with analog data). */
+  void selectAnalogChannel(int channel);
+  int selectedAnalogChannel() const;
+  int analogChannelCount() const { return static_cast<int>(this->AnalogLabels.size()); }
+  /** Trails: the last `frames` frames of every marker (0: off). */
+  void setTrailLength(int frames);
+  int trailLength() const;
+  MocapChart* coordinateChart() const { return this->CoordinateChart; }
+  MocapChart* residualChart() const { return this->ResidualChart; }
+  MocapChart* analogChart() const { return this->AnalogChart; }
+  vtkActor* trailActor() const { return this->TrailActor; }
+  /** Marker labels in the 3D view (one text per marker at its position; hidden when invalid). */
+  void setLabelsVisible(bool visible);
+  int labelCount() const { return static_cast<int>(this->Labels.size()); }
+  vtkBillboardTextActor3D* labelActor(int i) const;
+  vtkPolyData* trails() const { return this->Trails; }
+
+Q_SIGNALS:
+  /** The current frame changed (0-based index into the open trial, and its time in s). */
+  void frameChanged(int frame, double time);
+
 private:
   void advance();
   void showFrame();
+  void updateTrails();
+  void updateLabels(vtkPolyData* markers);
+  void updateMarkerCharts();
+  void updateAnalogChart();
 
   MainWindow& Window;
   vtkNew<vtkPxMarkerTrialReader> Reader;
@@ -81,6 +128,26 @@ private:
   QCheckBox* Loop = nullptr;
   QTableWidget* Table = nullptr;
   QTimer* Timer = nullptr;
+  QComboBox* MarkerChoice = nullptr;
+  QComboBox* AnalogChoice = nullptr;
+  QSpinBox* TrailFrames = nullptr;
+  QCheckBox* ShowLabels = nullptr;
+  std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> Labels;
+  QTabWidget* Charts = nullptr;
+  MocapChart* CoordinateChart = nullptr;
+  MocapChart* ResidualChart = nullptr;
+  MocapChart* AnalogChart = nullptr;
+  vtkNew<vtkPolyData> Trails;
+  vtkNew<vtkPolyDataMapper> TrailMapper;
+  vtkNew<vtkActor> TrailActor;
+  std::unique_ptr<MarkerTrial> Trial;
+  QString Path;
+  std::vector<std::string> AnalogLabels;
+  std::vector<std::string> AnalogUnits;
+  /** Sample-major analog values, AnalogSamplesPerFrame per point frame. */
+  std::vector<float> Analog;
+  std::size_t AnalogPerFrame = 1;
+  double AnalogRate = 0.0;
   int Frames = 0;
   int Frame = 0;
   double Rate = 0.0;

@@ -2,6 +2,8 @@
 // Throughput of Parallax::Kinematics: rigid fits of 4-marker segments (segment-frames per
 // second, both rotation methods, and the whole fitSegment loop over a MarkerTrial) and DLT
 // triangulation (points per second, 2 and 4 views, and OpenCV's two-view triangulatePoints).
+#include "pxDltCalibration.h"
+#include "pxMarkerMatching.h"
 #include "pxMarkerTrial.h"
 #include "pxRigidFit.h"
 #include "pxSegmentFitter.h"
@@ -10,6 +12,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -171,8 +174,108 @@ void BM_TriangulateOpenCv(benchmark::State& state)
   state.counters["points_per_s"] =
     benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
+/** 30 unlabelled markers seen by a 4-camera ring (0.3 px noise), blobs shuffled per camera. */
+struct ReconstructionData
+{
+  std::vector<Camera> Cameras = makeRingRig();
+  std::vector<std::vector<std::array<double, 2>>> Blobs;
+  ReconstructionData()
+  {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> xy(-700.0, 700.0);
+    std::uniform_real_distribution<double> z(200.0, 1800.0);
+    std::normal_distribution<double> noise(0.0, 0.3);
+    this->Blobs.resize(this->Cameras.size());
+    for (int p = 0; p < 30; ++p)
+    {
+      const std::array<double, 3> X{ xy(rng), xy(rng), z(rng) };
+      for (std::size_t c = 0; c < this->Cameras.size(); ++c)
+      {
+        const auto uv = this->Cameras[c].project(X);
+        this->Blobs[c].push_back({ uv[0] + noise(rng), uv[1] + noise(rng) });
+      }
+    }
+    for (auto& b : this->Blobs)
+    {
+      std::shuffle(b.begin(), b.end(), rng);
+    }
+  }
+};
+
+void BM_ReconstructFrame(benchmark::State& state)
+{
+  static const ReconstructionData d;
+  std::size_t points = 0;
+  for (auto _ : state)
+  {
+    const auto found = reconstructMarkers(d.Cameras, d.Blobs);
+    points += found.size();
+    benchmark::DoNotOptimize(found.data());
+  }
+  state.counters["frames_per_s"] =
+    benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["points_per_s"] =
+    benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsRate);
+}
+
+/** One camera's view of a 48-point 3-D calibration lattice (0.3 px noise). */
+CalibrationView calibrationView()
+{
+  RingRigOptions options;
+  options.Distortion.clear();
+  const Camera cam = makeRingRig(options)[0];
+  std::mt19937 rng(4);
+  std::normal_distribution<double> noise(0.0, 0.3);
+  CalibrationView v;
+  v.Camera = cam.Name;
+  v.Width = cam.Width;
+  v.Height = cam.Height;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::array<double, 3> X{ -600.0 + 400.0 * i, -600.0 + 400.0 * j, 600.0 + 400.0 * k };
+        const auto uv = cam.project(X);
+        v.World.push_back(X);
+        v.Pixels.push_back({ uv[0] + noise(rng), uv[1] + noise(rng) });
+      }
+    }
+  }
+  return v;
+}
+
+void BM_CalibrateDlt(benchmark::State& state)
+{
+  static const CalibrationView v = calibrationView();
+  for (auto _ : state)
+  {
+    const DltCalibrationResult r = calibrateDlt(v);
+    benchmark::DoNotOptimize(r.Rms);
+  }
+  state.counters["cameras_per_s"] =
+    benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+/** The peer: OpenCV's calibrateCamera (no distortion terms, intrinsic guess) on the same view. */
+void BM_CalibrateOpenCv(benchmark::State& state)
+{
+  static const CalibrationView v = calibrationView();
+  static const Camera guess = calibrateDlt(v).Camera;
+  for (auto _ : state)
+  {
+    const DltCalibrationResult r = refineCalibration(v, guess, false);
+    benchmark::DoNotOptimize(r.Rms);
+  }
+  state.counters["cameras_per_s"] =
+    benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
 } // namespace
 
+BENCHMARK(BM_ReconstructFrame)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CalibrateDlt)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CalibrateOpenCv)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FitRigidFast);
 BENCHMARK(BM_FitRigidSvd);
 BENCHMARK(BM_FitSegmentTrial)->Unit(benchmark::kMillisecond);

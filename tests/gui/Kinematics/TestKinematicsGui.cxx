@@ -2,6 +2,8 @@
 // The Segments dock: fit the OpenSim subject01 legs, axes drawn per frame, residual table.
 #include "../pxGuiTestUtilities.h"
 #include "extensions/Kinematics/pxKinematicsPanel.h"
+#include "extensions/Mocap/pxMocapChart.h"
+#include "extensions/Mocap/pxMocapPanel.h"
 #include "pxMainWindow.h"
 #include "pxRenderView.h"
 #include "vtkPxSegmentAxesSource.h"
@@ -57,6 +59,38 @@ TEST(KinematicsGui, FitDrawsAxesAndResiduals)
   // The thigh moves forward during the walk.
   EXPECT_GT(std::abs(after[0] - before[0]) + std::abs(after[2] - before[2]), 100.0);
   EXPECT_NE(table->item(0, 5)->text(), "0.160");
+  // The fit drives and follows the Motion capture timeline: the dynamic trial is open there,
+  // moving its frame moves the fitted segments, the residuals and the chart's cursor.
+  parallax::gui::MocapPanel* timeline = panel->timeline();
+  ASSERT_NE(timeline, nullptr) << "the Segments dock does not follow the timeline";
+  EXPECT_TRUE(timeline->filePath().endsWith("subject01_walk1.trc"));
+  EXPECT_EQ(timeline->frameCount(), 151);
+  EXPECT_EQ(timeline->currentFrame(), 100);
+  timeline->setFrame(40);
+  EXPECT_EQ(panel->currentFrame(), 40);
+  double R[9], p[3], rms = 0.0;
+  ASSERT_TRUE(panel->pose(0, 40, R, p, rms));
+  EXPECT_EQ(table->item(0, 5)->text(), QString::number(rms, 'f', 3));
+  panel->axesSource()->Update();
+  double origin[3];
+  panel->axesSource()->GetOutput()->GetPoint(0, origin);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_NEAR(origin[k], p[k], 1e-6) << "axes not at the fitted origin of frame 40";
+  }
+  // The residual chart: one series per segment, the fit's rms per frame, cursor at 40 / rate.
+  parallax::gui::MocapChart* chart = panel->residualChart();
+  ASSERT_EQ(chart->seriesCount(), 5);
+  EXPECT_NEAR(chart->series(0).Y[0], 0.160, 5e-4);
+  EXPECT_DOUBLE_EQ(chart->series(0).Y[40], rms);
+  EXPECT_DOUBLE_EQ(chart->cursorTime(), chart->series(0).X[40]);
+  EXPECT_DOUBLE_EQ(chart->valueAtCursor(0), rms);
+  timeline->step(1);
+  EXPECT_EQ(panel->currentFrame(), 41);
+  // And the Frame box moves the timeline.
+  panel->setFrame(7);
+  EXPECT_EQ(timeline->currentFrame(), 7);
+
   // The axes are in the rendered view.
   window->view().renderer()->ResetCamera();
   const QImage withAxes = parallax::gui::test::frame(*window);

@@ -1,19 +1,30 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Motion capture dock: load a trial, play, the frame changes; step and scrub; bad files.
 #include "../pxGuiTestUtilities.h"
+#include "extensions/Mocap/pxMocapChart.h"
 #include "extensions/Mocap/pxMocapPanel.h"
+#include "pxC3DFile.h"
 #include "pxMainWindow.h"
 
 #include <QApplication>
+#include <QColor>
+#include <QImage>
 #include <QLabel>
+#include <QPixmap>
 #include <QTableWidget>
 #include <QTest>
 
 #include <gtest/gtest.h>
 
 #include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
+#include <vtkCellArray.h>
+#include <vtkIdList.h>
 #include <vtkMapper.h>
 #include <vtkPolyData.h>
+
+#include <cmath>
+#include <limits>
 
 namespace
 {
@@ -63,6 +74,181 @@ TEST(MocapGui, LoadPlayAndStep)
   const QImage without = parallax::gui::test::frame(*window);
   panel->markerActor()->VisibilityOn();
   EXPECT_GT(parallax::gui::test::differingPixels(withMarkers, without), 20);
+}
+
+// The charts plot the trial's own samples: every value of the selected marker's x, y, z and
+// residual and of the selected analog channel equals the file's (read independently here), and
+// the first sample is PROVENANCE.md's (py-c3d and ezc3d agree: 248.5833, 226.8333, 37.4167,
+// residual 1.3333). The cursor follows the timeline; trails are the last N frames.
+TEST(MocapGui, ChartsAndTrailsShowTheTrialsValues)
+{
+  auto window = parallax::gui::test::makeWindow();
+  auto* panel = window->findChild<MocapPanel*>("MocapPanel");
+  ASSERT_NE(panel, nullptr);
+  ASSERT_TRUE(panel->openTrial(trial("Eb015pi.c3d")));
+  const parallax::C3DFile file = parallax::readC3D(trial("Eb015pi.c3d").toStdString());
+  const parallax::MarkerTrial& points = file.Points;
+  ASSERT_EQ(points.Frames, 450u);
+
+  parallax::gui::MocapChart* xyz = panel->coordinateChart();
+  ASSERT_EQ(xyz->seriesCount(), 3);
+  EXPECT_NEAR(xyz->series(0).Y[0], 248.5833, 1e-3);
+  EXPECT_NEAR(xyz->series(1).Y[0], 226.8333, 1e-3);
+  EXPECT_NEAR(xyz->series(2).Y[0], 37.4167, 1e-3);
+  EXPECT_NEAR(panel->residualChart()->series(0).Y[0], 1.3333, 1e-3);
+  int gaps = 0;
+  auto sameAsFile = [&](int marker)
+  {
+    const auto m = static_cast<std::size_t>(marker);
+    gaps = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto& series = xyz->series(k);
+      ASSERT_EQ(series.Y.size(), points.Frames);
+      for (std::size_t f = 0; f < points.Frames; ++f)
+      {
+        ASSERT_DOUBLE_EQ(series.X[f], static_cast<double>(f) / 50.0);
+        if (!points.valid(f, m))
+        {
+          ASSERT_TRUE(std::isnan(series.Y[f])) << "invalid sample not a gap at frame " << f;
+          gaps += k == 0 ? 1 : 0;
+        }
+        else
+        {
+          ASSERT_EQ(series.Y[f], static_cast<double>(points.position(f, m)[k])) << f;
+        }
+      }
+    }
+    const auto& residual = panel->residualChart()->series(0);
+    for (std::size_t f = 0; f < points.Frames; ++f)
+    {
+      const float r = points.Residuals[f * points.markerCount() + m];
+      if (r < 0.0f)
+      {
+        ASSERT_TRUE(std::isnan(residual.Y[f]));
+      }
+      else
+      {
+        ASSERT_EQ(residual.Y[f], static_cast<double>(r));
+      }
+    }
+  };
+  EXPECT_EQ(panel->selectedMarker(), 0);
+  sameAsFile(0);
+  // A marker with gaps: the gaps stay gaps in the chart (never zeros).
+  int withGaps = -1;
+  for (std::size_t m = 0; m < points.markerCount() && withGaps < 0; ++m)
+  {
+    for (std::size_t f = 0; f < points.Frames; ++f)
+    {
+      if (!points.valid(f, m))
+      {
+        withGaps = static_cast<int>(m);
+        break;
+      }
+    }
+  }
+  ASSERT_GE(withGaps, 0) << "PROVENANCE: 226 invalid samples";
+  panel->selectMarker(withGaps);
+  EXPECT_TRUE(xyz->title().startsWith(
+    QString::fromStdString(points.Labels[static_cast<std::size_t>(withGaps)])));
+  sameAsFile(withGaps);
+  EXPECT_GT(gaps, 0);
+
+  // Analog: 16 channels x 1800 samples at 200 Hz.
+  ASSERT_EQ(panel->analogChannelCount(), 16);
+  panel->selectAnalogChannel(3);
+  const auto& analog = panel->analogChart()->series(0);
+  ASSERT_EQ(analog.Y.size(), 1800u);
+  for (std::size_t s = 0; s < analog.Y.size(); ++s)
+  {
+    ASSERT_EQ(analog.Y[s], static_cast<double>(file.Analog[s * 16 + 3])) << s;
+  }
+  EXPECT_DOUBLE_EQ(analog.X[1799], 1799.0 / 200.0);
+
+  // The chart draws its series: pixels in the x series' red, the cursor's red line.
+  panel->selectMarker(0);
+  xyz->resize(480, 200);
+  xyz->setCursorTime(std::numeric_limits<double>::quiet_NaN()); // only the series in red
+  const QImage drawn = xyz->grab().toImage();
+  drawn.save(QString(PARALLAX_GUI_TEST_OUTPUT_DIR) + "/mocap-chart.png");
+  long long red = 0;
+  for (int y = 0; y < drawn.height(); ++y)
+  {
+    for (int x = 0; x < drawn.width(); ++x)
+    {
+      const QColor c = drawn.pixelColor(x, y);
+      red += std::abs(c.red() - 214) < 30 && c.green() < 90 && c.blue() < 90 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(red, 300) << "the x series is not drawn";
+
+  // The cursor follows the timeline.
+  panel->setFrame(100);
+  EXPECT_DOUBLE_EQ(xyz->cursorTime(), 2.0);
+  EXPECT_DOUBLE_EQ(panel->analogChart()->cursorTime(), 2.0);
+  EXPECT_EQ(xyz->valueAtCursor(0), static_cast<double>(points.position(100, 0)[0]));
+  panel->step(1);
+  EXPECT_DOUBLE_EQ(panel->residualChart()->cursorTime(), 2.02);
+
+  // Trails: the last 10 frames (92..101) of every marker, broken at gaps.
+  panel->setTrailLength(10);
+  vtkPolyData* trails = panel->trails();
+  vtkIdType expectedLines = 0;
+  for (std::size_t m = 0; m < points.markerCount(); ++m)
+  {
+    int run = 0;
+    for (std::size_t f = 92; f <= 102; ++f)
+    {
+      if (f <= 101 && points.valid(f, m))
+      {
+        ++run;
+        continue;
+      }
+      expectedLines += run >= 2 ? 1 : 0;
+      run = 0;
+    }
+  }
+  EXPECT_EQ(trails->GetNumberOfLines(), expectedLines);
+  for (std::size_t f = 92; f <= 101; ++f)
+  {
+    ASSERT_TRUE(points.valid(f, 0)) << "marker 0 has a gap at frame " << f;
+  }
+  vtkNew<vtkIdList> first;
+  trails->GetLines()->GetCellAtId(0, first);
+  ASSERT_EQ(first->GetNumberOfIds(), 10);
+  double end[3];
+  trails->GetPoint(first->GetId(9), end);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_FLOAT_EQ(static_cast<float>(end[k]), points.position(101, 0)[k]);
+  }
+  EXPECT_TRUE(panel->trailActor()->GetVisibility());
+  const QImage withTrails = parallax::gui::test::frame(*window);
+  panel->setTrailLength(0);
+  EXPECT_FALSE(panel->trailActor()->GetVisibility());
+  EXPECT_EQ(panel->trails()->GetNumberOfLines(), 0);
+  const QImage without = parallax::gui::test::frame(*window);
+  EXPECT_GT(parallax::gui::test::differingPixels(withTrails, without), 0);
+
+  // Labels: one per marker at its position in the current frame, hidden where invalid.
+  ASSERT_EQ(panel->labelCount(), 26);
+  EXPECT_STREQ(panel->labelActor(0)->GetInput(), "RFT1");
+  const std::size_t frame = static_cast<std::size_t>(panel->currentFrame());
+  double at[3];
+  panel->labelActor(0)->GetPosition(at);
+  EXPECT_FLOAT_EQ(static_cast<float>(at[0]), points.position(frame, 0)[0]);
+  for (int m = 0; m < 26; ++m)
+  {
+    EXPECT_EQ(
+      panel->labelActor(m)->GetVisibility() != 0, points.valid(frame, static_cast<std::size_t>(m)))
+      << m;
+  }
+  const QImage withLabels = parallax::gui::test::frame(*window);
+  panel->setLabelsVisible(false);
+  EXPECT_FALSE(panel->labelActor(0)->GetVisibility());
+  const QImage noLabels = parallax::gui::test::frame(*window);
+  EXPECT_GT(parallax::gui::test::differingPixels(withLabels, noLabels), 20);
 }
 
 TEST(MocapGui, BvhShowsTheSkeleton)

@@ -5,7 +5,7 @@ find_package(OpenCV REQUIRED COMPONENTS core calib3d)
 find_package(Eigen3 REQUIRED NO_MODULE)
 parallax_add_gtest(KinematicsTests LABEL unit
   SOURCES TestRigidFit.cxx TestSegmentFitter.cxx TestCardanAngles.cxx TestGapFilling.cxx
-    TestTriangulation.cxx TestSharedTrials.cxx TestSegmentAxesSource.cxx
+    TestTriangulation.cxx TestSharedTrials.cxx TestSegmentAxesSource.cxx TestReconstruction.cxx
   LIBRARIES Parallax::Kinematics Parallax::Mocap Parallax::Core nlohmann_json::nlohmann_json
     VTK::CommonTransforms VTK::CommonMath VTK::CommonDataModel opencv_core opencv_calib3d Eigen3::Eigen)
 
@@ -110,3 +110,42 @@ kinematics_cli_test(fill_bad_output 2
 kinematics_cli_test(triangulate_empty_cameras 2 SHARED
   ARGS triangulate;--cameras;${kin_mocap}/BTKData/Empty.c3d;--observations;${kin_data}/ring4.observations.csv;-o;${kin_out}/never.csv
   CHECKS "-DSTDERR_REGEX=Empty.c3d: empty file" -DSTDERR_ONE_LINE=ON)
+
+# Optical reconstruction from images: three cameras (ring3.cameras.yml) see eight markers
+# (rendered, tests/data/Kinematics/README.md); every blob is matched, all 8 points come back
+# within 1 mm, e.g. (500, 300, 1200), the largest x (point 8).
+kinematics_cli_test(reconstruct_images 0
+  ARGS reconstruct;--cameras;${kin_data}/ring3.cameras.yml;--images;${kin_data}/ring3_cam0.png;${kin_data}/ring3_cam1.png;${kin_data}/ring3_cam2.png;-o;${kin_out}/ring3.csv;--blobs-output;${kin_out}/ring3-blobs.csv;--json
+  CHECKS "-DOUTPUT_FILE=${kin_out}/ring3.csv" -DOUTPUT_LINES=9
+    "-DOUTPUT_REGEX=^frame,point,x,y,z,views,reprojection_rms,reprojection_max,cameras\n.*\n1,8,(499\\.[0-9]*|500(\\.[0-9]*)?),(299\\.[0-9]*|300(\\.[0-9]*)?),(1199\\.[0-9]*|1200(\\.[0-9]*)?),3,[^\n]*,cam0;cam1;cam2\n"
+    "-DSTDOUT_REGEX=\"points\": 8.*\"unused_blobs\": 0")
+# The blob list written above reconstructs to the same points.
+kinematics_cli_test(reconstruct_blobs 0
+  ARGS reconstruct;--cameras;${kin_data}/ring3.cameras.yml;--blobs;${kin_out}/ring3-blobs.csv;-o;${kin_out}/ring3-from-blobs.csv;--json
+  CHECKS "-DOUTPUT_FILE=${kin_out}/ring3-from-blobs.csv" -DOUTPUT_LINES=9
+    "-DSTDOUT_REGEX=\"blobs\": 24.*\"points\": 8")
+set_tests_properties(cli.kinematics.reconstruct_blobs PROPERTIES DEPENDS cli.kinematics.reconstruct_images)
+kinematics_cli_test(reconstruct_wrong_image_count 2
+  ARGS reconstruct;--cameras;${kin_data}/ring3.cameras.yml;--images;${kin_data}/ring3_cam0.png;-o;${kin_out}/never.csv
+  CHECKS "-DSTDERR_REGEX=--images: 1 images for 3 cameras" -DSTDERR_ONE_LINE=ON "-DNO_OUTPUT_FILE=${kin_out}/never.csv")
+kinematics_cli_test(reconstruct_bad_blobs 2
+  ARGS reconstruct;--cameras;${kin_data}/ring3.cameras.yml;--blobs;${kin_data}/dlt_object.csv;-o;${kin_out}/never.csv
+  CHECKS "-DSTDERR_REGEX=dlt_object.csv: line 1: expected the header 'frame,camera,u,v'" -DSTDERR_ONE_LINE=ON)
+
+# DLT calibration of a four-camera rig from an 18-point 3-D object (exact projections into the
+# distortion-free ring of makeRingRig): the centres come back, cam0 at (3000, 0, 2000), f = 1400.
+kinematics_cli_test(calibrate_dlt_rig 0
+  ARGS calibrate;--object;${kin_data}/dlt_object.csv;--observations;${kin_data}/dlt_observations.csv;--image-size;1280x1024;-o;${kin_out}/dlt.yml;--json
+  CHECKS "-DOUTPUT_FILE=${kin_out}/dlt.yml" "-DOUTPUT_REGEX=cameras:.*name: cam0.*name: cam1.*name: cam2.*name: cam3"
+    "-DSTDOUT_REGEX=\"camera_matrix\": \\[[ \n]*(1399\\.9999[0-9]*|1400(\\.0000[0-9]*)?),.*\"centre\": \\[[ \n]*(2999\\.9999[0-9]*|3000(\\.0000[0-9]*)?),[ \n]*-?([0-9.]+e-(0[5-9]|[1-9][0-9])|0\\.0000[0-9]*|0(\\.0)?),[ \n]*(1999\\.9999[0-9]*|2000(\\.0000[0-9]*)?)[ \n]*\\].*\"method\": \"dlt\"")
+# The calibrated rig triangulates the ring4 observations' geometry: reconstructing the object
+# through it is checked in the unit tests; here the refinement runs end to end.
+kinematics_cli_test(calibrate_dlt_refine 0
+  ARGS calibrate;--object;${kin_data}/dlt_object.csv;--observations;${kin_data}/dlt_observations.csv;--image-size;1280x1024;--refine;-o;${kin_out}/dlt-refined.yml;--json
+  CHECKS "-DOUTPUT_FILE=${kin_out}/dlt-refined.yml" "-DSTDOUT_REGEX=\"method\": \"dlt\\+opencv\"")
+kinematics_cli_test(calibrate_dlt_missing 2
+  ARGS calibrate;--object;${kin_data}/dlt_object.csv;-o;${kin_out}/never.yml
+  CHECKS "-DSTDERR_REGEX=needs both --object and --observations" -DSTDERR_ONE_LINE=ON)
+kinematics_cli_test(calibrate_dlt_unknown_point 2
+  ARGS calibrate;--object;${kin_data}/dlt_object.csv;--observations;${kin_data}/ring4.observations.csv;-o;${kin_out}/never.yml
+  CHECKS "-DSTDERR_REGEX=ring4.observations.csv: line 2: point 'M1' is not in" -DSTDERR_ONE_LINE=ON)

@@ -82,3 +82,47 @@ mocap_cli_test(error_render_bad_c3d 2
 mocap_cli_test(error_export_format 2
   ARGS export;${mocap_data}/MyCube.c3d;-o;${mocap_out}/cube.xyz
   CHECKS "-DSTDERR_REGEX=cube.xyz: cannot tell the export format" -DSTDERR_ONE_LINE=ON)
+
+# Processor types, storages and rotations on the command line.
+mocap_cli_test(export_dec_int16 0
+  ARGS export;${mocap_data}/Eb015pi.c3d;--processor;dec;--storage;int16;-o;${mocap_out}/eb015-dec.c3d)
+mocap_cli_test(export_dec_int16_check 0 ARGS info;--json;${mocap_out}/eb015-dec.c3d
+  CHECKS "-DSTDOUT_REGEX=\"frames\": 450.*\"invalid_samples\": 226.*\"processor\": \"dec\".*\"storage\": \"int16\"")
+set_tests_properties(cli.mocap.export_dec_int16_check PROPERTIES DEPENDS cli.mocap.export_dec_int16)
+mocap_cli_test(export_mips_float 0
+  ARGS export;${mocap_data}/MyCube.c3d;--processor;mips;-o;${mocap_out}/cube-mips.c3d)
+mocap_cli_test(export_mips_float_check 0 ARGS info;--json;${mocap_out}/cube-mips.c3d
+  CHECKS "-DSTDOUT_REGEX=\"points\": 14.*\"processor\": \"mips\".*\"storage\": \"float\"")
+set_tests_properties(cli.mocap.export_mips_float_check PROPERTIES DEPENDS cli.mocap.export_mips_float)
+mocap_cli_test(error_export_processor_for_csv 2
+  ARGS export;${mocap_data}/MyCube.c3d;--processor;dec;-o;${mocap_out}/never2.csv
+  CHECKS "-DSTDERR_REGEX=never2.csv: --processor, --storage and --scale apply to C3D output only" -DSTDERR_ONE_LINE=ON)
+mocap_cli_test(info_c3d_rotations 0
+  ARGS info;--json;${mocap_shared}/ezc3d-testFiles/C3DRotationExample.c3d
+  NEEDS "${mocap_shared}/ezc3d-testFiles/C3DRotationExample.c3d"
+  CHECKS "-DSTDOUT_REGEX=\"rotations\": {.*\"count\": 21.*\"invalid_samples\": 78.*\"labels\": \\[.*\"pelvis_4X4\".*\"rate\": 85.0.*\"samples\": 340")
+mocap_cli_test(info_c3d_rotations_text 0
+  ARGS info;${mocap_shared}/ezc3d-testFiles/C3DRotationExample.c3d
+  NEEDS "${mocap_shared}/ezc3d-testFiles/C3DRotationExample.c3d"
+  CHECKS "-DSTDOUT_REGEX=Rotations: 21 \\(4x4\\) at 85.0 Hz, 78 invalid samples")
+
+# Marker CSV through the reader registry (header sniff): info and render open it.
+mocap_cli_test(info_marker_csv 0 ARGS info;--json;${mocap_out}/eb015.csv
+  CHECKS "-DSTDOUT_REGEX=\"format\": \"Marker CSV[^\"]*\".*\"points\": 26")
+set_tests_properties(cli.mocap.info_marker_csv PROPERTIES DEPENDS cli.mocap.export_csv)
+mocap_cli_test(render_marker_csv 0
+  ARGS render;${mocap_out}/eb015.csv;--output;${mocap_out}/eb015-csv.png;--size;160x120
+  CHECKS "-DEXPECT_FILE=${mocap_out}/eb015-csv.png")
+set_tests_properties(cli.mocap.render_marker_csv PROPERTIES DEPENDS cli.mocap.export_csv)
+
+# ezc3d (pinned 1.7.2 in the pyenv python3) reads our DEC/Intel, float/int16 and rotation files
+# like the originals; skipped (exit 77) without ezc3d.
+find_program(MOCAP_PYTHON3 python3)
+if(MOCAP_PYTHON3)
+  add_test(NAME cli.mocap.ezc3d_reads_our_files
+    COMMAND "${MOCAP_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/ezc3d_roundtrip.py"
+      "$<TARGET_FILE:parallax>" "${mocap_out}/ezc3d" "${PARALLAX_TEST_DATA_DIR}"
+      "${PARALLAX_SHARED_DATA_DIR}")
+  set_tests_properties(cli.mocap.ezc3d_reads_our_files PROPERTIES
+    LABELS cli SKIP_RETURN_CODE 77 ENVIRONMENT "DISPLAY=" TIMEOUT 300)
+endif()

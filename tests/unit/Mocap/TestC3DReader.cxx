@@ -393,6 +393,109 @@ TEST(C3DReader, QuirksAreHandledWithNamedWarnings)
   }
 }
 
+// The ROTATION group's samples, against ezc3d 1.7.2 (`c3d["data"]["rotations"]`, 4 x 4 x 21 x
+// 340): 21 matrices per frame at 85 Hz, 78 invalid samples (0 for the world body, 5 for each
+// leg segment, 3 for the others), pelvis at frame index 100 and its first valid sample.
+TEST(C3DReader, RotationGroupSamplesMatchEzc3d)
+{
+  const std::string path = shared("ezc3d-testFiles/C3DRotationExample.c3d");
+  REQUIRE_FILE(path);
+  const C3DFile f = parallax::readC3D(path);
+  const parallax::C3DRotations& r = f.Rotations;
+  ASSERT_EQ(r.count(), 21u);
+  EXPECT_EQ(r.Labels[0], "worldbody_4X4");
+  EXPECT_EQ(r.Labels[1], "pelvis_4X4");
+  EXPECT_EQ(r.Labels[20], "head_4X4");
+  EXPECT_EQ(r.Ratio, 1u);
+  EXPECT_DOUBLE_EQ(r.Rate, 85.0);
+  ASSERT_EQ(r.Samples, 340u);
+  std::size_t invalid = 0;
+  std::vector<std::size_t> perRotation(21, 0);
+  for (std::size_t s = 0; s < r.Samples; ++s)
+  {
+    for (std::size_t k = 0; k < r.count(); ++k)
+    {
+      if (!r.valid(s, k))
+      {
+        ++invalid;
+        ++perRotation[k];
+        EXPECT_TRUE(std::isnan(r.matrix(s, k)[0]));
+      }
+    }
+  }
+  EXPECT_EQ(invalid, 78u);
+  EXPECT_EQ(perRotation[0], 0u);
+  EXPECT_EQ(perRotation[1], 5u);
+  EXPECT_EQ(perRotation[20], 3u);
+  EXPECT_FALSE(r.valid(0, 1));
+  EXPECT_TRUE(r.valid(1, 1));
+  const double pelvis100[16] = { 0.9988728,
+    0.047416,
+    -0.0022221,
+    -273.2303162,
+    -0.0474468,
+    0.9987313,
+    -0.0168705,
+    693.9060059,
+    0.0014194,
+    0.016957,
+    0.9998552,
+    922.7565918,
+    0,
+    0,
+    0,
+    1 };
+  const double pelvis1[16] = { 0.9981952,
+    0.0551594,
+    0.0237431,
+    -281.2736511,
+    -0.0541529,
+    0.9976853,
+    -0.0411291,
+    689.0760498,
+    -0.0259568,
+    0.0397691,
+    0.9988717,
+    941.3675537,
+    0,
+    0,
+    0,
+    1 };
+  for (int i = 0; i < 16; ++i)
+  {
+    EXPECT_NEAR(r.matrix(100, 1)[i], pelvis100[i], 1e-4) << i;
+    EXPECT_NEAR(r.matrix(1, 1)[i], pelvis1[i], 1e-4) << i;
+  }
+  // The world body is the identity in every frame; the rotation parts are orthonormal.
+  for (std::size_t s = 0; s < r.Samples; s += 17)
+  {
+    for (int i = 0; i < 16; ++i)
+    {
+      EXPECT_FLOAT_EQ(r.matrix(s, 0)[i], (i % 5 == 0) ? 1.0f : 0.0f);
+    }
+    if (r.valid(s, 1))
+    {
+      const float* m = r.matrix(s, 1);
+      for (int a = 0; a < 3; ++a)
+      {
+        double dot = 0.0;
+        for (int k = 0; k < 3; ++k)
+        {
+          dot += static_cast<double>(m[4 * k + a]) * m[4 * k + a];
+        }
+        EXPECT_NEAR(dot, 1.0, 1e-5);
+      }
+    }
+  }
+  // info reads parameters only: the layout without the samples.
+  parallax::C3DReadOptions options;
+  options.ParametersOnly = true;
+  const C3DFile head = parallax::readC3D(path, options);
+  EXPECT_EQ(head.Rotations.count(), 21u);
+  EXPECT_EQ(head.Rotations.Samples, 340u);
+  EXPECT_TRUE(head.Rotations.Matrices.empty());
+}
+
 TEST(C3DReader, BadFilesGiveErrorsNamingTheFile)
 {
   for (const char* name : { "BTKData/Empty.c3d", "BTKData/badParameterOffset.c3d" })

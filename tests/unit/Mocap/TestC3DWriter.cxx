@@ -134,6 +134,146 @@ TEST(C3DWriter, RoundTripKeepsValuesAndParameters)
   }
 }
 
+C3DFile synthetic(std::size_t frames, std::size_t markers, long long first);
+
+// Every processor type (Intel, DEC/VAX, MIPS) and both storages: the parameter section names
+// the processor, the reader decodes the same values. int16 from an int16 trial with the same
+// scale gives back the very same counts, so the values are exact; float storage keeps the floats.
+TEST(C3DWriter, EveryProcessorAndStorageRoundTrips)
+{
+  const C3DFile original = parallax::readC3D(local("Eb015pi.c3d"));
+  ASSERT_FALSE(original.FloatStorage);
+  for (const char* processor : { "intel", "dec", "mips" })
+  {
+    for (bool floats : { true, false })
+    {
+      SCOPED_TRACE(std::string(processor) + (floats ? " float" : " int16"));
+      parallax::C3DWriteOptions options;
+      options.Processor = processor;
+      options.FloatStorage = floats;
+      const std::string out =
+        temp(std::string("eb015-") + processor + (floats ? "-float" : "-int16") + ".c3d");
+      parallax::writeC3D(out, original, options);
+      const std::vector<unsigned char> bytes = load(out);
+      ASSERT_GT(bytes.size(), 1024u);
+      EXPECT_EQ(bytes[512 + 3],
+        std::string(processor) == "intel" ? 84 : (std::string(processor) == "dec" ? 85 : 86));
+      const C3DFile copy = parallax::readC3D(out);
+      EXPECT_EQ(copy.Processor, processor);
+      EXPECT_EQ(copy.FloatStorage, floats);
+      EXPECT_TRUE(copy.Warnings.empty()) << copy.Warnings.front();
+      EXPECT_NEAR(copy.PointScale, original.PointScale, 1e-7);
+      expectSameSamples(original, copy);
+      ASSERT_EQ(copy.Events.size(), original.Events.size());
+      EXPECT_EQ(
+        copy.parameter("FPLOC", "OBJ") != nullptr, original.parameter("FPLOC", "OBJ") != nullptr);
+    }
+  }
+  // The shared DEC and MIPS encodings of the same trial decode like our DEC and MIPS files.
+  const C3DFile dec = parallax::readC3D(local("Eb015vi.c3d"));
+  const C3DFile ours = parallax::readC3D(temp("eb015-dec-int16.c3d"));
+  expectSameSamples(dec, ours);
+}
+
+TEST(C3DWriter, Int16ScaleIsChosenSoEveryCoordinateFits)
+{
+  C3DFile file = synthetic(300, 5, 1);
+  file.PointScale = 0.001; // 1000 mm would need 1e6 counts: too fine for int16
+  parallax::C3DWriteOptions options;
+  options.FloatStorage = false;
+  options.Processor = "mips";
+  const std::string out = temp("int16-auto.c3d");
+  parallax::writeC3D(out, file, options);
+  const C3DFile copy = parallax::readC3D(out);
+  EXPECT_FALSE(copy.FloatStorage);
+  double largest = 0.0;
+  for (float v : file.Points.Positions)
+  {
+    largest = std::isfinite(v) ? std::max(largest, std::abs(static_cast<double>(v))) : largest;
+  }
+  EXPECT_NEAR(copy.PointScale, largest / 32767.0, 1e-9);
+  ASSERT_EQ(copy.Points.Positions.size(), file.Points.Positions.size());
+  for (std::size_t k = 0; k < file.Points.Positions.size(); ++k)
+  {
+    const float a = file.Points.Positions[k];
+    const float b = copy.Points.Positions[k];
+    ASSERT_EQ(std::isnan(a), std::isnan(b)) << k;
+    if (!std::isnan(a))
+    {
+      ASSERT_NEAR(a, b, copy.PointScale * 0.5 + 1e-4) << k; // half a count
+    }
+  }
+  // Camera masks keep their 7 bits (the synthetic ones are < 128).
+  EXPECT_EQ(copy.CameraMasks, file.CameraMasks);
+  // An explicit scale that is too fine is an error naming the file, the old file survives.
+  options.Scale = 0.01;
+  try
+  {
+    parallax::writeC3D(out, file, options);
+    FAIL() << "no error";
+  }
+  catch (const parallax::Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("int16-auto.c3d"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("does not fit 16 bits"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(parallax::readC3D(out));
+  options.Processor = "vax";
+  EXPECT_THROW(parallax::writeC3D(out, file, options), parallax::Error);
+}
+
+TEST(C3DWriter, RotationsRoundTripInEveryProcessorFormat)
+{
+  const std::string path =
+    std::string(PARALLAX_SHARED_DATA_DIR) + "/mocap/ezc3d-testFiles/C3DRotationExample.c3d";
+  if (!std::filesystem::exists(path))
+  {
+    GTEST_SKIP() << "shared file absent: " << path;
+  }
+  const C3DFile original = parallax::readC3D(path);
+  ASSERT_EQ(original.Rotations.count(), 21u);
+  for (const char* processor : { "intel", "dec", "mips" })
+  {
+    SCOPED_TRACE(processor);
+    parallax::C3DWriteOptions options;
+    options.Processor = processor;
+    const std::string out = temp(std::string("rotations-") + processor + ".c3d");
+    parallax::writeC3D(out, original, options);
+    const C3DFile copy = parallax::readC3D(out);
+    const parallax::C3DRotations& a = original.Rotations;
+    const parallax::C3DRotations& b = copy.Rotations;
+    ASSERT_EQ(b.count(), a.count());
+    EXPECT_EQ(b.Labels, a.Labels);
+    EXPECT_DOUBLE_EQ(b.Rate, a.Rate);
+    ASSERT_EQ(b.Samples, a.Samples);
+    ASSERT_EQ(b.Matrices.size(), a.Matrices.size());
+    for (std::size_t i = 0; i < a.Reliability.size(); ++i)
+    {
+      ASSERT_EQ(a.Reliability[i] < 0.0f, b.Reliability[i] < 0.0f) << i;
+    }
+    for (std::size_t i = 0; i < a.Matrices.size(); ++i)
+    {
+      ASSERT_EQ(std::isnan(a.Matrices[i]), std::isnan(b.Matrices[i])) << i;
+      if (!std::isnan(a.Matrices[i]))
+      {
+        ASSERT_EQ(a.Matrices[i], b.Matrices[i]) << i;
+      }
+    }
+  }
+  // Markers and rotations together: the point data ends where the rotations begin.
+  C3DFile both = synthetic(original.Points.Frames, 3, 1);
+  both.Points.Rate = original.Points.Rate;
+  both.Rotations = original.Rotations;
+  both.ensureGroup("ROTATION");
+  const std::string out = temp("markers-and-rotations.c3d");
+  parallax::writeC3D(out, both);
+  const C3DFile copy = parallax::readC3D(out);
+  EXPECT_TRUE(copy.Warnings.size() == 1 && hasWarning(copy, "rotation-group"));
+  expectSameSamples(both, copy);
+  EXPECT_EQ(copy.Rotations.Samples, original.Rotations.Samples);
+  EXPECT_EQ(copy.Rotations.matrix(100, 1)[3], original.Rotations.matrix(100, 1)[3]);
+}
+
 C3DFile synthetic(std::size_t frames, std::size_t markers, long long first)
 {
   parallax::MarkerTrial trial;

@@ -3,9 +3,16 @@
 #include "pxError.h"
 #include "pxMarkerCsv.h"
 #include "pxMarkerTrial.h"
+#include "pxMocapReaders.h"
+#include "pxReaderRegistry.h"
 #include "pxTrcFile.h"
 
 #include <gtest/gtest.h>
+
+#include <vtkAlgorithm.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
 
 #include <algorithm>
 #include <cmath>
@@ -279,5 +286,85 @@ TEST(MarkerText, CsvWithoutCommentDerivesTheRate)
   EXPECT_THROW(parallax::readMarkerCsv(write("bad2.csv", "frame,time,A_x,A_y,A_z\n1,0,1,2\n")),
     parallax::Error);
   EXPECT_THROW(parallax::readMarkerCsv(write("bad3.csv", "")), parallax::Error);
+}
+// The rule that keeps generic CSV files from being taken for marker trials (docs/user/mocap.md).
+TEST(MarkerText, CsvSniffTellsMarkerFilesFromOtherCsv)
+{
+  EXPECT_TRUE(parallax::isMarkerCsv(
+    write("sniff1.csv", "# parallax-markers units=m rate=50\nframe,time,A_x,A_y,A_z\n")));
+  EXPECT_TRUE(parallax::isMarkerCsv(write(
+    "sniff2.csv", "frame,time,A_x,A_y,A_z,\"b,c\"_x,\"b,c\"_y,\"b,c\"_z\r\n1,0,1,2,3,4,5,6\r\n")));
+  EXPECT_TRUE(parallax::isMarkerCsv(write("sniff3.csv",
+    "\xEF\xBB\xBF"
+    "frame,time,A_x,A_y,A_z\n")));
+  EXPECT_FALSE(parallax::isMarkerCsv(write("sniff4.csv", "x,y,z\n1,2,3\n")));
+  EXPECT_FALSE(parallax::isMarkerCsv(write("sniff5.csv", "lat,lon,name\n52.5,13.4,Berlin\n")));
+  EXPECT_FALSE(parallax::isMarkerCsv(write("sniff6.csv", "frame,time,A_x,A_y\n")));
+  EXPECT_FALSE(parallax::isMarkerCsv(write("sniff7.csv", "frame,time,A_x,B_y,A_z\n")));
+  EXPECT_FALSE(parallax::isMarkerCsv(write("sniff8.csv", "frame,time\n1,0\n")));
+  EXPECT_FALSE(parallax::isMarkerCsv(write("sniff9.csv", "")));
+  EXPECT_FALSE(parallax::isMarkerCsv(temp("no-such-file.csv")));
+}
+
+TEST(MarkerText, RegistryOpensMarkerCsvAndPassesOtherCsvOn)
+{
+  const std::string markers = write("registry-markers.csv",
+    "frame,time,A_x,A_y,A_z,B_x,B_y,B_z\n1,0.0,1,2,3,,,\n2,0.01,4,5,6,7,8,9\n");
+  const std::string other = write("registry-other.csv", "x,y,z\n1,2,3\n");
+  {
+    // Alone: a marker CSV opens, another CSV fails with the rule in the reason.
+    parallax::ReaderRegistry registry;
+    parallax::registerMocapReaders(registry);
+    vtkSmartPointer<vtkDataObject> data = registry.read(markers);
+    auto* poly = vtkPolyData::SafeDownCast(data);
+    ASSERT_NE(poly, nullptr);
+    ASSERT_EQ(poly->GetNumberOfPoints(), 2);
+    double p[3];
+    poly->GetPoint(0, p);
+    EXPECT_DOUBLE_EQ(p[0], 1.0);
+    EXPECT_DOUBLE_EQ(p[2], 3.0);
+    EXPECT_EQ(poly->GetPointData()->GetArray("Valid")->GetTuple1(1), 0.0);
+    try
+    {
+      registry.read(other);
+      FAIL() << "a generic CSV was read as markers";
+    }
+    catch (const parallax::Error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("registry-other.csv"), std::string::npos);
+      EXPECT_NE(std::string(e.what()).find("not a marker CSV"), std::string::npos) << e.what();
+    }
+    // A broken marker CSV names its own problem.
+    const std::string broken = write("registry-broken.csv", "frame,time,A_x,A_y,A_z\n1,0,1,zz,3\n");
+    EXPECT_THROW(registry.read(broken), parallax::Error);
+  }
+  {
+    // With a CSV reader registered before: other CSV files go to it.
+    parallax::ReaderRegistry registry;
+    int previousCalls = 0;
+    registry.add({ "other CSV",
+      { ".csv", ".txt" },
+      [&previousCalls](const std::string& path) -> vtkSmartPointer<vtkAlgorithm>
+      {
+        ++previousCalls;
+        throw parallax::Error(path, "the previous CSV reader was asked");
+      },
+      nullptr });
+    parallax::registerMocapReaders(registry);
+    EXPECT_NE(registry.find("a.csv")->Name.find("Marker CSV"), std::string::npos);
+    EXPECT_NO_THROW(registry.read(markers));
+    EXPECT_EQ(previousCalls, 0);
+    try
+    {
+      registry.read(other);
+      FAIL() << "no error";
+    }
+    catch (const parallax::Error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("the previous CSV reader was asked"), std::string::npos);
+    }
+    EXPECT_EQ(previousCalls, 1);
+    EXPECT_EQ(registry.find("a.txt")->Name, "other CSV");
+  }
 }
 } // namespace

@@ -6,6 +6,7 @@
 #include "pxCamera.h"
 #include "pxCameraCalibration.h"
 #include "pxCliCommand.h"
+#include "pxDltCalibration.h"
 #include "pxError.h"
 #include "pxReporter.h"
 #include "pxTriangulation.h"
@@ -121,9 +122,22 @@ class CalibrateCommand : public parallax::CliCommand
 public:
   CLI::App* setup(CLI::App& app) override
   {
-    CLI::App* cmd = app.add_subcommand(
-      "calibrate", "Calibrate one camera, or a stereo pair, from chessboard images (OpenCV)");
-    cmd->add_option("images", this->Images, "Chessboard images (of the first camera)")->required();
+    CLI::App* cmd = app.add_subcommand("calibrate",
+      "Calibrate one camera, or a stereo pair, from chessboard images (OpenCV); or a rig of "
+      "any number of cameras from a 3-D calibration object by the DLT (--object)");
+    cmd->add_option("images", this->Images, "Chessboard images (of the first camera)");
+    cmd->add_option("--object",
+      this->Object,
+      "DLT rig calibration: known points of a 3-D calibration object, CSV point,x,y,z");
+    cmd->add_option("--observations",
+      this->Observations,
+      "DLT rig calibration: the object's pixels, CSV point,camera,u,v (or frame,point,camera,u,v)");
+    cmd->add_option(
+      "--image-size", this->ImageSize, "DLT rig calibration: WIDTHxHEIGHT of the images");
+    cmd->add_flag("--refine",
+      this->Refine,
+      "DLT rig calibration: refine each camera with OpenCV's calibrateCamera (adds k1 k2 p1 p2 "
+      "k3)");
     cmd->add_option("--right",
       this->Right,
       "Images of the second camera, pairwise with the first: stereo calibration");
@@ -137,6 +151,15 @@ public:
   int run(std::ostream& out, std::ostream&, parallax::Reporter& reporter) override
   {
     using namespace parallax;
+    if (!this->Object.empty() || !this->Observations.empty())
+    {
+      return this->runDlt(out);
+    }
+    if (this->Images.empty())
+    {
+      throw Error("calibrate",
+        "give chessboard images, or --object and --observations for a DLT rig calibration");
+    }
     ChessboardOptions options;
     int cols = 0;
     int rows = 0;
@@ -200,7 +223,67 @@ public:
   }
 
 private:
+  int runDlt(std::ostream& out)
+  {
+    using namespace parallax;
+    if (this->Object.empty() || this->Observations.empty())
+    {
+      throw Error("calibrate", "a DLT rig calibration needs both --object and --observations");
+    }
+    if (!this->Images.empty() || !this->Right.empty())
+    {
+      throw Error(
+        "calibrate", "give either chessboard images or --object/--observations, not both");
+    }
+    int width = 0;
+    int height = 0;
+    if (!this->ImageSize.empty())
+    {
+      char x = 0;
+      std::istringstream size(this->ImageSize);
+      if (!(size >> width >> x >> height) || x != 'x' || width < 1 || height < 1 || !size.eof())
+      {
+        throw Error(
+          "--image-size", "expected WIDTHxHEIGHT, e.g. 1280x1024, got '" + this->ImageSize + "'");
+      }
+    }
+    else if (this->Refine)
+    {
+      throw Error("--refine", "needs --image-size (OpenCV's calibration uses the image size)");
+    }
+    const std::vector<CalibrationView> views =
+      readCalibrationViews(this->Object, this->Observations, width, height);
+    const std::vector<DltCalibrationResult> rig = calibrateRig(views, this->Refine);
+    std::vector<Camera> cameras;
+    json perCamera = json::array();
+    for (const DltCalibrationResult& r : rig)
+    {
+      cameras.push_back(r.Camera);
+      perCamera.push_back({ { "name", r.Camera.Name },
+        { "points", views[cameras.size() - 1].World.size() },
+        { "rms", r.Rms },
+        { "max", r.Max },
+        { "camera_matrix", r.Camera.K },
+        { "distortion", r.Camera.Distortion },
+        { "centre", r.Camera.centre() } });
+    }
+    writeCameras(this->Output, cameras);
+    if (this->Json)
+    {
+      json summary;
+      summary["method"] = this->Refine ? "dlt+opencv" : "dlt";
+      summary["cameras"] = perCamera;
+      summary["output"] = this->Output;
+      out << summary.dump(2) << "\n";
+    }
+    return 0;
+  }
+
   std::vector<std::string> Images;
+  std::string Object;
+  std::string Observations;
+  std::string ImageSize;
+  bool Refine = false;
   std::vector<std::string> Right;
   std::string Board = "9x6";
   double Square = 1.0;

@@ -7,11 +7,10 @@
 #include "pxError.h"
 #include "pxMarkerCsv.h"
 #include "pxMarkerTrial.h"
+#include "pxMocapReaders.h"
 #include "pxReaderRegistry.h"
 #include "pxReporter.h"
 #include "pxTrcFile.h"
-#include "vtkPxBvhReader.h"
-#include "vtkPxMarkerTrialReader.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -173,6 +172,35 @@ json describeC3D(const std::string& path)
     groups[g.Name] = { { "description", g.Description }, { "parameters", params } };
   }
   facts["groups"] = groups;
+  const parallax::C3DRotations& r = f.Rotations;
+  std::size_t invalidRotations = 0;
+  for (std::size_t i = 0; i < r.Reliability.size(); ++i)
+  {
+    invalidRotations += r.Reliability[i] < 0.0f ? 1 : 0;
+  }
+  json rotations = { { "count", r.count() },
+    { "labels", r.Labels },
+    { "rate", r.Rate },
+    { "ratio", r.Ratio },
+    { "samples", r.Samples },
+    { "invalid_samples", invalidRotations } };
+  if (r.Samples > 0 && r.count() > 0 && !r.Matrices.empty())
+  {
+    // The first sample of every rotation (row-major 4x4; null where invalid).
+    json first = json::array();
+    for (std::size_t k = 0; k < r.count(); ++k)
+    {
+      json m = json::array();
+      for (int i = 0; i < 16; ++i)
+      {
+        const float v = r.matrix(0, k)[i];
+        m.push_back(std::isfinite(v) ? json(v) : json(nullptr));
+      }
+      first.push_back(m);
+    }
+    rotations["first_sample"] = first;
+  }
+  facts["rotations"] = rotations;
   facts["warnings"] = f.Warnings;
   return facts;
 }
@@ -270,6 +298,12 @@ std::string textOf(const json& facts)
     out << "Analog: " << facts["analog_channels"] << " channels at " << facts["analog_rate"]
         << " Hz\n";
   }
+  if (facts.contains("rotations") && facts["rotations"].value("count", 0) > 0)
+  {
+    out << "Rotations: " << facts["rotations"]["count"] << " (4x4) at "
+        << facts["rotations"]["rate"] << " Hz, " << facts["rotations"]["invalid_samples"]
+        << " invalid samples\n";
+  }
   if (facts.contains("events"))
   {
     out << "Events: " << facts["events"].size() << "\n";
@@ -309,6 +343,17 @@ public:
     cmd
       ->add_option("-f,--format", this->Format, "csv, trc or c3d (default: the output's extension)")
       ->check(CLI::IsMember({ "csv", "trc", "c3d" }));
+    cmd
+      ->add_option("--processor", this->Processor, "C3D output: intel (default), dec (VAX) or mips")
+      ->check(CLI::IsMember({ "intel", "dec", "mips" }));
+    cmd->add_option("--storage", this->Storage, "C3D output: float (default) or int16 (scaled)")
+      ->check(CLI::IsMember({ "float", "int16" }));
+    cmd
+      ->add_option("--scale",
+        this->Scale,
+        "C3D int16 output: length per count (default: the input's POINT:SCALE when every "
+        "coordinate fits, else max |coordinate| / 32767)")
+      ->check(CLI::PositiveNumber);
     this->App = cmd;
     return cmd;
   }
@@ -330,6 +375,16 @@ public:
           "cannot tell the export format from the extension; give --format csv|trc|c3d");
       }
     }
+    if (format != "c3d" &&
+        (!this->Processor.empty() || !this->Storage.empty() || this->Scale > 0.0))
+    {
+      throw parallax::Error(
+        this->Output, "--processor, --storage and --scale apply to C3D output only");
+    }
+    parallax::C3DWriteOptions c3dOptions;
+    c3dOptions.Processor = this->Processor.empty() ? "intel" : this->Processor;
+    c3dOptions.FloatStorage = this->Storage != "int16";
+    c3dOptions.Scale = this->Scale;
     const std::string inExt = lowerExtension(this->Input);
     std::vector<std::string> warnings;
     if (format == "c3d" && inExt == ".c3d")
@@ -340,7 +395,7 @@ public:
       {
         reporter.warning(this->Input + ": " + w);
       }
-      parallax::writeC3D(this->Output, file);
+      parallax::writeC3D(this->Output, file, c3dOptions);
     }
     else
     {
@@ -359,7 +414,7 @@ public:
       }
       else
       {
-        parallax::writeC3D(this->Output, parallax::makeC3DFile(trial));
+        parallax::writeC3D(this->Output, parallax::makeC3DFile(trial), c3dOptions);
       }
     }
     reporter.info("wrote " + this->Output);
@@ -371,10 +426,29 @@ private:
   std::string Input;
   std::string Output;
   std::string Format;
+  std::string Processor;
+  std::string Storage;
+  double Scale = 0.0;
 };
 
-const bool exportRegistered =
-  parallax::registerCliCommand([] { return std::make_unique<ExportCommand>(); });
+/**
+ * The marker-CSV reader wraps the `.csv` reader registered before it (geo CSV), so it must
+ * come after every other module's startup: the command factories run in main, after all
+ * static registrations and before the startup actions, so an action added here runs last.
+ */
+void registerMarkerCsvLast()
+{
+  static const bool once = parallax::registerCliStartup(
+    [] { parallax::registerMarkerCsvReader(parallax::ReaderRegistry::instance()); });
+  (void)once;
+}
+
+const bool exportRegistered = parallax::registerCliCommand(
+  []
+  {
+    registerMarkerCsvLast();
+    return std::make_unique<ExportCommand>();
+  });
 
 const bool infoRegistered = parallax::registerCliInfoProvider({ { ".c3d", ".trc", ".bvh" },
   [](const std::string& path, parallax::Reporter& reporter) -> json
@@ -393,66 +467,5 @@ const bool infoRegistered = parallax::registerCliInfoProvider({ { ".c3d", ".trc"
   textOf });
 
 const bool readersRegistered = parallax::registerCliStartup(
-  []
-  {
-    auto& registry = parallax::ReaderRegistry::instance();
-    auto trial = [](const std::string& path) -> vtkSmartPointer<vtkAlgorithm>
-    {
-      vtkNew<vtkPxMarkerTrialReader> reader;
-      reader->SetFileName(path.c_str());
-      reader->ReadTablesOff();
-      return vtkSmartPointer<vtkAlgorithm>(reader.GetPointer());
-    };
-    // The checks read the header and parameters (C3D) or the whole text (TRC), so a bad file
-    // fails with its own reason before the VTK pipeline runs.
-    auto checkC3D = [](const std::string& path) -> std::string
-    {
-      try
-      {
-        parallax::C3DReadOptions options;
-        options.ParametersOnly = true;
-        parallax::readC3D(path, options);
-        return {};
-      }
-      catch (const parallax::Error& e)
-      {
-        return e.reason();
-      }
-    };
-    auto checkTrc = [](const std::string& path) -> std::string
-    {
-      try
-      {
-        parallax::readTrc(path);
-        return {};
-      }
-      catch (const parallax::Error& e)
-      {
-        return e.reason();
-      }
-    };
-    auto checkBvh = [](const std::string& path) -> std::string
-    {
-      try
-      {
-        parallax::readBvh(path);
-        return {};
-      }
-      catch (const parallax::Error& e)
-      {
-        return e.reason();
-      }
-    };
-    registry.add({ "C3D motion capture", { ".c3d" }, trial, checkC3D });
-    registry.add({ "TRC marker trajectories", { ".trc" }, trial, checkTrc });
-    registry.add({ "BVH skeleton animation",
-      { ".bvh" },
-      [](const std::string& path) -> vtkSmartPointer<vtkAlgorithm>
-      {
-        vtkNew<vtkPxBvhReader> reader;
-        reader->SetFileName(path.c_str());
-        return vtkSmartPointer<vtkAlgorithm>(reader.GetPointer());
-      },
-      checkBvh });
-  });
+  [] { parallax::registerMocapReaders(parallax::ReaderRegistry::instance(), false); });
 } // namespace

@@ -6,9 +6,14 @@ vtk_module_add_module(Parallax::Collision
     pxBvh.cxx
     pxCgalPredicates.cxx
     pxCollisionMesh.cxx
+    pxCollisionScene.cxx
     pxCollisionSimulation.cxx
+    pxMeshDistance.cxx
     pxMeshFile.cxx
     pxNarrowPhase.cxx
+    pxPenetration.cxx
+    pxSpaceTimeQueue.cxx
+    pxTimeOfImpact.cxx
     pxTriangleMesh.cxx
   # Plain C++ (namespace parallax): installed, not wrapped for Python.
   NOWRAP_HEADERS
@@ -16,11 +21,17 @@ vtk_module_add_module(Parallax::Collision
     pxBroadPhase.h
     pxBvh.h
     pxCollisionMesh.h
+    pxCollisionScene.h
     pxCollisionSimulation.h
+    pxMeshDistance.h
     pxMeshFile.h
     pxNarrowPhase.h
+    pxPenetration.h
     pxPose.h
     pxRigidBody.h
+    pxRigidMotion.h
+    pxSpaceTimeQueue.h
+    pxTimeOfImpact.h
     pxTriangleMesh.h
   PRIVATE_HEADERS
     pxCgalPredicates.h)

@@ -3,6 +3,8 @@
 
 #include "pxError.h"
 #include "pxNarrowPhase.h"
+#include "pxPenetration.h"
+#include "pxTimeOfImpact.h"
 
 #include <algorithm>
 #include <cmath>
@@ -60,7 +62,66 @@ std::array<double, 3> randomUnit(std::mt19937& random)
     }
   }
 }
+/**
+ * The queue's horizon: the median over the moving bodies of the time they need to move their
+ * own radius at the bound (so a pair's bounds grow by about one body size), at least a frame.
+ */
+double horizonFor(const std::vector<RigidBody>& bodies, const SimulationOptions& options)
+{
+  if (options.Horizon > 0.0)
+  {
+    return options.Horizon;
+  }
+  std::vector<double> times;
+  for (const RigidBody& b : bodies)
+  {
+    if (b.InverseMass <= 0.0)
+    {
+      continue;
+    }
+    const double s = std::sqrt(dot(b.Velocity, b.Velocity));
+    const double r = b.radius();
+    const double a = b.MaxAcceleration;
+    if (s > 0.0 || a > 0.0)
+    {
+      times.push_back(2.0 * r / (s + std::sqrt(s * s + 2.0 * a * r)));
+    }
+  }
+  if (times.empty())
+  {
+    return 1.0;
+  }
+  std::nth_element(
+    times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2), times.end());
+  return std::clamp(times[times.size() / 2], options.FrameSeconds, 1.0);
+}
 } // namespace
+
+const char* schedulingName(Scheduling scheduling)
+{
+  switch (scheduling)
+  {
+    case Scheduling::Recompute:
+      return "recompute";
+    case Scheduling::Exhaustive:
+      return "exhaustive";
+    case Scheduling::Queue:
+      break;
+  }
+  return "queue";
+}
+
+Scheduling parseScheduling(const std::string& name)
+{
+  for (Scheduling s : { Scheduling::Queue, Scheduling::Recompute, Scheduling::Exhaustive })
+  {
+    if (name == schedulingName(s))
+    {
+      return s;
+    }
+  }
+  throw Error("--scheduling", "unknown scheduling '" + name + "' (queue, recompute or exhaustive)");
+}
 
 CollisionSimulation::CollisionSimulation(const SimulationOptions& options)
   : Options(options)
@@ -95,11 +156,15 @@ CollisionSimulation::CollisionSimulation(const SimulationOptions& options)
     const auto direction = randomUnit(this->Random);
     const double speed = options.Speed * unit(this->Random);
     body.Velocity = { speed * direction[0], speed * direction[1], speed * direction[2] };
+    const auto spinAxis = randomUnit(this->Random);
+    const double spin = options.Spin * unit(this->Random);
+    body.AngularVelocity = { spin * spinAxis[0], spin * spinAxis[1], spin * spinAxis[2] };
     body.MaxAcceleration = options.MaxAcceleration;
     this->Bodies.push_back(body);
   }
   this->World.Min = { 0, 0, 0 };
   this->World.Max = { side * spacing, side * spacing, side * spacing };
+  this->HorizonSeconds = horizonFor(this->Bodies, this->Options);
 }
 
 CollisionSimulation::CollisionSimulation(std::vector<RigidBody> bodies,
@@ -119,50 +184,119 @@ CollisionSimulation::CollisionSimulation(std::vector<RigidBody> bodies,
     }
     body.Mesh->prepareContainment();
   }
+  this->HorizonSeconds = horizonFor(this->Bodies, this->Options);
+}
+
+SpaceTimeBound CollisionSimulation::boundOf(std::size_t i, double now) const
+{
+  const RigidBody& b = this->Bodies[i];
+  SpaceTimeBound bound;
+  bound.Center = b.center();
+  bound.Radius = b.radius();
+  const bool moves = b.InverseMass > 0.0;
+  bound.Speed = moves ? std::sqrt(dot(b.Velocity, b.Velocity)) : 0.0;
+  bound.Acceleration = moves ? b.MaxAcceleration : 0.0;
+  bound.Time = now;
+  return bound;
+}
+
+void CollisionSimulation::rebuildQueue(double now, double horizon, FrameStats& stats)
+{
+  std::vector<SpaceTimeBound> bounds(this->Bodies.size());
+  for (std::size_t i = 0; i < bounds.size(); ++i)
+  {
+    bounds[i] = this->boundOf(i, now);
+  }
+  this->Queue.rebuild(bounds, now, horizon, this->Options.Method);
+  this->QueueBuilt = true;
+  stats.BoundUpdates += bounds.size();
+  ++stats.Rebuilds;
 }
 
 void CollisionSimulation::detectionStep(double dt, double deadlineFraction, FrameStats& stats)
 {
   const Clock::time_point stepStart = Clock::now();
   const std::size_t n = this->Bodies.size();
+  const double t0 = this->Time;
+  const double t1 = t0 + dt;
+  const bool queued = this->Options.Schedule == Scheduling::Queue;
   std::vector<Pose> before(n);
-  std::vector<std::array<double, 3>> displacement(n);
-  std::vector<Aabb> bounds(n);
-  // 1. Space-time bounds over [t, t + dt] and the broad phase over them.
+  std::vector<RigidMotion> motion(n);
   for (std::size_t i = 0; i < n; ++i)
   {
-    const RigidBody& b = this->Bodies[i];
-    before[i] = b.Where;
-    const auto c = b.center();
-    const double grow = b.radius() + 0.5 * b.MaxAcceleration * dt * dt;
-    Aabb box;
-    box.add(c);
-    box.add(std::array<double, 3>{
-      c[0] + b.Velocity[0] * dt, c[1] + b.Velocity[1] * dt, c[2] + b.Velocity[2] * dt });
-    box.inflate(grow * (1.0 + 1e-12));
-    bounds[i] = box;
+    before[i] = this->Bodies[i].Where;
   }
-  const auto candidates = findOverlappingPairs(bounds, this->Options.Method);
+
+  // 1. The pairs to examine, from the state at t0.
+  std::vector<std::pair<int, int>> candidates;
+  if (queued)
+  {
+    if (!this->QueueBuilt || t1 > this->Queue.horizonEnd())
+    {
+      this->rebuildQueue(t0, std::max(this->HorizonSeconds, dt), stats);
+    }
+    candidates = this->Queue.popDue(t1);
+  }
+  else if (this->Options.Schedule == Scheduling::Recompute)
+  {
+    std::vector<Aabb> bounds(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const RigidBody& b = this->Bodies[i];
+      const auto c = b.center();
+      const double grow = b.radius() + 0.5 * b.MaxAcceleration * dt * dt;
+      Aabb box;
+      box.add(c);
+      box.add(std::array<double, 3>{
+        c[0] + b.Velocity[0] * dt, c[1] + b.Velocity[1] * dt, c[2] + b.Velocity[2] * dt });
+      box.inflate(grow * (1.0 + 1e-12));
+      bounds[i] = box;
+    }
+    stats.BoundUpdates += n;
+    candidates = findOverlappingPairs(bounds, this->Options.Method);
+  }
+  else
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      for (std::size_t j = i + 1; j < n; ++j)
+      {
+        candidates.emplace_back(static_cast<int>(i), static_cast<int>(j));
+      }
+    }
+  }
   stats.CandidatePairs += candidates.size();
 
-  // 2. Motion: constant acceleration |a| <= A over the step, reflecting walls.
+  // 2. Motion: constant acceleration |a| <= A over the step, constant spin about the centre,
+  // reflecting walls.
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (std::size_t i = 0; i < n; ++i)
   {
     RigidBody& b = this->Bodies[i];
+    motion[i] = RigidMotion::still(b.Where, b.Mesh->sphere().Center);
     if (b.InverseMass <= 0.0)
     {
-      displacement[i] = { 0, 0, 0 };
       continue;
     }
     const auto dir = randomUnit(this->Random);
     const double a = b.MaxAcceleration * unit(this->Random);
     const std::array<double, 3> acc{ a * dir[0], a * dir[1], a * dir[2] };
+    const double w = std::sqrt(dot(b.AngularVelocity, b.AngularVelocity));
+    if (w > 0.0)
+    {
+      motion[i].Axis = {
+        b.AngularVelocity[0] / w, b.AngularVelocity[1] / w, b.AngularVelocity[2] / w
+      };
+      motion[i].Angle = w * dt;
+    }
     for (int k = 0; k < 3; ++k)
     {
-      b.Where.T[k] += b.Velocity[k] * dt + 0.5 * acc[k] * dt * dt;
-      b.Velocity[k] += acc[k] * dt;
+      motion[i].Displacement[static_cast<std::size_t>(k)] =
+        b.Velocity[static_cast<std::size_t>(k)] * dt +
+        0.5 * acc[static_cast<std::size_t>(k)] * dt * dt;
+      b.Velocity[static_cast<std::size_t>(k)] += acc[static_cast<std::size_t>(k)] * dt;
     }
+    b.Where = motion[i].at(1.0);
     // Walls reflect the velocity (the position stays on its bounded path).
     const auto c = b.center();
     const double r = b.radius();
@@ -174,52 +308,75 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
         b.Velocity[k] = -b.Velocity[k];
       }
     }
-    for (int k = 0; k < 3; ++k)
-    {
-      displacement[i][k] = b.Where.T[k] - before[i].T[k];
-    }
   }
 
   const double fixedMs =
     std::chrono::duration<double, std::milli>(Clock::now() - stepStart).count();
 
-  // 3. Narrow phase: swept for fast pairs, interruptible (level by level) for the others. The
-  // refinement deadline leaves 15 % of the budget to the response.
+  // 3. Narrow phase: conservative advancement for fast pairs, the exact test at t1 (or
+  // interruptible, level by level) for the others. The refinement deadline leaves 15 % of the
+  // budget to the response.
   const bool budgeted = this->Options.BudgetMs > 0.0;
   const Clock::time_point deadline =
     budgeted ? this->FrameStart + std::chrono::duration_cast<Clock::duration>(
                                     std::chrono::duration<double, std::milli>(
                                       0.85 * this->Options.BudgetMs * deadlineFraction))
              : Clock::time_point::max();
-  std::vector<std::pair<int, int>> hits;
-  std::vector<std::pair<int, int>> pending;
-  for (const auto& [i, j] : candidates)
+  auto fast = [&](int i, int j)
   {
     const RigidBody& a = this->Bodies[static_cast<std::size_t>(i)];
     const RigidBody& b = this->Bodies[static_cast<std::size_t>(j)];
-    const auto& di = displacement[static_cast<std::size_t>(i)];
-    const auto& dj = displacement[static_cast<std::size_t>(j)];
-    const std::array<double, 3> rel{ di[0] - dj[0], di[1] - dj[1], di[2] - dj[2] };
-    if (std::sqrt(dot(rel, rel)) > 0.5 * std::min(a.radius(), b.radius()))
+    const auto& ma = motion[static_cast<std::size_t>(i)];
+    const auto& mb = motion[static_cast<std::size_t>(j)];
+    const std::array<double, 3> rel{ ma.Displacement[0] - mb.Displacement[0],
+      ma.Displacement[1] - mb.Displacement[1],
+      ma.Displacement[2] - mb.Displacement[2] };
+    const double reach = std::sqrt(dot(rel, rel)) + ma.Angle * a.radius() + mb.Angle * b.radius();
+    return reach > 0.5 * std::min(a.radius(), b.radius());
+  };
+  auto sweep = [&](int i, int j)
+  {
+    return timeOfImpact(*this->Bodies[static_cast<std::size_t>(i)].Mesh,
+      motion[static_cast<std::size_t>(i)],
+      *this->Bodies[static_cast<std::size_t>(j)].Mesh,
+      motion[static_cast<std::size_t>(j)]);
+  };
+  auto atEnd = [&](int i, int j)
+  {
+    const RigidBody& a = this->Bodies[static_cast<std::size_t>(i)];
+    const RigidBody& b = this->Bodies[static_cast<std::size_t>(j)];
+    NarrowPhaseOptions first;
+    first.StopAtFirst = true;
+    return collide(*a.Mesh, a.Where, *b.Mesh, b.Where, first).Collide;
+  };
+  struct Hit
+  {
+    int I;
+    int J;
+    bool Swept;
+    bool Maybe;
+    TimeOfImpact Impact;
+  };
+  std::vector<Hit> hits;
+  std::vector<std::pair<int, int>> pending;
+  std::size_t swept = 0;
+  for (const auto& [i, j] : candidates)
+  {
+    if (fast(i, j))
     {
+      ++swept;
       ++stats.Swept;
       ++stats.PairsTested;
-      if (collideSwept(*a.Mesh,
-            before[static_cast<std::size_t>(i)],
-            rel,
-            *b.Mesh,
-            before[static_cast<std::size_t>(j)],
-            true)
-            .Collide)
+      TimeOfImpact impact = sweep(i, j);
+      if (impact.Hit)
       {
-        hits.emplace_back(i, j);
+        hits.push_back({ i, j, true, false, impact });
       }
       continue;
     }
     pending.emplace_back(i, j);
   }
   const int passes[] = { 2, 5, 9, -1 };
-  std::size_t maybe = 0;
   for (int level : passes)
   {
     if (!budgeted && level >= 0)
@@ -236,17 +393,25 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
         still.push_back(pair);
         continue;
       }
+      ++stats.PairsTested;
+      if (!budgeted)
+      {
+        if (atEnd(pair.first, pair.second))
+        {
+          hits.push_back({ pair.first, pair.second, false, false, {} });
+        }
+        continue;
+      }
       const RigidBody& a = this->Bodies[static_cast<std::size_t>(pair.first)];
       const RigidBody& b = this->Bodies[static_cast<std::size_t>(pair.second)];
       RefinementBudget budget;
       budget.Deadline = deadline;
       budget.MaxLevel = level;
-      ++stats.PairsTested;
       const InterruptibleResult r =
         collideInterruptible(*a.Mesh, a.Where, *b.Mesh, b.Where, budget);
       if (r.Result == Answer::Yes)
       {
-        hits.push_back(pair);
+        hits.push_back({ pair.first, pair.second, false, false, {} });
       }
       else if (r.Result == Answer::Maybe)
       {
@@ -260,98 +425,297 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     }
   }
   // A "maybe" left when time is up counts as a collision.
-  maybe = pending.size();
-  hits.insert(hits.end(), pending.begin(), pending.end());
+  const std::size_t maybe = pending.size();
+  for (const auto& [i, j] : pending)
+  {
+    hits.push_back({ i, j, false, true, {} });
+  }
+  std::sort(hits.begin(),
+    hits.end(),
+    [](const Hit& x, const Hit& y) { return std::make_pair(x.I, x.J) < std::make_pair(y.I, y.J); });
   const std::size_t stepCollisions = hits.size();
   stats.Collisions += stepCollisions;
   stats.Maybe += maybe;
 
-  // 4. Response: back to the collision-free state at t, exchange normal velocities; then
-  // detect again among the candidates until no collision remains.
-  std::vector<char> reverted(n, 0);
-  auto respond = [&](int i, int j)
+  // Self-check: the pairs not examined must not collide under the same test.
+  if (this->Options.Verify)
+  {
+    std::vector<std::pair<int, int>> examined = candidates;
+    std::sort(examined.begin(), examined.end());
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      for (std::size_t j = i + 1; j < n; ++j)
+      {
+        const std::pair<int, int> pair(static_cast<int>(i), static_cast<int>(j));
+        if (std::binary_search(examined.begin(), examined.end(), pair))
+        {
+          continue;
+        }
+        const bool hit = fast(pair.first, pair.second) ? sweep(pair.first, pair.second).Hit
+                                                       : atEnd(pair.first, pair.second);
+        stats.Missed += hit;
+      }
+    }
+  }
+
+  // 4. Response.
+  std::vector<char> moved(n, 0);    // responded in this step (a new bound is due)
+  std::vector<char> reverted(n, 0); // back at the state of t0
+  auto separateAndPush = [&](int i,
+                           int j,
+                           const std::array<double, 3>& normal,
+                           const std::array<double, 3>& point,
+                           double depth)
   {
     RigidBody& a = this->Bodies[static_cast<std::size_t>(i)];
     RigidBody& b = this->Bodies[static_cast<std::size_t>(j)];
-    a.Where = before[static_cast<std::size_t>(i)];
-    b.Where = before[static_cast<std::size_t>(j)];
-    reverted[static_cast<std::size_t>(i)] = reverted[static_cast<std::size_t>(j)] = 1;
-    a.Colliding = b.Colliding = true;
-    const auto ca = a.center();
-    const auto cb = b.center();
-    std::array<double, 3> normal{ cb[0] - ca[0], cb[1] - ca[1], cb[2] - ca[2] };
-    const double l = std::sqrt(dot(normal, normal));
-    if (l <= 0.0)
+    const double inverse = a.InverseMass + b.InverseMass;
+    if (inverse <= 0.0)
     {
       return;
     }
-    for (double& x : normal)
+    if (depth > 0.0)
     {
-      x /= l;
-    }
-    // Elastic impulse along the line of centres (equal masses exchange normal velocities).
-    const double approach = dot(a.Velocity, normal) - dot(b.Velocity, normal);
-    const double inverse = a.InverseMass + b.InverseMass;
-    if (approach > 0.0 && inverse > 0.0)
-    {
-      const double impulse = 2.0 * approach / inverse;
+      // Apart by a little more than the depth: the projections on the normal no longer overlap.
+      const double apart = depth * (1.0 + 1e-6) + 1e-9 * (a.radius() + b.radius());
       for (int k = 0; k < 3; ++k)
       {
-        a.Velocity[k] -= impulse * a.InverseMass * normal[k];
-        b.Velocity[k] += impulse * b.InverseMass * normal[k];
+        a.Where.T[static_cast<std::size_t>(k)] -=
+          apart * a.InverseMass / inverse * normal[static_cast<std::size_t>(k)];
+        b.Where.T[static_cast<std::size_t>(k)] +=
+          apart * b.InverseMass / inverse * normal[static_cast<std::size_t>(k)];
       }
     }
-  };
-  for (const auto& [i, j] : hits)
-  {
-    respond(i, j);
-  }
-  // Detect again until no collision remains: only pairs with one body sent back can collide
-  // now. After eight exact rounds, or once the deadline has passed, the other body is sent
-  // back without a test (conservative; each round sends back at least one more body).
-  for (int round = 0; !hits.empty(); ++round)
-  {
-    hits.clear();
-    bool test = round < 8;
-    std::vector<std::pair<int, int>> untested;
-    for (const auto& [i, j] : candidates)
+    // Impulse with restitution at the contact point (solid-ball inertia of the bounding radius).
+    const auto ca = a.center();
+    const auto cb = b.center();
+    const std::array<double, 3> ra{ point[0] - ca[0], point[1] - ca[1], point[2] - ca[2] };
+    const std::array<double, 3> rb{ point[0] - cb[0], point[1] - cb[1], point[2] - cb[2] };
+    auto cross = [](const std::array<double, 3>& x, const std::array<double, 3>& y)
     {
-      if (reverted[static_cast<std::size_t>(i)] == reverted[static_cast<std::size_t>(j)])
+      return std::array<double, 3>{
+        x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]
+      };
+    };
+    const auto wa = cross(a.AngularVelocity, ra);
+    const auto wb = cross(b.AngularVelocity, rb);
+    const std::array<double, 3> rel{ a.Velocity[0] + wa[0] - b.Velocity[0] - wb[0],
+      a.Velocity[1] + wa[1] - b.Velocity[1] - wb[1],
+      a.Velocity[2] + wa[2] - b.Velocity[2] - wb[2] };
+    const double approach = dot(rel, normal);
+    if (approach <= 0.0)
+    {
+      return; // already separating
+    }
+    const double ia = a.InverseMass * 2.5 / (a.radius() * a.radius());
+    const double ib = b.InverseMass * 2.5 / (b.radius() * b.radius());
+    const auto na = cross(ra, normal);
+    const auto nb = cross(rb, normal);
+    const double k = inverse + ia * dot(na, na) + ib * dot(nb, nb);
+    const double impulse = (1.0 + this->Options.Restitution) * approach / k;
+    for (std::size_t c = 0; c < 3; ++c)
+    {
+      a.Velocity[c] -= impulse * a.InverseMass * normal[c];
+      b.Velocity[c] += impulse * b.InverseMass * normal[c];
+      a.AngularVelocity[c] -= impulse * ia * na[c];
+      b.AngularVelocity[c] += impulse * ib * nb[c];
+    }
+  };
+  auto centreLine = [&](int i, int j)
+  {
+    const auto ca = this->Bodies[static_cast<std::size_t>(i)].center();
+    const auto cb = this->Bodies[static_cast<std::size_t>(j)].center();
+    std::array<double, 3> nrm{ cb[0] - ca[0], cb[1] - ca[1], cb[2] - ca[2] };
+    const double l = std::sqrt(dot(nrm, nrm));
+    if (l > 0.0)
+    {
+      nrm = { nrm[0] / l, nrm[1] / l, nrm[2] / l };
+    }
+    return std::make_pair(nrm,
+      std::array<double, 3>{ 0.5 * (ca[0] + cb[0]), 0.5 * (ca[1] + cb[1]), 0.5 * (ca[2] + cb[2]) });
+  };
+  auto markMoved = [&](int k)
+  {
+    this->Bodies[static_cast<std::size_t>(k)].Colliding = true;
+    if (!moved[static_cast<std::size_t>(k)])
+    {
+      moved[static_cast<std::size_t>(k)] = 1;
+    }
+    if (queued)
+    {
+      this->Queue.update(k, this->boundOf(static_cast<std::size_t>(k), t1), t1, true);
+    }
+  };
+  auto overlapResponse = [&](int i, int j)
+  {
+    RigidBody& a = this->Bodies[static_cast<std::size_t>(i)];
+    RigidBody& b = this->Bodies[static_cast<std::size_t>(j)];
+    const Penetration p = penetration(*a.Mesh, a.Where, *b.Mesh, b.Where);
+    if (!p.Collide)
+    {
+      return false;
+    }
+    separateAndPush(i, j, p.Normal, p.Point, p.Depth);
+    return true;
+  };
+  auto respond = [&](const Hit& hit)
+  {
+    const int i = hit.I;
+    const int j = hit.J;
+    RigidBody& a = this->Bodies[static_cast<std::size_t>(i)];
+    RigidBody& b = this->Bodies[static_cast<std::size_t>(j)];
+    if (hit.Maybe)
+    {
+      // No exact contact: back to the collision-free state at t0, push along the centres.
+      a.Where = before[static_cast<std::size_t>(i)];
+      b.Where = before[static_cast<std::size_t>(j)];
+      reverted[static_cast<std::size_t>(i)] = reverted[static_cast<std::size_t>(j)] = 1;
+      const auto [nrm, point] = centreLine(i, j);
+      separateAndPush(i, j, nrm, point, 0.0);
+    }
+    else if (hit.Swept && hit.Impact.Distance > 0.0 && !moved[static_cast<std::size_t>(i)] &&
+             !moved[static_cast<std::size_t>(j)])
+    {
+      // The time of impact: both bodies where they first come within the tolerance.
+      a.Where = motion[static_cast<std::size_t>(i)].at(hit.Impact.S);
+      b.Where = motion[static_cast<std::size_t>(j)].at(hit.Impact.S);
+      separateAndPush(i, j, hit.Impact.Normal, hit.Impact.Point, 0.0);
+    }
+    else if (!overlapResponse(i, j))
+    {
+      return; // an earlier response moved them apart
+    }
+    markMoved(i);
+    markMoved(j);
+  };
+  for (const Hit& hit : hits)
+  {
+    respond(hit);
+  }
+  // Detect again until no collision remains: only pairs with a body that moved in the last
+  // round can collide now, and only where their bounding spheres overlap.
+  auto recheckPairs = [&](const std::vector<char>& changed)
+  {
+    std::vector<std::pair<int, int>> pairs;
+    auto consider = [&](int i, int j)
+    {
+      if (i > j)
       {
-        continue; // both moved (tested above) or both back at their collision-free state
-      }
-      test = test && !(budgeted && Clock::now() >= deadline);
-      if (!test)
-      {
-        untested.emplace_back(i, j);
-        continue;
+        std::swap(i, j);
       }
       const RigidBody& a = this->Bodies[static_cast<std::size_t>(i)];
       const RigidBody& b = this->Bodies[static_cast<std::size_t>(j)];
-      NarrowPhaseOptions first;
-      first.StopAtFirst = true;
-      ++stats.PairsTested;
-      if (collide(*a.Mesh, a.Where, *b.Mesh, b.Where, first).Collide)
+      BoundingSphere sa{ a.center(), a.radius() };
+      BoundingSphere sb{ b.center(), b.radius() };
+      if (sa.overlaps(sb))
       {
-        hits.emplace_back(i, j);
+        pairs.emplace_back(i, j);
+      }
+    };
+    if (queued)
+    {
+      this->Queue.settle(t1, this->Options.Method);
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        if (changed[k])
+        {
+          for (int partner : this->Queue.partners(static_cast<int>(k)))
+          {
+            if (!changed[static_cast<std::size_t>(partner)] || partner > static_cast<int>(k))
+            {
+              consider(static_cast<int>(k), partner);
+            }
+          }
+        }
       }
     }
-    for (const auto& [i, j] : hits)
+    else if (this->Options.Schedule == Scheduling::Recompute)
     {
-      respond(i, j);
+      // The broad phase over the current bounding spheres' boxes.
+      std::vector<Aabb> boxes(n);
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        boxes[i].add(this->Bodies[i].center());
+        boxes[i].inflate(this->Bodies[i].radius() * (1.0 + 1e-12));
+      }
+      for (const auto& [i, j] : findOverlappingPairs(boxes, this->Options.Method))
+      {
+        if (changed[static_cast<std::size_t>(i)] || changed[static_cast<std::size_t>(j)])
+        {
+          consider(i, j);
+        }
+      }
     }
-    for (const auto& [i, j] : untested)
+    else
     {
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        for (std::size_t j = i + 1; j < n; ++j)
+        {
+          if (changed[i] || changed[j])
+          {
+            consider(static_cast<int>(i), static_cast<int>(j));
+          }
+        }
+      }
+    }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    return pairs;
+  };
+  std::vector<char> changed = moved;
+  for (int round = 0; std::find(changed.begin(), changed.end(), 1) != changed.end(); ++round)
+  {
+    const auto pairs = recheckPairs(changed);
+    std::fill(moved.begin(), moved.end(), 0);
+    const bool test = round < 8 && !(budgeted && Clock::now() >= deadline);
+    std::vector<char> now(n, 0);
+    for (const auto& [i, j] : pairs)
+    {
+      if (test)
+      {
+        ++stats.PairsTested;
+        if (atEnd(i, j) && overlapResponse(i, j))
+        {
+          markMoved(i);
+          markMoved(j);
+          now[static_cast<std::size_t>(i)] = now[static_cast<std::size_t>(j)] = 1;
+        }
+        continue;
+      }
+      // Conservative: both back to their collision-free state at t0 (untested).
       for (int k : { i, j })
       {
         if (!reverted[static_cast<std::size_t>(k)])
         {
           this->Bodies[static_cast<std::size_t>(k)].Where = before[static_cast<std::size_t>(k)];
           reverted[static_cast<std::size_t>(k)] = 1;
+          markMoved(k);
+          now[static_cast<std::size_t>(k)] = 1;
         }
       }
       ++stats.Conservative;
-      hits.emplace_back(i, j);
+    }
+    changed.swap(now);
+  }
+
+  // 5. The queue: renew the examined pairs' bounds and schedule them again.
+  if (queued)
+  {
+    this->Queue.settle(t1, this->Options.Method);
+    std::vector<char> renewed(n, 0);
+    for (const auto& [i, j] : candidates)
+    {
+      for (int k : { i, j })
+      {
+        if (!renewed[static_cast<std::size_t>(k)])
+        {
+          renewed[static_cast<std::size_t>(k)] = 1;
+          this->Queue.update(k, this->boundOf(static_cast<std::size_t>(k), t1), t1, false);
+          ++stats.BoundUpdates;
+        }
+      }
+      this->Queue.schedule(i, j, t1);
     }
   }
   if (this->Options.Adaptive)
@@ -362,10 +726,27 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       // Keep the per-step work (bounds, broad phase, motion) under half the frame budget.
       most = std::max(1, std::min(most, static_cast<int>(0.5 * this->Options.BudgetMs / fixedMs)));
     }
+    // Collisions and pairs that needed the (costlier) swept test, per examined pair.
+    const double likelihood =
+      double(stepCollisions + swept) / double(std::max<std::size_t>(1, candidates.size()));
     if (maybe > 0)
     {
       // Time ran out: fewer, longer steps leave each more of the budget.
       this->Steps = std::max(1, std::min(most, this->Steps / 2));
+    }
+    else if (queued)
+    {
+      // The queue examines each pair when it may collide, so the step only follows the
+      // fraction of examined pairs that collided or moved fast: shorter above a tenth, longer
+      // below 2 %.
+      if (likelihood > 0.1)
+      {
+        this->Steps = std::min(most, this->Steps * 2);
+      }
+      else if (likelihood < 0.02 || this->Steps > most)
+      {
+        this->Steps = std::max(1, std::min(most, this->Steps / 2));
+      }
     }
     else if (stepCollisions > 0)
     {
@@ -392,10 +773,23 @@ FrameStats CollisionSimulation::frame()
     b.Colliding = false;
   }
   const double total = this->Options.FrameSeconds;
+  const bool queued = this->Options.Schedule == Scheduling::Queue;
+  const int most = std::max(1, this->Options.MaxDetectionSteps);
   double done = 0.0;
   while (done < total * (1.0 - 1e-12))
   {
-    const double dt = std::min(total / this->Steps, total - done);
+    double dt = std::min(total / this->Steps, total - done);
+    if (queued && this->Options.Adaptive)
+    {
+      // Hubbard's adaptive step: up to the earliest possible collision, but at least the step
+      // the collision likelihood asks for (dt_r / m), at most the rest of the frame.
+      if (!this->QueueBuilt || this->Time + (total - done) > this->Queue.horizonEnd())
+      {
+        this->rebuildQueue(this->Time, std::max(this->HorizonSeconds, total - done), stats);
+      }
+      const double next = this->Queue.nextTime() - this->Time;
+      dt = std::min(total - done, std::max(total / std::min(most, this->Steps), next));
+    }
     done += dt;
     this->detectionStep(dt, done / total, stats);
     ++stats.DetectionSteps;
@@ -442,6 +836,9 @@ SimulationSummary CollisionSimulation::summarize(const std::vector<FrameStats>& 
     s.Collisions += f.Collisions;
     s.Maybe += f.Maybe;
     s.Conservative += f.Conservative;
+    s.BoundUpdates += f.BoundUpdates;
+    s.Rebuilds += f.Rebuilds;
+    s.Missed += f.Missed;
     steps += f.DetectionSteps;
     if (budgetMs > 0.0 && f.Milliseconds > 1.1 * budgetMs)
     {

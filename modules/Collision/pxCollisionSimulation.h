@@ -6,19 +6,35 @@
 #include "pxAabb.h"
 #include "pxBroadPhase.h"
 #include "pxRigidBody.h"
+#include "pxSpaceTimeQueue.h"
 
 #include <chrono>
 #include <cstddef>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace parallax
 {
+/** Which pairs a detection step examines. */
+enum class Scheduling
+{
+  Queue,     // "queue": Hubbard's priority queue of earliest possible collision times
+  Recompute, // "recompute": every body's space-time bound and the broad phase every step
+  Exhaustive // "exhaustive": every pair every step (the reference)
+};
+
+/** "queue", "recompute", "exhaustive". */
+PARALLAXCOLLISION_EXPORT const char* schedulingName(Scheduling scheduling);
+/** The inverse of schedulingName; throws parallax::Error naming the choices. */
+PARALLAXCOLLISION_EXPORT Scheduling parseScheduling(const std::string& name);
+
 struct SimulationOptions
 {
   /** Generated scene: bodies on a jittered lattice, moving with random velocities. */
   int Objects = 100;
   BroadPhase Method = BroadPhase::Grid;
+  Scheduling Schedule = Scheduling::Queue;
   /** Frame budget of the time-critical mode in ms; <= 0: no budget (every pair exact). */
   double BudgetMs = 0.0;
   /** Length of a rendering step dt_r in seconds. */
@@ -31,6 +47,17 @@ struct SimulationOptions
   /** Bound on each body's acceleration (scene units / s^2), and the random speeds' scale. */
   double MaxAcceleration = 4.0;
   double Speed = 6.0;
+  /** The generated scene's bodies spin at up to this many rad/s. */
+  double Spin = 2.0;
+  /** Coefficient of restitution of the impulse response (1: elastic, 0: plastic). */
+  double Restitution = 0.9;
+  /** The queue's horizon in seconds; <= 0: the median time a body takes to move its radius. */
+  double Horizon = 0.0;
+  /**
+   * Self-check: every step also tests every pair that was not examined, with the same test;
+   * FrameStats::Missed counts those that collide (0 when the scheduling is correct).
+   */
+  bool Verify = false;
   unsigned Seed = 1;
 };
 
@@ -40,12 +67,15 @@ struct FrameStats
   double Milliseconds = 0.0;    // wall clock
   double CpuMilliseconds = 0.0; // CPU time of the calling thread (without preemption)
   int DetectionSteps = 0;
-  std::size_t CandidatePairs = 0; // from the broad phase over space-time bounds
-  std::size_t PairsTested = 0;    // narrow-phase pair queries
+  std::size_t CandidatePairs = 0; // pairs examined: due in the queue, or broad-phase candidates
+  std::size_t PairsTested = 0;    // narrow-phase pair queries (with the re-checks)
   std::size_t Collisions = 0;     // pairs answered "yes" or "maybe" (responded to)
   std::size_t Maybe = 0;          // of those, still "maybe" when the budget ran out
-  std::size_t Swept = 0;          // pairs tested with the swept (anti-tunnelling) test
+  std::size_t Swept = 0;          // pairs tested by conservative advancement (fast motion)
   std::size_t Conservative = 0;   // pairs sent back without a test (after the deadline)
+  std::size_t BoundUpdates = 0;   // space-time bounds computed
+  std::size_t Rebuilds = 0;       // horizon broad phases of the queue
+  std::size_t Missed = 0;         // Verify: collisions among the pairs not examined
 };
 
 struct SimulationSummary
@@ -60,6 +90,9 @@ struct SimulationSummary
   std::size_t Collisions = 0;
   std::size_t Maybe = 0;
   std::size_t Conservative = 0;
+  std::size_t BoundUpdates = 0;
+  std::size_t Rebuilds = 0;
+  std::size_t Missed = 0;
   double MeanDetectionSteps = 0.0;
   /** Frames longer than 1.1 x the budget (0 without a budget), by wall clock and CPU time. */
   std::size_t OverBudget = 0;
@@ -70,21 +103,32 @@ struct SimulationSummary
 
 /**
  * The seed's loop (figure 2.1) with time-critical detection (Hubbard): each rendering step of
- * dt_r runs m detection steps of dt_d = dt_r / m. A detection step
- *  1. bounds every body over [t, t + dt_d] by its space-time bound (bounding sphere swept
- *     along v dt_d, grown by A dt_d^2 / 2, as an AABB) and runs the selected broad phase on
- *     those bounds, so a pair is examined only when it could have collided;
- *  2. advances the bodies (constant acceleration |a| <= A over the step, walls reflect);
- *  3. tests the candidate pairs: pairs that moved far relative to their size get the exact
- *     swept test (no tunnelling), the others interruptible refinement, level by level over
- *     all pairs while the frame budget lasts; a pair still "maybe" at the deadline counts as a
- *     collision;
- *  4. responds (colliding bodies return to their collision-free state at t and exchange
- *     their normal velocities) and detects again until no collision remains (after the
- *     deadline without tests: a body next to one sent back is sent back too).
- * Adaptive: dt_d halves after a step with collisions (m doubles, up to MaxDetectionSteps and,
- * under a budget, to what half the budget allows), doubles after a step without candidates
- * and also after a step whose budget ran out (fewer, longer steps get more of the budget each).
+ * dt_r runs detection steps of dt_d. A detection step from t to t + dt_d
+ *  1. chooses the pairs to examine: with Scheduling::Queue those whose earliest possible
+ *     collision time (SpaceTimeQueue, from the bodies' space-time bounds) is <= t + dt_d;
+ *     with Recompute every body's bound over the step and the broad phase over them; with
+ *     Exhaustive every pair;
+ *  2. moves the bodies (constant acceleration |a| <= A, constant spin about the centre,
+ *     walls reflect);
+ *  3. tests the examined pairs: a pair whose points can move far relative to their size
+ *     (translation and rotation) gets conservative advancement over the step (timeOfImpact:
+ *     no tunnelling, the first contact time), the others the exact test at the end of the
+ *     step (interruptible, level by level over all pairs while a frame budget lasts; a pair
+ *     still "maybe" at the deadline counts as a collision);
+ *  4. responds to each collision: a swept contact puts both bodies at the time of impact, an
+ *     overlap separates them along the contact normal by the depth (penetration()), a "maybe"
+ *     sends both back to t; then an impulse along the normal at the contact point with the
+ *     restitution (linear and angular), and detection again among the pairs of bodies that
+ *     moved, until no collision remains (after eight rounds, or after the deadline without
+ *     tests, conservatively: bodies go back to their collision-free state at t);
+ *  5. (Queue) renews the bounds of the examined pairs' bodies and schedules the pairs again;
+ *     a body with an impulse gets a new bound and all its pairs new times.
+ * Adaptive dt_d: with the queue, a step ends at the earliest possible collision time of any
+ * pair, but not before dt_r / m, and m follows the collision likelihood of the examined pairs
+ * (doubles when more than a tenth of them collided or needed the swept test, halves below
+ * 2 %); so steps are a whole frame while nothing can collide. Otherwise m doubles after a step with
+ * collisions (up to MaxDetectionSteps and, under a budget, what half the budget allows), halves
+ * after a step without candidates and after a step whose budget ran out.
  */
 class PARALLAXCOLLISION_EXPORT CollisionSimulation
 {
@@ -111,6 +155,8 @@ public:
 
 private:
   void detectionStep(double dt, double deadlineFraction, FrameStats& stats);
+  SpaceTimeBound boundOf(std::size_t i, double now) const;
+  void rebuildQueue(double now, double horizon, FrameStats& stats);
 
   SimulationOptions Options;
   std::vector<RigidBody> Bodies;
@@ -119,6 +165,9 @@ private:
   double Time = 0.0;
   int Steps = 1;
   std::chrono::steady_clock::time_point FrameStart;
+  SpaceTimeQueue Queue;
+  bool QueueBuilt = false;
+  double HorizonSeconds = 0.0;
 };
 } // namespace parallax
 

@@ -171,61 +171,22 @@ struct PairQuery
         return false;
       }
     }
-    double ra;
-    double rb;
-    ra = eA[1] * AR[2][0] + eA[2] * AR[1][0];
-    rb = eB[1] * AR[0][2] + eB[2] * AR[0][1];
-    if (std::fabs(t[2] * Rm[1][0] - t[1] * Rm[2][0]) > ra + rb)
+    // The nine axes A_i x B_j (Ericson 4.4.1).
+    for (int i = 0; i < 3; ++i)
     {
-      return false;
-    }
-    ra = eA[1] * AR[2][1] + eA[2] * AR[1][1];
-    rb = eB[0] * AR[0][2] + eB[2] * AR[0][0];
-    if (std::fabs(t[2] * Rm[1][1] - t[1] * Rm[2][1]) > ra + rb)
-    {
-      return false;
-    }
-    ra = eA[1] * AR[2][2] + eA[2] * AR[1][2];
-    rb = eB[0] * AR[0][1] + eB[1] * AR[0][0];
-    if (std::fabs(t[2] * Rm[1][2] - t[1] * Rm[2][2]) > ra + rb)
-    {
-      return false;
-    }
-    ra = eA[0] * AR[2][0] + eA[2] * AR[0][0];
-    rb = eB[1] * AR[1][2] + eB[2] * AR[1][1];
-    if (std::fabs(t[0] * Rm[2][0] - t[2] * Rm[0][0]) > ra + rb)
-    {
-      return false;
-    }
-    ra = eA[0] * AR[2][1] + eA[2] * AR[0][1];
-    rb = eB[0] * AR[1][2] + eB[2] * AR[1][0];
-    if (std::fabs(t[0] * Rm[2][1] - t[2] * Rm[0][1]) > ra + rb)
-    {
-      return false;
-    }
-    ra = eA[0] * AR[2][2] + eA[2] * AR[0][2];
-    rb = eB[0] * AR[1][1] + eB[1] * AR[1][0];
-    if (std::fabs(t[0] * Rm[2][2] - t[2] * Rm[0][2]) > ra + rb)
-    {
-      return false;
-    }
-    ra = eA[0] * AR[1][0] + eA[1] * AR[0][0];
-    rb = eB[1] * AR[2][2] + eB[2] * AR[2][1];
-    if (std::fabs(t[1] * Rm[0][0] - t[0] * Rm[1][0]) > ra + rb)
-    {
-      return false;
-    }
-    ra = eA[0] * AR[1][1] + eA[1] * AR[0][1];
-    rb = eB[0] * AR[2][2] + eB[2] * AR[2][0];
-    if (std::fabs(t[1] * Rm[0][1] - t[0] * Rm[1][1]) > ra + rb)
-    {
-      return false;
-    }
-    ra = eA[0] * AR[1][2] + eA[1] * AR[0][2];
-    rb = eB[0] * AR[2][1] + eB[1] * AR[2][0];
-    if (std::fabs(t[1] * Rm[0][2] - t[0] * Rm[1][2]) > ra + rb)
-    {
-      return false;
+      const int i1 = (i + 1) % 3;
+      const int i2 = (i + 2) % 3;
+      for (int j = 0; j < 3; ++j)
+      {
+        const int j1 = (j + 1) % 3;
+        const int j2 = (j + 2) % 3;
+        const double ra = eA[i1] * AR[i2][j] + eA[i2] * AR[i1][j];
+        const double rb = eB[j1] * AR[i][j2] + eB[j2] * AR[i][j1];
+        if (std::fabs(t[i2] * Rm[i1][j] - t[i1] * Rm[i2][j]) > ra + rb)
+        {
+          return false;
+        }
+      }
     }
     return true;
   }
@@ -273,11 +234,16 @@ struct PairQuery
            cgal::trianglesIntersect(pa[0], pa[1], pa[2], pb[0], pb[1], pb[2]);
   }
 
-  /** Every triangle pair of two leaves; appends hits, returns true on the first if asked. */
+  /**
+   * Every triangle pair of two leaves through test(ta, tb); appends the hits and returns true
+   * at the first one if asked.
+   */
+  template<class Test>
   bool leaves(const BvhNode& na,
     const BvhNode& nb,
     std::vector<std::pair<int, int>>& hits,
-    bool stopAtFirst)
+    bool stopAtFirst,
+    Test&& test)
   {
     const auto& orderA = this->A.bvh().order();
     const auto& orderB = this->B.bvh().order();
@@ -287,7 +253,7 @@ struct PairQuery
       {
         const int ta = orderA[static_cast<std::size_t>(i)];
         const int tb = orderB[static_cast<std::size_t>(j)];
-        if (this->triangles(ta, tb))
+        if (test(ta, tb))
         {
           hits.emplace_back(ta, tb);
           if (stopAtFirst)
@@ -298,6 +264,14 @@ struct PairQuery
       }
     }
     return false;
+  }
+  bool leaves(const BvhNode& na,
+    const BvhNode& nb,
+    std::vector<std::pair<int, int>>& hits,
+    bool stopAtFirst)
+  {
+    return this->leaves(
+      na, nb, hits, stopAtFirst, [this](int ta, int tb) { return this->triangles(ta, tb); });
   }
 
   /** World AABB of a node of mesh at pose (inflated by Delta). */
@@ -353,6 +327,51 @@ struct PairQuery
     return ContactKind::None;
   }
 };
+
+/**
+ * Depth-first over node pairs of both hierarchies: overlap(na, nb) prunes, leafPair(na, nb)
+ * handles two leaves and returns true to stop; the node with the larger sphere is split.
+ */
+template<class Overlap, class LeafPair>
+void traverse(const CollisionMesh& a,
+  const CollisionMesh& b,
+  Overlap&& overlap,
+  LeafPair&& leafPair)
+{
+  const auto& nodesA = a.bvh().nodes();
+  const auto& nodesB = b.bvh().nodes();
+  std::vector<std::pair<int, int>> stack;
+  stack.reserve(128);
+  stack.emplace_back(0, 0);
+  while (!stack.empty())
+  {
+    const auto [ia, ib] = stack.back();
+    stack.pop_back();
+    const BvhNode& na = nodesA[static_cast<std::size_t>(ia)];
+    const BvhNode& nb = nodesB[static_cast<std::size_t>(ib)];
+    if (!overlap(na, nb))
+    {
+      continue;
+    }
+    if (na.leaf() && nb.leaf())
+    {
+      if (leafPair(na, nb))
+      {
+        return;
+      }
+    }
+    else if (nb.leaf() || (!na.leaf() && na.Sphere.Radius > nb.Sphere.Radius))
+    {
+      stack.emplace_back(na.Right, ib);
+      stack.emplace_back(na.Left, ib);
+    }
+    else
+    {
+      stack.emplace_back(ia, nb.Right);
+      stack.emplace_back(ia, nb.Left);
+    }
+  }
+}
 
 void finish(PairQuery& query, MeshContact& result, const NarrowPhaseOptions& options)
 {
@@ -423,39 +442,12 @@ MeshContact collide(const CollisionMesh& a,
 {
   MeshContact result;
   PairQuery query(a, poseA, b, poseB);
-  const auto& nodesA = a.bvh().nodes();
-  const auto& nodesB = b.bvh().nodes();
-  std::vector<std::pair<int, int>> stack;
-  stack.reserve(128);
-  stack.emplace_back(0, 0);
-  while (!stack.empty())
-  {
-    const auto [ia, ib] = stack.back();
-    stack.pop_back();
-    const BvhNode& na = nodesA[static_cast<std::size_t>(ia)];
-    const BvhNode& nb = nodesB[static_cast<std::size_t>(ib)];
-    if (!query.boxes(na, nb))
-    {
-      continue;
-    }
-    if (na.leaf() && nb.leaf())
-    {
-      if (query.leaves(na, nb, result.TrianglePairs, options.StopAtFirst))
-      {
-        break;
-      }
-    }
-    else if (nb.leaf() || (!na.leaf() && na.Sphere.Radius > nb.Sphere.Radius))
-    {
-      stack.emplace_back(na.Right, ib);
-      stack.emplace_back(na.Left, ib);
-    }
-    else
-    {
-      stack.emplace_back(ia, nb.Right);
-      stack.emplace_back(ia, nb.Left);
-    }
-  }
+  traverse(
+    a,
+    b,
+    [&query](const BvhNode& na, const BvhNode& nb) { return query.boxes(na, nb); },
+    [&](const BvhNode& na, const BvhNode& nb)
+    { return query.leaves(na, nb, result.TrianglePairs, options.StopAtFirst); });
   finish(query, result, options);
   return result;
 }
@@ -564,8 +556,6 @@ MeshContact collideSwept(const CollisionMesh& a,
   PairQuery query(a, poseA, b, poseB);
   const double* d = displacement.data();
   const double slack = 1e-12 * (std::fabs(d[0]) + std::fabs(d[1]) + std::fabs(d[2]));
-  const auto& nodesA = a.bvh().nodes();
-  const auto& nodesB = b.bvh().nodes();
   auto sweptBox = [&](const BvhNode& node)
   {
     Aabb box = query.worldBox(node, poseA);
@@ -579,57 +569,30 @@ MeshContact collideSwept(const CollisionMesh& a,
     box.inflate(slack);
     return box;
   };
-  const auto& orderA = a.bvh().order();
-  const auto& orderB = b.bvh().order();
-  std::vector<std::pair<int, int>> stack{ { 0, 0 } };
-  while (!stack.empty())
-  {
-    const auto [ia, ib] = stack.back();
-    stack.pop_back();
-    const BvhNode& na = nodesA[static_cast<std::size_t>(ia)];
-    const BvhNode& nb = nodesB[static_cast<std::size_t>(ib)];
-    ++query.VolumeTests;
-    if (!sweptBox(na).overlaps(query.worldBox(nb, poseB)))
+  traverse(
+    a,
+    b,
+    [&](const BvhNode& na, const BvhNode& nb)
     {
-      continue;
-    }
-    if (na.leaf() && nb.leaf())
+      ++query.VolumeTests;
+      return sweptBox(na).overlaps(query.worldBox(nb, poseB));
+    },
+    [&](const BvhNode& na, const BvhNode& nb)
     {
-      bool done = false;
-      for (int i = na.First; i < na.First + na.Count && !done; ++i)
-      {
-        for (int j = nb.First; j < nb.First + nb.Count && !done; ++j)
+      return query.leaves(na,
+        nb,
+        result.TrianglePairs,
+        stopAtFirst,
+        [&](int ta, int tb)
         {
-          const int ta = orderA[static_cast<std::size_t>(i)];
-          const int tb = orderB[static_cast<std::size_t>(j)];
           const double* pa[3];
           const double* pb[3];
           query.triangleA(ta, pa);
           query.triangleB(tb, pb);
           ++query.TriangleTests;
-          if (cgal::sweptTriangleIntersects(pa[0], pa[1], pa[2], d, pb[0], pb[1], pb[2]))
-          {
-            result.TrianglePairs.emplace_back(ta, tb);
-            done = stopAtFirst;
-          }
-        }
-      }
-      if (done)
-      {
-        break;
-      }
-    }
-    else if (nb.leaf() || (!na.leaf() && na.Sphere.Radius > nb.Sphere.Radius))
-    {
-      stack.emplace_back(na.Right, ib);
-      stack.emplace_back(na.Left, ib);
-    }
-    else
-    {
-      stack.emplace_back(ia, nb.Right);
-      stack.emplace_back(ia, nb.Left);
-    }
-  }
+          return cgal::sweptTriangleIntersects(pa[0], pa[1], pa[2], d, pb[0], pb[1], pb[2]);
+        });
+    });
   NarrowPhaseOptions options;
   options.CheckContainment = false;
   finish(query, result, options);

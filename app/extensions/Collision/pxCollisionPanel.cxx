@@ -3,6 +3,7 @@
 
 #include "pxBroadPhase.h"
 #include "pxCollisionMesh.h"
+#include "pxCollisionScene.h"
 #include "pxCollisionSimulation.h"
 #include "pxMainWindow.h"
 #include "pxMeshFile.h"
@@ -11,12 +12,14 @@
 #include "pxReporter.h"
 #include "pxSceneDocument.h"
 #include "pxSceneRenderer.h"
+#include "pxTimeOfImpact.h"
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QPointer>
 #include <QPushButton>
 #include <QSpinBox>
@@ -33,7 +36,9 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPropPicker.h>
 #include <vtkProperty.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkTriangleFilter.h>
 #include <vtkUnsignedCharArray.h>
@@ -48,6 +53,15 @@ namespace parallax
 {
 namespace gui
 {
+namespace
+{
+bool sceneHasCollisionSection(const Scene& scene)
+{
+  const auto it = scene.Extensions.find("extensions");
+  return it != scene.Extensions.end() && it->second.find("\"collision\"") != std::string::npos;
+}
+} // namespace
+
 /** An object's surface in world coordinates, rebuilt when its surface or placement changes. */
 struct CollisionPanel::Cached
 {
@@ -86,6 +100,13 @@ CollisionPanel::CollisionPanel(MainWindow& window)
   form->addRow(QObject::tr("Broad phase"), this->Method);
   form->addRow(QObject::tr("Budget"), this->Budget);
   form->addRow(this->Statistics);
+  this->Drag = new QCheckBox(QObject::tr("Drag objects with the mouse"), body);
+  this->Drag->setObjectName("collisionDrag");
+  this->Drag->setToolTip(QObject::tr("Left drag on an object moves it; with detection on it "
+                                     "stops at the first contact"));
+  form->addRow(this->Drag);
+  this->ViewWidget = window.view().widget();
+  this->ViewWidget->installEventFilter(this);
   this->DemoObjects = new QSpinBox(body);
   this->DemoObjects->setObjectName("collisionDemoObjects");
   this->DemoObjects->setRange(2, 5000);
@@ -123,7 +144,8 @@ CollisionPanel::CollisionPanel(MainWindow& window)
       {
         this->stopDemo();
       }
-      else
+      else if (!sceneHasCollisionSection(this->Window.document().scene()) ||
+               !this->startSceneDemo())
       {
         this->startDemo(this->DemoObjects->value());
       }
@@ -191,6 +213,231 @@ void CollisionPanel::nodeChanged(NodeId id)
   this->Window.requestRender();
 }
 
+void CollisionPanel::surfaces(std::vector<vtkActor*>& actors,
+  std::vector<std::shared_ptr<CollisionMesh>>& meshes)
+{
+  vtkActorCollection* all = this->Window.view().renderer()->GetActors();
+  all->InitTraversal();
+  std::set<vtkActor*> seen;
+  while (vtkActor* actor = all->GetNextActor())
+  {
+    if (!actor->GetVisibility() || this->Window.sceneRenderer().nodeOf(actor) == NoNode)
+    {
+      continue;
+    }
+    auto* surface =
+      actor->GetMapper() ? vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput()) : nullptr;
+    if (!surface || surface->GetNumberOfPolys() + surface->GetNumberOfStrips() == 0)
+    {
+      continue;
+    }
+    seen.insert(actor);
+    std::array<double, 16> matrix{};
+    vtkMatrix4x4* m = actor->GetMatrix();
+    std::copy(m->GetData(), m->GetData() + 16, matrix.begin());
+    auto& cached = this->Cache[actor];
+    if (!cached || cached->Data != surface || cached->DataTime != surface->GetMTime() ||
+        cached->Matrix != matrix)
+    {
+      cached = std::make_shared<Cached>();
+      cached->Data = surface;
+      cached->DataTime = surface->GetMTime();
+      cached->Matrix = matrix;
+      try
+      {
+        vtkNew<vtkTriangleFilter> triangles;
+        triangles->SetInputData(surface);
+        triangles->PassVertsOff();
+        triangles->PassLinesOff();
+        triangles->Update();
+        TriangleMesh mesh = meshFromPolyData(triangles->GetOutput());
+        for (auto& p : mesh.Points)
+        {
+          const double x[4] = { p[0], p[1], p[2], 1.0 };
+          double y[4];
+          m->MultiplyPoint(x, y);
+          p = { y[0], y[1], y[2] };
+        }
+        cached->Mesh = std::make_shared<CollisionMesh>(std::move(mesh), "object");
+      }
+      catch (const std::exception&)
+      {
+        cached->Mesh.reset(); // not a usable surface (all degenerate, NaN, ...): left out
+      }
+    }
+    if (cached->Mesh)
+    {
+      actors.push_back(actor);
+      meshes.push_back(cached->Mesh);
+    }
+  }
+  for (auto it = this->Cache.begin(); it != this->Cache.end();)
+  {
+    it = seen.count(it->first) ? std::next(it) : this->Cache.erase(it);
+  }
+}
+
+bool CollisionPanel::worldPointAt(const QPoint& position,
+  const std::array<double, 3>& depthOf,
+  std::array<double, 3>& world) const
+{
+  vtkRenderer* renderer = this->Window.view().renderer();
+  QWidget* widget = this->Window.view().widget();
+  const double ratio = widget->devicePixelRatioF();
+  const int* size = renderer->GetRenderWindow()->GetSize();
+  if (!size || size[1] <= 0)
+  {
+    return false;
+  }
+  renderer->SetWorldPoint(depthOf[0], depthOf[1], depthOf[2], 1.0);
+  renderer->WorldToDisplay();
+  const double z = renderer->GetDisplayPoint()[2];
+  renderer->SetDisplayPoint(position.x() * ratio, size[1] - 1 - position.y() * ratio, z);
+  renderer->DisplayToWorld();
+  const double* w = renderer->GetWorldPoint();
+  if (w[3] == 0.0)
+  {
+    return false;
+  }
+  world = { w[0] / w[3], w[1] / w[3], w[2] / w[3] };
+  return true;
+}
+
+double CollisionPanel::dragBy(NodeId id, const std::array<double, 3>& d)
+{
+  const Node* node = this->Window.document().scene().find(id);
+  vtkActor* moving = this->Window.sceneRenderer().actor(id);
+  if (!node || !moving)
+  {
+    return 0.0;
+  }
+  double fraction = 1.0;
+  if (this->Enabled->isChecked())
+  {
+    std::vector<vtkActor*> actors;
+    std::vector<std::shared_ptr<CollisionMesh>> meshes;
+    this->surfaces(actors, meshes);
+    const auto self = std::find(actors.begin(), actors.end(), moving);
+    if (self != actors.end())
+    {
+      const CollisionMesh& a = *meshes[static_cast<std::size_t>(self - actors.begin())];
+      RigidMotion motion = RigidMotion::still(Pose::identity(), a.sphere().Center);
+      motion.Displacement = d;
+      Aabb swept = a.mesh().bounds();
+      Aabb end = swept;
+      for (int k = 0; k < 3; ++k)
+      {
+        end.Min[k] += d[k];
+        end.Max[k] += d[k];
+      }
+      swept.add(end);
+      for (std::size_t k = 0; k < actors.size(); ++k)
+      {
+        if (actors[k] == moving || !swept.overlaps(meshes[k]->mesh().bounds()))
+        {
+          continue;
+        }
+        const TimeOfImpact toi = timeOfImpact(
+          a, motion, *meshes[k], RigidMotion::still(Pose::identity(), meshes[k]->sphere().Center));
+        if (toi.Hit && !(toi.S == 0.0 && toi.Distance == 0.0)) // an overlap may be left
+        {
+          fraction = std::min(fraction, toi.S);
+        }
+      }
+    }
+  }
+  // The world displacement in the parent's frame (the node's translation lives there).
+  std::array<double, 3> local = { fraction * d[0], fraction * d[1], fraction * d[2] };
+  const Scene& scene = this->Window.document().scene();
+  if (node->Parent != NoNode)
+  {
+    local = scene.worldTransform(node->Parent).inverse().applyDirection(local);
+  }
+  TransformSpec spec = node->Xform;
+  for (int k = 0; k < 3; ++k)
+  {
+    spec.Translate[static_cast<std::size_t>(k)] += local[static_cast<std::size_t>(k)];
+  }
+  if (fraction > 0.0)
+  {
+    this->Reverting = true; // a placement that is free by construction: no take-back
+    this->Window.document().setTransform(id, spec);
+    this->Reverting = false;
+  }
+  if (fraction < 1.0)
+  {
+    this->Window.reporter().info("collision: '" + node->Name + "' stopped at contact");
+  }
+  this->Window.requestRender();
+  return fraction;
+}
+
+bool CollisionPanel::eventFilter(QObject* watched, QEvent* event)
+{
+  const QEvent::Type type = event->type();
+  if ((type != QEvent::MouseButtonPress && type != QEvent::MouseMove &&
+        type != QEvent::MouseButtonRelease) ||
+      !this->ViewWidget || watched != this->ViewWidget || !this->Drag->isChecked())
+  {
+    return QDockWidget::eventFilter(watched, event);
+  }
+  auto* mouse = dynamic_cast<QMouseEvent*>(event);
+  if (!mouse)
+  {
+    return QDockWidget::eventFilter(watched, event);
+  }
+  if (event->type() == QEvent::MouseButtonPress && mouse->button() == Qt::LeftButton)
+  {
+    vtkRenderer* renderer = this->Window.view().renderer();
+    const double ratio = this->Window.view().widget()->devicePixelRatioF();
+    const int* size = renderer->GetRenderWindow()->GetSize();
+    vtkNew<vtkPropPicker> picker;
+    if (!size || !picker->Pick(
+                   mouse->pos().x() * ratio, size[1] - 1 - mouse->pos().y() * ratio, 0.0, renderer))
+    {
+      return QDockWidget::eventFilter(watched, event);
+    }
+    const NodeId id = this->Window.sceneRenderer().nodeOf(picker->GetViewProp());
+    if (id == NoNode)
+    {
+      return QDockWidget::eventFilter(watched, event);
+    }
+    const double* p = picker->GetPickPosition();
+    this->Dragging.Node = id;
+    this->Dragging.Start = { p[0], p[1], p[2] };
+    this->Dragging.Applied = { 0, 0, 0 };
+    return true; // the camera does not turn
+  }
+  if (this->Dragging.Node == NoNode)
+  {
+    return QDockWidget::eventFilter(watched, event);
+  }
+  if (event->type() == QEvent::MouseMove)
+  {
+    std::array<double, 3> target;
+    if (this->worldPointAt(mouse->pos(), this->Dragging.Start, target))
+    {
+      std::array<double, 3> d;
+      for (std::size_t k = 0; k < 3; ++k)
+      {
+        d[k] = target[k] - this->Dragging.Start[k] - this->Dragging.Applied[k];
+      }
+      const double f = this->dragBy(this->Dragging.Node, d);
+      for (std::size_t k = 0; k < 3; ++k)
+      {
+        this->Dragging.Applied[k] += f * d[k];
+      }
+    }
+    return true;
+  }
+  if (event->type() == QEvent::MouseButtonRelease && mouse->button() == Qt::LeftButton)
+  {
+    this->Dragging = DragState{};
+    return true;
+  }
+  return QDockWidget::eventFilter(watched, event);
+}
+
 vtkActor* CollisionPanel::demoActor() const
 {
   return this->DemoActor;
@@ -203,14 +450,54 @@ void CollisionPanel::startDemo(int objects)
   options.Objects = objects;
   options.Method = parseBroadPhase(this->Method->currentText().toStdString());
   options.BudgetMs = this->Budget->value();
-  this->Demo = std::make_unique<CollisionSimulation>(options);
+  this->showDemo(std::make_unique<CollisionSimulation>(options), true);
+}
+
+bool CollisionPanel::startSceneDemo()
+{
+  this->stopDemo();
+  CollisionScene scene;
+  try
+  {
+    scene = CollisionScene::fromScene(this->Window.document().scene(), "scene");
+  }
+  catch (const std::exception& e)
+  {
+    this->Window.reporter().error(std::string("collision: ") + e.what());
+    return false;
+  }
+  SimulationOptions options = scene.Options;
+  options.Method = parseBroadPhase(this->Method->currentText().toStdString());
+  options.BudgetMs = this->Budget->value();
+  // The scene's own actors hide while its bodies move (the document is not changed).
+  for (NodeId id : this->Window.document().scene().depthFirst())
+  {
+    if (vtkActor* actor = this->Window.sceneRenderer().actor(id))
+    {
+      if (actor->GetVisibility())
+      {
+        actor->VisibilityOff();
+        this->Hidden.push_back(actor);
+      }
+    }
+  }
+  this->showDemo(std::make_unique<CollisionSimulation>(scene.Bodies, scene.World, options), false);
+  return true;
+}
+
+void CollisionPanel::showDemo(std::unique_ptr<CollisionSimulation> simulation, bool resetCamera)
+{
+  this->Demo = std::move(simulation);
   this->DemoActor = vtkSmartPointer<vtkActor>::New();
   vtkNew<vtkPolyDataMapper> mapper;
   this->DemoActor->SetMapper(mapper);
   this->DemoActor->PickableOff();
   this->Window.view().renderer()->AddActor(this->DemoActor);
   this->stepDemo();
-  this->Window.view().renderer()->ResetCamera();
+  if (resetCamera)
+  {
+    this->Window.view().renderer()->ResetCamera();
+  }
   this->DemoButton->setText(QObject::tr("Stop demo"));
   this->DemoTimer->start();
 }
@@ -224,6 +511,11 @@ void CollisionPanel::stopDemo()
     this->DemoActor = nullptr;
   }
   this->Demo.reset();
+  for (vtkActor* actor : this->Hidden)
+  {
+    actor->VisibilityOn();
+  }
+  this->Hidden.clear();
   this->DemoButton->setText(QObject::tr("Run demo"));
   this->Window.requestRender();
 }
@@ -291,68 +583,9 @@ int CollisionPanel::detect()
 {
   const auto start = std::chrono::steady_clock::now();
   this->clear();
-  // The scene's visible surfaces, in world coordinates.
   std::vector<vtkActor*> actors;
   std::vector<std::shared_ptr<CollisionMesh>> meshes;
-  vtkActorCollection* all = this->Window.view().renderer()->GetActors();
-  all->InitTraversal();
-  std::set<vtkActor*> seen;
-  while (vtkActor* actor = all->GetNextActor())
-  {
-    if (!actor->GetVisibility() || this->Window.sceneRenderer().nodeOf(actor) == NoNode)
-    {
-      continue;
-    }
-    auto* surface =
-      actor->GetMapper() ? vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput()) : nullptr;
-    if (!surface || surface->GetNumberOfPolys() + surface->GetNumberOfStrips() == 0)
-    {
-      continue;
-    }
-    seen.insert(actor);
-    std::array<double, 16> matrix{};
-    vtkMatrix4x4* m = actor->GetMatrix();
-    std::copy(m->GetData(), m->GetData() + 16, matrix.begin());
-    auto& cached = this->Cache[actor];
-    if (!cached || cached->Data != surface || cached->DataTime != surface->GetMTime() ||
-        cached->Matrix != matrix)
-    {
-      cached = std::make_shared<Cached>();
-      cached->Data = surface;
-      cached->DataTime = surface->GetMTime();
-      cached->Matrix = matrix;
-      try
-      {
-        vtkNew<vtkTriangleFilter> triangles;
-        triangles->SetInputData(surface);
-        triangles->PassVertsOff();
-        triangles->PassLinesOff();
-        triangles->Update();
-        TriangleMesh mesh = meshFromPolyData(triangles->GetOutput());
-        for (auto& p : mesh.Points)
-        {
-          const double x[4] = { p[0], p[1], p[2], 1.0 };
-          double y[4];
-          m->MultiplyPoint(x, y);
-          p = { y[0], y[1], y[2] };
-        }
-        cached->Mesh = std::make_shared<CollisionMesh>(std::move(mesh), "object");
-      }
-      catch (const std::exception&)
-      {
-        cached->Mesh.reset(); // not a usable surface (all degenerate, NaN, ...): left out
-      }
-    }
-    if (cached->Mesh)
-    {
-      actors.push_back(actor);
-      meshes.push_back(cached->Mesh);
-    }
-  }
-  for (auto it = this->Cache.begin(); it != this->Cache.end();)
-  {
-    it = seen.count(it->first) ? std::next(it) : this->Cache.erase(it);
-  }
+  this->surfaces(actors, meshes);
   // Broad phase over the world boxes, then the narrow phase per candidate pair.
   std::vector<Aabb> boxes;
   for (const auto& mesh : meshes)

@@ -3,11 +3,14 @@
 #define pxCollisionPanel_h
 
 #include <QDockWidget>
+#include <QPointer>
+#include <QWidget>
 
 #include "pxScene.h"
 
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <map>
 #include <memory>
 #include <set>
@@ -16,6 +19,8 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QEvent;
+class QPoint;
 class QLabel;
 class QPushButton;
 class QSpinBox;
@@ -67,15 +72,46 @@ public:
    * bodies in red. Drawn as one actor beside the scene (the scene itself is not changed).
    */
   void startDemo(int objects);
+  /**
+   * The open scene's own bodies (CollisionScene: its "extensions/collision" section, e.g.
+   * data/demo/collision.parallax.json) moving in the demo actor while the scene's actors are
+   * hidden; "Run demo" does this when the scene has that section. False (reported) when the
+   * section is unusable.
+   */
+  bool startSceneDemo();
   void stopDemo();
   /** One demo frame now (the timer calls it); false when no demo runs. */
   bool stepDemo();
   vtkActor* demoActor() const;
   QSpinBox* demoObjectsBox() const { return this->DemoObjects; }
 
+  /**
+   * Drag mode (the "Drag objects" box): a left-button drag on a scene object in the 3D view
+   * moves it in the plane through the picked point parallel to the screen (instead of turning
+   * the camera). While detection is on, each mouse move goes only as far as the first
+   * contact: conservative advancement (timeOfImpact) of the object's surface along the move
+   * against every other visible surface, so it stops at the exact contact (within 1e-6 of
+   * the object's size), not at the last placement that happened to be free.
+   */
+  QCheckBox* dragBox() const { return this->Drag; }
+  /**
+   * Move the node by the world displacement d, stopped at the first contact while detection
+   * is on; returns the fraction of d that was applied (1 without contact).
+   */
+  double dragBy(NodeId id, const std::array<double, 3>& d);
+
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
   struct Cached;
   void nodeChanged(NodeId id);
+  void showDemo(std::unique_ptr<CollisionSimulation> simulation, bool resetCamera);
+  /** The visible scene surfaces in world coordinates (cached per actor and placement). */
+  void surfaces(std::vector<vtkActor*>& actors,
+    std::vector<std::shared_ptr<CollisionMesh>>& meshes);
+  bool worldPointAt(const QPoint& widgetPosition,
+    const std::array<double, 3>& depthOf,
+    std::array<double, 3>& world) const;
   MainWindow& Window;
   std::map<NodeId, TransformSpec> LastFree;
   std::set<vtkActor*> CollidingActors;
@@ -93,6 +129,15 @@ private:
   std::vector<vtkSmartPointer<vtkActor>> Highlights;
   std::map<vtkActor*, std::shared_ptr<Cached>> Cache;
   bool Busy = false;
+  QCheckBox* Drag;
+  QPointer<QWidget> ViewWidget;  // the 3D view's widget, whose mouse events drag objects
+  std::vector<vtkActor*> Hidden; // scene actors hidden by a scene demo
+  struct DragState
+  {
+    NodeId Node = NoNode;
+    std::array<double, 3> Start{};   // the picked world point
+    std::array<double, 3> Applied{}; // world displacement applied so far
+  } Dragging;
 };
 } // namespace gui
 } // namespace parallax

@@ -12,6 +12,8 @@ add_executable(px-bench-collision pxBenchCollision.cxx)
 target_link_libraries(px-bench-collision PRIVATE Parallax::Collision Parallax::Core fcl
   ${PARALLAX_BULLET_COLLISION} ${PARALLAX_BULLET_LINEARMATH})
 target_include_directories(px-bench-collision SYSTEM PRIVATE "${PARALLAX_BULLET_INCLUDE_DIR}")
+# The helpers shared with the unit tests (FCL's pose generator, median, thread CPU clock).
+target_include_directories(px-bench-collision PRIVATE "${CMAKE_SOURCE_DIR}/tests/unit/Collision")
 target_compile_definitions(px-bench-collision PRIVATE
   PARALLAX_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
 # FCL's and Eigen's headers warn under -Wall -Wextra with GCC 12.

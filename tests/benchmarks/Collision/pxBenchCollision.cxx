@@ -2,10 +2,11 @@
 // Side-by-side timings of Parallax::Collision against FCL 0.7 and Bullet 3.24, in one process,
 // peers interleaved round by round; prints Markdown tables (docs/benchmarks/Collision.md).
 //
-//   px-bench-collision [--quick] [--rounds R] [--time-critical]
+//   px-bench-collision [--quick] [--rounds R] [--time-critical | --queue]
 #include "pxBroadPhase.h"
 #include "pxCollisionMesh.h"
 #include "pxCollisionSimulation.h"
+#include "pxCollisionTestUtilities.h"
 #include "pxMeshFile.h"
 #include "pxNarrowPhase.h"
 
@@ -35,30 +36,15 @@ using namespace parallax;
 
 namespace
 {
-double median(std::vector<double> v)
-{
-  if (v.empty())
-  {
-    return 0.0;
-  }
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using test::median;
 
 /**
- * The benchmark's clock: CPU time of this thread (CLOCK_THREAD_CPUTIME_ID), so that other
- * processes on the shared 2-core machine do not count; the time-critical table uses wall time.
+ * The benchmark's clock: CPU time of this thread, so that other processes on the shared 2-core
+ * machine do not count; the time-critical tables give wall time and CPU time side by side.
  */
 struct CpuClock
 {
-  using time_point = double;
-  static double now()
-  {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
-  }
+  static double now() { return test::threadCpuMs(); }
 };
 
 double msSince(double start)
@@ -66,37 +52,10 @@ double msSince(double start)
   return CpuClock::now() - start;
 }
 
-/** FCL's generateRandomTransforms (test_fcl_utility.h), as in the unit tests. */
+/** FCL's generateRandomTransforms over FCL's extents for env/rob (test_fcl_utility.h). */
 std::vector<Pose> fclRandomPoses(std::size_t count, unsigned seed)
 {
-  const double extents[6] = { -3000, -3000, 0, 3000, 3000, 3000 };
-  std::mt19937 random(seed);
-  auto uniform = [&random](double lo, double hi)
-  { return std::uniform_real_distribution<double>(lo, hi)(random); };
-  const double pi = 3.14159265358979323846;
-  std::vector<Pose> poses;
-  for (std::size_t i = 0; i < count; ++i)
-  {
-    const double x = uniform(extents[0], extents[3]);
-    const double y = uniform(extents[1], extents[4]);
-    const double z = uniform(extents[2], extents[5]);
-    const double a = uniform(0, 2 * pi), b = uniform(0, 2 * pi), c = uniform(0, 2 * pi);
-    const double c1 = std::cos(a), c2 = std::cos(b), c3 = std::cos(c);
-    const double s1 = std::sin(a), s2 = std::sin(b), s3 = std::sin(c);
-    Pose p;
-    p.R = { c1 * c2,
-      -c2 * s1,
-      s2,
-      c3 * s1 + c1 * s2 * s3,
-      c1 * c3 - s1 * s2 * s3,
-      -c2 * s3,
-      s1 * s3 - c1 * c3 * s2,
-      c3 * s1 * s2 + c1 * s3,
-      c2 * c3 };
-    p.T = { x, y, z };
-    poses.push_back(p);
-  }
-  return poses;
+  return test::fclRandomPoses({ -3000, -3000, 0, 3000, 3000, 3000 }, count, seed);
 }
 
 std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> fclModel(const TriangleMesh& mesh)
@@ -408,11 +367,98 @@ void benchBroadPhase(const std::vector<std::size_t>& sizes, int rounds)
   std::printf("\n");
 }
 
+std::string loadAverage()
+{
+  std::FILE* f = std::fopen("/proc/loadavg", "r");
+  if (!f)
+  {
+    return "unknown";
+  }
+  char text[128] = {};
+  const bool ok = std::fgets(text, sizeof(text), f) != nullptr;
+  std::fclose(f);
+  std::string s = ok ? text : "unknown";
+  return s.substr(0, s.find(' ', s.find(' ', s.find(' ') + 1) + 1)); // the three averages
+}
+
+/**
+ * Hubbard's queue against recomputing every bound and the broad phase every step, on the same
+ * generated scene (same seed and steps: fixed m = 2 for both, then the queue's adaptive dt_d).
+ */
+void benchQueue(const std::vector<int>& objects, int frames, int rounds)
+{
+  std::printf("\n## Time-critical scheduling: queue against recompute-everything, generated "
+              "scene, %d frames x %d rounds, grid broad phase, no budget (load average before: "
+              "%s)\n\n",
+    frames,
+    rounds,
+    loadAverage().c_str());
+  std::printf("| objects | scheduling | dt_d | median ms (wall) | median ms (CPU) | pairs "
+              "examined / frame | bounds computed / frame | narrow tests / frame | collisions | "
+              "ratio CPU to recompute |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  for (int n : objects)
+  {
+    struct Variant
+    {
+      const char* Name;
+      Scheduling Schedule;
+      bool Adaptive;
+    };
+    const Variant variants[] = { { "recompute", Scheduling::Recompute, false },
+      { "queue", Scheduling::Queue, false },
+      { "queue", Scheduling::Queue, true } };
+    std::vector<std::vector<double>> wall(3), cpu(3);
+    std::vector<double> examined(3), bounds(3), tests(3), collisions(3);
+    for (int r = 0; r < rounds; ++r)
+    {
+      for (std::size_t v = 0; v < 3; ++v) // interleaved round by round
+      {
+        SimulationOptions options;
+        options.Objects = n;
+        options.Method = BroadPhase::Grid;
+        options.Schedule = variants[v].Schedule;
+        options.Adaptive = variants[v].Adaptive;
+        options.DetectionSteps = 2;
+        CollisionSimulation simulation(options);
+        for (int f = 0; f < frames; ++f)
+        {
+          const FrameStats s = simulation.frame();
+          wall[v].push_back(s.Milliseconds);
+          cpu[v].push_back(s.CpuMilliseconds);
+          if (r == 0)
+          {
+            examined[v] += double(s.CandidatePairs) / frames;
+            bounds[v] += double(s.BoundUpdates) / frames;
+            tests[v] += double(s.PairsTested) / frames;
+            collisions[v] += double(s.Collisions);
+          }
+        }
+      }
+    }
+    for (std::size_t v = 0; v < 3; ++v)
+    {
+      std::printf("| %d | %s | %s | %.3f | %.3f | %.0f | %.0f | %.0f | %.0f | %.2f |\n",
+        n,
+        variants[v].Name,
+        variants[v].Adaptive ? "adaptive" : "dt_r / 2",
+        median(wall[v]),
+        median(cpu[v]),
+        examined[v],
+        bounds[v],
+        tests[v],
+        collisions[v],
+        median(cpu[v]) / median(cpu[0]));
+    }
+  }
+  std::printf("\n(load average after: %s)\n", loadAverage().c_str());
+}
+
 void benchTimeCritical(const std::vector<int>& objects, int frames)
 {
-  std::printf("\n## Time-critical mode: generated scene, %d frames, grid broad phase, wall-clock "
-              "frame times\n\n",
-    frames);
+  std::printf("\n## Time-critical mode: generated scene, %d frames, grid broad phase, queue "
+              "scheduling, wall-clock and CPU frame times (load average before: %s)\n\n",
+    frames,
+    loadAverage().c_str());
   std::printf("| objects | budget ms | median ms | p95 ms | max ms | within 1.1 x budget | CPU "
               "median ms | CPU max ms | within 1.1 x budget (CPU) | pairs tested | collisions | "
               "still maybe |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -444,6 +490,7 @@ void benchTimeCritical(const std::vector<int>& objects, int frames)
         s.Maybe);
     }
   }
+  std::printf("\n(load average after: %s)\n", loadAverage().c_str());
 }
 } // namespace
 
@@ -451,6 +498,7 @@ int main(int argc, char** argv)
 {
   bool quick = false;
   bool onlyTimeCritical = false;
+  bool onlyQueue = false;
   int rounds = 5;
   for (int i = 1; i < argc; ++i)
   {
@@ -462,6 +510,10 @@ int main(int argc, char** argv)
     {
       onlyTimeCritical = true;
     }
+    else if (!std::strcmp(argv[i], "--queue"))
+    {
+      onlyQueue = true;
+    }
     else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc)
     {
       rounds = std::max(1, std::atoi(argv[++i]));
@@ -469,12 +521,25 @@ int main(int argc, char** argv)
   }
   std::printf(
     "# px-bench-collision%s, %d rounds (single thread)\n", quick ? " --quick" : "", rounds);
+  if (onlyQueue)
+  {
+    benchQueue(quick ? std::vector<int>{ 1000 } : std::vector<int>{ 1000, 8000 },
+      quick ? 30 : 60,
+      quick ? 1 : rounds);
+    return 0;
+  }
   if (!onlyTimeCritical)
   {
     benchMeshMesh(quick ? 300 : 2000, rounds);
     benchBroadPhase(quick ? std::vector<std::size_t>{ 1000, 10000 }
                           : std::vector<std::size_t>{ 1000, 10000, 100000 },
       rounds);
+  }
+  if (!onlyTimeCritical)
+  {
+    benchQueue(quick ? std::vector<int>{ 1000 } : std::vector<int>{ 1000, 8000 },
+      quick ? 30 : 60,
+      quick ? 1 : rounds);
   }
   benchTimeCritical(
     quick ? std::vector<int>{ 1000 } : std::vector<int>{ 1000, 10000 }, quick ? 60 : 200);

@@ -12,17 +12,61 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QLabel>
+#include <QTest>
+#include <QWindow>
+
+#include "pxMeshDistance.h"
+#include "pxMeshFile.h"
+#include "pxSceneRenderer.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <memory>
+
 #include <vtkActor.h>
+#include <vtkCamera.h>
 #include <vtkDataSet.h>
 #include <vtkMapper.h>
+#include <vtkMatrix4x4.h>
+#include <vtkPolyData.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkTriangleFilter.h>
 
 namespace
 {
 using parallax::gui::CollisionPanel;
+
+/** The widget position (Qt, top left origin) where the world point p is drawn. */
+QPoint widgetPosition(parallax::gui::MainWindow& window, const std::array<double, 3>& p)
+{
+  vtkRenderer* renderer = window.view().renderer();
+  renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
+  renderer->WorldToDisplay();
+  const double* d = renderer->GetDisplayPoint();
+  const int* size = renderer->GetRenderWindow()->GetSize();
+  const double ratio = window.view().widget()->devicePixelRatioF();
+  return QPoint(static_cast<int>(std::lround(d[0] / ratio)),
+    static_cast<int>(std::lround((size[1] - 1 - d[1]) / ratio)));
+}
+
+/** An actor's surface in world coordinates as a collision mesh. */
+std::unique_ptr<parallax::CollisionMesh> worldMesh(vtkActor* actor)
+{
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputData(vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput()));
+  triangles->Update();
+  parallax::TriangleMesh mesh = parallax::meshFromPolyData(triangles->GetOutput());
+  for (auto& p : mesh.Points)
+  {
+    const double x[4] = { p[0], p[1], p[2], 1.0 };
+    double y[4];
+    actor->GetMatrix()->MultiplyPoint(x, y);
+    p = { y[0], y[1], y[2] };
+  }
+  return std::make_unique<parallax::CollisionMesh>(std::move(mesh), "actor");
+}
 
 TEST(CollisionGui, OverlappingSpheresAreHighlighted)
 {
@@ -101,6 +145,78 @@ TEST(CollisionGui, MovingIntoContactIsTakenBack)
   QApplication::processEvents();
   ASSERT_TRUE(window->waitUntilIdle());
   EXPECT_EQ(window->document().scene().find(b)->Xform.Translate[0], 0.6);
+}
+
+TEST(CollisionGui, MouseDragStopsAtTheExactContact)
+{
+  auto window = parallax::gui::test::makeWindow();
+  auto* panel = window->findChild<CollisionPanel*>("CollisionPanel");
+  ASSERT_NE(panel, nullptr);
+  const parallax::NodeId a = window->addSource("sphere");
+  const parallax::NodeId b = window->addSource("sphere");
+  ASSERT_TRUE(window->waitUntilIdle());
+  parallax::TransformSpec apart;
+  apart.Translate = { 3.0, 0.0, 0.0 };
+  window->document().setTransform(b, apart);
+  ASSERT_TRUE(window->waitUntilIdle());
+  vtkRenderer* renderer = window->view().renderer();
+  renderer->GetActiveCamera()->SetPosition(1.5, 0.0, 12.0);
+  renderer->GetActiveCamera()->SetFocalPoint(1.5, 0.0, 0.0);
+  renderer->GetActiveCamera()->SetViewUp(0.0, 1.0, 0.0);
+  renderer->ResetCameraClippingRange();
+  window->view().render();
+  panel->enabledBox()->setChecked(true);
+  panel->dragBox()->setChecked(true);
+  // A real drag with the mouse: press on B's centre, move in five steps to A's centre (deep
+  // inside A: the spheres have radius 0.5), release.
+  QWidget* view = window->view().widget();
+  QWindow* top = view->window()->windowHandle();
+  ASSERT_NE(top, nullptr);
+  auto at = [&](const std::array<double, 3>& p)
+  { return view->mapTo(view->window(), widgetPosition(*window, p)); };
+  const QPoint from = at({ 3.0, 0.0, 0.5 }); // B's front, facing the camera
+  const QPoint to = at({ 0.0, 0.0, 0.5 });
+  QTest::mousePress(top, Qt::LeftButton, Qt::NoModifier, from);
+  for (int k = 1; k <= 5; ++k)
+  {
+    QTest::mouseMove(top, from + (to - from) * k / 5);
+    QApplication::processEvents();
+  }
+  QTest::mouseRelease(top, Qt::LeftButton, Qt::NoModifier, to);
+  ASSERT_TRUE(window->waitUntilIdle());
+  const double x = window->document().scene().find(b)->Xform.Translate[0];
+  EXPECT_LT(x, 2.5) << "the drag did not move the sphere";
+  // It stopped where the surfaces touch: apart, but within 1e-3 (the mouse steps were 0.6;
+  // the last free placement would have been up to 0.6 away).
+  auto ma = worldMesh(window->sceneRenderer().actor(a));
+  auto mb = worldMesh(window->sceneRenderer().actor(b));
+  const auto d =
+    parallax::meshDistance(*ma, parallax::Pose::identity(), *mb, parallax::Pose::identity());
+  EXPECT_GT(d.Distance, 0.0);
+  EXPECT_LT(d.Distance, 1e-3) << "x = " << x;
+  EXPECT_EQ(panel->detect(), 0);
+  // The camera did not turn while dragging.
+  EXPECT_DOUBLE_EQ(renderer->GetActiveCamera()->GetPosition()[2], 12.0);
+}
+
+TEST(CollisionGui, DemoSceneFileRuns)
+{
+  auto window = parallax::gui::test::makeWindow();
+  auto* panel = window->findChild<CollisionPanel*>("CollisionPanel");
+  ASSERT_NE(panel, nullptr);
+  window->openFiles({ QString::fromStdString(
+    std::string(PARALLAX_TEST_DATA_DIR) + "/../../data/demo/collision.parallax.json") });
+  ASSERT_TRUE(window->waitUntilIdle());
+  ASSERT_GT(window->document().scene().size(), 10U);
+  ASSERT_TRUE(panel->startSceneDemo());
+  for (int i = 0; i < 5; ++i)
+  {
+    EXPECT_TRUE(panel->stepDemo());
+  }
+  auto* label = panel->findChild<QLabel*>("collisionDemoStatistics");
+  ASSERT_NE(label, nullptr);
+  EXPECT_TRUE(label->text().contains("23 objects")) << label->text().toStdString();
+  panel->stopDemo();
 }
 
 TEST(CollisionGui, TimeCriticalDemoRuns)

@@ -1,7 +1,8 @@
 find_package(CGAL REQUIRED)
 parallax_add_gtest(CollisionTests LABEL unit
   SOURCES TestCollisionNarrowPhase.cxx TestCollisionBroadPhase.cxx TestCollisionMeshFile.cxx
-    TestCollisionSimulation.cxx TestCollisionFilter.cxx
+    TestCollisionSimulation.cxx TestCollisionFilter.cxx TestCollisionTimeCritical.cxx
+    TestCollisionTimeOfImpact.cxx TestCollisionResponse.cxx TestCollisionScene.cxx
   LIBRARIES Parallax::Collision Parallax::Core CGAL::CGAL VTK::CommonDataModel VTK::FiltersSources)
 target_include_directories(CollisionTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 
@@ -87,10 +88,31 @@ collision_cli_test(error_poses_short_row 2
 # simulate: the time-critical loop on a generated scene.
 collision_cli_test(simulate_exact 0
   ARGS simulate;--objects;200;--broadphase;octree;--steps;10
-  CHECKS "-DSTDOUT_REGEX=objects: 200\nbroad phase: octree\nbudget: none.*pairs tested: [1-9][0-9]*\ncollisions found: [0-9]+ \\(still maybe at the deadline: 0\\)")
+  CHECKS "-DSTDOUT_REGEX=objects: 200\nbroad phase: octree\nscheduling: queue\nbudget: none.*pairs tested: [1-9][0-9]*\ncollisions found: [0-9]+ \\(still maybe at the deadline: 0\\)")
 collision_cli_test(simulate_budget_json 0
   ARGS simulate;--objects;500;--broadphase;sap;--budget-ms;16;--steps;10;--json
   CHECKS "-DSTDOUT_REGEX=\"broadphase\": \"sap\".*\"budget_ms\": 16.0.*\"frames\": 10.*\"pairs_tested\": [1-9]")
 collision_cli_test(error_simulate_broadphase 2
   ARGS simulate;--objects;10;--broadphase;quadtree
   CHECKS "-DSTDERR_REGEX=broadphase" -DSTDERR_ONE_LINE=ON)
+# The demo scene (data/demo/collision.parallax.json): its bodies move, collide, and the queue
+# misses nothing that exhaustive checking would find (--verify).
+collision_cli_test(simulate_demo_scene 0
+  ARGS simulate;--scene;${CMAKE_SOURCE_DIR}/data/demo/collision.parallax.json;--steps;120;--verify;--json
+  CHECKS "-DSTDOUT_REGEX=\"collisions\": [1-9][0-9]*,.*\"missed\": 0,.*\"objects\": 23,.*\"scheduling\": \"queue\"")
+collision_cli_test(simulate_scene_recompute_text 0
+  ARGS simulate;--scene;${CMAKE_SOURCE_DIR}/data/demo/collision.parallax.json;--steps;20;--scheduling;recompute;--restitution;0.5
+  CHECKS "-DSTDOUT_REGEX=objects: 23 \\(.*collision.parallax.json\\)\nbroad phase: grid\nscheduling: recompute\n")
+collision_cli_test(error_simulate_scene_unknown_body 2
+  ARGS simulate;--scene;${collision_out}/unknown-body.parallax.json
+  CHECKS "-DKEEP_FILE=${collision_out}/unknown-body.parallax.json"
+    "-DKEEP_CONTENT={ \"format\": \"parallax-scene\", \"version\": 1, \"nodes\": [ { \"name\": \"Ball\", \"object\": { \"source\": \"sphere\" } } ], \"extensions\": { \"collision\": { \"bodies\": { \"Bal\": { \"velocity\": [1, 0, 0] } } } } }\n"
+    "-DSTDERR_REGEX=unknown-body.parallax.json: extensions/collision/bodies: no visible node with an object is named 'Bal'" -DSTDERR_ONE_LINE=ON)
+collision_cli_test(error_simulate_scene_bad_velocity 2
+  ARGS simulate;--scene;${collision_out}/bad-velocity.parallax.json
+  CHECKS "-DKEEP_FILE=${collision_out}/bad-velocity.parallax.json"
+    "-DKEEP_CONTENT={ \"format\": \"parallax-scene\", \"version\": 1, \"nodes\": [ { \"name\": \"Ball\", \"object\": { \"source\": \"sphere\" } } ], \"extensions\": { \"collision\": { \"bodies\": { \"Ball\": { \"velocity\": [1, 0] } } } } }\n"
+    "-DSTDERR_REGEX=bad-velocity.parallax.json: extensions/collision/bodies/Ball/velocity: expected three numbers" -DSTDERR_ONE_LINE=ON)
+collision_cli_test(error_simulate_nothing 2
+  ARGS simulate;--broadphase;sap
+  CHECKS "-DSTDERR_REGEX=give --objects N or --scene FILE" -DSTDERR_ONE_LINE=ON)

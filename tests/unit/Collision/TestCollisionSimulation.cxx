@@ -115,12 +115,16 @@ TEST(CollisionSimulation, FastObjectDoesNotTunnelThroughAThinPlate)
   for (int f = 0; f < 10; ++f)
   {
     const FrameStats stats = simulation.frame();
-    hit = hit || stats.Collisions > 0;
+    if (!hit && stats.Collisions > 0)
+    {
+      hit = true;
+      // It bounced off the immovable plate (restitution 0.9), from the time of impact.
+      EXPECT_NEAR(simulation.bodies()[1].Velocity[2], 0.9 * 150.0, 1e-9);
+    }
     EXPECT_GT(simulation.bodies()[1].Where.T[2], 0.0) << "tunnelled in frame " << f;
   }
   EXPECT_TRUE(hit);
-  // It bounced off the immovable plate, which stayed where it was.
-  EXPECT_GT(simulation.bodies()[1].Velocity[2], 0.0);
+  // The plate stayed where it was.
   EXPECT_EQ(simulation.bodies()[0].Where.T, (std::array<double, 3>{ 0, 0, 0 }));
 }
 

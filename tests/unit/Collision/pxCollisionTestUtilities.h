@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+// Helpers shared by the Collision unit tests and px-bench-collision (tests/benchmarks/Collision).
 #ifndef pxCollisionTestUtilities_h
 #define pxCollisionTestUtilities_h
 
 #include "pxPose.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -17,6 +20,26 @@ namespace test
 inline std::string collisionData(const std::string& name)
 {
   return std::string(PARALLAX_TEST_DATA_DIR) + "/Collision/" + name;
+}
+
+/** The median (the mean of the middle two for an even count; 0 for none). */
+inline double median(std::vector<double> v)
+{
+  if (v.empty())
+  {
+    return 0.0;
+  }
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/** CPU time of the calling thread in ms (CLOCK_THREAD_CPUTIME_ID: other processes do not count). */
+inline double threadCpuMs()
+{
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
 /**

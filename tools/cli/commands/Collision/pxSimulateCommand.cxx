@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `parallax simulate --objects N --broadphase all|grid|octree|bsp|sap [--budget-ms X]
-// [--steps S] [--json]`: the time-critical detection loop on a generated scene.
+// `parallax simulate (--objects N | --scene FILE) --broadphase all|grid|octree|bsp|sap
+// [--scheduling queue|recompute|exhaustive] [--budget-ms X] [--steps S] [--json]`: the
+// time-critical detection loop on a generated scene or on a scene file's bodies.
 #include "pxCliCommand.h"
+#include "pxCollisionScene.h"
 #include "pxCollisionSimulation.h"
 #include "pxError.h"
 #include "pxReporter.h"
@@ -10,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <iomanip>
+#include <memory>
 
 namespace
 {
@@ -21,9 +24,24 @@ public:
     CLI::App* c = app.add_subcommand("simulate",
       "Run the time-critical collision loop on a generated scene of moving objects and print "
       "frame times, pairs tested and collisions");
-    c->add_option("--objects", this->Objects, "Number of moving objects")
-      ->required()
-      ->check(CLI::Range(1, 10000000));
+    auto* objects =
+      c->add_option("--objects", this->Objects, "Number of moving objects (generated scene)")
+        ->check(CLI::Range(1, 10000000));
+    c->add_option("--scene",
+       this->ScenePath,
+       "A scene file whose nodes are the bodies (extensions/collision sets them in motion)")
+      ->excludes(objects);
+    c->add_option("--scheduling",
+       this->Schedule,
+       "Which pairs a step examines: queue (Hubbard's priority queue), recompute (all bounds "
+       "and the broad phase every step) or exhaustive (every pair)")
+      ->check(CLI::IsMember({ "queue", "recompute", "exhaustive" }))
+      ->capture_default_str();
+    c->add_option("--restitution", this->Restitution, "Coefficient of restitution in [0, 1]")
+      ->check(CLI::Range(0.0, 1.0));
+    c->add_flag("--verify",
+      this->Verify,
+      "Also test every pair that was not examined and count collisions among them (slow)");
     c->add_option("--broadphase", this->Method, "Broad phase: all, grid, octree, bsp or sap")
       ->check(CLI::IsMember({ "all", "grid", "octree", "bsp", "sap" }))
       ->capture_default_str();
@@ -45,21 +63,43 @@ public:
 
   int run(std::ostream& out, std::ostream&, parallax::Reporter&) override
   {
+    if (this->ScenePath.empty() && this->Objects <= 0)
+    {
+      throw parallax::Error("simulate", "give --objects N or --scene FILE");
+    }
     parallax::SimulationOptions options;
-    options.Objects = this->Objects;
+    std::unique_ptr<parallax::CollisionScene> scene;
+    if (!this->ScenePath.empty())
+    {
+      scene =
+        std::make_unique<parallax::CollisionScene>(parallax::CollisionScene::load(this->ScenePath));
+      options = scene->Options;
+    }
+    options.Objects = scene ? static_cast<int>(scene->Bodies.size()) : this->Objects;
     options.Method = parallax::parseBroadPhase(this->Method);
+    options.Schedule = parallax::parseScheduling(this->Schedule);
+    options.Verify = this->Verify;
+    if (this->Restitution >= 0.0)
+    {
+      options.Restitution = this->Restitution;
+    }
     options.BudgetMs = this->Budget;
     options.DetectionSteps = this->SubSteps;
     options.MaxDetectionSteps = std::max(16, this->SubSteps);
     options.Adaptive = !this->Fixed;
     options.Seed = this->Seed;
-    parallax::CollisionSimulation simulation(options);
-    const auto frames = simulation.run(this->Frames);
+    std::unique_ptr<parallax::CollisionSimulation> simulation =
+      scene ? std::make_unique<parallax::CollisionSimulation>(scene->Bodies, scene->World, options)
+            : std::make_unique<parallax::CollisionSimulation>(options);
+    const auto frames = simulation->run(this->Frames);
     const auto s = parallax::CollisionSimulation::summarize(frames, this->Budget);
     if (this->Json)
     {
-      nlohmann::json j = { { "objects", this->Objects },
+      nlohmann::json j = { { "objects", options.Objects },
+        { "scene", this->ScenePath.empty() ? nlohmann::json() : nlohmann::json(this->ScenePath) },
         { "broadphase", this->Method },
+        { "scheduling", this->Schedule },
+        { "restitution", options.Restitution },
         { "budget_ms", this->Budget > 0 ? nlohmann::json(this->Budget) : nlohmann::json() },
         { "frames", s.Frames },
         { "frame_ms_median", s.MedianMs },
@@ -72,6 +112,9 @@ public:
         { "collisions", s.Collisions },
         { "maybe", s.Maybe },
         { "sent_back_untested", s.Conservative },
+        { "bounds_computed", s.BoundUpdates },
+        { "queue_rebuilds", s.Rebuilds },
+        { "missed", this->Verify ? nlohmann::json(s.Missed) : nlohmann::json() },
         { "frame_cpu_ms_median", s.MedianCpuMs },
         { "frame_cpu_ms_max", s.MaxCpuMs },
         { "frames_over_budget", s.OverBudget },
@@ -80,7 +123,12 @@ public:
       return 0;
     }
     out << std::fixed << std::setprecision(3);
-    out << "objects: " << this->Objects << "\nbroad phase: " << this->Method << "\nbudget: ";
+    out << "objects: " << options.Objects;
+    if (scene)
+    {
+      out << " (" << this->ScenePath << ")";
+    }
+    out << "\nbroad phase: " << this->Method << "\nscheduling: " << this->Schedule << "\nbudget: ";
     if (this->Budget > 0)
     {
       out << this->Budget << " ms\n";
@@ -95,7 +143,13 @@ public:
         << ")\n"
         << "candidate pairs: " << s.CandidatePairs << "\npairs tested: " << s.PairsTested
         << "\ncollisions found: " << s.Collisions << " (still maybe at the deadline: " << s.Maybe
-        << ")\npairs sent back untested after the deadline: " << s.Conservative << '\n';
+        << ")\npairs sent back untested after the deadline: " << s.Conservative
+        << "\nspace-time bounds computed: " << s.BoundUpdates << " (queue rebuilds: " << s.Rebuilds
+        << ")\n";
+    if (this->Verify)
+    {
+      out << "verify: collisions among pairs not examined: " << s.Missed << '\n';
+    }
     if (this->Budget > 0)
     {
       out << "frames over 1.1 x budget: " << s.OverBudget << " (by CPU time: " << s.OverBudgetCpu
@@ -106,6 +160,10 @@ public:
 
 private:
   int Objects = 0;
+  std::string ScenePath;
+  std::string Schedule = "queue";
+  double Restitution = -1.0;
+  bool Verify = false;
   std::string Method = "grid";
   double Budget = 0.0;
   int Frames = 60;

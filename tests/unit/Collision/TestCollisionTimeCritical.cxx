@@ -1,0 +1,241 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Hubbard's time-critical detection: the earliest possible collision times of the space-time
+// bounds (analytic), the priority queue, and the scheduled simulation against exhaustive
+// checking of every pair on random scenes.
+#include "pxCollisionSimulation.h"
+#include "pxNarrowPhase.h"
+#include "pxSpaceTimeQueue.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+using namespace parallax;
+
+namespace
+{
+SpaceTimeBound bound(double x, double r, double speed, double acc, double time = 0.0)
+{
+  SpaceTimeBound b;
+  b.Center = { x, 0, 0 };
+  b.Radius = r;
+  b.Speed = speed;
+  b.Acceleration = acc;
+  b.Time = time;
+  return b;
+}
+
+std::size_t collidingPairs(const std::vector<RigidBody>& bodies)
+{
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < bodies.size(); ++i)
+  {
+    for (std::size_t j = i + 1; j < bodies.size(); ++j)
+    {
+      count += collide(*bodies[i].Mesh, bodies[i].Where, *bodies[j].Mesh, bodies[j].Where).Collide;
+    }
+  }
+  return count;
+}
+} // namespace
+
+TEST(SpaceTimeQueue, EarliestContactSolvesTheBoundEquation)
+{
+  // Constant speeds: the gap 10 - 2 closes at 2 + 1 per second.
+  EXPECT_NEAR(
+    SpaceTimeBound::earliestContact(bound(0, 1, 2, 0), bound(10, 1, 1, 0), 0.0), 8.0 / 3.0, 1e-8);
+  // With accelerations 2 + 2: 2 u^2 + 3 u = 8, u = (-3 + sqrt(73)) / 4.
+  const double u = (-3.0 + std::sqrt(73.0)) / 4.0;
+  const double t = SpaceTimeBound::earliestContact(bound(0, 1, 2, 2), bound(10, 1, 1, 2), 0.0);
+  EXPECT_NEAR(t, u, 1e-8);
+  EXPECT_LE(t, u); // rounded down: never later than the true root
+  // Bounds anchored earlier have grown: at now = 1 the first ball has radius 1 + 2 + 1 = 4
+  // and speed 2 + 2 = 4; the second (anchored at 1) radius 1 and speed 1.
+  const double t2 =
+    SpaceTimeBound::earliestContact(bound(0, 1, 2, 2, 0.0), bound(10, 1, 1, 2, 1.0), 1.0);
+  const double u2 = (-5.0 + std::sqrt(25.0 + 4.0 * 2.0 * 5.0)) / 4.0; // 2u^2 + 5u = 5
+  EXPECT_NEAR(t2, 1.0 + u2, 1e-8);
+  // Touching now, and never (both at rest).
+  EXPECT_EQ(SpaceTimeBound::earliestContact(bound(0, 1, 0, 0), bound(2, 1, 0, 0), 3.0), 3.0);
+  EXPECT_EQ(SpaceTimeBound::earliestContact(bound(0, 1, 0, 0), bound(5, 1, 0, 0), 0.0),
+    std::numeric_limits<double>::infinity());
+}
+
+TEST(SpaceTimeQueue, BoundContainsEveryMotionWithBoundedAcceleration)
+{
+  std::mt19937 random(7);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < 50; ++trial)
+  {
+    std::array<double, 3> c{ 0, 0, 0 };
+    std::array<double, 3> v{ normal(random), normal(random), normal(random) };
+    const double A = 3.0;
+    SpaceTimeBound b;
+    b.Radius = 0.5;
+    b.Speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    b.Acceleration = A;
+    const double dt = 0.01;
+    for (int k = 1; k <= 200; ++k)
+    {
+      std::array<double, 3> a{ normal(random), normal(random), normal(random) };
+      const double l = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+      for (int i = 0; i < 3; ++i)
+      {
+        a[i] *= A / l; // |a| = A, the worst case
+        c[i] += v[i] * dt + 0.5 * a[i] * dt * dt;
+        v[i] += a[i] * dt;
+      }
+      const double r = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) + 0.5;
+      ASSERT_LE(r, b.radiusAt(k * dt) * (1 + 1e-12)) << "trial " << trial << " step " << k;
+    }
+  }
+}
+
+TEST(SpaceTimeQueue, PairsComeDueInTimeOrder)
+{
+  // Three bodies on the x axis, moving at 1: gaps 3 (0-1) and 8 (1-2); 0-2 never within the
+  // horizon of 3 s (their horizon boxes do not overlap).
+  std::vector<SpaceTimeBound> bounds{ bound(0, 1, 1, 0), bound(5, 1, 1, 0), bound(15, 1, 1, 0) };
+  SpaceTimeQueue queue;
+  queue.rebuild(bounds, 0.0, 3.0, BroadPhase::SweepAndPrune);
+  EXPECT_EQ(queue.statistics().HorizonPairs, 1U); // 0-1 only: 1-2 needs 4 s
+  EXPECT_NEAR(queue.nextTime(), 1.5, 1e-8);
+  EXPECT_TRUE(queue.popDue(1.4).empty());
+  const auto due = queue.popDue(1.6);
+  ASSERT_EQ(due.size(), 1U);
+  EXPECT_EQ(due[0], std::make_pair(0, 1));
+  EXPECT_EQ(queue.nextTime(), std::numeric_limits<double>::infinity()); // handed out
+  // Renewed bounds at 1.6 (body 0 moved 1.6 towards 1, which stood still): gap 1.4 at speed 1.
+  queue.update(0, bound(1.6, 1, 1, 0, 1.6), 1.6, false);
+  queue.update(1, bound(5, 1, 0, 0, 1.6), 1.6, false);
+  queue.schedule(0, 1, 1.6);
+  EXPECT_NEAR(queue.nextTime(), 3.0, 1e-8);
+  // An impulse that stays inside the horizon box reschedules at once ...
+  EXPECT_FALSE(queue.update(0, bound(1.6, 1, 0.1, 0, 1.6), 1.6, true));
+  EXPECT_NEAR(queue.nextTime(), 1.6 + 1.4 / 0.1, 1e-6); // the entry at 3.0 is stale now
+  // ... one that leaves it grows the box, and the pair with body 2 joins the queue.
+  EXPECT_TRUE(queue.update(0, bound(1.6, 1, 50.0, 0, 1.6), 1.6, true));
+  queue.settle(1.6, BroadPhase::SweepAndPrune);
+  EXPECT_EQ(queue.statistics().HorizonPairs, 2U);
+  EXPECT_EQ(queue.partners(0).size(), 2U);
+  EXPECT_NEAR(queue.nextTime(), 1.6 + 1.4 / 50.0, 1e-6); // 0-1 first; 0-2 at 1.6 + 9.8 / 51
+}
+
+TEST(CollisionSimulation, QueueFindsTheSameCollisionsAsExhaustiveChecking)
+{
+  for (unsigned seed : { 1U, 2U, 3U })
+  {
+    std::vector<std::vector<std::size_t>> collisions;
+    std::vector<std::vector<RigidBody>> finals;
+    std::vector<std::size_t> examined;
+    for (Scheduling schedule : { Scheduling::Exhaustive, Scheduling::Recompute, Scheduling::Queue })
+    {
+      SimulationOptions options;
+      options.Objects = 27;
+      options.Speed = 25.0;
+      options.Spin = 8.0;
+      options.Seed = seed;
+      options.Schedule = schedule;
+      options.Adaptive = false; // the same steps for all three
+      options.Verify = schedule == Scheduling::Queue;
+      CollisionSimulation simulation(options);
+      std::vector<std::size_t> perFrame;
+      std::size_t pairs = 0;
+      for (int f = 0; f < 25; ++f)
+      {
+        const FrameStats stats = simulation.frame();
+        perFrame.push_back(stats.Collisions);
+        pairs += stats.CandidatePairs;
+        EXPECT_EQ(stats.Missed, 0U) << schedulingName(schedule) << " frame " << f;
+      }
+      collisions.push_back(perFrame);
+      finals.push_back(simulation.bodies());
+      examined.push_back(pairs);
+    }
+    std::size_t total = 0;
+    for (std::size_t c : collisions[0])
+    {
+      total += c;
+    }
+    EXPECT_GT(total, 0U) << "seed " << seed << ": the scene must collide to test anything";
+    for (std::size_t m = 1; m < 3; ++m)
+    {
+      EXPECT_EQ(collisions[m], collisions[0]) << "seed " << seed << " mode " << m;
+      for (std::size_t i = 0; i < finals[0].size(); ++i)
+      {
+        EXPECT_EQ(finals[m][i].Where.T, finals[0][i].Where.T) << "seed " << seed << " body " << i;
+        EXPECT_EQ(finals[m][i].Velocity, finals[0][i].Velocity) << "seed " << seed << " body " << i;
+      }
+    }
+    // Exhaustive examines every pair every step; the others far fewer.
+    EXPECT_LT(examined[2], examined[0] / 4) << "seed " << seed;
+  }
+}
+
+TEST(CollisionSimulation, AdaptiveQueueMissesNothing)
+{
+  for (unsigned seed : { 4U, 5U })
+  {
+    SimulationOptions options;
+    options.Objects = 64;
+    options.Speed = 20.0;
+    options.Spin = 6.0;
+    options.Seed = seed;
+    options.Verify = true; // every pair not examined is tested too
+    CollisionSimulation simulation(options);
+    std::size_t collisions = 0;
+    int steps = 0;
+    for (int f = 0; f < 30; ++f)
+    {
+      const FrameStats stats = simulation.frame();
+      collisions += stats.Collisions;
+      steps += stats.DetectionSteps;
+      ASSERT_EQ(stats.Missed, 0U) << "seed " << seed << " frame " << f;
+      ASSERT_EQ(collidingPairs(simulation.bodies()), 0U) << "seed " << seed << " frame " << f;
+    }
+    EXPECT_GT(collisions, 0U);
+    // dt_d adapts: between 1 and MaxDetectionSteps steps per frame.
+    EXPECT_GE(steps, 30);
+    EXPECT_LE(steps, 30 * options.MaxDetectionSteps);
+  }
+}
+
+TEST(CollisionSimulation, QueueStepsAreLongWhileNothingCanCollide)
+{
+  // Two bodies far apart, slow: no pair can become due within a frame, so one step per frame.
+  SimulationOptions options;
+  auto sphere =
+    std::make_shared<const CollisionMesh>(TriangleMesh::icosphere({ 0, 0, 0 }, 0.5, 1), "s");
+  RigidBody a;
+  a.Mesh = sphere;
+  a.Velocity = { 0.1, 0, 0 };
+  a.MaxAcceleration = 0.0;
+  RigidBody b = a;
+  b.Where = Pose::translation(50, 0, 0);
+  Aabb world;
+  world.Min = { -100, -100, -100 };
+  world.Max = { 100, 100, 100 };
+  CollisionSimulation far({ a, b }, world, options);
+  EXPECT_EQ(far.frame().DetectionSteps, 1);
+  // Close and fast towards each other: shorter steps while the pair stays close.
+  a.Velocity = { 30, 0, 0 };
+  b.Velocity = { -30, 0, 0 };
+  b.Where = Pose::translation(1.2, 0, 0);
+  CollisionSimulation near({ a, b }, world, options);
+  const FrameStats stats = near.frame();
+  EXPECT_GT(stats.DetectionSteps, 2);
+  EXPECT_LE(stats.DetectionSteps, options.MaxDetectionSteps);
+  EXPECT_EQ(stats.Collisions, 1U);
+  EXPECT_LT(near.bodies()[0].Velocity[0], 0.0); // bounced
+}
+
+TEST(CollisionSimulation, SchedulingNames)
+{
+  for (Scheduling s : { Scheduling::Queue, Scheduling::Recompute, Scheduling::Exhaustive })
+  {
+    EXPECT_EQ(parseScheduling(schedulingName(s)), s);
+  }
+  EXPECT_THROW(parseScheduling("fifo"), std::exception);
+}

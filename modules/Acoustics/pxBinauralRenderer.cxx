@@ -45,6 +45,7 @@ struct BinauralRenderer::Source
   }
   Vec3 Position{ 0, 0, 0 };
   double Gain = 1;
+  Directivity Pattern;
   bool Started = false;
   DelayLine Delay;
   PartitionedConvolver Ear[2];
@@ -53,6 +54,8 @@ struct BinauralRenderer::Source
   std::array<int, 3> Index{ { -1, -1, -1 } };
   std::array<float, 3> Weight{ { 0, 0, 0 } };
   double EarDelay[2] = { 0, 0 };
+  double HrirDelay[2] = { 0, 0 };
+  Vec3 FilterDirection{ 0, 0, 0 }; // unit vector (head frame) the filter was made for
   double AppliedGain = 0;
 };
 
@@ -65,6 +68,13 @@ BinauralRenderer::BinauralRenderer(const HrtfLookup& lookup, const Settings& set
   {
     throw Error("binaural renderer", "speed of sound and distances must be positive");
   }
+  if (!(settings.FilterUpdateDeg >= 0 && settings.FilterUpdateDeg < 90))
+  {
+    throw Error("binaural renderer", "the filter update angle must be 0 to 90 degrees");
+  }
+  // Strictly above the threshold; with 0 every change of direction updates.
+  this->UpdateCosine =
+    settings.FilterUpdateDeg > 0 ? std::cos(settings.FilterUpdateDeg * Pi / 180) : 2.0;
   this->Proto = std::make_unique<PartitionedConvolver>(settings.BlockSize, lookup.alignedTaps());
   const std::size_t spectrum = static_cast<std::size_t>(this->Proto->spectrumSize());
   this->Bank.resize(spectrum * 2 * static_cast<std::size_t>(lookup.size()));
@@ -134,9 +144,15 @@ void BinauralRenderer::setSourceGain(int source, double gain)
   this->Sources.at(static_cast<std::size_t>(source))->Gain = gain;
 }
 
+void BinauralRenderer::setSourceDirectivity(int source, const Directivity& directivity)
+{
+  this->Sources.at(static_cast<std::size_t>(source))->Pattern = directivity;
+}
+
 void BinauralRenderer::setListener(const Transform& headToWorld)
 {
   this->WorldToHead = headToWorld.inverse();
+  this->HeadPosition = headToWorld.applyPoint({ 0, 0, 0 });
 }
 
 SourceDirection BinauralRenderer::direction(int source) const
@@ -174,8 +190,8 @@ void BinauralRenderer::spectraFor(const SourceDirection& d,
   std::complex<float>* out[2] = { left, right };
   for (int ear = 0; ear < 2; ++ear)
   {
-    float* o = reinterpret_cast<float*>(out[ear]);
-    const float* b0 = reinterpret_cast<const float*>(
+    float* __restrict o = reinterpret_cast<float*>(out[ear]);
+    const float* __restrict b0 = reinterpret_cast<const float*>(
       this->Bank.data() + (2 * static_cast<std::size_t>(w.Index[0]) + ear) * size);
     const float g0 = w.Weight[0];
     for (std::size_t i = 0; i < 2 * size; ++i)
@@ -184,7 +200,7 @@ void BinauralRenderer::spectraFor(const SourceDirection& d,
     }
     for (int s = 1; s < w.Count; ++s)
     {
-      const float* b = reinterpret_cast<const float*>(
+      const float* __restrict b = reinterpret_cast<const float*>(
         this->Bank.data() + (2 * static_cast<std::size_t>(w.Index[s]) + ear) * size);
       const float g = w.Weight[s];
       for (std::size_t i = 0; i < 2 * size; ++i)
@@ -213,22 +229,34 @@ void BinauralRenderer::process(const float* const* inputs, float* left, float* r
     const SourceDirection d = SourceDirection::of(s.Position, this->WorldToHead);
     const double r = std::max(d.Distance, this->Config.MinimumDistance);
     const double gain =
-      s.Gain * (this->Config.DistanceAttenuation ? this->Config.ReferenceDistance / r : 1.0);
+      s.Gain * (this->Config.DistanceAttenuation ? this->Config.ReferenceDistance / r : 1.0) *
+      s.Pattern.gain(s.Position, this->HeadPosition);
     const double propagation =
       this->Config.PropagationDelay ? d.Distance / this->Config.SpeedOfSound * fs : 0.0;
 
-    std::array<int, 3> index{};
-    std::array<float, 3> weight{};
-    double hrirDelay[2];
-    this->spectraFor(d,
-      s.NextSpectrum[0].data(),
-      s.NextSpectrum[1].data(),
-      hrirDelay[0],
-      hrirDelay[1],
-      index,
-      weight,
-      s.Started ? &s.Index : nullptr,
-      s.Started ? &s.Weight : nullptr);
+    std::array<int, 3> index = s.Index;
+    std::array<float, 3> weight = s.Weight;
+    double hrirDelay[2] = { s.HrirDelay[0], s.HrirDelay[1] };
+    const double ca = std::cos(d.Azimuth * Pi / 180), sa = std::sin(d.Azimuth * Pi / 180);
+    const double ce = std::cos(d.Elevation * Pi / 180), se = std::sin(d.Elevation * Pi / 180);
+    const Vec3 u{ ce * ca, ce * sa, se };
+    const double moved =
+      u[0] * s.FilterDirection[0] + u[1] * s.FilterDirection[1] + u[2] * s.FilterDirection[2];
+    if (!s.Started || !(moved >= this->UpdateCosine))
+    {
+      this->spectraFor(d,
+        s.NextSpectrum[0].data(),
+        s.NextSpectrum[1].data(),
+        hrirDelay[0],
+        hrirDelay[1],
+        index,
+        weight,
+        s.Started ? &s.Index : nullptr,
+        s.Started ? &s.Weight : nullptr);
+      s.FilterDirection = u;
+      s.HrirDelay[0] = hrirDelay[0];
+      s.HrirDelay[1] = hrirDelay[1];
+    }
     const double target[2] = { propagation + hrirDelay[0], propagation + hrirDelay[1] };
     bool changed = s.Started && (index != s.Index || weight != s.Weight);
     if (!s.Started)

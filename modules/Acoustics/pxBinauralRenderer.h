@@ -5,6 +5,7 @@
 #include "ParallaxAcousticsModule.h"
 
 #include "pxAlignedVector.h"
+#include "pxDirectivity.h"
 #include "pxTransform.h"
 
 #include <memory>
@@ -35,7 +36,8 @@ struct PARALLAXACOUSTICS_EXPORT SourceDirection
  * frequency domain from the time-aligned responses of HrtfLookup (three nearest measured
  * directions); each ear's delay (propagation r/c plus the interpolated HRIR delay) applied by
  * a fractional delay line whose delay ramps linearly over the block; gain 1/r (reference
- * distance, clamped at a minimum distance) ramped too; uniformly partitioned overlap-save
+ * distance, clamped at a minimum distance) times the source's directivity towards the head
+ * ramped too; uniformly partitioned overlap-save
  * convolution (PartitionedConvolver's frequency-domain delay lines).
  *
  * Filter changes are crossfaded over one block (cos^2): the spectra of all sources are summed
@@ -58,6 +60,13 @@ public:
     double MaximumDistance = 200.0;
     bool PropagationDelay = true;
     bool DistanceAttenuation = true;
+    /**
+     * A source's HRTF is interpolated again (and crossfaded) only when its direction moved by
+     * more than this many degrees since its filter was made (0: every block). Distance, gain
+     * and delays follow every block. One degree is about the smallest audible change of
+     * direction (minimum audible angle) and a fifth of KEMAR's 5-degree grid.
+     */
+    double FilterUpdateDeg = 1.0;
   };
 
   /** lookup must stay alive; its rate is the output rate. */
@@ -72,6 +81,8 @@ public:
   int sourceCount() const { return static_cast<int>(this->Sources.size()); }
   void setSourcePosition(int source, const Vec3& position);
   void setSourceGain(int source, double gain);
+  /** The source's directivity (default omnidirectional); its gain is ramped like 1/r. */
+  void setSourceDirectivity(int source, const Directivity& directivity);
   /** The head pose: head frame (x right, y up, -z forward) to world. */
   void setListener(const Transform& headToWorld);
   /** Current direction of a source for the listener. */
@@ -104,10 +115,12 @@ private:
   AlignedComplex Bank; // per direction and ear, partitioned spectra of the aligned HRIRs
   std::vector<std::unique_ptr<Source>> Sources;
   Transform WorldToHead;
+  Vec3 HeadPosition{ 0, 0, 0 };
   AlignedComplex Acc[3][2];
   AlignedFloats Scratch[3];
   AlignedFloats EarIn[2];
   long long Crossfades = 0;
+  double UpdateCosine = 2.0;
 };
 } // namespace parallax
 

@@ -152,6 +152,59 @@ double betaAt(const CrosstalkCanceller::Settings& s, double f)
   const double outside = s.BetaOutside < 0 ? s.Beta : s.BetaOutside;
   return f >= s.BandLowHz && f <= s.BandHighHz ? s.Beta : outside;
 }
+
+enum class BinResult
+{
+  Exact,
+  Divergent,
+  Unconverged
+};
+
+/**
+ * The common frame of both designs: the plant's spectra, solve(H(f), f, e^{-jwD}, C) per bin
+ * (it says how the bin went), the filters back to the time domain, the bins counted.
+ */
+template<typename Solve>
+CrosstalkCanceller::Filters designPerBin(const CrosstalkCanceller::Plant& plant,
+  const CrosstalkCanceller::Settings& settings,
+  const Solve& solve)
+{
+  checkPlant(plant);
+  checkSettings(settings);
+  const int n = settings.Taps;
+  const int delay = settings.ModellingDelay < 0 ? n / 2 : settings.ModellingDelay;
+  const Spectra s = transform(plant.Ir, n);
+  const int bins = n / 2 + 1;
+  std::array<std::array<std::vector<cd>, 2>, 2> c;
+  for (auto& row : c)
+  {
+    for (auto& v : row)
+    {
+      v.resize(static_cast<std::size_t>(bins));
+    }
+  }
+  int divergent = 0, unconverged = 0;
+  for (int k = 0; k < bins; ++k)
+  {
+    const cd h[2][2] = { { s.H[0][0][k], s.H[0][1][k] }, { s.H[1][0][k], s.H[1][1][k] } };
+    const cd phase = std::polar(1.0, -2 * Pi * k * delay / n);
+    cd ck[2][2];
+    const BinResult r = solve(h, k * plant.SampleRate / n, phase, ck);
+    divergent += r == BinResult::Divergent ? 1 : 0;
+    unconverged += r == BinResult::Unconverged ? 1 : 0;
+    for (int i = 0; i < 2; ++i)
+    {
+      for (int j = 0; j < 2; ++j)
+      {
+        c[i][j][k] = ck[i][j];
+      }
+    }
+  }
+  CrosstalkCanceller::Filters f = finishFilters(plant, n, delay, c);
+  f.DivergentBins = divergent;
+  f.UnconvergedBins = unconverged;
+  return f;
+}
 }
 
 CrosstalkCanceller::Plant CrosstalkCanceller::plant(const HrtfLookup& lookup,
@@ -197,79 +250,33 @@ CrosstalkCanceller::Plant CrosstalkCanceller::plant(const HrtfLookup& lookup,
 CrosstalkCanceller::Filters CrosstalkCanceller::designClosedForm(const Plant& plant,
   const Settings& settings)
 {
-  checkPlant(plant);
-  checkSettings(settings);
-  const int n = settings.Taps;
-  const int delay = settings.ModellingDelay < 0 ? n / 2 : settings.ModellingDelay;
-  const Spectra s = transform(plant.Ir, n);
-  const int bins = n / 2 + 1;
-  std::array<std::array<std::vector<cd>, 2>, 2> c;
-  for (auto& row : c)
-  {
-    for (auto& v : row)
+  return designPerBin(plant,
+    settings,
+    [&settings](const cd h[2][2], double f, cd phase, cd c[2][2])
     {
-      v.resize(static_cast<std::size_t>(bins));
-    }
-  }
-  for (int k = 0; k < bins; ++k)
-  {
-    const cd h[2][2] = { { s.H[0][0][k], s.H[0][1][k] }, { s.H[1][0][k], s.H[1][1][k] } };
-    const cd phase = std::polar(1.0, -2 * Pi * k * delay / n);
-    cd ck[2][2];
-    closedForm(h, betaAt(settings, k * plant.SampleRate / n), phase, ck);
-    for (int i = 0; i < 2; ++i)
-    {
-      for (int j = 0; j < 2; ++j)
-      {
-        c[i][j][k] = ck[i][j];
-      }
-    }
-  }
-  return finishFilters(plant, n, delay, c);
+      closedForm(h, betaAt(settings, f), phase, c);
+      return BinResult::Exact;
+    });
 }
 
 CrosstalkCanceller::Filters CrosstalkCanceller::designIterative(const Plant& plant,
   const Settings& settings)
 {
-  checkPlant(plant);
-  checkSettings(settings);
-  const int n = settings.Taps;
-  const int delay = settings.ModellingDelay < 0 ? n / 2 : settings.ModellingDelay;
-  const Spectra s = transform(plant.Ir, n);
-  const int bins = n / 2 + 1;
-  std::array<std::array<std::vector<cd>, 2>, 2> c;
-  for (auto& row : c)
-  {
-    for (auto& v : row)
+  return designPerBin(plant,
+    settings,
+    [&settings](const cd h[2][2], double, cd phase, cd c[2][2])
     {
-      v.resize(static_cast<std::size_t>(bins));
-    }
-  }
-  int divergent = 0, unconverged = 0;
-  for (int k = 0; k < bins; ++k)
-  {
-    // Seed notation: O_{ear speaker}; O_LR = right loudspeaker to left ear.
-    const cd oll = s.H[0][0][k], olr = s.H[0][1][k], orl = s.H[1][0][k], orr = s.H[1][1][k];
-    const cd phase = std::polar(1.0, -2 * Pi * k * delay / n);
-    const cd h[2][2] = { { oll, olr }, { orl, orr } };
-    cd ck[2][2];
-    bool fallback = false;
-    if (std::abs(oll) == 0.0 || std::abs(orr) == 0.0)
-    {
-      fallback = true;
-      ++divergent;
-    }
-    else
-    {
-      const cd kk = olr * orl / (oll * orr);
-      if (std::abs(kk) >= 1.0)
+      // Seed notation: O_{ear speaker}; O_LR = right loudspeaker to left ear.
+      const cd oll = h[0][0], olr = h[0][1], orl = h[1][0], orr = h[1][1];
+      BinResult result = BinResult::Exact;
+      if (std::abs(oll) == 0.0 || std::abs(orr) == 0.0 || std::abs(olr * orl / (oll * orr)) >= 1.0)
       {
-        fallback = true;
-        ++divergent;
+        result = BinResult::Divergent;
       }
       else
       {
         // The iteration: every step adds the next compensation term K^i.
+        const cd kk = olr * orl / (oll * orr);
         cd sum = 0.0, term = 1.0;
         int i = 0;
         for (; i < settings.MaxTerms; ++i)
@@ -283,34 +290,21 @@ CrosstalkCanceller::Filters CrosstalkCanceller::designIterative(const Plant& pla
         }
         if (i == settings.MaxTerms)
         {
-          fallback = true;
-          ++unconverged;
+          result = BinResult::Unconverged;
         }
         else
         {
-          ck[0][0] = sum / oll * phase;
-          ck[0][1] = -olr / (oll * orr) * sum * phase;
-          ck[1][0] = -orl / (oll * orr) * sum * phase;
-          ck[1][1] = sum / orr * phase;
+          c[0][0] = sum / oll * phase;
+          c[0][1] = -olr / (oll * orr) * sum * phase;
+          c[1][0] = -orl / (oll * orr) * sum * phase;
+          c[1][1] = sum / orr * phase;
+          return result;
         }
       }
-    }
-    if (fallback)
-    {
-      closedForm(h, std::max(settings.Beta, 1e-12), phase, ck);
-    }
-    for (int i = 0; i < 2; ++i)
-    {
-      for (int j = 0; j < 2; ++j)
-      {
-        c[i][j][k] = ck[i][j];
-      }
-    }
-  }
-  Filters f = finishFilters(plant, n, delay, c);
-  f.DivergentBins = divergent;
-  f.UnconvergedBins = unconverged;
-  return f;
+      // |K| >= 1 or no convergence: the regularised closed form instead.
+      closedForm(h, std::max(settings.Beta, 1e-12), phase, c);
+      return result;
+    });
 }
 
 CrosstalkCanceller::Separation CrosstalkCanceller::separation(const Plant& plant,

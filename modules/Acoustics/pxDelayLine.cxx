@@ -68,10 +68,41 @@ void DelayLine::read(float* out, int n, double d0, double d1) const
     throw Error("delay line", "blocks of at most 4096 samples");
   }
   const long long first = this->Written - n;
+  const float* buffer = this->Buffer.data();
+  const long long size = static_cast<long long>(this->Mask) + 1;
   for (int i = 0; i < n; ++i)
   {
     const double d = std::clamp(d0 + (d1 - d0) * (i + 1) / n, minimumDelay(), this->MaxDelay);
-    out[i] = this->tap(static_cast<double>(first + i) - d);
+    const double position = static_cast<double>(first + i) - d;
+    if (position < 1.0)
+    {
+      out[i] = this->tap(position); // the start of the stream: samples before it are 0
+      continue;
+    }
+    // The same third-order Lagrange interpolation as tap(), in float, reading the four
+    // neighbours straight from the ring unless they wrap around its end.
+    const long long m = static_cast<long long>(position);
+    const float f = static_cast<float>(position - static_cast<double>(m));
+    const long long j = (m - 1) & this->Mask;
+    float xm1, x0, x1, x2;
+    if (j + 3 < size)
+    {
+      const float* q = buffer + j;
+      xm1 = q[0];
+      x0 = q[1];
+      x1 = q[2];
+      x2 = q[3];
+    }
+    else
+    {
+      xm1 = buffer[(m - 1) & this->Mask];
+      x0 = buffer[m & this->Mask];
+      x1 = buffer[(m + 1) & this->Mask];
+      x2 = buffer[(m + 2) & this->Mask];
+    }
+    const float fp1 = f + 1.0f, fm1 = f - 1.0f, fm2 = f - 2.0f;
+    out[i] = -f * fm1 * fm2 * (1.0f / 6.0f) * xm1 + fp1 * fm1 * fm2 * 0.5f * x0 -
+             fp1 * f * fm2 * 0.5f * x1 + fp1 * f * fm1 * (1.0f / 6.0f) * x2;
   }
 }
 } // namespace parallax

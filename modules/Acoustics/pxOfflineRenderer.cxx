@@ -18,99 +18,10 @@ SoundBuffer OfflineRenderer::renderBinaural(const HrtfLookup& lookup,
   const BinauralRenderer::Settings& settings,
   Reporter* reporter)
 {
-  if (sources.empty())
-  {
-    throw Error("binaural rendering", "no sound sources");
-  }
-  const double fs = lookup.sampleRate();
-  BinauralRenderer renderer(lookup, settings);
-  const int block = renderer.blockSize();
-  std::size_t frames = 0;
-  double farthest = 0;
-  for (const auto& s : sources)
-  {
-    if (s.Signal.empty())
-    {
-      throw Error("binaural rendering", "a sound source has an empty signal");
-    }
-    if (!s.Position)
-    {
-      throw Error("binaural rendering", "a sound source has no position");
-    }
-    if (!s.Loop)
-    {
-      frames = std::max(frames, s.Signal.size());
-    }
-    const Vec3 p = s.Position(0);
-    const Vec3 h = head ? head(0).applyPoint({ 0, 0, 0 }) : Vec3{ 0, 0, 0 };
-    farthest = std::max(farthest,
-      std::sqrt((p[0] - h[0]) * (p[0] - h[0]) + (p[1] - h[1]) * (p[1] - h[1]) +
-                (p[2] - h[2]) * (p[2] - h[2])));
-    renderer.addSource(p, s.Gain);
-  }
-  if (duration > 0)
-  {
-    frames = static_cast<std::size_t>(std::ceil(duration * fs));
-  }
-  else
-  {
-    if (frames == 0)
-    {
-      throw Error("binaural rendering", "all sources loop: give a duration");
-    }
-    frames += static_cast<std::size_t>(lookup.alignedTaps()) +
-              static_cast<std::size_t>(std::ceil(farthest / settings.SpeedOfSound * fs)) + 64;
-  }
-  if (frames > static_cast<std::size_t>(fs * 3600))
-  {
-    throw Error("binaural rendering", "more than an hour of output");
-  }
-  SoundBuffer out;
-  out.SampleRate = fs;
-  out.Channels.assign(2, std::vector<float>(frames, 0.0f));
-  std::vector<std::vector<float>> in(sources.size(), std::vector<float>(block, 0.0f));
-  std::vector<const float*> ptr(sources.size());
-  std::vector<float> l(block), r(block);
-  const std::size_t blocks = (frames + block - 1) / block;
-  for (std::size_t b = 0; b < blocks; ++b)
-  {
-    const std::size_t start = b * block;
-    // Positions as of the end of the block.
-    const double t = static_cast<double>(start + block) / fs;
-    if (head)
-    {
-      renderer.setListener(head(t));
-    }
-    for (std::size_t s = 0; s < sources.size(); ++s)
-    {
-      const auto& src = sources[s];
-      renderer.setSourcePosition(static_cast<int>(s), src.Position(t));
-      for (int i = 0; i < block; ++i)
-      {
-        const std::size_t k = start + i;
-        const std::size_t n = src.Signal.size();
-        in[s][i] = src.Loop ? src.Signal[k % n] : (k < n ? src.Signal[k] : 0.0f);
-      }
-      ptr[s] = in[s].data();
-    }
-    renderer.process(ptr.data(), l.data(), r.data());
-    const std::size_t count = std::min<std::size_t>(block, frames - start);
-    std::copy(l.begin(), l.begin() + count, out.Channels[0].begin() + start);
-    std::copy(r.begin(), r.begin() + count, out.Channels[1].begin() + start);
-    if (reporter && b % 64 == 0)
-    {
-      reporter->progress(static_cast<double>(b) / blocks, "Rendering binaural audio");
-      if (reporter->cancelled())
-      {
-        throw Error("binaural rendering", "cancelled");
-      }
-    }
-  }
-  if (reporter)
-  {
-    reporter->progress(1.0, "Rendering binaural audio");
-  }
-  return out;
+  // A non-owning pointer: the caller keeps lookup alive for the call.
+  const std::shared_ptr<const HrtfLookup> ref(std::shared_ptr<const HrtfLookup>(), &lookup);
+  StreamingRenderer renderer(ref, sources, head, duration, settings);
+  return renderer.renderAll(reporter);
 }
 
 SoundBuffer OfflineRenderer::crosstalkCancel(const SoundBuffer& binaural,

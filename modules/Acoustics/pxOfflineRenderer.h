@@ -7,6 +7,7 @@
 #include "pxBinauralRenderer.h"
 #include "pxCrosstalkCanceller.h"
 #include "pxSoundFile.h"
+#include "pxStreamingRenderer.h"
 
 #include <functional>
 #include <vector>
@@ -16,21 +17,13 @@ namespace parallax
 class Reporter;
 
 /**
- * Offline (file) rendering on top of BinauralRenderer and CrosstalkProcessor: the path the
- * CLI (`binaural`, `auralize`) and tests use, block by block exactly as in real time.
+ * Offline (file) rendering: StreamingRenderer's blocks (exactly what real-time output plays)
+ * collected into a buffer; the path the CLI (`binaural`, `auralize`) and tests use.
  */
 struct PARALLAXACOUSTICS_EXPORT OfflineRenderer
 {
-  struct Source
-  {
-    /** Mono signal at the lookup's sample rate. */
-    std::vector<float> Signal;
-    /** Repeat the signal for the whole duration. */
-    bool Loop = false;
-    double Gain = 1.0;
-    /** World position at time t (seconds), evaluated once per block. */
-    std::function<Vec3(double t)> Position;
-  };
+  /** A sound source: signal, loop, gain, directivity and position over time. */
+  using Source = StreamingRenderer::Source;
 
   /**
    * Render sources for a listener whose head pose (head frame x right, y up, -z forward to

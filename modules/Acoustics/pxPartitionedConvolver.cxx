@@ -105,9 +105,10 @@ void PartitionedConvolver::accumulate(const std::complex<float>* spectrum,
     const std::complex<float>* x = this->Fdl.data() + static_cast<std::size_t>(slot) * this->Stride;
     const std::complex<float>* h = spectrum + static_cast<std::size_t>(k) * this->Stride;
     // Written out on re/im so the compiler vectorises it (std::complex * is not, by default).
-    const float* xf = reinterpret_cast<const float*>(x);
-    const float* hf = reinterpret_cast<const float*>(h);
-    float* af = reinterpret_cast<float*>(acc);
+    // __restrict: acc never aliases the FDL or the filter, so the loop needs no overlap checks.
+    const float* __restrict xf = reinterpret_cast<const float*>(x);
+    const float* __restrict hf = reinterpret_cast<const float*>(h);
+    float* __restrict af = reinterpret_cast<float*>(acc);
     for (int b = 0; b < nb; ++b)
     {
       const float xr = xf[2 * b], xi = xf[2 * b + 1], hr = hf[2 * b], hi = hf[2 * b + 1];

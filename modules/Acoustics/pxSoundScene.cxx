@@ -7,12 +7,15 @@
 #include "pxHrtfSet.h"
 #include "pxReporter.h"
 #include "pxSoundFile.h"
+#include "pxSoundSourceRegistry.h" // plugins/#9
+#include "pxTrackedCrosstalk.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <random>
 
 namespace parallax
@@ -97,6 +100,99 @@ std::string resolve(const std::string& baseDir, const std::string& file)
   }
   return (std::filesystem::path(baseDir) / file).string();
 }
+
+Directivity readDirectivity(const Reader& r, const json& d, const std::string& where)
+{
+  if (!d.is_object())
+  {
+    r.fail(where, "expected an object such as {\"pattern\": \"cardioid\", \"axis\": [0, 0, 1]}");
+  }
+  const Vec3 axis = r.vec3(d, "axis", where, { 0, 0, 1 });
+  if (axis[0] == 0 && axis[1] == 0 && axis[2] == 0)
+  {
+    r.fail(where + ".axis", "must not be zero");
+  }
+  if (d.contains("alpha"))
+  {
+    return Directivity::firstOrder(r.number(d, "alpha", where, 1, 0, 1), axis);
+  }
+  const std::string name = r.text(d, "pattern", where);
+  try
+  {
+    return Directivity::pattern(name.empty() ? "omni" : name, axis);
+  }
+  catch (const Error& e)
+  {
+    r.fail(where + ".pattern", e.reason());
+  }
+}
+
+std::vector<HeadKeyframe> readTrajectory(const Reader& r,
+  const json& t,
+  const std::string& baseDir,
+  std::string& path)
+{
+  const std::string where = ".listener.trajectory";
+  HeadTrackFile::Options o;
+  if (t.is_string())
+  {
+    path = resolve(baseDir, t.get<std::string>());
+  }
+  else if (t.is_object())
+  {
+    path = resolve(baseDir, r.text(t, "file", where));
+    o.Segment = r.text(t, "segment", where);
+    if (t.contains("up"))
+    {
+      o.Up = r.text(t, "up", where);
+      if (o.Up != "y" && o.Up != "z")
+      {
+        r.fail(where + ".up", "expected \"y\" or \"z\"");
+      }
+    }
+    const std::string unit = r.text(t, "unit", where);
+    o.ScaleSet = !unit.empty();
+    if (unit == "mm")
+    {
+      o.Scale = 0.001;
+    }
+    else if (unit == "cm")
+    {
+      o.Scale = 0.01;
+    }
+    else if (!unit.empty() && unit != "m")
+    {
+      r.fail(where + ".unit", "expected \"m\", \"cm\" or \"mm\"");
+    }
+    if (t.contains("markers"))
+    {
+      const json& m = t["markers"];
+      if (!m.is_array() || m.size() != 4 || !m[0].is_string() || !m[1].is_string() ||
+          !m[2].is_string() || !m[3].is_string())
+      {
+        r.fail(where + ".markers",
+          "expected the four head markers [left front, right front, left back, right back]");
+      }
+      for (std::size_t i = 0; i < 4; ++i)
+      {
+        o.Markers[i] = m[i].get<std::string>();
+      }
+    }
+    o.Centre = r.vec3(t, "head_centre", where, { 0, 0, 0 });
+    o.FacingYaw = r.number(t, "facing_yaw", where, 0, -360, 360);
+    o.Offset = r.vec3(t, "offset", where, { 0, 0, 0 });
+    o.TimeOffset = r.number(t, "time_offset", where, 0, -3600, 3600);
+  }
+  else
+  {
+    r.fail(where, "expected a CSV file name or an object with \"file\"");
+  }
+  if (path.empty())
+  {
+    r.fail(where + ".file", "missing");
+  }
+  return HeadTrackFile::read(path, o);
+}
 }
 
 SoundScene SoundScene::parse(const std::string& text,
@@ -147,6 +243,8 @@ SoundScene SoundScene::parse(const std::string& text,
         f.Time = r.number(k, "time", where, 0, 0, 3600);
         f.Position = r.vec3(k, "position", where, { 0, 0, 0 });
         f.Yaw = r.number(k, "yaw", where, 0, -1e6, 1e6);
+        f.Pitch = r.number(k, "pitch", where, 0, -90, 90);
+        f.Roll = r.number(k, "roll", where, 0, -1e6, 1e6);
         if (!s.Listener.empty() && f.Time <= s.Listener.back().Time)
         {
           r.fail(where + ".time", "keyframe times must increase");
@@ -154,11 +252,17 @@ SoundScene SoundScene::parse(const std::string& text,
         s.Listener.push_back(f);
       }
     }
+    else if (l.contains("trajectory"))
+    {
+      s.Listener = readTrajectory(r, l["trajectory"], baseDir, s.Trajectory);
+    }
     else
     {
       Keyframe f;
       f.Position = r.vec3(l, "position", ".listener", { 0, 0, 0 });
       f.Yaw = r.number(l, "yaw", ".listener", 0, -1e6, 1e6);
+      f.Pitch = r.number(l, "pitch", ".listener", 0, -90, 90);
+      f.Roll = r.number(l, "roll", ".listener", 0, -1e6, 1e6);
       s.Listener.push_back(f);
     }
   }
@@ -185,9 +289,26 @@ SoundScene SoundScene::parse(const std::string& text,
       }
       const json& g = o["signal"];
       src.Signal = r.text(g, "type", where + ".signal");
-      if (src.Signal != "noise" && src.Signal != "sine")
+      // Plugins/#9 hook: signal types and their numbers come from SoundSourceRegistry
+      // (sine and noise built in, more from plugins).
+      for (auto it = g.begin(); it != g.end(); ++it)
       {
-        r.fail(where + ".signal.type", "expected \"noise\" or \"sine\"");
+        if (it.key() != "type" && !it.value().is_number())
+        {
+          r.fail(where + ".signal." + it.key(), "expected a number");
+        }
+        if (it.key() != "type")
+        {
+          src.SignalParameters[it.key()] = it.value().get<double>();
+        }
+      }
+      const std::string why =
+        SoundSourceRegistry::instance().complete(src.Signal, src.SignalParameters);
+      if (!why.empty())
+      {
+        r.fail(
+          where + ".signal" + (SoundSourceRegistry::instance().find(src.Signal) ? "" : ".type"),
+          why);
       }
       src.Frequency = r.number(g, "frequency", where + ".signal", 440, 1, 20000);
       src.LevelDb = r.number(g, "level_db", where + ".signal", -20, -120, 0);
@@ -215,6 +336,10 @@ SoundScene SoundScene::parse(const std::string& text,
       src.OrbitRadius = r.number(b, "radius", where + ".orbit", 1, 0, 1000);
       src.OrbitPeriod = r.number(b, "period", where + ".orbit", 4, 0.05, 1e6);
     }
+    if (o.contains("directivity"))
+    {
+      src.Pattern = readDirectivity(r, o["directivity"], where + ".directivity");
+    }
     s.Sources.push_back(src);
   }
   if (j.contains("loudspeakers"))
@@ -237,26 +362,28 @@ SoundScene SoundScene::parse(const std::string& text,
     }
     s.SpeakerDistance = r.number(c, "distance", ".loudspeakers", 2.0, 0.5, 100);
     s.Beta = r.number(c, "beta", ".loudspeakers", 1e-3, 0, 100);
+    if (c.contains("track"))
+    {
+      if (!c["track"].is_boolean())
+      {
+        r.fail(".loudspeakers.track", "expected true or false");
+      }
+      s.TrackHead = c["track"].get<bool>();
+    }
   }
   return s;
 }
 
 Transform SoundScene::headPose(double t) const
 {
-  const Keyframe* a = &this->Listener.front();
-  const Keyframe* b = a;
-  for (std::size_t i = 0; i + 1 < this->Listener.size(); ++i)
-  {
-    if (t >= this->Listener[i].Time)
-    {
-      a = &this->Listener[i];
-      b = &this->Listener[i + 1];
-    }
-  }
-  if (t >= this->Listener.back().Time)
-  {
-    a = b = &this->Listener.back();
-  }
+  // The last keyframe at or before t (the first one before the start), and the one after.
+  const auto after = std::upper_bound(this->Listener.begin(),
+    this->Listener.end(),
+    t,
+    [](double time, const Keyframe& k) { return time < k.Time; });
+  const Keyframe* a = after == this->Listener.begin() ? &this->Listener.front() : &*(after - 1);
+  const Keyframe* b =
+    after == this->Listener.end() || after == this->Listener.begin() ? a : &*after;
   const double span = b->Time - a->Time;
   const double w = span > 0 ? std::clamp((t - a->Time) / span, 0.0, 1.0) : 0.0;
   Vec3 p;
@@ -264,19 +391,17 @@ Transform SoundScene::headPose(double t) const
   {
     p[c] = a->Position[c] + w * (b->Position[c] - a->Position[c]);
   }
-  const double yaw = a->Yaw + w * (b->Yaw - a->Yaw);
-  return Transform::translation(p) * Transform::rotation(yaw, { 0, 1, 0 });
+  Keyframe k;
+  k.Position = p;
+  k.Yaw = a->Yaw + w * (b->Yaw - a->Yaw);
+  k.Pitch = a->Pitch + w * (b->Pitch - a->Pitch);
+  k.Roll = a->Roll + w * (b->Roll - a->Roll);
+  return k.pose();
 }
 
-SoundBuffer SoundScene::render(bool crosstalkCancellation,
-  const std::function<std::optional<Vec3>(const std::string&)>& nodePosition,
-  Reporter* reporter) const
+std::vector<StreamingRenderer::Source> SoundScene::sources(const NodeLookup& nodePosition) const
 {
-  const std::string hrtf = this->Hrtf.empty() ? HrtfSet::defaultPath() : this->Hrtf;
-  const HrtfSet set = HrtfSet::load(hrtf, this->SampleRate);
-  const HrtfLookup lookup(set);
   std::vector<OfflineRenderer::Source> sources;
-  bool anyFinite = false;
   std::mt19937 rng(12345);
   for (const auto& spec : this->Sources)
   {
@@ -293,34 +418,24 @@ SoundBuffer SoundScene::render(bool crosstalkCancellation,
             " Hz differs from the scene's sounds.sample_rate " + std::to_string(this->SampleRate));
       }
       src.Signal = sound.mono();
-      anyFinite = anyFinite || !spec.Loop;
     }
     else
     {
-      // One second of the generated signal, looped (a whole number of sine periods).
-      const double rms = std::pow(10.0, spec.LevelDb / 20.0);
-      std::size_t n = static_cast<std::size_t>(this->SampleRate);
+      // Plugins/#9 hook: the generator of SoundSourceRegistry (one period, looped). The
+      // fixed fields count for the built-ins when code fills SourceSpec without parameters.
+      std::map<std::string, double> parameters = spec.SignalParameters;
       if (spec.Signal == "sine")
       {
-        const double periods = std::max(1.0, std::round(spec.Frequency));
-        n = static_cast<std::size_t>(std::lround(periods / spec.Frequency * this->SampleRate));
-        src.Signal.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-        {
-          src.Signal[i] = static_cast<float>(
-            std::sqrt(2.0) * rms *
-            std::sin(2 * Pi * periods * static_cast<double>(i) / static_cast<double>(n)));
-        }
+        parameters.emplace("frequency", spec.Frequency);
       }
-      else
+      if (spec.Signal == "sine" || spec.Signal == "noise")
       {
-        std::normal_distribution<float> g(0.0f, static_cast<float>(rms));
-        src.Signal.resize(n);
-        for (auto& v : src.Signal)
-        {
-          v = g(rng);
-        }
+        parameters.emplace("level_db", spec.LevelDb);
       }
+      const std::vector<float> generated =
+        SoundSourceRegistry::instance().generate(spec.Signal, parameters, this->SampleRate, rng);
+      src.Signal.resize(generated.size());
+      std::copy(generated.begin(), generated.end(), src.Signal.begin());
       src.Loop = true;
     }
     Vec3 base = spec.Position;
@@ -351,7 +466,22 @@ SoundBuffer SoundScene::render(bool crosstalkCancellation,
     {
       src.Position = [base](double) { return base; };
     }
+    src.Pattern = spec.Pattern;
     sources.push_back(std::move(src));
+  }
+  return sources;
+}
+
+std::unique_ptr<StreamingRenderer> SoundScene::stream(bool crosstalkCancellation,
+  const NodeLookup& nodePosition) const
+{
+  const std::string hrtf = this->Hrtf.empty() ? HrtfSet::defaultPath() : this->Hrtf;
+  auto lookup = std::make_shared<const HrtfLookup>(HrtfSet::load(hrtf, this->SampleRate));
+  std::vector<StreamingRenderer::Source> list = this->sources(nodePosition);
+  bool anyFinite = false;
+  for (const auto& spec : this->Sources)
+  {
+    anyFinite = anyFinite || (!spec.File.empty() && !spec.Loop);
   }
   double duration = this->Duration;
   if (duration <= 0 && !anyFinite)
@@ -359,20 +489,33 @@ SoundBuffer SoundScene::render(bool crosstalkCancellation,
     duration = 10.0;
   }
   BinauralRenderer::Settings settings;
-  SoundBuffer out = OfflineRenderer::renderBinaural(
-    lookup, sources, [this](double t) { return this->headPose(t); }, duration, settings, reporter);
-  if (!crosstalkCancellation)
+  auto renderer = std::make_unique<StreamingRenderer>(
+    lookup,
+    std::move(list),
+    [scene = *this](double t) { return scene.headPose(t); },
+    duration,
+    settings);
+  if (crosstalkCancellation)
   {
-    return out;
+    CrosstalkCanceller::Geometry g;
+    g.LeftAzimuth = this->SpeakerLeft;
+    g.RightAzimuth = this->SpeakerRight;
+    g.Distance = this->SpeakerDistance;
+    CrosstalkCanceller::Settings cs;
+    cs.Beta = this->Beta;
+    TrackedCrosstalk::Settings ts;
+    ts.Track = this->TrackHead;
+    // Calibrated for the listener's first pose: the loudspeakers stand where it put them.
+    renderer->setCrosstalk(std::make_unique<TrackedCrosstalk>(
+      *lookup, g, this->headPose(0), cs, ts, renderer->blockSize()));
   }
-  CrosstalkCanceller::Geometry g;
-  g.LeftAzimuth = this->SpeakerLeft;
-  g.RightAzimuth = this->SpeakerRight;
-  g.Distance = this->SpeakerDistance;
-  CrosstalkCanceller::Settings cs;
-  cs.Beta = this->Beta;
-  const auto plant = CrosstalkCanceller::plant(lookup, g, set.taps() + 32);
-  const auto filters = CrosstalkCanceller::designClosedForm(plant, cs);
-  return OfflineRenderer::crosstalkCancel(out, filters);
+  return renderer;
+}
+
+SoundBuffer SoundScene::render(bool crosstalkCancellation,
+  const NodeLookup& nodePosition,
+  Reporter* reporter) const
+{
+  return this->stream(crosstalkCancellation, nodePosition)->renderAll(reporter);
 }
 } // namespace parallax

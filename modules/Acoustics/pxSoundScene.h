@@ -4,9 +4,14 @@
 
 #include "ParallaxAcousticsModule.h"
 
+#include "pxDirectivity.h"
+#include "pxHeadTrackFile.h"
 #include "pxOfflineRenderer.h"
+#include "pxStreamingRenderer.h"
 
 #include <functional>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,19 +29,15 @@ class Reporter;
  */
 struct PARALLAXACOUSTICS_EXPORT SoundScene
 {
-  struct Keyframe
-  {
-    double Time = 0;
-    Vec3 Position{ 0, 0, 0 };
-    double Yaw = 0; // degrees, positive turns left (about +y)
-  };
+  using Keyframe = HeadKeyframe;
   struct SourceSpec
   {
     std::string Name;
-    std::string File;       // resolved path, or empty for a generated signal
-    std::string Signal;     // "noise" or "sine" when File is empty
-    double Frequency = 440; // sine
-    double LevelDb = -20;   // generated signals, dBFS RMS
+    std::string File;   // resolved path, or empty for a generated signal
+    std::string Signal; // a SoundSourceRegistry type ("noise", "sine", ...) if no File
+    std::map<std::string, double> SignalParameters; // plugins/#9: the signal's numbers
+    double Frequency = 440;                         // sine
+    double LevelDb = -20;                           // generated signals, dBFS RMS
     double GainDb = 0;
     bool Loop = true;
     Vec3 Position{ 0, 0, -2 };
@@ -44,7 +45,9 @@ struct PARALLAXACOUSTICS_EXPORT SoundScene
     bool Orbit = false; // circle about Position (horizontal)
     double OrbitRadius = 1;
     double OrbitPeriod = 4; // seconds per turn, counter-clockwise seen from above
+    Directivity Pattern;    // default omnidirectional
   };
+  using NodeLookup = std::function<std::optional<Vec3>(const std::string&)>;
 
   std::string Hrtf; // resolved path; empty: HrtfSet::defaultPath()
   double SampleRate = 48000;
@@ -52,6 +55,10 @@ struct PARALLAXACOUSTICS_EXPORT SoundScene
   std::vector<Keyframe> Listener{ Keyframe{} };
   std::vector<SourceSpec> Sources;
   double SpeakerLeft = 30, SpeakerRight = -30, SpeakerDistance = 2.0, Beta = 1e-3;
+  /** Recompute the crosstalk-cancellation filters from the tracked head (loudspeakers.track). */
+  bool TrackHead = true;
+  /** Where the listener's keyframes came from: "" (the scene), or the trajectory CSV's path. */
+  std::string Trajectory;
 
   /** Parse the section's JSON text; baseDir resolves relative file names. */
   static SoundScene parse(const std::string& json,
@@ -62,11 +69,23 @@ struct PARALLAXACOUSTICS_EXPORT SoundScene
   Transform headPose(double t) const;
 
   /**
-   * Render to a binaural signal (or loudspeaker feeds with crosstalk cancellation).
-   * nodePosition maps a node name to its world position (nullopt: unknown node, an error).
+   * The sound sources with their signals (sound files read, signals generated) and positions
+   * over time. nodePosition maps a node name to its world position (nullopt: unknown node, an
+   * error).
    */
+  std::vector<StreamingRenderer::Source> sources(const NodeLookup& nodePosition) const;
+
+  /**
+   * A block renderer of the scene (headphones, or loudspeaker feeds with crosstalk
+   * cancellation calibrated for the listener's first pose, recomputed from the tracked head
+   * when TrackHead): what real-time output pulls and render() collects.
+   */
+  std::unique_ptr<StreamingRenderer> stream(bool crosstalkCancellation,
+    const NodeLookup& nodePosition) const;
+
+  /** Render to a binaural signal (or loudspeaker feeds with crosstalk cancellation). */
   SoundBuffer render(bool crosstalkCancellation,
-    const std::function<std::optional<Vec3>(const std::string&)>& nodePosition,
+    const NodeLookup& nodePosition,
     Reporter* reporter) const;
 };
 } // namespace parallax

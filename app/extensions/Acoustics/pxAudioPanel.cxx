@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxAudioPanel.h"
 
+#include "pxAudioOutput.h"
+#include "pxDisplayPanel.h"
 #include "pxExtensionEditCommand.h"
 #include "pxHrtfSet.h"
 #include "pxMainWindow.h"
@@ -9,6 +11,7 @@
 #include "pxSceneDocument.h"
 #include "pxSoundFile.h"
 #include "pxSoundScene.h"
+#include "pxStreamingRenderer.h"
 #include "vtkPxHrtfDirectionsSource.h"
 
 #include <QCheckBox>
@@ -37,6 +40,7 @@
 
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
 namespace parallax
 {
@@ -162,6 +166,27 @@ AudioPanel::AudioPanel(MainWindow& window)
   this->Progress->setRange(0, 100);
   this->Progress->setValue(0);
   form->addRow(this->Progress);
+  this->FollowHead = new QCheckBox(QObject::tr("Listener follows the head pose"), body);
+  this->FollowHead->setObjectName("audioFollowHead");
+  this->FollowHead->setToolTip(QObject::tr(
+    "Use the Display dock's head pose (or the head trajectory it plays) as the listener"));
+  form->addRow(this->FollowHead);
+  this->Device = new QLineEdit(body);
+  this->Device->setObjectName("audioDevice");
+  this->Device->setPlaceholderText(QObject::tr("default device"));
+  form->addRow(QObject::tr("Device"), this->Device);
+  this->PlayButton = new QPushButton(QObject::tr("Play"), body);
+  this->PlayButton->setObjectName("audioPlay");
+  this->StopButton = new QPushButton(QObject::tr("Stop"), body);
+  this->StopButton->setObjectName("audioStop");
+  this->StopButton->setEnabled(false);
+  auto* playRow = new QHBoxLayout;
+  playRow->addWidget(this->PlayButton);
+  playRow->addWidget(this->StopButton);
+  form->addRow(QObject::tr("Sound card"), playRow);
+  this->Latency = new QLabel(body);
+  this->Latency->setWordWrap(true);
+  form->addRow(this->Latency);
   this->Status = new QLabel(body);
   this->Status->setWordWrap(true);
   form->addRow(this->Status);
@@ -228,6 +253,37 @@ AudioPanel::AudioPanel(MainWindow& window)
         this->Running->Reporter->Cancelled = true;
       }
     });
+  QObject::connect(this->PlayButton, &QPushButton::clicked, this, [this] { this->play(); });
+  QObject::connect(this->StopButton, &QPushButton::clicked, this, [this] { this->stopPlayback(); });
+  this->PlayTimer.setInterval(20);
+  QObject::connect(&this->PlayTimer, &QTimer::timeout, this, [this] { this->pollPlayback(); });
+  QObject::connect(this->Window.displayPanel(),
+    &DisplayPanel::settingsChanged,
+    this,
+    [this]
+    {
+      if (this->Live && this->FollowHead->isChecked())
+      {
+        this->Live->setLiveHead(this->listenerHead());
+      }
+    });
+  QObject::connect(this->FollowHead,
+    &QCheckBox::toggled,
+    this,
+    [this](bool on)
+    {
+      if (this->Live)
+      {
+        if (on)
+        {
+          this->Live->setLiveHead(this->listenerHead());
+        }
+        else
+        {
+          this->Live->clearLiveHead();
+        }
+      }
+    });
   QPointer<AudioPanel> self(this);
   this->Window.document().addListener(
     [self](const SceneChange&)
@@ -242,6 +298,7 @@ AudioPanel::AudioPanel(MainWindow& window)
 
 AudioPanel::~AudioPanel()
 {
+  this->stopPlayback();
   if (this->Running && this->Running->Reporter)
   {
     this->Running->Reporter->Cancelled = true;
@@ -318,9 +375,12 @@ bool AudioPanel::attachSound(NodeId node, const QString& file, const QString& si
   }
   else
   {
-    src["signal"] = { { "type", signal.isEmpty() ? "sine" : signal.toStdString() },
-      { "frequency", 440 },
-      { "level_db", -20 } };
+    const std::string type = signal.isEmpty() ? "sine" : signal.toStdString();
+    src["signal"] = { { "type", type }, { "level_db", -20 } };
+    if (type == "sine")
+    {
+      src["signal"]["frequency"] = 440;
+    }
   }
   section["sources"].push_back(src);
   ExtensionEditCommand::Sections change;
@@ -343,6 +403,17 @@ std::shared_ptr<AudioPanel::Job> AudioPanel::prepare(const QString& path, QStrin
     }
     job->Sounds = SoundScene::parse(it->second, "scene", scene.BaseDir);
     job->Sounds.Hrtf = this->Hrtf->text().toStdString();
+    if (this->FollowHead->isChecked())
+    {
+      // The Display dock's head as it is now: a fixed listener for the file.
+      const HeadPose& head = this->Window.displayPanel()->settings().Head;
+      SoundScene::Keyframe k;
+      k.Position = head.Position;
+      k.Yaw = head.Yaw;
+      k.Pitch = head.Pitch;
+      k.Roll = head.Roll;
+      job->Sounds.Listener = { k };
+    }
   }
   catch (const std::exception& e)
   {
@@ -433,6 +504,121 @@ void AudioPanel::startRender(const QString& path)
         },
         Qt::QueuedConnection);
     });
+}
+
+Transform AudioPanel::listenerHead() const
+{
+  const HeadPose& head = this->Window.displayPanel()->settings().Head;
+  return Transform::translation(head.Position) * head.orientation();
+}
+
+bool AudioPanel::playing() const
+{
+  return this->Output != nullptr;
+}
+
+QString AudioPanel::latencyText() const
+{
+  return this->Latency->text();
+}
+
+bool AudioPanel::play(QString* why)
+{
+  this->stopPlayback();
+  QString reason;
+  auto job = this->prepare(QString(), &reason);
+  try
+  {
+    if (!job)
+    {
+      throw std::runtime_error(reason.toStdString());
+    }
+    std::shared_ptr<StreamingRenderer> renderer = job->Sounds.stream(job->Ctc,
+      [job](const std::string& name) -> std::optional<Vec3>
+      {
+        const auto it = job->Nodes.find(name);
+        return it == job->Nodes.end() ? std::nullopt : std::optional<Vec3>(it->second);
+      });
+    if (this->FollowHead->isChecked())
+    {
+      renderer->setLiveHead(this->listenerHead());
+    }
+    AudioOutput::Options o;
+    o.Device = this->Device->text().trimmed().toStdString();
+    o.SampleRate = renderer->sampleRate();
+    o.BlockSize = renderer->blockSize();
+    const std::size_t total = renderer->frames() + static_cast<std::size_t>(renderer->latency());
+    const float gain = static_cast<float>(job->Gain);
+    auto output = std::make_unique<AudioOutput>(o,
+      [renderer, total, gain](float* left, float* right, int n)
+      {
+        renderer->next(left, right);
+        for (int i = 0; i < n; ++i)
+        {
+          left[i] *= gain;
+          right[i] *= gain;
+        }
+        return renderer->position() < total;
+      });
+    output->start();
+    this->Latency->setText(
+      QObject::tr("Playing on %1").arg(QString::fromStdString(output->info().text())));
+    this->Live = renderer;
+    this->Output = std::move(output);
+  }
+  catch (const std::exception& e)
+  {
+    const QString text = QString::fromStdString(e.what());
+    this->Status->setText(text);
+    this->Latency->setText(QObject::tr("Not playing: %1").arg(text));
+    this->Window.reporter().error("Audio: " + text.toStdString());
+    if (why)
+    {
+      *why = text;
+    }
+    return false;
+  }
+  this->PlayButton->setEnabled(false);
+  this->StopButton->setEnabled(true);
+  this->Status->setText(QObject::tr("Playing %1").arg(this->Sources->text()));
+  this->Window.reporter().info("Audio: " + this->Latency->text().toStdString());
+  this->PlayTimer.start();
+  return true;
+}
+
+void AudioPanel::pollPlayback()
+{
+  if (!this->Output)
+  {
+    this->PlayTimer.stop();
+    return;
+  }
+  if (this->Live && this->FollowHead->isChecked())
+  {
+    this->Live->setLiveHead(this->listenerHead());
+  }
+  if (!this->Output->active())
+  {
+    const long long blocks = this->Output->blocks(), under = this->Output->underflows();
+    this->stopPlayback();
+    this->Status->setText(QObject::tr("Played %1 blocks, %2 underflows").arg(blocks).arg(under));
+  }
+}
+
+void AudioPanel::stopPlayback()
+{
+  this->PlayTimer.stop();
+  if (this->Output)
+  {
+    this->Output->stop();
+    this->Output.reset();
+  }
+  this->Live.reset();
+  if (this->PlayButton)
+  {
+    this->PlayButton->setEnabled(true);
+    this->StopButton->setEnabled(false);
+  }
 }
 
 vtkActor* AudioPanel::directionsActor() const

@@ -6,6 +6,8 @@
 
 #include <QDockWidget>
 
+#include <QTimer>
+
 #include <vtkSmartPointer.h>
 
 #include <atomic>
@@ -23,6 +25,9 @@ class vtkActor;
 
 namespace parallax
 {
+class AudioOutput;
+class StreamingRenderer;
+
 namespace gui
 {
 class MainWindow;
@@ -32,8 +37,12 @@ class MainWindow;
  * loudspeakers with crosstalk cancellation), the output gain, sounds attached to scene
  * objects (an undoable edit of the scene's "sounds" section: a sound file or a generated tone
  * or noise on the selected node), the HRTF's measurement directions as points around the
- * listener in the 3-D view, and rendering of the scene's sounds to a WAV/FLAC file with a
- * progress bar (in a worker thread, cancellable).
+ * listener in the 3-D view, rendering of the scene's sounds to a WAV/FLAC file with a
+ * progress bar (in a worker thread, cancellable), and real-time playback through the sound
+ * card (PortAudio) with the stream's latency shown. With "Listener follows the head pose" the
+ * listener is the Display dock's head (its head pose, or the trajectory it plays) instead of
+ * the sounds section's listener: in files (the pose when rendering starts) and live while
+ * playing.
  */
 class AudioPanel : public QDockWidget
 {
@@ -52,12 +61,31 @@ public:
   void startRender(const QString& path);
   bool rendering() const { return this->Worker.joinable() && !this->Done.load(); }
   void showDirections(bool on);
+  /**
+   * Start real-time playback of the scene's sounds; false (and the reason in statusLabel()
+   * and why) when it cannot start, for example when there is no sound device.
+   */
+  bool play(QString* why = nullptr);
+  void stopPlayback();
+  bool playing() const;
+  /** The listener's head pose now (the Display dock's head when following it). */
+  Transform listenerHead() const;
+  /** Latency line of the running (or last) stream. */
+  QString latencyText() const;
 
   QLineEdit* hrtfEdit() const { return this->Hrtf; }
   QComboBox* modeBox() const { return this->Mode; }
   QDoubleSpinBox* gainBox() const { return this->Gain; }
   QCheckBox* directionsBox() const { return this->Directions; }
   QProgressBar* progressBar() const { return this->Progress; }
+  QCheckBox* followHeadBox() const { return this->FollowHead; }
+  /** Output device for Play: a name, part of one, or an index; empty: the default device. */
+  QLineEdit* deviceEdit() const { return this->Device; }
+  /** The renderer the sound card is playing (nullptr when not playing). */
+  StreamingRenderer* liveRenderer() const { return this->Live.get(); }
+  QPushButton* playButton() const { return this->PlayButton; }
+  QPushButton* stopButton() const { return this->StopButton; }
+  QLabel* latencyLabel() const { return this->Latency; }
   QLabel* statusLabel() const { return this->Status; }
   vtkActor* directionsActor() const;
 
@@ -66,6 +94,7 @@ private:
   std::shared_ptr<Job> prepare(const QString& path, QString* why);
   void refresh();
   void join();
+  void pollPlayback();
 
   MainWindow& Window;
   QLineEdit* Hrtf;
@@ -77,6 +106,14 @@ private:
   QPushButton* Cancel;
   QProgressBar* Progress;
   QLabel* Status;
+  QCheckBox* FollowHead;
+  QLineEdit* Device;
+  QPushButton* PlayButton;
+  QPushButton* StopButton;
+  QLabel* Latency;
+  QTimer PlayTimer;
+  std::shared_ptr<StreamingRenderer> Live;
+  std::unique_ptr<AudioOutput> Output;
   vtkSmartPointer<vtkActor> DirectionsActor;
   std::thread Worker;
   std::atomic<bool> Done{ true };

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Acoustics timings (Google Benchmark), one core, 48 kHz, 128-sample blocks:
-// - BM_Binaural/N: N sources all moving every block (new HRTF per block, crossfaded), the
-//   real-time factor is the block's 2.667 ms over the time per block;
+// - BM_Binaural/N: N sources all moving every block (new delays and gains every block, a new
+//   crossfaded HRTF when a source moved more than 1 degree), the real-time factor is the
+//   block's 2.667 ms over the time per block; BM_BinauralEveryBlock/N: a new HRTF every block;
 // - BM_BinauralStatic/N: the same sources standing still;
 // - BM_PeerDirectFir/N: the textbook peer: N sources convolved with their (static) 558-tap
 //   HRIRs by a direct FIR per ear, no interpolation, no crossfade;
@@ -11,16 +12,19 @@
 //   BM_CtcPlantAndDesign also looks the plant up for a tracked head;
 // - BM_StaticPair10s: 10 s through one static HRIR pair (peer: scipy's oaconvolve);
 // - BM_CtcProcess: one block through the 4 CTC filters (4096 taps), with a filter update
-//   (crossfade) every block.
+//   (crossfade) every block; BM_CtcTrackedBlock: plant, design and processing per block for a
+//   moving head (TrackedCrosstalk).
 #include "pxBinauralRenderer.h"
 #include "pxCrosstalkCanceller.h"
 #include "pxCrosstalkProcessor.h"
 #include "pxHrtfLookup.h"
 #include "pxHrtfSet.h"
 #include "pxPartitionedConvolver.h"
+#include "pxTrackedCrosstalk.h"
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -72,11 +76,15 @@ void report(benchmark::State& state, int sources)
     benchmark::Counter(blockSeconds * sources * state.iterations(), benchmark::Counter::kIsRate);
 }
 
-void BM_Binaural(benchmark::State& state)
+// N sources circling the head (moving: every block new positions, so new delays and gains,
+// and a new crossfaded HRTF whenever a source moved by more than the 1-degree update angle;
+// updateDeg 0: every block) or standing still (the steady-state cost).
+void binaural(benchmark::State& state, bool moving, double updateDeg = 1.0)
 {
   const int n = static_cast<int>(state.range(0));
   parallax::BinauralRenderer::Settings s;
   s.BlockSize = Block;
+  s.FilterUpdateDeg = updateDeg;
   parallax::BinauralRenderer r(lookup(), s);
   for (int i = 0; i < n; ++i)
   {
@@ -93,7 +101,7 @@ void BM_Binaural(benchmark::State& state)
   for (auto _ : state)
   {
     ++block;
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; moving && i < n; ++i)
     {
       r.setSourcePosition(i, orbit(i, block));
     }
@@ -101,33 +109,26 @@ void BM_Binaural(benchmark::State& state)
     benchmark::DoNotOptimize(l.data());
   }
   report(state, n);
+  state.counters["crossfades_per_block"] =
+    static_cast<double>(r.crossfades()) / std::max<long long>(block, 1);
+}
+
+void BM_Binaural(benchmark::State& state)
+{
+  binaural(state, true);
 }
 BENCHMARK(BM_Binaural)->Arg(1)->Arg(32)->Arg(256)->Arg(1024)->Unit(benchmark::kMicrosecond);
 
-// The same sources standing still (no interpolation, no crossfade: the steady-state cost).
+// Every block a new filter for every source (the update angle off): the worst case.
+void BM_BinauralEveryBlock(benchmark::State& state)
+{
+  binaural(state, true, 0.0);
+}
+BENCHMARK(BM_BinauralEveryBlock)->Arg(32)->Arg(256)->Unit(benchmark::kMicrosecond);
+
 void BM_BinauralStatic(benchmark::State& state)
 {
-  const int n = static_cast<int>(state.range(0));
-  parallax::BinauralRenderer::Settings s;
-  s.BlockSize = Block;
-  parallax::BinauralRenderer r(lookup(), s);
-  for (int i = 0; i < n; ++i)
-  {
-    r.addSource(orbit(i, 0));
-  }
-  const auto x = noise(n);
-  std::vector<const float*> in;
-  for (const auto& v : x)
-  {
-    in.push_back(v.data());
-  }
-  std::vector<float> l(Block), rr(Block);
-  for (auto _ : state)
-  {
-    r.process(in.data(), l.data(), rr.data());
-    benchmark::DoNotOptimize(l.data());
-  }
-  report(state, n);
+  binaural(state, false);
 }
 BENCHMARK(BM_BinauralStatic)->Arg(256)->Unit(benchmark::kMicrosecond);
 
@@ -249,36 +250,66 @@ parallax::CrosstalkCanceller::Geometry geometry(double yaw)
   return g;
 }
 
-void BM_CtcDesign(benchmark::State& state)
+// CTC filter design per update: for a given plant, or with the plant looked up for a tracked
+// head first (the head turning between -10 and 10 degrees).
+void ctcDesign(benchmark::State& state, bool tracked)
 {
-  const auto plant =
-    parallax::CrosstalkCanceller::plant(lookup(), geometry(0), lookup().set().taps());
   parallax::CrosstalkCanceller::Settings s;
-  parallax::CrosstalkCanceller::designClosedForm(plant, s); // FFT plans
+  const auto fixed =
+    parallax::CrosstalkCanceller::plant(lookup(), geometry(0), lookup().set().taps());
+  parallax::CrosstalkCanceller::designClosedForm(fixed, s); // FFT plans
+  double yaw = 0;
   for (auto _ : state)
   {
-    auto f = parallax::CrosstalkCanceller::designClosedForm(plant, s);
+    yaw = yaw > 10 ? -10 : yaw + 0.37;
+    const auto f = parallax::CrosstalkCanceller::designClosedForm(
+      tracked ? parallax::CrosstalkCanceller::plant(lookup(), geometry(yaw), lookup().set().taps())
+              : fixed,
+      s);
     benchmark::DoNotOptimize(f.C[0][0].data());
   }
+}
+
+void BM_CtcDesign(benchmark::State& state)
+{
+  ctcDesign(state, false);
 }
 BENCHMARK(BM_CtcDesign)->Unit(benchmark::kMicrosecond);
 
 void BM_CtcPlantAndDesign(benchmark::State& state)
 {
-  parallax::CrosstalkCanceller::Settings s;
-  parallax::CrosstalkCanceller::designClosedForm(
-    parallax::CrosstalkCanceller::plant(lookup(), geometry(1), lookup().set().taps()), s);
-  double yaw = 0;
-  for (auto _ : state)
-  {
-    yaw = yaw > 10 ? -10 : yaw + 0.37;
-    const auto plant =
-      parallax::CrosstalkCanceller::plant(lookup(), geometry(yaw), lookup().set().taps());
-    auto f = parallax::CrosstalkCanceller::designClosedForm(plant, s);
-    benchmark::DoNotOptimize(f.C[0][0].data());
-  }
+  ctcDesign(state, true);
 }
 BENCHMARK(BM_CtcPlantAndDesign)->Unit(benchmark::kMicrosecond);
+
+// TrackedCrosstalk per block along a moving head (yaw and a sideways shift change every
+// block, so every block redesigns the filters and crossfades): the real cost of item 4.
+void BM_CtcTrackedBlock(benchmark::State& state)
+{
+  const parallax::Transform calibrated;
+  parallax::TrackedCrosstalk ctc(lookup(),
+    geometry(0),
+    calibrated,
+    parallax::CrosstalkCanceller::Settings{},
+    parallax::TrackedCrosstalk::Settings{},
+    Block);
+  const auto x = noise(2);
+  std::vector<float> l(Block), r(Block);
+  long long block = 0;
+  for (auto _ : state)
+  {
+    ++block;
+    const double t = block * Block / Rate;
+    ctc.setHead(parallax::Transform::translation({ -0.02 * std::sin(t), 0, 0 }) *
+                parallax::Transform::rotation(10 * std::sin(2 * t), { 0, 1, 0 }));
+    ctc.process(x[0].data(), x[1].data(), l.data(), r.data());
+    benchmark::DoNotOptimize(l.data());
+  }
+  report(state, 1);
+  state.counters["designs_per_block"] =
+    static_cast<double>(ctc.designs()) / std::max<long long>(block, 1);
+}
+BENCHMARK(BM_CtcTrackedBlock)->Unit(benchmark::kMicrosecond);
 
 void BM_CtcProcess(benchmark::State& state)
 {

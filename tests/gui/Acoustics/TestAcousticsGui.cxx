@@ -3,16 +3,22 @@
 // headphones and loudspeakers, and the HRTF's measurement directions in the 3-D view.
 #include "../pxGuiTestUtilities.h"
 #include "extensions/Acoustics/pxAudioPanel.h"
+#include "pxDisplayPanel.h"
 #include "pxMainWindow.h"
 #include "pxRenderView.h"
 #include "pxSceneDocument.h"
 #include "pxSoundFile.h"
+#include "pxStreamingRenderer.h"
 
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QFile>
+#include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
+#include <QThread>
 
 #include <gtest/gtest.h>
 
@@ -21,9 +27,51 @@
 #include <vtkMapper.h>
 #include <vtkRenderer.h>
 
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
 namespace
 {
 using parallax::gui::AudioPanel;
+
+struct Energies
+{
+  double Left = 0, Right = 0;
+};
+Energies energies(const QString& wav)
+{
+  const parallax::SoundBuffer out = parallax::SoundFile::read(wav.toStdString());
+  Energies e;
+  for (std::size_t i = 0; i < out.frames(); ++i)
+  {
+    e.Left += out.Channels[0][i] * out.Channels[0][i];
+    e.Right += out.Channels[1][i] * out.Channels[1][i];
+  }
+  return e;
+}
+
+// A window with the Audio dock shown, KEMAR chosen and noise attached to a sphere 2 m to the
+// left of the origin (-x).
+AudioPanel* noiseOnTheLeft(parallax::gui::MainWindow& window)
+{
+  auto* panel = window.findChild<AudioPanel*>("AudioPanel");
+  if (!panel)
+  {
+    return nullptr;
+  }
+  window.action("actionAudio")->trigger();
+  panel->hrtfEdit()->setText(PARALLAX_KEMAR_SOFA);
+  const parallax::NodeId node = window.addSource("sphere");
+  if (!window.waitUntilIdle())
+  {
+    return nullptr;
+  }
+  parallax::TransformSpec left;
+  left.Translate = { -2.0, 0.0, 0.0 };
+  window.document().setTransform(node, left);
+  return panel->attachSound(node, QString(), "noise") ? panel : nullptr;
+}
 
 TEST(AcousticsGui, AttachRenderAndDirections)
 {
@@ -93,5 +141,106 @@ TEST(AcousticsGui, AttachRenderAndDirections)
   EXPECT_TRUE(
     panel->rendering() || QFile::exists(parallax::gui::test::outputDir() + "/audio-closing.wav"));
   window.reset();
+}
+} // namespace
+
+namespace
+{
+TEST(AcousticsGui, ListenerFollowsTheHeadPose)
+{
+  if (!QFile::exists(PARALLAX_KEMAR_SOFA))
+  {
+    GTEST_SKIP() << PARALLAX_KEMAR_SOFA " is absent (Debian package libmysofa1)";
+  }
+  auto window = parallax::gui::test::makeWindow();
+  AudioPanel* panel = noiseOnTheLeft(*window);
+  ASSERT_NE(panel, nullptr);
+  // The Display dock's head turned around (yaw 180): the source at -x is now on its right.
+  parallax::HeadPose head;
+  head.Position = { 0, 0, 0 };
+  head.Yaw = 180;
+  window->displayPanel()->setHead(head);
+  QString why;
+  const QString fixed = parallax::gui::test::outputDir() + "/audio-scene-listener.wav";
+  ASSERT_TRUE(panel->renderToFile(fixed, &why)) << why.toStdString();
+  const Energies a = energies(fixed);
+  EXPECT_GT(a.Left, 2 * a.Right) << "the sounds section's listener looks along -z";
+  panel->followHeadBox()->setChecked(true);
+  EXPECT_TRUE(
+    panel->listenerHead().isApprox(parallax::Transform::rotation(180, { 0, 1, 0 }), 1e-12));
+  const QString followed = parallax::gui::test::outputDir() + "/audio-head-pose.wav";
+  ASSERT_TRUE(panel->renderToFile(followed, &why)) << why.toStdString();
+  const Energies b = energies(followed);
+  EXPECT_GT(b.Right, 2 * b.Left) << "the listener did not follow the head pose";
+}
+
+TEST(AcousticsGui, PlayWithoutADeviceSaysWhy)
+{
+  if (!QFile::exists(PARALLAX_KEMAR_SOFA))
+  {
+    GTEST_SKIP() << PARALLAX_KEMAR_SOFA " is absent (Debian package libmysofa1)";
+  }
+  auto window = parallax::gui::test::makeWindow();
+  AudioPanel* panel = noiseOnTheLeft(*window);
+  ASSERT_NE(panel, nullptr);
+  panel->deviceEdit()->setText("parallax-no-such-device");
+  QString why;
+  EXPECT_FALSE(panel->play(&why));
+  EXPECT_TRUE(why.contains("no output device matches 'parallax-no-such-device'") ||
+              why.contains("no sound output device"))
+    << why.toStdString();
+  EXPECT_FALSE(panel->playing());
+  EXPECT_TRUE(panel->playButton()->isEnabled());
+  EXPECT_FALSE(panel->stopButton()->isEnabled());
+  EXPECT_TRUE(panel->latencyLabel()->text().startsWith("Not playing"))
+    << panel->latencyLabel()->text().toStdString();
+}
+
+TEST(AcousticsGui, PlayOnAnAlsaFileDeviceWithTheLiveHead)
+{
+  if (!QFile::exists(PARALLAX_KEMAR_SOFA) || !QFile::exists("/usr/share/alsa/alsa.conf"))
+  {
+    GTEST_SKIP() << "needs " PARALLAX_KEMAR_SOFA " and ALSA's alsa.conf";
+  }
+  // ALSA's file plugin as the device "parallax_test" (read when PortAudio starts).
+  setenv("ALSA_CONFIG_PATH", "/usr/share/alsa/alsa.conf:" PARALLAX_GUI_ALSA_CONF, 1);
+  setenv("JACK_DEFAULT_SERVER", "parallax-test-no-server", 1);
+  auto window = parallax::gui::test::makeWindow();
+  AudioPanel* panel = noiseOnTheLeft(*window);
+  ASSERT_NE(panel, nullptr);
+  parallax::HeadPose head;
+  head.Position = { 0, 0.1, 0 };
+  head.Yaw = 90;
+  window->displayPanel()->setHead(head);
+  panel->followHeadBox()->setChecked(true);
+  panel->deviceEdit()->setText("parallax_test");
+  QString why;
+  ASSERT_TRUE(panel->play(&why)) << why.toStdString();
+  EXPECT_TRUE(panel->playing());
+  EXPECT_FALSE(panel->playButton()->isEnabled());
+  EXPECT_TRUE(panel->latencyLabel()->text().contains("'parallax_test' (ALSA)"))
+    << panel->latencyLabel()->text().toStdString();
+  EXPECT_TRUE(panel->latencyLabel()->text().contains("block 128 frames"));
+  EXPECT_TRUE(panel->latencyLabel()->text().contains("output latency"));
+  // The audio thread renders for the live head (the GUI thread does not touch the renderer
+  // until it processes events again).
+  parallax::StreamingRenderer* live = panel->liveRenderer();
+  ASSERT_NE(live, nullptr);
+  for (int i = 0; i < 2000 && live->position() == 0; ++i)
+  {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_GT(live->position(), 0u) << "the stream callback never ran";
+  EXPECT_TRUE(live->lastHead().isApprox(panel->listenerHead(), 1e-12));
+  // It plays to the end (10 s of audio; the null device takes it as fast as it comes).
+  for (int i = 0; i < 3000 && panel->playing(); ++i)
+  {
+    QCoreApplication::processEvents();
+    QThread::msleep(10);
+  }
+  EXPECT_FALSE(panel->playing());
+  EXPECT_TRUE(panel->statusLabel()->text().startsWith("Played "))
+    << panel->statusLabel()->text().toStdString();
+  EXPECT_TRUE(QFile::exists(PARALLAX_GUI_ALSA_RAW));
 }
 } // namespace

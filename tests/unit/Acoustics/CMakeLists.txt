@@ -1,9 +1,31 @@
 parallax_add_gtest(AcousticsTests LABEL unit
   SOURCES TestHrtfSet.cxx TestHrtfAnalysis.cxx TestHrtfLookup.cxx TestConvolution.cxx
     TestBinauralRenderer.cxx TestCrosstalk.cxx TestSoundFile.cxx TestSoundScene.cxx
+    TestDirectivity.cxx TestStreaming.cxx TestTrackedCrosstalk.cxx TestHeadTrackFile.cxx
   LIBRARIES Parallax::Acoustics Parallax::Core VTK::CommonCore VTK::CommonDataModel)
 target_compile_definitions(AcousticsTests PRIVATE
   PARALLAX_KEMAR_SOFA="/usr/share/libmysofa/MIT_KEMAR_normal_pinna.sofa")
+
+# Real-time output through PortAudio into ALSA's file plugin: a "parallax_test" device that
+# writes what it receives (float32, interleaved) to a file, configured for this test only.
+set(alsa_dir "${CMAKE_BINARY_DIR}/Testing/Temporary/alsa")
+file(MAKE_DIRECTORY "${alsa_dir}")
+file(WRITE "${alsa_dir}/parallax-test.asoundrc" "pcm.parallax_test {
+  type file
+  slave.pcm \"null\"
+  file \"${alsa_dir}/parallax_test.raw\"
+  format \"raw\"
+}
+")
+set(alsa_env "ALSA_CONFIG_PATH=/usr/share/alsa/alsa.conf:${alsa_dir}/parallax-test.asoundrc"
+  "JACK_DEFAULT_SERVER=parallax-test-no-server")
+if(EXISTS "/usr/share/alsa/alsa.conf")
+  add_test(NAME acoustics.alsa_file_device
+    COMMAND AcousticsTests --gtest_filter=AudioOutput.AlsaFileDeviceReceivesTheOfflineSamples)
+  set_tests_properties(acoustics.alsa_file_device PROPERTIES LABELS unit TIMEOUT 120
+    ENVIRONMENT "${alsa_env};PARALLAX_ALSA_TEST_RAW=${alsa_dir}/parallax_test.raw"
+    FAIL_REGULAR_EXPRESSION "SKIPPED|Skipped")
+endif()
 
 # End-to-end tests of `parallax hrtf / binaural / ctc / info` (label cli).
 set(acoustics_out "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-acoustics")
@@ -12,14 +34,14 @@ set(kemar "/usr/share/libmysofa/MIT_KEMAR_normal_pinna.sofa")
 set(noise "${PARALLAX_TEST_DATA_DIR}/Acoustics/noise-44k1.wav")
 set(run_and_check "${CMAKE_SOURCE_DIR}/tests/cli/RunAndCheck.cmake")
 
-# acoustics_cli_test(name RC n ARGS a;b;c [CHECKS extra -D options])
+# acoustics_cli_test(name RC n ARGS a;b;c [CHECKS extra -D options] [ENV VAR=value ...])
 function(acoustics_cli_test name rc)
-  cmake_parse_arguments(arg "" "" "ARGS;CHECKS" ${ARGN})
+  cmake_parse_arguments(arg "" "" "ARGS;CHECKS;ENV" ${ARGN})
   string(REPLACE ";" "|" cmd "$<TARGET_FILE:parallax>;${arg_ARGS}")
   add_test(NAME cli.acoustics.${name}
     COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" -DEXPECT_RC=${rc} ${arg_CHECKS} -P "${run_and_check}")
-  set_tests_properties(cli.acoustics.${name} PROPERTIES LABELS cli ENVIRONMENT "DISPLAY="
-    TIMEOUT 120)
+  set_tests_properties(cli.acoustics.${name} PROPERTIES LABELS cli
+    ENVIRONMENT "DISPLAY=;${arg_ENV}" TIMEOUT 120)
 endfunction()
 
 if(TARGET parallax)
@@ -57,6 +79,45 @@ if(TARGET parallax)
     acoustics_cli_test(error_auralize_no_sounds 2
       ARGS auralize;${CMAKE_SOURCE_DIR}/data/demo/demo.parallax.json;--output;${acoustics_out}/x.wav
       CHECKS "-DSTDERR_REGEX=demo.parallax.json: has no \"sounds\" section" -DSTDERR_ONE_LINE=ON)
+    # Real-time output: the ALSA file device plays the scene; an unknown device and (on a
+    # machine without sound hardware) no device at all are one-line errors, never a hang.
+    set(orbit "${PARALLAX_TEST_DATA_DIR}/Acoustics/orbit.parallax.json")
+    if(EXISTS "/usr/share/alsa/alsa.conf")
+      acoustics_cli_test(play_alsa_file_device 0
+        ARGS auralize;${orbit};--play;--device;parallax_test ENV ${alsa_env}
+        CHECKS "-DSTDOUT_REGEX=Playing 2 sources \\(headphones \\(binaural\\)\\) on 'parallax_test' \\(ALSA\\), 44100 Hz, block 128 frames \\(2\\.9[0-9]* ms\\), output latency [0-9.]+ ms, input latency 0 ms.*Played 345 blocks")
+      acoustics_cli_test(play_ctc_alsa_file_device 0
+        ARGS auralize;${orbit};--play;--ctc;--device;parallax_test ENV ${alsa_env}
+        CHECKS "-DSTDOUT_REGEX=loudspeakers with crosstalk cancellation.*Played 361 blocks")
+      acoustics_cli_test(list_devices 0 ARGS auralize;--list-devices ENV ${alsa_env}
+        CHECKS "-DSTDOUT_REGEX=output device\\(s\\).*'parallax_test' \\(ALSA\\), .*latency low")
+    endif()
+    acoustics_cli_test(error_play_unknown_device 2
+      ARGS auralize;${orbit};--play;--device;parallax-no-such-device
+      CHECKS "-DSTDERR_REGEX=parallax: error: audio output: no (output device matches 'parallax-no-such-device'|sound output device)"
+        -DSTDERR_ONE_LINE=ON)
+    # Hermetic on any machine: an ALSA configuration that does not load means no device
+    # (PortAudio itself would abort the process there).
+    acoustics_cli_test(error_play_alsa_unconfigured 2 ARGS auralize;${orbit};--play
+      ENV "ALSA_CONFIG_PATH=${alsa_dir}/no-such.asoundrc" "JACK_DEFAULT_SERVER=parallax-test-no-server"
+      CHECKS "-DSTDERR_REGEX=audio output: no sound output device: ALSA's configuration does not load"
+        -DSTDERR_ONE_LINE=ON)
+    if(NOT EXISTS "/dev/snd")
+      # No sound hardware here (containers, CI): the default device does not exist.
+      acoustics_cli_test(error_play_no_device 2 ARGS auralize;${orbit};--play
+        CHECKS "-DSTDERR_REGEX=audio output: no sound output device: PortAudio .* render to a file with --output instead"
+          -DSTDERR_ONE_LINE=ON)
+    endif()
+    acoustics_cli_test(error_auralize_nothing_to_do 2 ARGS auralize;${orbit}
+      CHECKS "-DSTDERR_REGEX=give --output FILE, --play, or both" -DSTDERR_ONE_LINE=ON)
+    acoustics_cli_test(auralize_head_pose 0
+      ARGS auralize;${PARALLAX_TEST_DATA_DIR}/Acoustics/head-pose.parallax.json;--head-pose;--output;${acoustics_out}/head-pose.wav
+      CHECKS "-DSTDOUT_REGEX=22050 frames, 2 channels at 44100 Hz, 1 sources, headphones")
+    acoustics_cli_test(error_no_head_pose 2 ARGS auralize;${orbit};--head-pose;--output;${acoustics_out}/x.wav
+      CHECKS "-DSTDERR_REGEX=orbit.parallax.json: has no \"head_pose\" section" -DSTDERR_ONE_LINE=ON)
+    acoustics_cli_test(auralize_ctc_untracked 0
+      ARGS auralize;${orbit};--ctc;--no-track;--output;${acoustics_out}/orbit-ctc-fixed.wav
+      CHECKS "-DSTDOUT_REGEX=crosstalk cancellation \\(not tracked\\)")
     acoustics_cli_test(error_speakers 2 ARGS ctc;--speakers;30;--report;${acoustics_out}/r.json
       CHECKS "-DSTDERR_REGEX=--speakers: expected two" -DSTDERR_ONE_LINE=ON)
   endif()

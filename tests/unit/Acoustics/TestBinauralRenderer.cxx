@@ -156,7 +156,10 @@ TEST(BinauralRenderer, CirclingSourceHasNoDiscontinuity)
   auto azimuthOf = [](int block) { return 360.0 * (block + 1) * 128 / 48000.0; };
   const Ears e =
     render(r, x, [&](int block) { r.setSourcePosition(0, at(azimuthOf(block), 0, 1.5)); });
-  EXPECT_GT(r.crossfades(), 700);
+  // 0.96 degrees per block: with the default 1-degree update angle every second block gets a
+  // new (crossfaded) filter.
+  EXPECT_GT(r.crossfades(), 300);
+  EXPECT_LT(r.crossfades(), 500);
 
   // Discontinuity measure: the largest second difference relative to the signal's peak.
   // A clean 500 Hz tone has 4 sin^2(pi 500 / 48000) = 0.0043; a jump of 1 % of the peak adds 0.01.

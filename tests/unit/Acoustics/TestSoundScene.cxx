@@ -37,7 +37,7 @@ TEST(SoundScene, ParseErrorsNameThePath)
   EXPECT_NE(parseError(R"({"sources": [{"position": [0, 0]}]})").find("sounds.sources[0]"),
     std::string::npos);
   EXPECT_NE(parseError(R"({"sources": [{"signal": {"type": "square"}}]})")
-              .find("sounds.sources[0].signal.type: expected \"noise\" or \"sine\""),
+              .find("sounds.sources[0].signal.type: unknown signal type 'square'"),
     std::string::npos);
   EXPECT_NE(parseError(R"({"sample_rate": 10, "sources": [{"signal": {"type": "noise"}}]})")
               .find("sounds.sample_rate: must be between"),

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // 3-D acoustics on the command line: `parallax hrtf` (SOFA facts, ITD/ILD analysis, plots),
 // `parallax binaural` (a sound file rendered from a direction), `parallax ctc` (crosstalk-
-// cancellation design and its channel separation), and `parallax info` for .sofa files.
+// cancellation design and its channel separation), `parallax auralize` (a scene's sounds to a
+// file or, through PortAudio, to the sound card), and `parallax info` for .sofa files.
 #include "pxAtomicFile.h"
+#include "pxAudioOutput.h"
 #include "pxCliCommand.h"
 #include "pxCrosstalkCanceller.h"
 #include "pxError.h"
@@ -16,6 +18,7 @@
 #include "pxSceneFile.h"
 #include "pxSoundFile.h"
 #include "pxSoundScene.h"
+#include "pxStreamingRenderer.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -595,13 +598,31 @@ class AuralizeCommand : public parallax::CliCommand
 public:
   CLI::App* setup(CLI::App& app) override
   {
-    CLI::App* cmd = app.add_subcommand(
-      "auralize", "Render the sound sources of a scene's \"sounds\" section for its listener");
-    cmd->add_option("scene", this->Scene, "Scene file (*.parallax.json)")->required();
-    cmd->add_option("-o,--output", this->Output, "Output .wav (32-bit float) or .flac")->required();
+    CLI::App* cmd = app.add_subcommand("auralize",
+      "Render the sound sources of a scene's \"sounds\" section for its listener, to a file or "
+      "to the sound card");
+    cmd->add_option("scene", this->Scene, "Scene file (*.parallax.json)");
+    cmd->add_option("-o,--output", this->Output, "Output .wav (32-bit float) or .flac");
     cmd->add_flag("--ctc",
       this->Ctc,
       "Loudspeaker feeds with crosstalk cancellation instead of headphone signals");
+    cmd->add_flag("--no-track",
+      this->NoTrack,
+      "With --ctc: keep the filters of the calibrated head instead of recomputing them from "
+      "the tracked head");
+    cmd->add_flag("--head-pose",
+      this->HeadPose,
+      "Listen from the scene's viewer set-up: its \"head_pose\" section (the Display dock's "
+      "head pose) instead of the sounds section's listener");
+    cmd->add_flag("--play", this->Play, "Play in real time through PortAudio (the sound card)");
+    cmd->add_option(
+      "--device", this->Device, "With --play: output device (name, part of a name, or index)");
+    cmd
+      ->add_option("--latency",
+        this->Latency,
+        "With --play: suggested output latency in seconds (default: the device's low latency)")
+      ->check(CLI::Range(0.0, 2.0));
+    cmd->add_flag("--list-devices", this->List, "List the sound output devices and exit");
     this->App = cmd;
     return cmd;
   }
@@ -612,16 +633,85 @@ public:
     {
       return 0;
     }
-    checkOutputFolder(this->Output);
-    checkSoundOutput(this->Output);
+    if (this->List)
+    {
+      const auto devices = parallax::AudioOutput::outputDevices();
+      out << parallax::AudioOutput::version() << ": " << devices.size() << " output device(s)\n";
+      for (const auto& d : devices)
+      {
+        out << std::setprecision(4) << "  " << d.Index << ": '" << d.Name << "' (" << d.HostApi
+            << "), " << d.Channels << " channels, " << std::setprecision(10) << d.DefaultSampleRate
+            << std::setprecision(4) << " Hz, latency low " << d.LowLatency * 1e3 << " ms / high "
+            << d.HighLatency * 1e3 << " ms" << (d.Default ? ", default" : "") << "\n";
+      }
+      return 0;
+    }
+    if (this->Scene.empty())
+    {
+      throw parallax::Error("auralize", "give a scene file");
+    }
+    if (this->Output.empty() && !this->Play)
+    {
+      throw parallax::Error("auralize", "give --output FILE, --play, or both");
+    }
+    if (!this->Output.empty())
+    {
+      checkOutputFolder(this->Output);
+      checkSoundOutput(this->Output);
+    }
     const parallax::Scene scene = parallax::SceneFile::load(this->Scene);
     const auto it = scene.Extensions.find("sounds");
     if (it == scene.Extensions.end())
     {
       throw parallax::Error(this->Scene, "has no \"sounds\" section (see docs/user/acoustics.md)");
     }
-    const parallax::SoundScene sounds =
+    parallax::SoundScene sounds =
       parallax::SoundScene::parse(it->second, this->Scene, scene.BaseDir);
+    if (this->NoTrack)
+    {
+      sounds.TrackHead = false;
+    }
+    if (this->HeadPose)
+    {
+      const auto head = scene.Extensions.find("head_pose");
+      if (head == scene.Extensions.end())
+      {
+        throw parallax::Error(this->Scene, "has no \"head_pose\" section for --head-pose");
+      }
+      // {"position": [x, y, z], "yaw": deg, "pitch": deg, "roll": deg} (pxViewerSetup.h).
+      const json j = json::parse(head->second, nullptr, false);
+      parallax::SoundScene::Keyframe k;
+      auto bad = [this](const std::string& what)
+      { return parallax::Error(this->Scene, "head_pose" + what); };
+      if (!j.is_object())
+      {
+        throw bad(": expected an object");
+      }
+      if (j.contains("position"))
+      {
+        const json& p = j["position"];
+        if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
+            !p[2].is_number())
+        {
+          throw bad(".position: must be [x, y, z] in metres");
+        }
+        k.Position = { p[0].get<double>(), p[1].get<double>(), p[2].get<double>() };
+      }
+      for (auto [key, value] : { std::pair<const char*, double*>{ "yaw", &k.Yaw },
+             std::pair<const char*, double*>{ "pitch", &k.Pitch },
+             std::pair<const char*, double*>{ "roll", &k.Roll } })
+      {
+        if (j.contains(key))
+        {
+          if (!j[key].is_number() || !std::isfinite(j[key].get<double>()))
+          {
+            throw bad(std::string(".") + key + ": must be a number of degrees");
+          }
+          *value = j[key].get<double>();
+        }
+      }
+      sounds.Listener = { k };
+    }
     auto nodePosition = [&scene](const std::string& name) -> std::optional<parallax::Vec3>
     {
       for (parallax::NodeId id : scene.depthFirst())
@@ -633,24 +723,65 @@ public:
       }
       return std::nullopt;
     };
-    const parallax::SoundBuffer result = sounds.render(this->Ctc, nodePosition, &reporter);
-    std::size_t clipped = 0;
-    parallax::SoundFile::write(this->Output, result, &clipped);
-    if (clipped)
+    const std::string what = this->Ctc ? (std::string("loudspeakers with crosstalk cancellation") +
+                                           (sounds.TrackHead ? "" : " (not tracked)"))
+                                       : std::string("headphones (binaural)");
+    if (!this->Output.empty())
     {
-      reporter.warning(this->Output + ": " + std::to_string(clipped) + " samples clipped");
+      const parallax::SoundBuffer result = sounds.render(this->Ctc, nodePosition, &reporter);
+      std::size_t clipped = 0;
+      parallax::SoundFile::write(this->Output, result, &clipped);
+      if (clipped)
+      {
+        reporter.warning(this->Output + ": " + std::to_string(clipped) + " samples clipped");
+      }
+      out << "Wrote " << this->Output << ": " << result.frames() << " frames, 2 channels at "
+          << result.SampleRate << " Hz, " << sounds.Sources.size() << " sources, " << what << "\n";
     }
-    out << "Wrote " << this->Output << ": " << result.frames() << " frames, 2 channels at "
-        << result.SampleRate << " Hz, " << sounds.Sources.size() << " sources, "
-        << (this->Ctc ? "loudspeakers with crosstalk cancellation" : "headphones (binaural)")
-        << "\n";
+    if (this->Play)
+    {
+      this->play(sounds, nodePosition, what, out, reporter);
+    }
     return 0;
   }
 
 private:
+  void play(const parallax::SoundScene& sounds,
+    const parallax::SoundScene::NodeLookup& nodePosition,
+    const std::string& what,
+    std::ostream& out,
+    parallax::Reporter& reporter)
+  {
+    std::shared_ptr<parallax::StreamingRenderer> renderer = sounds.stream(this->Ctc, nodePosition);
+    parallax::AudioOutput::Options o;
+    o.Device = this->Device;
+    o.SampleRate = renderer->sampleRate();
+    o.BlockSize = renderer->blockSize();
+    o.Latency = this->Latency;
+    const std::size_t total = renderer->frames() + static_cast<std::size_t>(renderer->latency());
+    parallax::AudioOutput output(o,
+      [renderer, total](float* left, float* right, int)
+      {
+        renderer->next(left, right);
+        return renderer->position() < total;
+      });
+    const auto& info = output.info();
+    out << "Playing " << sounds.Sources.size() << " sources (" << what << ") on " << info.text()
+        << std::endl;
+    const auto t0 = std::chrono::steady_clock::now();
+    output.start();
+    const bool complete = output.wait([&reporter] { return reporter.cancelled(); });
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out << std::setprecision(4) << (complete ? "Played " : "Stopped after ") << output.blocks()
+        << " blocks (" << output.blocks() * o.BlockSize / o.SampleRate << " s of audio in "
+        << seconds << " s), " << output.underflows() << " underflows\n";
+  }
+
   CLI::App* App = nullptr;
-  std::string Scene, Output;
-  bool Ctc = false;
+  std::string Scene, Output, Device;
+  double Latency = -1;
+  bool Ctc = false, NoTrack = false, Play = false, List = false, HeadPose = false;
 };
 
 const bool registeredAuralize =

@@ -12,6 +12,7 @@
 #include <vtkDataSet.h>
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkGenericDataObjectWriter.h>
+#include <vtkHyperTreeGrid.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkOBJWriter.h>
@@ -21,6 +22,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkXMLHyperTreeGridWriter.h>
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
@@ -92,7 +94,7 @@ void runXml(vtkXMLWriter* writer, const std::string& path, const std::string& te
 
 std::vector<std::string> DataWriter::extensions()
 {
-  return { ".obj", ".ply", ".stl", ".vti", ".vtk", ".vtp", ".vtu" };
+  return { ".htg", ".obj", ".ply", ".stl", ".vti", ".vtk", ".vtp", ".vtu" };
 }
 
 void DataWriter::write(vtkDataObject* data, const std::string& path)
@@ -183,6 +185,29 @@ void DataWriter::write(vtkDataObject* data, const std::string& path)
         vtkNew<vtkXMLImageDataWriter> w;
         w->SetInputData(image);
         runXml(w, path, temp);
+      });
+    return;
+  }
+  if (ext == ".htg")
+  {
+    auto* htg = vtkHyperTreeGrid::SafeDownCast(data);
+    if (!htg)
+    {
+      throw Error(
+        path, "only hyper tree grids (octrees) can be written as .htg (this is a " + type + ")");
+    }
+    writeFileAtomically(path,
+      [&](const std::string& temp)
+      {
+        vtkNew<vtkXMLHyperTreeGridWriter> w;
+        w->SetInputData(htg);
+        w->SetFileName(temp.c_str());
+        // Binary, not appended: VTK 9.1's appended hyper tree grid writer corrupts the header.
+        w->SetDataModeToBinary();
+        if (w->Write() != 1)
+        {
+          throw Error(path, "the VTK writer failed (disk full or not writable?)");
+        }
       });
     return;
   }

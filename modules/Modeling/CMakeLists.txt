@@ -7,7 +7,7 @@ vtk_module_add_module(Parallax::Modeling
     pxImplicitShape.cxx
     pxMeshBoolean.cxx
     pxMeshMeasures.cxx
-    pxPolyDataWriter.cxx
+    pxModelingRegistration.cxx
     pxSplineSurface.cxx
     pxTeapot.cxx
   # Plain C++ (namespace parallax): installed, not wrapped for Python.
@@ -16,7 +16,7 @@ vtk_module_add_module(Parallax::Modeling
     pxImplicitShape.h
     pxMeshBoolean.h
     pxMeshMeasures.h
-    pxPolyDataWriter.h
+    pxModelingRegistration.h
     pxSplineSurface.h)
 
 # CGAL stays inside pxMeshBoolean.cxx (the one CGAL translation unit of this module);

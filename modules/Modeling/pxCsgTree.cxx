@@ -2,6 +2,8 @@
 #include "pxCsgTree.h"
 
 #include "pxError.h"
+#include "pxImplicitShape.h"
+#include "pxProceduralSources.h"
 #include "pxReaderRegistry.h"
 #include "pxReporter.h"
 #include "pxTransform.h"
@@ -19,8 +21,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace parallax
@@ -33,7 +38,9 @@ struct CsgTree::Node
     File,
     Sphere,
     Box,
-    Cylinder
+    Cylinder,
+    Source,
+    Implicit
   };
   Kind Type = Kind::Operation;
   std::string Path; // JSON path, for errors
@@ -45,6 +52,9 @@ struct CsgTree::Node
   double Radius = 1.0;
   double Height = 1.0;
   int Resolution = 32;
+  std::string SourceName;                            // Kind::Source
+  std::map<std::string, std::vector<double>> Params; // Kind::Source
+  std::shared_ptr<const ImplicitShape> Shape;        // Kind::Implicit
   bool HasTransform = false;
   Transform Matrix;
 };
@@ -113,11 +123,14 @@ std::shared_ptr<const CsgTree::Node> parseNode(const json& j,
   }
   auto node = std::make_shared<Node>();
   node->Path = where;
-  const int kinds =
-    (j.contains("op") ? 1 : 0) + (j.contains("file") ? 1 : 0) + (j.contains("primitive") ? 1 : 0);
+  const int kinds = (j.contains("op") ? 1 : 0) + (j.contains("file") ? 1 : 0) +
+                    (j.contains("primitive") ? 1 : 0) + (j.contains("source") ? 1 : 0) +
+                    (j.contains("implicit") ? 1 : 0);
   if (kinds != 1)
   {
-    throw Error(where, "a CSG node needs exactly one of \"op\", \"file\" or \"primitive\"");
+    throw Error(where,
+      "a CSG node needs exactly one of \"op\", \"file\", \"primitive\", \"source\" or "
+      "\"implicit\"");
   }
   if (j.contains("op"))
   {
@@ -154,6 +167,90 @@ std::shared_ptr<const CsgTree::Node> parseNode(const json& j,
     }
     node->Type = Node::Kind::File;
     node->File = file.lexically_normal().string();
+  }
+  else if (j.contains("source"))
+  {
+    // A procedural source of the scene (ProceduralSources) with its numeric parameters.
+    if (!j["source"].is_string())
+    {
+      throw Error(join(where, "source"), "must be a source name");
+    }
+    node->Type = Node::Kind::Source;
+    node->SourceName = j["source"].get<std::string>();
+    if (!ProceduralSources::find(node->SourceName))
+    {
+      throw Error(join(where, "source"), "unknown source '" + node->SourceName + "'");
+    }
+    if (j.contains("params"))
+    {
+      const json& params = j["params"];
+      if (!params.is_object())
+      {
+        throw Error(join(where, "params"), "must be an object");
+      }
+      for (auto it = params.begin(); it != params.end(); ++it)
+      {
+        std::vector<double> values;
+        const json& v = *it;
+        if (v.is_number())
+        {
+          values.push_back(v.get<double>());
+        }
+        else if (v.is_array())
+        {
+          for (const json& e : v)
+          {
+            if (!e.is_number())
+            {
+              throw Error(join(join(where, "params"), it.key()), "must be numbers");
+            }
+            values.push_back(e.get<double>());
+          }
+        }
+        else
+        {
+          throw Error(join(join(where, "params"), it.key()), "must be a number or numbers");
+        }
+        node->Params[it.key()] = values;
+      }
+    }
+    const std::string problem = ProceduralSources::validate(node->SourceName, node->Params);
+    if (!problem.empty())
+    {
+      throw Error(join(where, "params"), problem);
+    }
+  }
+  else if (j.contains("implicit"))
+  {
+    // A functional shape (ImplicitShape's JSON) contoured into a closed mesh.
+    node->Type = Node::Kind::Implicit;
+    node->Resolution = 64;
+    if (j.contains("resolution"))
+    {
+      if (!j["resolution"].is_number_integer() || j["resolution"].get<int>() < 8 ||
+          j["resolution"].get<int>() > 1024)
+      {
+        throw Error(join(where, "resolution"), "must be an integer 8..1024");
+      }
+      node->Resolution = j["resolution"].get<int>();
+    }
+    try
+    {
+      node->Shape = std::make_shared<ImplicitShape>(
+        ImplicitShape::parse(j["implicit"].dump(), join(where, "implicit")));
+    }
+    catch (const Error& e)
+    {
+      throw Error(join(where, "implicit"), e.reason());
+    }
+    const auto b = node->Shape->bounds();
+    for (double v : b)
+    {
+      if (!std::isfinite(v))
+      {
+        throw Error(join(where, "implicit"), "the shape is unbounded (a half-space?)");
+      }
+    }
   }
   else
   {
@@ -195,7 +292,31 @@ std::shared_ptr<const CsgTree::Node> parseNode(const json& j,
     const std::string tw = join(where, "transform");
     if (!t.is_object())
     {
-      throw Error(tw, "must be an object with translate, rotate, scale");
+      throw Error(tw, "must be an object with translate, rotate, scale (or matrix)");
+    }
+    if (t.contains("matrix"))
+    {
+      const json& m = t["matrix"];
+      if (!m.is_array() || m.size() != 16)
+      {
+        throw Error(join(tw, "matrix"), "must be 16 numbers (row by row)");
+      }
+      std::array<double, 16> a{};
+      for (std::size_t k = 0; k < 16; ++k)
+      {
+        if (!m[k].is_number())
+        {
+          throw Error(join(tw, "matrix"), "must be 16 numbers (row by row)");
+        }
+        a[k] = m[k].get<double>();
+      }
+      if (a[15] == 0.0)
+      {
+        throw Error(join(tw, "matrix"), "the last element (w) must not be 0");
+      }
+      node->HasTransform = true;
+      node->Matrix = Transform(a);
+      return node;
     }
     double translate[3] = { 0, 0, 0 }, rotate[3] = { 0, 0, 0 }, scale[3] = { 1, 1, 1 };
     readVec3(t, "translate", tw, translate);
@@ -282,6 +403,20 @@ struct Evaluator
         break;
       case Kind::Cylinder:
         mesh = makeCsgCylinder(n.Center, n.Radius, n.Height, n.Resolution);
+        break;
+      case Kind::Source:
+      {
+        vtkNew<vtkTriangleFilter> triangles;
+        triangles->SetInputData(ProceduralSources::create(n.SourceName, n.Params));
+        triangles->PassVertsOff();
+        triangles->PassLinesOff();
+        triangles->Update();
+        mesh = vtkSmartPointer<vtkPolyData>::New();
+        mesh->ShallowCopy(triangles->GetOutput());
+        break;
+      }
+      case Kind::Implicit:
+        mesh = contourImplicitShape(*n.Shape, n.Resolution);
         break;
     }
     if (n.HasTransform)

@@ -7,6 +7,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
+#include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -32,6 +33,8 @@
 #include <functional>
 #include <future>
 #include <iterator>
+#include <list>
+#include <mutex>
 #include <string>
 #include <type_traits>
 #include <unordered_map>
@@ -393,6 +396,107 @@ SolidCheck checkSolid(vtkPolyData* polyData, const std::string& name, bool check
 
 namespace
 {
+/**
+ * Inputs that were converted and validated before, by content (the points' and polygons' raw
+ * bytes, compared in full on a hit, so a changed mesh is never taken for a cached one). A hit
+ * skips the conversion and the checks: CSG trees and the GUI evaluate the same leaves again
+ * and again. At most kCacheEntries meshes and kCacheFaces triangles are kept (least recently
+ * used first out).
+ */
+struct CachedSolid
+{
+  std::vector<unsigned char> Key;
+  FastMesh Mesh;
+  size_t Repaired = 0;
+  bool SelfIntersectionsChecked = false;
+};
+constexpr size_t kCacheEntries = 8;
+constexpr size_t kCacheFaces = 4000000;
+std::mutex cacheMutex;
+std::list<CachedSolid>& solidCache()
+{
+  static std::list<CachedSolid> cache;
+  return cache;
+}
+
+void appendBytes(std::vector<unsigned char>& key, vtkDataArray* array)
+{
+  const int type = array ? array->GetDataType() : 0;
+  const auto count = static_cast<unsigned long long>(array ? array->GetNumberOfValues() : 0);
+  const auto* tag = reinterpret_cast<const unsigned char*>(&type);
+  key.insert(key.end(), tag, tag + sizeof type);
+  const auto* n = reinterpret_cast<const unsigned char*>(&count);
+  key.insert(key.end(), n, n + sizeof count);
+  if (array && count > 0)
+  {
+    const auto* bytes = static_cast<const unsigned char*>(array->GetVoidPointer(0));
+    key.insert(key.end(), bytes, bytes + count * static_cast<size_t>(array->GetDataTypeSize()));
+  }
+}
+
+std::vector<unsigned char> contentKey(vtkPolyData* mesh)
+{
+  std::vector<unsigned char> key;
+  if (!mesh || !mesh->GetPoints() || !mesh->GetPolys())
+  {
+    return key;
+  }
+  appendBytes(key, mesh->GetPoints()->GetData());
+  appendBytes(key, mesh->GetPolys()->GetOffsetsArray());
+  appendBytes(key, mesh->GetPolys()->GetConnectivityArray());
+  return key;
+}
+
+/** The converted, validated, outward-oriented mesh, from the cache when it was seen before. */
+FastMesh preparedSolid(vtkPolyData* polyData,
+  const std::string& name,
+  const BooleanOptions& options,
+  size_t& repaired,
+  bool& hit)
+{
+  std::vector<unsigned char> key;
+  hit = false;
+  if (options.CacheInputs)
+  {
+    key = contentKey(polyData);
+    std::lock_guard<std::mutex> lock(cacheMutex);
+    auto& cache = solidCache();
+    for (auto it = cache.begin(); it != cache.end(); ++it)
+    {
+      if ((it->SelfIntersectionsChecked || !options.CheckSelfIntersections) && it->Key == key)
+      {
+        cache.splice(cache.begin(), cache, it); // most recently used first
+        repaired = cache.front().Repaired;
+        hit = true;
+        return cache.front().Mesh;
+      }
+    }
+  }
+  FastMesh mesh = toSurfaceMesh<FastMesh>(polyData, name);
+  validateSolid(mesh, name, options.CheckSelfIntersections, repaired);
+  if (options.CacheInputs && !key.empty() && mesh.number_of_faces() <= kCacheFaces)
+  {
+    std::lock_guard<std::mutex> lock(cacheMutex);
+    auto& cache = solidCache();
+    cache.push_front({ std::move(key), mesh, repaired, options.CheckSelfIntersections });
+    size_t faces = 0;
+    size_t kept = 0;
+    for (auto it = cache.begin(); it != cache.end();)
+    {
+      faces += it->Mesh.number_of_faces();
+      if (++kept > kCacheEntries || faces > kCacheFaces)
+      {
+        it = cache.erase(it);
+      }
+      else
+      {
+        ++it;
+      }
+    }
+  }
+  return mesh;
+}
+
 template<class Mesh>
 BooleanResult run(vtkPolyData* first,
   vtkPolyData* secondMesh,
@@ -407,21 +511,15 @@ BooleanResult run(vtkPolyData* first,
   // here (independent meshes; CGAL's filtered predicates keep their rounding mode per thread).
   // The checks use exact predicates on the input doubles: the same answers in both kernels.
   size_t repairedB = 0;
+  bool hitB = false;
   auto secondJob = std::async(std::launch::async,
-    [&]
-    {
-      FastMesh m = toSurfaceMesh<FastMesh>(secondMesh, nameSecond);
-      validateSolid(m, nameSecond, options.CheckSelfIntersections, repairedB);
-      return m;
-    });
+    [&] { return preparedSolid(secondMesh, nameSecond, options, repairedB, hitB); });
   size_t repaired = 0;
+  bool hitA = false;
   FastMesh fa;
   try
   {
-    fa = toSurfaceMesh<FastMesh>(first, nameFirst);
-    result.ConvertSeconds = secondsSince(start);
-    start = Clock::now();
-    validateSolid(fa, nameFirst, options.CheckSelfIntersections, repaired);
+    fa = preparedSolid(first, nameFirst, options, repaired, hitA);
   }
   catch (...)
   {
@@ -430,6 +528,7 @@ BooleanResult run(vtkPolyData* first,
   }
   FastMesh fb = secondJob.get(); // rethrows the second input's error
   repaired += repairedB;
+  result.CachedInputs = (hitA ? 1 : 0) + (hitB ? 1 : 0);
   result.RepairedInputTriangles = static_cast<vtkIdType>(repaired);
   result.CheckSeconds = secondsSince(start);
 
@@ -513,6 +612,12 @@ BooleanResult run(vtkPolyData* first,
   return result;
 }
 } // namespace
+
+void clearBooleanInputCache()
+{
+  std::lock_guard<std::mutex> lock(cacheMutex);
+  solidCache().clear();
+}
 
 BooleanResult booleanOperation(vtkPolyData* first,
   vtkPolyData* second,

@@ -53,6 +53,13 @@ struct PARALLAXMODELING_EXPORT BooleanOptions
   bool ExactConstructions = true;
   /** Test the result for self-intersections too (reported in BooleanResult). */
   bool CheckResult = false;
+  /**
+   * Keep converted and validated inputs in a small process-wide cache keyed by their content
+   * (points and polygons compared byte for byte), so an input seen before (a CSG tree's
+   * repeated leaf, the GUI re-running an operation) skips conversion and checks. Default on;
+   * clearBooleanInputCache() empties it.
+   */
+  bool CacheInputs = true;
 };
 
 struct PARALLAXMODELING_EXPORT BooleanResult
@@ -70,9 +77,13 @@ struct PARALLAXMODELING_EXPORT BooleanResult
    * (edges shorter than the rounding, where the inputs nearly touch).
    */
   vtkIdType RepairedResultTriangles = 0;
+  /** Inputs (0, 1 or 2) taken from the cache of validated inputs. */
+  int CachedInputs = 0;
   /**
-   * Seconds spent in conversion to CGAL, input checks (the second input is converted and
-   * checked on a second thread meanwhile), corefinement, conversion back.
+   * Seconds spent in conversion of the inputs to CGAL meshes and their checks (CheckSeconds;
+   * the second input is converted and checked on a second thread meanwhile; nearly nothing
+   * for cached inputs), conversion to the exact kernel (ConvertSeconds), corefinement,
+   * conversion back.
    */
   double ConvertSeconds = 0.0;
   double CheckSeconds = 0.0;
@@ -97,6 +108,9 @@ PARALLAXMODELING_EXPORT SolidCheck checkSolid(vtkPolyData* mesh,
  * input (negative volume) is reoriented. The result is a closed triangle mesh with outward
  * normals (possibly empty, e.g. the intersection of disjoint solids).
  */
+/** Empty the cache of validated inputs (BooleanOptions::CacheInputs). */
+PARALLAXMODELING_EXPORT void clearBooleanInputCache();
+
 PARALLAXMODELING_EXPORT BooleanResult booleanOperation(vtkPolyData* first,
   vtkPolyData* second,
   BooleanOperation operation,

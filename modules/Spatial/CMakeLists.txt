@@ -3,20 +3,21 @@ vtk_module_add_module(Parallax::Spatial
     vtkPxBSPDepthSortFilter
     vtkPxBSPTree
     vtkPxOctreeFilter
+    vtkPxOctreeLeavesFilter
     vtkPxPointCloudLODFilter
   SOURCES
     pxBSPTree.cxx
     pxMeshInsideTest.cxx
     pxPointOctree.cxx
     pxRegionOctree.cxx
-    pxSpatialFiles.cxx
+    pxSpatialRegistration.cxx
   # Plain C++ (namespace parallax): installed, not wrapped for Python.
   NOWRAP_HEADERS
     pxBSPTree.h
     pxMeshInsideTest.h
     pxPointOctree.h
     pxRegionOctree.h
-    pxSpatialFiles.h)
+    pxSpatialRegistration.h)
 
 # CGAL stays inside pxMeshInsideTest.cxx (exact predicates for inside/outside of a closed mesh).
 vtk_module_find_package(PRIVATE PACKAGE CGAL)

@@ -155,14 +155,16 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
 
     // The fragments the score is evaluated on.
     sample.clear();
-    if (m <= static_cast<std::size_t>(options.ScoreSample))
+    const auto sampleSize = static_cast<std::size_t>(std::max<double>(
+      options.ScoreSample, options.SampleGrowth * std::sqrt(static_cast<double>(m))));
+    if (m <= sampleSize)
     {
       sample = list;
     }
     else
     {
       std::uniform_int_distribution<std::size_t> pick(0, m - 1);
-      for (int s = 0; s < options.ScoreSample; ++s)
+      for (std::size_t s = 0; s < sampleSize; ++s)
       {
         sample.push_back(list[pick(rng)]);
       }
@@ -186,8 +188,13 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     Plane bestPlane = planes[list[0]];
     double bestScore = std::numeric_limits<double>::max();
     bool bestFree = false;
-    const std::size_t tries =
-      std::min<std::size_t>(m, static_cast<std::size_t>(options.Candidates));
+    double candidates = options.Candidates;
+    if (options.CandidateGrowth > 0 && m > static_cast<std::size_t>(options.ScoreSample))
+    {
+      candidates += options.CandidateGrowth *
+                    std::log2(static_cast<double>(m) / std::max(1, options.ScoreSample));
+    }
+    const std::size_t tries = std::min<std::size_t>(m, static_cast<std::size_t>(candidates));
     std::uniform_int_distribution<std::size_t> pickCandidate(0, m - 1);
     for (std::size_t c = 0; c < tries; ++c)
     {

@@ -37,6 +37,14 @@ public:
     int Candidates = 8;
     double SplitWeight = 8.0;
     int ScoreSample = 200;
+    /**
+     * Large nodes score on more polygons: max(ScoreSample, SampleGrowth * sqrt(m)) of their
+     * m polygons (0: always ScoreSample). A plane through a large smooth mesh splits only a
+     * small share of it, which a small sample cannot see.
+     */
+    double SampleGrowth = 0.0;
+    /** Extra polygon-plane candidates per doubling of m above ScoreSample (0: Candidates). */
+    double CandidateGrowth = 0.0;
     bool FreePlanes = true;
     double Tolerance = 1e-6;
     unsigned Seed = 1;

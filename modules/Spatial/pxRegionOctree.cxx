@@ -410,6 +410,53 @@ double RegionOctree::measure(const OctreeBox& box) const
   return m;
 }
 
+PointRegionClassifier::PointRegionClassifier(const double* xyz, std::size_t n)
+  : Points(xyz, xyz + 3 * n)
+{
+  for (double v : this->Points)
+  {
+    if (!std::isfinite(v))
+    {
+      throw Error("point cloud", "has a point with a non-finite coordinate");
+    }
+  }
+}
+
+OctreeState PointRegionClassifier::classify(const OctreeBox& box,
+  const std::vector<std::int64_t>* parentCandidates,
+  std::vector<std::int64_t>& childCandidates)
+{
+  childCandidates.clear();
+  auto inside = [&](std::int64_t i)
+  {
+    const double* p = &this->Points[3 * static_cast<std::size_t>(i)];
+    return p[0] >= box.Min[0] && p[0] <= box.Max[0] && p[1] >= box.Min[1] && p[1] <= box.Max[1] &&
+           p[2] >= box.Min[2] && p[2] <= box.Max[2];
+  };
+  if (parentCandidates)
+  {
+    for (std::int64_t i : *parentCandidates)
+    {
+      if (inside(i))
+      {
+        childCandidates.push_back(i);
+      }
+    }
+  }
+  else
+  {
+    const auto n = static_cast<std::int64_t>(this->size());
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      if (inside(i))
+      {
+        childCandidates.push_back(i);
+      }
+    }
+  }
+  return childCandidates.empty() ? OctreeState::White : OctreeState::Partial;
+}
+
 void RegionOctree::build(const OctreeBox& domain, int maxDepth, RegionClassifier& classifier)
 {
   if (maxDepth < 0 || maxDepth > 30)

@@ -146,6 +146,26 @@ struct PARALLAXSPATIAL_EXPORT RegionOctreeStatistics
 };
 
 /**
+ * A point cloud (no inside): a box is partial ("occupied") when it contains at least one point
+ * (closed box, so a point on a shared face occupies both cells) and white (empty) otherwise;
+ * there are no black cells. The partial leaves at the maximum depth are the cloud's occupancy
+ * grid, their volume an upper bound of the space the cloud covers.
+ */
+class PARALLAXSPATIAL_EXPORT PointRegionClassifier : public RegionClassifier
+{
+public:
+  /** xyz: 3 n coordinates (copied). */
+  PointRegionClassifier(const double* xyz, std::size_t n);
+  OctreeState classify(const OctreeBox& box,
+    const std::vector<std::int64_t>* parentCandidates,
+    std::vector<std::int64_t>& childCandidates) override;
+  std::size_t size() const { return this->Points.size() / 3; }
+
+private:
+  std::vector<double> Points;
+};
+
+/**
  * The seed's region octree (quadtree in 2-D): the root box is classified; partial boxes are
  * divided into 2^dimension children, which are classified in turn, until every leaf is white
  * or black or MaxDepth is reached. Nodes are stored breadth-first; children of a node are

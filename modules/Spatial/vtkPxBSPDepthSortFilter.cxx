@@ -66,6 +66,18 @@ int vtkPxBSPDepthSortFilter::RequestData(vtkInformation*,
     this->BuiltFromTree = this->Tree->GetMTime();
   }
   double eye[3] = { this->EyePosition[0], this->EyePosition[1], this->EyePosition[2] };
+  if (this->EyeRelativeToBounds)
+  {
+    double b[6];
+    input->GetBounds(b);
+    const double diagonal =
+      std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                (b[5] - b[4]) * (b[5] - b[4]));
+    for (int a = 0; a < 3; ++a)
+    {
+      eye[a] = 0.5 * (b[2 * a] + b[2 * a + 1]) + this->EyePosition[a] * diagonal;
+    }
+  }
   if (this->Camera)
   {
     this->Camera->GetPosition(eye);
@@ -131,6 +143,7 @@ void vtkPxBSPDepthSortFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "EyePosition: " << this->EyePosition[0] << ", " << this->EyePosition[1] << ", "
      << this->EyePosition[2] << "\n";
+  os << indent << "EyeRelativeToBounds: " << this->EyeRelativeToBounds << "\n";
   os << indent << "Camera: " << this->Camera << "\n";
   this->Tree->PrintSelf(os, indent.GetNextIndent());
 }

@@ -28,6 +28,14 @@ public:
   /** The eye point (used when no camera is set). */
   vtkSetVector3Macro(EyePosition, double);
   vtkGetVector3Macro(EyePosition, double);
+  /**
+   * Off (default): EyePosition is a point. On: it is relative to the input's bounding box, in
+   * units of its diagonal from its centre ((0, 0, 2): two diagonals above the centre), so a
+   * scene file can give a sensible eye for any data.
+   */
+  vtkSetMacro(EyeRelativeToBounds, bool);
+  vtkGetMacro(EyeRelativeToBounds, bool);
+  vtkBooleanMacro(EyeRelativeToBounds, bool);
   /** When set, the eye is the camera's position (in the input's coordinates). */
   virtual void SetCamera(vtkCamera* camera);
   vtkGetObjectMacro(Camera, vtkCamera);
@@ -45,6 +53,7 @@ protected:
     vtkInformationVector* outInfo) override;
 
   double EyePosition[3] = { 0, 0, 1 };
+  bool EyeRelativeToBounds = false;
   vtkCamera* Camera = nullptr;
   vtkPxBSPTree* Tree;
   vtkMTimeType BuiltFromInput = 0;

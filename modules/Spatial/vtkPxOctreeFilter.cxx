@@ -193,6 +193,29 @@ int vtkPxOctreeFilter::RequestData(vtkInformation*,
         this->LipschitzConstant,
         dimension);
     }
+    else if (auto* cloud = vtkPolyData::SafeDownCast(input);
+             cloud && cloud->GetNumberOfPolys() + cloud->GetNumberOfStrips() == 0 &&
+             cloud->GetNumberOfPoints() > 0)
+    {
+      // A point cloud: occupancy (partial = occupied, white = empty).
+      const auto n = static_cast<std::size_t>(cloud->GetNumberOfPoints());
+      std::vector<double> xyz(3 * n);
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        cloud->GetPoint(static_cast<vtkIdType>(i), &xyz[3 * i]);
+      }
+      classifier = std::make_unique<parallax::PointRegionClassifier>(xyz.data(), n);
+      if (userBounds)
+      {
+        setUserDomain(3);
+      }
+      else
+      {
+        double b[6];
+        cloud->GetBounds(b);
+        domain = parallax::cubicDomain(b); // a flat cloud still gets a cube
+      }
+    }
     else if (auto* poly = vtkPolyData::SafeDownCast(input))
     {
       classifier = std::make_unique<parallax::MeshRegionClassifier>(meshOf(poly), "surface");

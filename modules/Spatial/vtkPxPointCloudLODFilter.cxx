@@ -98,9 +98,32 @@ int vtkPxPointCloudLODFilter::RequestData(vtkInformation*,
     return 0;
   }
 
+  vtkSmartPointer<vtkCamera> camera = this->Camera;
+  if (this->CameraRelativeToBounds)
+  {
+    double b[6];
+    input->GetBounds(b);
+    const double diagonal =
+      std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                (b[5] - b[4]) * (b[5] - b[4]));
+    double position[3], focal[3];
+    this->Camera->GetPosition(position);
+    this->Camera->GetFocalPoint(focal);
+    for (int a = 0; a < 3; ++a)
+    {
+      const double c = 0.5 * (b[2 * a] + b[2 * a + 1]);
+      position[a] = c + position[a] * diagonal;
+      focal[a] = c + focal[a] * diagonal;
+    }
+    camera = vtkSmartPointer<vtkCamera>::New();
+    camera->DeepCopy(this->Camera);
+    camera->SetPosition(position);
+    camera->SetFocalPoint(focal);
+    camera->OrthogonalizeViewUp();
+  }
   parallax::PointOctree::View view;
-  this->Camera->GetPosition(view.Eye.data());
-  const double angle = vtkMath::RadiansFromDegrees(this->Camera->GetViewAngle());
+  camera->GetPosition(view.Eye.data());
+  const double angle = vtkMath::RadiansFromDegrees(camera->GetViewAngle());
   view.PixelsPerRadian = std::max(1, this->ViewportSize[1]) / std::max(angle, 1e-6);
   view.PixelThreshold = this->PixelThreshold;
   if (this->FrustumCulling)
@@ -108,7 +131,7 @@ int vtkPxPointCloudLODFilter::RequestData(vtkInformation*,
     double planes[24];
     const double aspect = static_cast<double>(std::max(1, this->ViewportSize[0])) /
                           static_cast<double>(std::max(1, this->ViewportSize[1]));
-    this->Camera->GetFrustumPlanes(aspect, planes);
+    camera->GetFrustumPlanes(aspect, planes);
     for (int p = 0; p < 6; ++p)
     {
       view.Planes.push_back(
@@ -148,4 +171,5 @@ void vtkPxPointCloudLODFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PixelThreshold: " << this->PixelThreshold << "\n";
   os << indent << "FrustumCulling: " << this->FrustumCulling << "\n";
   os << indent << "LeafSize: " << this->LeafSize << "\n";
+  os << indent << "CameraRelativeToBounds: " << this->CameraRelativeToBounds << "\n";
 }

@@ -33,6 +33,14 @@ public:
   /** The camera (required). */
   virtual void SetCamera(vtkCamera* camera);
   vtkGetObjectMacro(Camera, vtkCamera);
+  /**
+   * Off (default): the camera is used as it is. On: its position and focal point are taken
+   * relative to the input's bounding box, in units of its diagonal from its centre (position
+   * (0, 0, 2) and focal point (0, 0, 0): looking down at the cloud from two diagonals above).
+   */
+  vtkSetMacro(CameraRelativeToBounds, bool);
+  vtkGetMacro(CameraRelativeToBounds, bool);
+  vtkBooleanMacro(CameraRelativeToBounds, bool);
   /** Viewport size in pixels (height sets the scale; width/height the frustum aspect). */
   vtkSetVector2Macro(ViewportSize, int);
   vtkGetVector2Macro(ViewportSize, int);
@@ -65,6 +73,7 @@ protected:
   double PixelThreshold = 2.0;
   bool FrustumCulling = true;
   int LeafSize = 32;
+  bool CameraRelativeToBounds = false;
 
 private:
   vtkPxPointCloudLODFilter(const vtkPxPointCloudLODFilter&) = delete;

@@ -16,9 +16,12 @@ class MainWindow;
 
 /**
  * The desktop app's modeling operations, without dialogs (the menus call these; tests too).
- * Results are saved as XML PolyData under the app's data folder (modeling/) and added to the
- * scene as file nodes through the SceneDocument, so they are undoable and saved with the
- * scene. Each returns the new node, or NoNode with the reason in error (also logged).
+ * Results are scene objects added through the SceneDocument (undoable, saved with the
+ * scene as their description, not as a file): a boolean is a "csg" object whose leaves are
+ * the two nodes' files or sources in world coordinates, the teapot a "teapot" source, an
+ * implicit shape a one-leaf "csg" object. Only a boolean of filter results is computed and
+ * saved as XML PolyData under the app's data folder (modeling/). Each returns the new node,
+ * or NoNode with the reason in error (also logged).
  */
 class ModelingActions
 {
@@ -37,6 +40,7 @@ public:
 
 private:
   NodeId addMesh(const QString& name, vtkPolyData* mesh, QString* error);
+  NodeId addObject(const QString& name, const ObjectSpec& object, QString* error);
   MainWindow& Window;
 };
 } // namespace gui

@@ -4,6 +4,7 @@
 #include "pxGuiExtension.h"
 #include "pxMainWindow.h"
 #include "pxModelingActions.h"
+#include "pxModelingRegistration.h"
 #include "pxSceneDocument.h"
 
 #include <QAction>
@@ -103,6 +104,7 @@ public:
 
   void install(MainWindow& window) override
   {
+    registerModelingExtensions(); // filters, sources and "csg" objects before any scene loads
     this->Actions = std::make_unique<ModelingActions>(window);
     ModelingActions* actions = this->Actions.get();
 

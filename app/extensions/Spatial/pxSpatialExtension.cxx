@@ -4,6 +4,7 @@
 #include "pxGuiExtension.h"
 #include "pxMainWindow.h"
 #include "pxOctreePanel.h"
+#include "pxSpatialRegistration.h"
 
 #include <QAction>
 #include <QMenu>
@@ -22,6 +23,7 @@ public:
 
   void install(MainWindow& window) override
   {
+    registerSpatialFilters(); // octree, point_lod, bsp_sort in the Filters menu and scenes
     auto* panel = new OctreePanel(window);
     window.addPanel(panel, Qt::RightDockWidgetArea);
     panel->hide();

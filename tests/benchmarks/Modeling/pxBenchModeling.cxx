@@ -9,6 +9,7 @@
 // Times: wall and process CPU (all threads; our filter checks the second input on a second
 // thread). Counters: result triangles, closed (1/0, edges after merging coincident points), and for
 // VTK the boundary and non-manifold edge counts.
+#include "pxMeshBoolean.h"
 #include "pxMeshMeasures.h"
 #include "vtkPxBooleanFilter.h"
 
@@ -72,7 +73,12 @@ void report(benchmark::State& state, vtkPolyData* result)
   state.counters["nonmanifold_edges"] = static_cast<double>(m.NonManifoldEdges);
 }
 
-void ours(benchmark::State& state, bool exact, bool inputCheck)
+/**
+ * vtkPxBooleanFilter. cold: the cache of validated inputs is emptied before every iteration
+ * (the first operation on new meshes); warm: the inputs were seen before (a CSG tree's or the
+ * GUI's repeated evaluation), so their conversion and checks come from the cache.
+ */
+void ours(benchmark::State& state, bool exact, bool inputCheck, bool warm = false)
 {
   const Inputs& in = inputs(static_cast<int>(state.range(0)));
   vtkNew<vtkPxBooleanFilter> filter;
@@ -81,8 +87,19 @@ void ours(benchmark::State& state, bool exact, bool inputCheck)
   filter->SetOperationToUnion();
   filter->SetCheckSelfIntersections(inputCheck);
   filter->SetExactConstructions(exact);
+  parallax::clearBooleanInputCache();
+  if (warm)
+  {
+    filter->Update(); // fill the cache
+  }
   for (auto _ : state)
   {
+    if (!warm)
+    {
+      state.PauseTiming();
+      parallax::clearBooleanInputCache();
+      state.ResumeTiming();
+    }
     filter->Modified();
     filter->Update();
   }
@@ -183,6 +200,7 @@ void slowSizes(benchmark::internal::Benchmark* b)
 } // namespace
 
 BENCHMARK_CAPTURE(ours, exact_checked, true, true)->Apply(sizes);
+BENCHMARK_CAPTURE(ours, exact_checked_warm, true, true, true)->Apply(sizes);
 BENCHMARK_CAPTURE(ours, exact_local_check, true, false)->Apply(sizes);
 BENCHMARK_CAPTURE(ours, fast_checked, false, true)->Apply(sizes);
 BENCHMARK_CAPTURE(ours, fast_local_check, false, false)->Apply(sizes);

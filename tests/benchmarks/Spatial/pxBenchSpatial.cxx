@@ -305,6 +305,14 @@ void BSPBuild(benchmark::State& state)
   {
     options.ScoreSample = std::atoi(s);
   }
+  if (const char* s = std::getenv("PX_BSP_GROWTH"))
+  {
+    options.SampleGrowth = std::atof(s);
+  }
+  if (const char* s = std::getenv("PX_BSP_CANDIDATE_GROWTH"))
+  {
+    options.CandidateGrowth = std::atof(s);
+  }
   if (const char* s = std::getenv("PX_BSP_TOLERANCE"))
   {
     options.Tolerance = std::atof(s);

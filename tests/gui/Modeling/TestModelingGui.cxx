@@ -6,6 +6,7 @@
 #include "pxMeshMeasures.h"
 #include "pxReaderRegistry.h"
 #include "pxSceneDocument.h"
+#include "pxSceneFile.h"
 
 #include <QAction>
 #include <QDir>
@@ -56,14 +57,19 @@ TEST(ModelingGui, BooleanOfTwoObjects)
   ASSERT_NE(i, NoNode) << error.toStdString();
   const auto& now = window->document().scene();
   EXPECT_FALSE(now.at(na).Visible); // the inputs are hidden
-  const std::string uPath = now.resolvePath(now.at(u).Object.File);
-  const std::string iPath = now.resolvePath(now.at(i).Object.File);
-  ASSERT_TRUE(QFileInfo::exists(QString::fromStdString(uPath)));
-  // Inclusion-exclusion on the files written: V(A u B) + V(A n B) = V(A) + V(B).
-  EXPECT_NEAR(fileVolume(uPath) + fileVolume(iPath),
-    fileVolume(a.toStdString()) + fileVolume(b.toStdString()),
-    1e-6);
-  EXPECT_GT(fileVolume(iPath), 0.5);
+  // The results are "csg" objects (the tree is saved with the scene), not files.
+  EXPECT_EQ(now.at(u).Object.Source, "csg");
+  EXPECT_NE(now.at(u).Object.Description.find("modeling-a.vtp"), std::string::npos);
+  auto volumeOf = [&](parallax::NodeId id)
+  { return parallax::measureMesh(window->cache().object(now.at(id).Object, now)).Volume; };
+  // Inclusion-exclusion: V(A u B) + V(A n B) = V(A) + V(B).
+  EXPECT_NEAR(
+    volumeOf(u) + volumeOf(i), fileVolume(a.toStdString()) + fileVolume(b.toStdString()), 1e-6);
+  EXPECT_GT(volumeOf(i), 0.5);
+  // Saved and loaded again, the tree gives the same solid.
+  const parallax::Scene again = parallax::SceneFile::parse(
+    parallax::SceneFile::serialize(now, now.BaseDir), "again.parallax.json", now.BaseDir);
+  EXPECT_EQ(again.at(again.roots().back()).Object, now.at(i).Object);
   // Undo removes the result node again.
   window->document().undo(); // visibility of b
   window->document().undo(); // visibility of a
@@ -82,14 +88,18 @@ TEST(ModelingGui, AddSourcesAndErrors)
   const NodeId teapot = actions.addTeapot(4, &error);
   ASSERT_NE(teapot, NoNode) << error.toStdString();
   const auto& scene = window->document().scene();
-  vtkSmartPointer<vtkDataObject> data =
-    parallax::ReaderRegistry::instance().read(scene.resolvePath(scene.at(teapot).Object.File));
-  EXPECT_EQ(vtkPolyData::SafeDownCast(data)->GetNumberOfPolys(), 32 * 4 * 4 * 2);
+  // A procedural source saved as its parameters.
+  EXPECT_EQ(scene.at(teapot).Object.Source, "teapot");
+  EXPECT_EQ(scene.at(teapot).Object.Params.at("resolution"), std::vector<double>{ 4 });
+  EXPECT_EQ(
+    window->cache().object(scene.at(teapot).Object, scene)->GetNumberOfPolys(), 32 * 4 * 4 * 2);
 
   const NodeId ball = actions.addImplicit(R"({"primitive": "sphere", "radius": 1})", 48, &error);
   ASSERT_NE(ball, NoNode) << error.toStdString();
   const auto& scene2 = window->document().scene();
-  const double v = fileVolume(scene2.resolvePath(scene2.at(ball).Object.File));
+  EXPECT_EQ(scene2.at(ball).Object.Source, "csg"); // a one-leaf tree with the shape
+  const double v =
+    parallax::measureMesh(window->cache().object(scene2.at(ball).Object, scene2)).Volume;
   EXPECT_NEAR(v, 4.0 / 3.0 * 3.14159265358979, 0.02 * 4.0);
 
   EXPECT_EQ(actions.addImplicit(R"({"primitive": "blob"})", 32, &error), NoNode);

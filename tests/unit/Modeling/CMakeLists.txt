@@ -1,6 +1,8 @@
 parallax_add_gtest(ModelingTests LABEL unit
   SOURCES TestMeshBoolean.cxx TestSplineSurface.cxx TestImplicitShape.cxx
-  LIBRARIES Parallax::Modeling Parallax::IO Parallax::Core VTK::CommonDataModel
+    TestModelingRegistry.cxx
+  LIBRARIES Parallax::Modeling Parallax::Scene Parallax::IO Parallax::Core VTK::CommonDataModel
+    VTK::FiltersGeometry
     VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources)
 
 # End-to-end tests of `parallax csg`, `parallax spline` and `parallax implicit`.
@@ -72,3 +74,26 @@ modeling_cli_test(error_implicit_bad_shape 2
   ARGS "implicit;{\"op\": \"smooth_union\", \"children\": []};--json"
   CHECKS "-DSTDERR_REGEX=shape: at /children: an operation needs exactly two children"
     -DSTDERR_ONE_LINE=ON)
+
+# Offscreen (OSMesa) render of a scene's "csg" object against the separately computed mesh.
+parallax_add_gtest(ModelingRenderTests LABEL render OFFSCREEN
+  SOURCES TestCsgRender.cxx ${CMAKE_SOURCE_DIR}/tests/render/pxImageComparison.cxx
+  LIBRARIES Parallax::Modeling Parallax::Scene Parallax::IO Parallax::Core VTK::ImagingCore
+    VTK::IOImage VTK::RenderingOpenGL2)
+target_include_directories(ModelingRenderTests PRIVATE ${CMAKE_SOURCE_DIR}/tests/render)
+
+# The filters, sources and "csg" objects in the shared registries (apply, filters, render).
+modeling_cli_test(apply_boolean_box 0
+  ARGS apply;${modeling_data}/cube_a.off;-f;boolean;--set;operand=box;--set;center=1,1,1;--set;operation=difference;-o;${modeling_out}/apply-diff.vtp;--json
+  CHECKS "-DSTDOUT_REGEX=\"cells\": [1-9]")
+modeling_cli_test(error_apply_boolean_open 2
+  ARGS apply;${PARALLAX_TEST_DATA_DIR}/color.ply;-f;boolean;-o;${modeling_out}/x.vtp
+  CHECKS "-DSTDERR_REGEX=not closed" -DSTDERR_ONE_LINE=ON)
+modeling_cli_test(render_csg_scene 0
+  ARGS render;${modeling_data}/csg.parallax.json;-o;${modeling_out}/csg-scene.png;-s;320x240
+  CHECKS "-DEXPECT_FILE=${modeling_out}/csg-scene.png")
+modeling_cli_test(error_csg_scene_bad_tree 2
+  ARGS render;${modeling_out}/bad-csg.parallax.json;-o;${modeling_out}/bad.png
+  CHECKS "-DKEEP_FILE=${modeling_out}/bad-csg.parallax.json"
+    "-DKEEP_CONTENT={\"format\": \"parallax-scene\", \"version\": 1, \"nodes\": [{\"name\": \"x\", \"object\": {\"csg\": {\"op\": \"xor\", \"children\": []}}}]}"
+    "-DSTDERR_REGEX=bad-csg.parallax.json: at /nodes/0/object/csg.*op" -DSTDERR_ONE_LINE=ON)

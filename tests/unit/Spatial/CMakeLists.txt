@@ -1,8 +1,8 @@
 # Unit tests of Parallax::Spatial (region octrees, the point-cloud octree, BSP trees) and the
 # end-to-end tests of `parallax octree` and `parallax bsp`.
 parallax_add_gtest(SpatialTests LABEL unit
-  SOURCES TestRegionOctree.cxx TestPointOctree.cxx TestBSPTree.cxx
-  LIBRARIES Parallax::Spatial Parallax::Core VTK::CommonCore VTK::CommonDataModel
+  SOURCES TestRegionOctree.cxx TestPointOctree.cxx TestBSPTree.cxx TestSpatialRegistry.cxx
+  LIBRARIES Parallax::Spatial Parallax::Scene Parallax::IO Parallax::Core VTK::CommonCore VTK::CommonDataModel
     VTK::CommonComputationalGeometry VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersHybrid
     VTK::FiltersSources VTK::IOGeometry
     VTK::IOPLY VTK::IOXML VTK::RenderingCore)
@@ -75,3 +75,32 @@ spatial_cli_test(error_bsp_bad_eye 2
 spatial_cli_test(error_bsp_point_cloud 2
   ARGS bsp;${spatial_data}/cloud_bin_0.pcd
   CHECKS "-DSTDERR_REGEX=cloud_bin_0.pcd: .*no polygons" -DSTDERR_ONE_LINE=ON)
+
+# Offscreen (OSMesa) image comparison: BSP order against depth peeling and centroid sorting.
+parallax_add_gtest(SpatialRenderTests LABEL render OFFSCREEN
+  SOURCES TestBSPTranslucency.cxx
+  LIBRARIES Parallax::Spatial VTK::CommonCore VTK::CommonDataModel VTK::FiltersHybrid
+    VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2)
+
+# The filters in the registry: `parallax filters` lists them, `parallax apply` runs them.
+spatial_cli_test(filters_listed 0 ARGS filters
+  CHECKS "-DSTDOUT_REGEX=octree.*point_lod.*bsp_sort|bsp_sort.*octree.*point_lod")
+spatial_cli_test(apply_octree_leaves 0
+  ARGS apply;${spatial_data}/cube1.off;-f;octree;--set;depth=3;-o;${spatial_out}/apply-octree.vtu;--json
+  CHECKS "-DSTDOUT_REGEX=\"cells\": [1-9]")
+spatial_cli_test(apply_octree_cloud 0
+  ARGS apply;${spatial_data}/cloud_bin_0.pcd;-f;octree;--set;depth=4;-o;${spatial_out}/apply-cloud.vtu;--json
+  CHECKS "-DSTDOUT_REGEX=\"cells\": [1-9]")
+spatial_cli_test(apply_bsp_sort 0
+  ARGS apply;${spatial_data}/cube1.off;-f;bsp_sort;--set;eye=1,2,3;-o;${spatial_out}/apply-sorted.vtp;--json
+  CHECKS "-DSTDOUT_REGEX=\"cells\": [1-9][0-9][0-9][0-9][0-9]")
+spatial_cli_test(apply_point_lod 0
+  ARGS apply;${spatial_data}/cloud_bin_0.pcd;-f;point_lod;--set;pixels=8;-o;${spatial_out}/apply-lod.vtp;--json
+  CHECKS "-DSTDOUT_REGEX=\"points\": [1-9]")
+spatial_cli_test(error_apply_octree_depth 2
+  ARGS apply;${spatial_data}/cube1.off;-f;octree;--set;depth=40;-o;${spatial_out}/x.vtu
+  CHECKS "-DSTDERR_REGEX=depth" -DSTDERR_ONE_LINE=ON)
+spatial_cli_test(apply_octree_tree 0
+  ARGS apply;${spatial_data}/cube1.off;-f;octree;--set;depth=3;--set;output=tree;-o;${spatial_out}/apply-octree.htg;--json
+  CHECKS "-DSTDOUT_REGEX=\"data_type\": \"vtkHyperTreeGrid\""
+    "-DEXPECT_FILE=${spatial_out}/apply-octree.htg" "-DEXPECT_FILE_PREFIX=<?xml")

@@ -4,11 +4,12 @@
 // `parallax implicit SHAPE.json|'{...}' [--resolution N] [--bounds ...] --output OUT [--json]`.
 #include "pxCliCommand.h"
 #include "pxCsgTree.h"
+#include "pxDataWriter.h"
 #include "pxError.h"
 #include "pxImplicitShape.h"
 #include "pxMeshBoolean.h"
 #include "pxMeshMeasures.h"
-#include "pxPolyDataWriter.h"
+#include "pxModelingRegistration.h"
 #include "pxReaderRegistry.h"
 #include "pxReporter.h"
 #include "pxSplineSurface.h"
@@ -35,6 +36,7 @@ namespace
 {
 using json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
+const std::string surfaceExtensions = ".vtp, .vtk, .stl, .ply or .obj";
 
 double secondsSince(Clock::time_point start)
 {
@@ -51,8 +53,8 @@ void checkOutput(const std::string& path)
   const std::string ext = parallax::ReaderRegistry::extensionOf(path);
   if (ext != ".vtp" && ext != ".vtk" && ext != ".stl" && ext != ".ply" && ext != ".obj")
   {
-    throw parallax::Error(path,
-      "unsupported output type '" + ext + "' (use " + parallax::polyDataWriterExtensions() + ")");
+    throw parallax::Error(
+      path, "unsupported output type '" + ext + "' (use " + surfaceExtensions + ")");
   }
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent))
@@ -101,9 +103,8 @@ public:
       ->check(CLI::IsMember({ "union", "intersection", "difference" }))
       ->capture_default_str();
     this->App->add_option("--tree", this->Tree, "Evaluate a CSG tree (JSON) instead of A op B");
-    this->App->add_option("-o,--output",
-      this->Output,
-      "Write the result (" + parallax::polyDataWriterExtensions() + ")");
+    this->App->add_option(
+      "-o,--output", this->Output, "Write the result (" + surfaceExtensions + ")");
     this->App->add_flag("--json", this->Json, "Print the facts as JSON");
     this->App->add_flag("--fast",
       this->Fast,
@@ -183,7 +184,7 @@ public:
     facts["bounds"] = boundsJson(result);
     if (!this->Output.empty())
     {
-      parallax::writePolyData(this->Output, result);
+      parallax::DataWriter::write(result, this->Output);
       facts["output"] = this->Output;
     }
     facts["total_seconds"] = secondsSince(start);
@@ -226,9 +227,8 @@ public:
     this->App->add_option("-r,--resolution", this->Resolution, "Quads per patch side")
       ->check(CLI::Range(1, 4096))
       ->capture_default_str();
-    this->App->add_option("-o,--output",
-      this->Output,
-      "Write the surface (" + parallax::polyDataWriterExtensions() + ")");
+    this->App->add_option(
+      "-o,--output", this->Output, "Write the surface (" + surfaceExtensions + ")");
     this->App->add_flag("--json", this->Json, "Print the facts as JSON");
     return this->App;
   }
@@ -260,7 +260,7 @@ public:
       { "seconds", seconds } };
     if (!this->Output.empty())
     {
-      parallax::writePolyData(this->Output, mesh);
+      parallax::DataWriter::write(mesh, this->Output);
       facts["output"] = this->Output;
     }
     if (this->Json)
@@ -302,9 +302,8 @@ public:
     this->App->add_option("--bounds",
       this->Bounds,
       "Sampling box xmin,xmax,ymin,ymax,zmin,zmax (default: the shape's own, plus a margin)");
-    this->App->add_option("-o,--output",
-      this->Output,
-      "Write the surface (" + parallax::polyDataWriterExtensions() + ")");
+    this->App->add_option(
+      "-o,--output", this->Output, "Write the surface (" + surfaceExtensions + ")");
     this->App->add_flag("--json", this->Json, "Print the facts as JSON");
     return this->App;
   }
@@ -371,7 +370,7 @@ public:
       { "seconds", seconds } };
     if (!this->Output.empty())
     {
-      parallax::writePolyData(this->Output, mesh);
+      parallax::DataWriter::write(mesh, this->Output);
       facts["output"] = this->Output;
     }
     if (this->Json)
@@ -401,4 +400,7 @@ const bool registeredSpline =
   parallax::registerCliCommand([] { return std::make_unique<SplineCommand>(); });
 const bool registeredImplicit =
   parallax::registerCliCommand([] { return std::make_unique<ImplicitCommand>(); });
+// Filters, sources and "csg" scene objects for apply, render, filters, scene files.
+const bool registeredExtensions =
+  parallax::registerCliStartup([] { parallax::registerModelingExtensions(); });
 } // namespace

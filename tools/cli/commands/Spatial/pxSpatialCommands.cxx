@@ -4,11 +4,12 @@
 #include "pxAlgorithmMonitor.h"
 #include "pxBSPTree.h"
 #include "pxCliCommand.h"
+#include "pxDataWriter.h"
 #include "pxError.h"
 #include "pxPointOctree.h"
 #include "pxReaderRegistry.h"
 #include "pxReporter.h"
-#include "pxSpatialFiles.h"
+#include "pxSpatialRegistration.h"
 #include "vtkPxBSPDepthSortFilter.h"
 #include "vtkPxBSPTree.h"
 #include "vtkPxOctreeFilter.h"
@@ -136,11 +137,11 @@ public:
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (ext == ".htg")
     {
-      parallax::writeSpatialResult(this->Output, filter->GetHyperTreeGridOutput());
+      parallax::DataWriter::write(filter->GetHyperTreeGridOutput(), this->Output);
     }
     else if (ext == ".vtu")
     {
-      parallax::writeSpatialResult(this->Output, filter->GetLeafBoxesOutput());
+      parallax::DataWriter::write(filter->GetLeafBoxesOutput(), this->Output);
     }
     const double black = filter->GetBlackVolume();
     const double partial = filter->GetPartialVolume();
@@ -312,7 +313,7 @@ public:
       {
         throw parallax::Error(this->Input, monitor.firstError());
       }
-      parallax::writeSpatialResult(this->Output, sorter->GetOutput());
+      parallax::DataWriter::write(sorter->GetOutput(), this->Output);
     }
     else if (!tree->BuildTree(poly))
     {
@@ -378,5 +379,6 @@ private:
 
 const bool registered =
   parallax::registerCliCommand([] { return std::make_unique<OctreeCommand>(); }) &&
-  parallax::registerCliCommand([] { return std::make_unique<BSPCommand>(); });
+  parallax::registerCliCommand([] { return std::make_unique<BSPCommand>(); }) &&
+  parallax::registerCliStartup([] { parallax::registerSpatialFilters(); });
 } // namespace

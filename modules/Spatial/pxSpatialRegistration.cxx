@@ -1,0 +1,216 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "pxSpatialRegistration.h"
+
+#include "pxFilterRegistry.h"
+#include "vtkPxBSPDepthSortFilter.h"
+#include "vtkPxBSPTree.h"
+#include "vtkPxOctreeFilter.h"
+#include "vtkPxOctreeLeavesFilter.h"
+#include "vtkPxPointCloudLODFilter.h"
+
+#include <vtkCamera.h>
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace parallax
+{
+namespace
+{
+using Type = FilterProperty::Type;
+constexpr double Inf = std::numeric_limits<double>::infinity();
+
+FilterProperty property(std::string name,
+  std::string label,
+  Type kind,
+  std::vector<double> value,
+  double lo,
+  double hi,
+  std::string help)
+{
+  FilterProperty p;
+  p.Name = std::move(name);
+  p.Label = std::move(label);
+  p.Kind = kind;
+  p.Default = std::move(value);
+  p.Minimum = lo;
+  p.Maximum = hi;
+  p.Help = std::move(help);
+  return p;
+}
+
+FilterProperty choice(std::string name,
+  std::string label,
+  std::vector<std::string> choices,
+  std::string help)
+{
+  FilterProperty p;
+  p.Name = std::move(name);
+  p.Label = std::move(label);
+  p.Kind = Type::Choice;
+  p.DefaultText = choices.front();
+  p.Choices = std::move(choices);
+  p.Help = std::move(help);
+  return p;
+}
+
+void addFilters()
+{
+  FilterRegistry& registry = FilterRegistry::instance();
+  {
+    FilterEntry e;
+    e.Name = "octree";
+    e.Label = "Region octree";
+    e.Help = "The seed's region octree (quadtree for a one-slice image): cells white (outside), "
+             "black (inside) or partial (boundary), partial ones subdivided to the depth. Input: "
+             "a closed surface, an image or volume (voxels >= threshold are inside) or a point "
+             "cloud (partial = occupied). Output: the leaf boxes with the cell field 'state' "
+             "and the statistics as field data, or the vtkHyperTreeGrid (Parallax::Spatial).";
+    e.Provider = "Parallax::Spatial";
+    e.Properties = {
+      property("depth", "Depth", Type::Integer, { 5 }, 0, 12, "maximum subdivision (root = 0)"),
+      property("threshold",
+        "Threshold",
+        Type::Number,
+        { 0.5 },
+        -Inf,
+        Inf,
+        "images: voxels with a value >= this are inside"),
+      choice("output",
+        "Output",
+        { "leaves", "tree" },
+        "leaves: one box per leaf (an unstructured grid); tree: the vtkHyperTreeGrid (.htg)"),
+      property("white", "Keep white leaves", Type::Boolean, { 0 }, 0, 1, "leaves output only"),
+    };
+    e.Create = [](const FilterParameters& p) -> vtkSmartPointer<vtkAlgorithm>
+    {
+      if (p.string("output") == "tree")
+      {
+        auto octree = vtkSmartPointer<vtkPxOctreeFilter>::New();
+        octree->SetMaxDepth(static_cast<int>(p.number("depth")));
+        octree->SetThreshold(p.number("threshold"));
+        octree->GenerateLeafBoxesOff();
+        return octree;
+      }
+      auto leaves = vtkSmartPointer<vtkPxOctreeLeavesFilter>::New();
+      leaves->SetMaxDepth(static_cast<int>(p.number("depth")));
+      leaves->SetThreshold(p.number("threshold"));
+      leaves->SetKeepWhiteLeaves(p.number("white") != 0.0);
+      return leaves;
+    };
+    registry.add(std::move(e));
+  }
+  {
+    FilterEntry e;
+    e.Name = "point_lod";
+    e.Label = "Point-cloud level of detail";
+    e.Help = "The points a point octree draws for one camera: per node the depth at which its "
+             "projected size falls below the pixel threshold (one point per such node), nodes "
+             "outside the view culled. The GUI's Spatial panel does this live while the camera "
+             "moves (Parallax::Spatial).";
+    e.Provider = "Parallax::Spatial";
+    e.Properties = {
+      property("eye", "Eye", Type::Vector3, { 0, 0, 2 }, -Inf, Inf, "camera position"),
+      property("focal_point", "Focal point", Type::Vector3, { 0, 0, 0 }, -Inf, Inf, "look at"),
+      property("relative",
+        "Relative to the data",
+        Type::Boolean,
+        { 1 },
+        0,
+        1,
+        "eye and focal point in bounding-box diagonals from the data's centre"),
+      property("view_angle", "View angle", Type::Number, { 30 }, 1, 179, "vertical, degrees"),
+      property("viewport", "Viewport height", Type::Integer, { 1080 }, 1, 100000, "pixels"),
+      property("pixels", "Pixel threshold", Type::Number, { 2 }, 0, 1e6, "node size on screen"),
+      property("culling", "Frustum culling", Type::Boolean, { 1 }, 0, 1, "skip unseen nodes"),
+      property("leaf_size", "Leaf size", Type::Integer, { 32 }, 1, 1 << 20, "points per leaf"),
+    };
+    e.Create = [](const FilterParameters& p) -> vtkSmartPointer<vtkAlgorithm>
+    {
+      const auto eye = p.numbers("eye");
+      const auto focal = p.numbers("focal_point");
+      vtkNew<vtkCamera> camera;
+      camera->SetPosition(eye[0], eye[1], eye[2]);
+      camera->SetFocalPoint(focal[0], focal[1], focal[2]);
+      camera->SetViewAngle(p.number("view_angle"));
+      auto lod = vtkSmartPointer<vtkPxPointCloudLODFilter>::New();
+      lod->SetCamera(camera);
+      lod->SetCameraRelativeToBounds(p.number("relative") != 0.0);
+      const int height = static_cast<int>(p.number("viewport"));
+      lod->SetViewportSize(height * 16 / 9, height);
+      lod->SetPixelThreshold(p.number("pixels"));
+      lod->SetFrustumCulling(p.number("culling") != 0.0);
+      lod->SetLeafSize(static_cast<int>(p.number("leaf_size")));
+      return lod;
+    };
+    registry.add(std::move(e));
+  }
+  {
+    FilterEntry e;
+    e.Name = "bsp_sort";
+    e.Label = "BSP back-to-front order";
+    e.Help = "The triangles of a surface in exact back-to-front (painter's) order for one eye "
+             "point, from an autopartition BSP tree (polygons split where needed), so "
+             "translucent surfaces blend correctly without depth peeling (Parallax::Spatial).";
+    e.Provider = "Parallax::Spatial";
+    e.Properties = {
+      property("eye", "Eye", Type::Vector3, { 0, 0, 2 }, -Inf, Inf, "eye point"),
+      property("relative",
+        "Relative to the data",
+        Type::Boolean,
+        { 1 },
+        0,
+        1,
+        "eye in bounding-box diagonals from the data's centre"),
+      property("candidates", "Candidates", Type::Integer, { 8 }, 1, 1000, "planes per node"),
+      property("split_weight",
+        "Split weight",
+        Type::Number,
+        { 8 },
+        0,
+        1e6,
+        "cost of one split polygon against one polygon of imbalance"),
+      property("tolerance",
+        "Tolerance",
+        Type::Number,
+        { 1e-6 },
+        0,
+        0.1,
+        "on-plane distance, times the bounding-box diagonal"),
+    };
+    e.Create = [](const FilterParameters& p) -> vtkSmartPointer<vtkAlgorithm>
+    {
+      auto sort = vtkSmartPointer<vtkPxBSPDepthSortFilter>::New();
+      const auto eye = p.numbers("eye");
+      sort->SetEyePosition(eye[0], eye[1], eye[2]);
+      sort->SetEyeRelativeToBounds(p.number("relative") != 0.0);
+      sort->GetTree()->SetCandidates(static_cast<int>(p.number("candidates")));
+      sort->GetTree()->SetSplitWeight(p.number("split_weight"));
+      sort->GetTree()->SetTolerance(p.number("tolerance"));
+      return sort;
+    };
+    registry.add(std::move(e));
+  }
+}
+} // namespace
+
+void registerSpatialFilters()
+{
+  static const bool done = []
+  {
+    addFilters();
+    return true;
+  }();
+  (void)done;
+}
+
+namespace
+{
+// Also when the library is loaded (Python's "import parallax" loads every module's library):
+// vtkPxRegistryFilter and scene files there see these entries without a call.
+const bool registeredOnLoad = (registerSpatialFilters(), true);
+} // namespace
+} // namespace parallax

@@ -5,7 +5,9 @@ vtk_module_add_module(Parallax::Exploration
     pxArrayStatistics.cxx
     pxColorMap.cxx
     pxColorMapping.cxx
+    pxExplorationDecorator.cxx
     pxExplorationReaders.cxx
+    pxExplorationSection.cxx
     pxExplorationView.cxx
     pxGeoFrame.cxx
     pxGeoReader.cxx
@@ -17,7 +19,9 @@ vtk_module_add_module(Parallax::Exploration
     pxArrayStatistics.h
     pxColorMap.h
     pxColorMapping.h
+    pxExplorationDecorator.h
     pxExplorationReaders.h
+    pxExplorationSection.h
     pxExplorationView.h
     pxGeoFrame.h
     pxGeoReader.h

@@ -85,7 +85,8 @@ ExplorationView::Outcome ExplorationView::apply(vtkRenderer* renderer,
           source->GetPointData()->SetActiveScalars(spec->Array.c_str());
         }
         vtkSmartPointer<vtkVolume> volume =
-          TransferFunctionPreset::makeVolume(source, this->VolumePreset);
+          this->Transfer ? this->Transfer->makeVolume(source)
+                         : TransferFunctionPreset::makeVolume(source, this->VolumePreset);
         volume->SetUserMatrix(matrix);
         renderer->AddVolume(volume);
         outcome.Props.push_back(volume);
@@ -115,6 +116,15 @@ ExplorationView::Outcome ExplorationView::apply(vtkRenderer* renderer,
             image->GetPointData()->GetScalars()->SetName("scalars");
             sliceSpec.Array = "scalars";
           }
+        }
+        if (this->WindowLevel)
+        {
+          const double window = (*this->WindowLevel)[0], level = (*this->WindowLevel)[1];
+          if (!(window > 0.0))
+          {
+            throw Error("window/level", "the window must be positive");
+          }
+          sliceSpec.Range = std::array<double, 2>{ level - 0.5 * window, level + 0.5 * window };
         }
         // The slice's range is the volume's, so all slices (and the bar) agree.
         if (!sliceSpec.Range)

@@ -4,6 +4,8 @@
 
 #include "ParallaxExplorationModule.h"
 
+#include "pxVolumePresets.h"
+
 #include <vtkSmartPointer.h>
 
 #include <array>
@@ -30,8 +32,12 @@ struct PARALLAXEXPLORATION_EXPORT ExplorationView
   bool LogScale = false;
   bool ScalarBar = true;
   bool Volume = false;
-  std::string VolumePreset;        // "" or "auto": TransferFunctionPreset::guess
-  std::vector<std::string> Slices; // "x|y|z:POSITION"
+  std::string VolumePreset; // "" or "auto": TransferFunctionPreset::guess
+  /** An edited transfer function (absolute values); replaces VolumePreset when set. */
+  std::optional<TransferFunctionPreset> Transfer;
+  std::vector<std::string> Slices; // "x|y|z:POSITION" or "oblique:OX,OY,OZ:NX,NY,NZ"
+  /** Window and level of the slices (grey range level -/+ window/2); overrides Range there. */
+  std::optional<std::array<double, 2>> WindowLevel;
 
   /** Volume and slices need the object's data as read (image data), not just its surface. */
   bool needsData() const { return this->Volume || !this->Slices.empty(); }

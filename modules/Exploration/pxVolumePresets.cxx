@@ -14,6 +14,7 @@
 #include <vtkVolumeProperty.h>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 // The OpenGL ray caster behind vtkSmartVolumeMapper is an object-factory override.
@@ -137,12 +138,78 @@ vtkSmartPointer<vtkVolume> TransferFunctionPreset::makeVolume(vtkImageData* imag
   const TransferFunctionPreset& preset = presetName.empty() || presetName == "auto"
                                            ? guess(range)
                                            : TransferFunctionPreset::preset(presetName);
+  return preset.makeVolume(image);
+}
+
+vtkSmartPointer<vtkVolume> TransferFunctionPreset::makeVolume(vtkImageData* image) const
+{
+  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+  if (!scalars)
+  {
+    throw Error("--volume", "the image has no point scalars to render as a volume");
+  }
+  double r[2];
+  scalars->GetRange(r, 0);
   vtkNew<vtkSmartVolumeMapper> mapper;
   mapper->SetInputData(image);
   mapper->SetRequestedRenderModeToDefault();
   auto volume = vtkSmartPointer<vtkVolume>::New();
   volume->SetMapper(mapper);
-  volume->SetProperty(preset.makeProperty(range));
+  volume->SetProperty(this->makeProperty({ r[0], r[1] }));
   return volume;
+}
+
+TransferFunctionPreset TransferFunctionPreset::absolute(const std::array<double, 2>& range) const
+{
+  TransferFunctionPreset out = *this;
+  if (this->Relative)
+  {
+    const double span = range[1] > range[0] ? range[1] - range[0] : 1.0;
+    for (auto& c : out.Colors)
+    {
+      c[0] = range[0] + c[0] * span;
+    }
+    for (auto& o : out.Opacities)
+    {
+      o[0] = range[0] + o[0] * span;
+    }
+    out.Relative = false;
+  }
+  std::stable_sort(
+    out.Colors.begin(), out.Colors.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
+  std::stable_sort(out.Opacities.begin(),
+    out.Opacities.end(),
+    [](const auto& a, const auto& b) { return a[0] < b[0]; });
+  return out;
+}
+
+void TransferFunctionPreset::validate(const std::string& where) const
+{
+  if (this->Colors.empty() || this->Opacities.empty())
+  {
+    throw Error(where, "a transfer function needs at least one colour and one opacity point");
+  }
+  for (std::size_t i = 0; i < this->Colors.size(); ++i)
+  {
+    const auto& c = this->Colors[i];
+    for (int k = 0; k < 4; ++k)
+    {
+      if (!std::isfinite(c[k]) || (k > 0 && (c[k] < 0.0 || c[k] > 1.0)))
+      {
+        throw Error(where,
+          "colour point " + std::to_string(i) +
+            " must be a finite value and r, g, b between 0 and 1");
+      }
+    }
+  }
+  for (std::size_t i = 0; i < this->Opacities.size(); ++i)
+  {
+    const auto& o = this->Opacities[i];
+    if (!std::isfinite(o[0]) || !std::isfinite(o[1]) || o[1] < 0.0 || o[1] > 1.0)
+    {
+      throw Error(where,
+        "opacity point " + std::to_string(i) + " must be a finite value and an opacity 0..1");
+    }
+  }
 }
 } // namespace parallax

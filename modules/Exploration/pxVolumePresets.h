@@ -46,6 +46,15 @@ struct PARALLAXEXPLORATION_EXPORT TransferFunctionPreset
    * parallax::Error when the image has no scalars.
    */
   static vtkSmartPointer<vtkVolume> makeVolume(vtkImageData* image, const std::string& presetName);
+  /** The same with this transfer function (an edited one) instead of a named preset. */
+  vtkSmartPointer<vtkVolume> makeVolume(vtkImageData* image) const;
+  /** A copy with absolute values (Relative points placed on range); sorted by value. */
+  TransferFunctionPreset absolute(const std::array<double, 2>& range) const;
+  /**
+   * Check an edited function: at least one colour and one opacity point, finite values,
+   * colours and opacities in [0, 1]. Throws parallax::Error naming what is wrong.
+   */
+  void validate(const std::string& where) const;
 };
 } // namespace parallax
 

@@ -97,6 +97,10 @@ std::string GeometryCache::key(const ObjectSpec& object, const Scene& scene)
       break;
     case ObjectSpec::Kind::Source:
       key << "source:" << object.Source;
+      if (!object.Description.empty())
+      {
+        key << '@' << scene.BaseDir << ':' << object.Description;
+      }
       for (const auto& [name, values] : object.Params)
       {
         key << ';' << name;
@@ -140,6 +144,10 @@ vtkSmartPointer<vtkDataObject> GeometryCache::data(const ObjectSpec& object,
     case ObjectSpec::Kind::File:
       return ReaderRegistry::instance().read(scene.resolvePath(object.File), reporter);
     case ObjectSpec::Kind::Source:
+      if (!object.Description.empty())
+      {
+        return ProceduralSources::createDescribed(object.Source, object.Description, scene.BaseDir);
+      }
       return ProceduralSources::create(object.Source, object.Params);
     case ObjectSpec::Kind::Filter:
     {
@@ -189,7 +197,10 @@ vtkSmartPointer<vtkPolyData> GeometryCache::object(const ObjectSpec& object,
         return it->second;
       }
     }
-    auto poly = ProceduralSources::create(object.Source, object.Params);
+    vtkSmartPointer<vtkPolyData> poly = object.Description.empty()
+                                          ? ProceduralSources::create(object.Source, object.Params)
+                                          : toSurface(ProceduralSources::createDescribed(
+                                              object.Source, object.Description, scene.BaseDir));
     std::lock_guard<std::mutex> lock(this->Mutex);
     return this->Entries.emplace(key.str(), poly).first->second;
   }

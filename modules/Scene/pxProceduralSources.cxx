@@ -18,6 +18,7 @@
 #include <vtkSuperquadricSource.h>
 #include <vtkTriangleFilter.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -47,9 +48,81 @@ std::vector<double> get(const ProceduralSources::SourceInfo& info,
 }
 } // namespace
 
+namespace
+{
+std::vector<ProceduralSources::SourceInfo>& sourceList();
+
+std::map<std::string, ProceduralSources::Factory>& addedFactories()
+{
+  static std::map<std::string, ProceduralSources::Factory> factories;
+  return factories;
+}
+
+std::vector<ProceduralSources::DescribedSource>& describedList()
+{
+  static std::vector<ProceduralSources::DescribedSource> list;
+  return list;
+}
+} // namespace
+
 const std::vector<ProceduralSources::SourceInfo>& ProceduralSources::all()
 {
-  static const std::vector<SourceInfo> sources = {
+  return sourceList();
+}
+
+void ProceduralSources::add(SourceInfo info, Factory factory)
+{
+  auto& list = sourceList();
+  auto same = [&](const SourceInfo& s) { return s.Name == info.Name; };
+  list.erase(std::remove_if(list.begin(), list.end(), same), list.end());
+  addedFactories()[info.Name] = std::move(factory);
+  list.push_back(std::move(info));
+}
+
+void ProceduralSources::addDescribed(DescribedSource source)
+{
+  auto& list = describedList();
+  auto same = [&](const DescribedSource& s) { return s.Key == source.Key; };
+  list.erase(std::remove_if(list.begin(), list.end(), same), list.end());
+  list.push_back(std::move(source));
+}
+
+const std::vector<ProceduralSources::DescribedSource>& ProceduralSources::described()
+{
+  return describedList();
+}
+
+const ProceduralSources::DescribedSource* ProceduralSources::findDescribed(const std::string& key)
+{
+  for (const auto& s : describedList())
+  {
+    if (s.Key == key)
+    {
+      return &s;
+    }
+  }
+  return nullptr;
+}
+
+vtkSmartPointer<vtkPolyData> ProceduralSources::createDescribed(const std::string& key,
+  const std::string& description,
+  const std::string& baseDir)
+{
+  const DescribedSource* source = findDescribed(key);
+  if (!source)
+  {
+    throw Error("source " + key,
+      "unknown described source (\"" + key +
+        "\" objects need the feature module that provides them, e.g. Parallax::Modeling for csg)");
+  }
+  return source->Create(description, key, baseDir);
+}
+
+namespace
+{
+std::vector<ProceduralSources::SourceInfo>& sourceList()
+{
+  static std::vector<ProceduralSources::SourceInfo> sources = {
     { "sphere",
       "UV sphere (vtkSphereSource)",
       { { "radius", { 0.5 }, "radius", 0.0 },
@@ -99,6 +172,7 @@ const std::vector<ProceduralSources::SourceInfo>& ProceduralSources::all()
   };
   return sources;
 }
+} // namespace
 
 const ProceduralSources::SourceInfo* ProceduralSources::find(const std::string& name)
 {
@@ -169,6 +243,21 @@ vtkSmartPointer<vtkPolyData> ProceduralSources::create(const std::string& name, 
     throw Error("source " + name, problem);
   }
   const SourceInfo& info = *find(name);
+  auto added = addedFactories().find(name);
+  if (added != addedFactories().end())
+  {
+    Params complete;
+    for (const auto& d : info.Params)
+    {
+      complete[d.Name] = get(info, p, d.Name);
+    }
+    vtkSmartPointer<vtkPolyData> out = added->second(complete);
+    if (!out)
+    {
+      throw Error("source " + name, "the source produced nothing");
+    }
+    return out;
+  }
   auto g = [&](const char* key) { return get(info, p, key); };
   auto res = [&](const char* key, std::size_t i = 0) { return static_cast<int>(g(key)[i]); };
   vtkSmartPointer<vtkPolyDataAlgorithm> source;

@@ -39,6 +39,11 @@ struct PARALLAXSCENE_EXPORT ObjectSpec
   std::string Source;
   /** Source parameters: a number is a vector of one value. */
   std::map<std::string, std::vector<double>> Params;
+  /**
+   * Kind::Source of a described source (ProceduralSources::addDescribed, e.g. "csg"): the
+   * JSON text of its description (the scene file's {"csg": ...}); empty for other sources.
+   */
+  std::string Description;
 
   /** Kind::Filter: the filter's name, its parameters and its input (one object). */
   std::string Filter;
@@ -48,7 +53,8 @@ struct PARALLAXSCENE_EXPORT ObjectSpec
   bool operator==(const ObjectSpec& o) const
   {
     return Type == o.Type && File == o.File && Source == o.Source && Params == o.Params &&
-           Filter == o.Filter && FilterParams == o.FilterParams && Inputs == o.Inputs;
+           Description == o.Description && Filter == o.Filter && FilterParams == o.FilterParams &&
+           Inputs == o.Inputs;
   }
   /** A one-line description: the file, "sphere", "clip(sphere)". */
   std::string describe() const;
@@ -116,6 +122,11 @@ struct PARALLAXSCENE_EXPORT Node
   TransformSpec Xform;
   ObjectSpec Object;
   Material Look;
+  /**
+   * Per-node sections other modules own ("exploration": colouring, volume, slices), as JSON
+   * text kept verbatim on load and save (the scene file's node keys "exploration").
+   */
+  std::map<std::string, std::string> Sections;
 };
 
 struct PARALLAXSCENE_EXPORT CameraSpec

@@ -30,6 +30,9 @@ const std::set<std::string> reservedSections = { "display",
   "sounds",
   "extensions" };
 
+// Per-node sections that other modules own (Node::Sections); objects kept verbatim.
+const std::set<std::string> nodeSections = { "exploration" };
+
 /** Reads one JSON value with its JSON pointer, throwing errors that name both. */
 class Reader
 {
@@ -153,6 +156,7 @@ public:
   }
 
   std::string Source;
+  std::string BaseDir; ///< the scene's folder (described sources resolve files against it)
 };
 
 TransformSpec readTransform(const Reader& r, const json& j, const std::string& p)
@@ -323,6 +327,30 @@ ObjectSpec readObject(const Reader& r, const json& j, const std::string& p, int 
   {
     return readFilterObject(r, j, p, depth);
   }
+  for (const auto& described : ProceduralSources::described())
+  {
+    if (j.is_object() && j.contains(described.Key))
+    {
+      r.allowKeys(j, p, { described.Key });
+      ObjectSpec o;
+      o.Type = ObjectSpec::Kind::Source;
+      o.Source = described.Key;
+      o.Description = j[described.Key].dump();
+      try
+      {
+        described.Validate(o.Description, r.Source, r.BaseDir);
+      }
+      catch (const Error& e)
+      {
+        r.fail(p + "/" + described.Key, e.reason());
+      }
+      return o;
+    }
+  }
+  if (j.is_object() && j.contains("csg"))
+  {
+    r.fail(p + "/csg", "csg objects need Parallax::Modeling, which is not part of this build");
+  }
   r.allowKeys(j, p, { "file", "source", "params", "filter", "input" });
   ObjectSpec o;
   if (j.contains("file") == j.contains("source"))
@@ -387,7 +415,11 @@ void readNode(const Reader& r,
   {
     r.fail(p, "the scene graph is nested more than 256 levels deep");
   }
-  r.allowKeys(j, p, { "name", "visible", "transform", "object", "material", "children" });
+  std::set<std::string> nodeKeys = {
+    "name", "visible", "transform", "object", "material", "children"
+  };
+  nodeKeys.insert(nodeSections.begin(), nodeSections.end());
+  r.allowKeys(j, p, nodeKeys);
   Node node;
   if (!j.contains("name"))
   {
@@ -409,6 +441,17 @@ void readNode(const Reader& r,
   if (j.contains("material"))
   {
     node.Look = readMaterial(r, j["material"], p + "/material");
+  }
+  for (const auto& key : nodeSections)
+  {
+    if (j.contains(key))
+    {
+      if (!j[key].is_object())
+      {
+        r.fail(p + "/" + key, "must be an object");
+      }
+      node.Sections[key] = j[key].dump();
+    }
   }
   const NodeId id = scene.add(std::move(node), parent);
   if (j.contains("children"))
@@ -441,6 +484,10 @@ json writeObject(const Scene& scene, const ObjectSpec& o, const std::string& tar
     std::error_code ec;
     fs::path rel = targetDir.empty() ? abs : fs::relative(abs, fs::absolute(targetDir, ec), ec);
     j["file"] = (ec || rel.empty() ? abs : rel).generic_string();
+  }
+  else if (o.Type == ObjectSpec::Kind::Source && !o.Description.empty())
+  {
+    j[o.Source] = json::parse(o.Description);
   }
   else if (o.Type == ObjectSpec::Kind::Source)
   {
@@ -534,6 +581,10 @@ json writeNode(const Scene& scene, NodeId id, const std::string& targetDir)
       { "line_width", m.LineWidth },
       { "scalar_coloring", m.ScalarColoring } };
   }
+  for (const auto& [key, text] : n.Sections)
+  {
+    j[key] = json::parse(text);
+  }
   if (!n.Children.empty())
   {
     j["children"] = json::array();
@@ -600,7 +651,8 @@ Scene SceneFile::parse(const std::string& text,
     throw Error(sourceName,
       "not valid JSON: " + (close == std::string::npos ? what : what.substr(close + 2)));
   }
-  const Reader r(sourceName);
+  Reader r(sourceName);
+  r.BaseDir = baseDir;
   if (!root.is_object())
   {
     r.fail("", "a scene file must be a JSON object");

@@ -23,6 +23,48 @@
 
 namespace parallax
 {
+namespace
+{
+SceneRenderer::NodeDecorator& nodeDecorator()
+{
+  static SceneRenderer::NodeDecorator decorator;
+  return decorator;
+}
+} // namespace
+
+void SceneRenderer::setNodeDecorator(NodeDecorator decorator)
+{
+  nodeDecorator() = std::move(decorator);
+}
+
+std::vector<vtkProp*> SceneRenderer::decorations(NodeId id) const
+{
+  std::vector<vtkProp*> props;
+  auto it = this->Decorations.find(id);
+  if (it != this->Decorations.end())
+  {
+    for (const auto& prop : it->second)
+    {
+      props.push_back(prop);
+    }
+  }
+  return props;
+}
+
+void SceneRenderer::removeDecorations(NodeId id)
+{
+  auto it = this->Decorations.find(id);
+  if (it == this->Decorations.end())
+  {
+    return;
+  }
+  for (const auto& prop : it->second)
+  {
+    this->Renderer->RemoveViewProp(prop);
+  }
+  this->Decorations.erase(it);
+}
+
 bool parseCameraPreset(const std::string& text, CameraPreset& out)
 {
   static const std::pair<const char*, CameraPreset> names[] = { { "default",
@@ -66,6 +108,10 @@ SceneRenderer::~SceneRenderer()
   {
     this->Renderer->RemoveActor(actor);
   }
+  while (!this->Decorations.empty())
+  {
+    this->removeDecorations(this->Decorations.begin()->first);
+  }
 }
 
 vtkSmartPointer<vtkActor> SceneRenderer::makeActor(const Scene& scene, const Node& node)
@@ -80,6 +126,30 @@ vtkSmartPointer<vtkActor> SceneRenderer::makeActor(const Scene& scene, const Nod
 
 void SceneRenderer::applyNode(const Scene& scene, const Node& node, vtkActor* actor)
 {
+  // The previous decorations go after the decorator ran: a prop it returns again (a volume
+  // kept with its GPU resources) stays in the renderer.
+  std::vector<vtkSmartPointer<vtkProp>> previous;
+  auto found = this->Decorations.find(node.Id);
+  if (found != this->Decorations.end())
+  {
+    previous = std::move(found->second);
+    this->Decorations.erase(found);
+  }
+  if (this->Decorated.erase(node.Id))
+  {
+    // Back to the plain surface: the decorator may have changed the mapper (colouring, an
+    // outline instead of the surface) and the lighting.
+    try
+    {
+      vtkSmartPointer<vtkActor> fresh = this->makeActor(scene, node);
+      actor->SetMapper(fresh->GetMapper());
+    }
+    catch (const Error&)
+    {
+      // It was built before; a file that vanished since keeps the mapper it has.
+    }
+    actor->GetProperty()->LightingOn();
+  }
   vtkNew<vtkMatrix4x4> matrix;
   scene.worldTransform(node.Id).toVtk(matrix);
   actor->SetUserMatrix(matrix);
@@ -125,6 +195,39 @@ void SceneRenderer::applyNode(const Scene& scene, const Node& node, vtkActor* ac
       mapper->SetScalarRange(scalars->GetRange(colours ? -1 : 0));
     }
   }
+  if (!node.Sections.empty() && nodeDecorator())
+  {
+    this->Decorated.insert(node.Id);
+    try
+    {
+      std::vector<vtkSmartPointer<vtkProp>> props =
+        nodeDecorator()(this->Renderer, scene, node, actor);
+      if (!props.empty())
+      {
+        this->Decorations[node.Id] = std::move(props);
+      }
+    }
+    catch (const Error& e)
+    {
+      const std::string text = "'" + node.Name + "': " + e.what();
+      if (std::find(this->Errors.begin(), this->Errors.end(), text) == this->Errors.end())
+      {
+        this->Errors.push_back(text);
+        if (this->Target)
+        {
+          this->Target->error(text);
+        }
+      }
+    }
+  }
+  const std::vector<vtkProp*> kept = this->decorations(node.Id);
+  for (const auto& prop : previous)
+  {
+    if (std::find(kept.begin(), kept.end(), prop.Get()) == kept.end())
+    {
+      this->Renderer->RemoveViewProp(prop);
+    }
+  }
 }
 
 void SceneRenderer::build(const Scene& scene)
@@ -133,6 +236,11 @@ void SceneRenderer::build(const Scene& scene)
   {
     this->Renderer->RemoveActor(actor);
   }
+  while (!this->Decorations.empty())
+  {
+    this->removeDecorations(this->Decorations.begin()->first);
+  }
+  this->Decorated.clear();
   this->Actors.clear();
   this->BuiltFrom.clear();
   this->Errors.clear();
@@ -148,6 +256,8 @@ void SceneRenderer::sync(const Scene& scene)
     if (!n || !(n->Object == this->BuiltFrom[it->first]))
     {
       this->Renderer->RemoveActor(it->second);
+      this->removeDecorations(it->first);
+      this->Decorated.erase(it->first);
       this->BuiltFrom.erase(it->first);
       it = this->Actors.erase(it);
     }
@@ -315,6 +425,16 @@ NodeId SceneRenderer::nodeOf(vtkProp* prop) const
     if (actor.Get() == prop)
     {
       return id;
+    }
+  }
+  for (const auto& [id, props] : this->Decorations)
+  {
+    for (const auto& p : props)
+    {
+      if (p.Get() == prop)
+      {
+        return id;
+      }
     }
   }
   return NoNode;

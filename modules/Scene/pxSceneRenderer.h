@@ -8,7 +8,9 @@
 
 #include <vtkSmartPointer.h>
 
+#include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -44,6 +46,20 @@ PARALLAXSCENE_EXPORT bool parseCameraPreset(const std::string& text, CameraPrese
 class PARALLAXSCENE_EXPORT SceneRenderer
 {
 public:
+  /**
+   * Shows a node's Sections (installed by the module that owns them; Exploration colours,
+   * volume-renders and slices). Called after the node's material is applied, for nodes with
+   * sections; the props it returns (added to the renderer by it) are removed before the next
+   * call. A node that had sections gets a fresh mapper on its surface first, so what the
+   * decorator changed on the mapper does not outlive the section.
+   */
+  using NodeDecorator = std::function<std::vector<vtkSmartPointer<
+    vtkProp>>(vtkRenderer* renderer, const Scene& scene, const Node& node, vtkActor* actor)>;
+  /** Install (or, with an empty function, remove) the decorator of every SceneRenderer. */
+  static void setNodeDecorator(NodeDecorator decorator);
+  /** Props the decorator added for a node (volumes, slices, scalar bars). */
+  std::vector<vtkProp*> decorations(NodeId id) const;
+
   SceneRenderer(vtkRenderer* renderer, GeometryCache& cache, Reporter* reporter = nullptr);
   ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
@@ -72,12 +88,15 @@ public:
 private:
   vtkSmartPointer<vtkActor> makeActor(const Scene& scene, const Node& node);
   void applyNode(const Scene& scene, const Node& node, vtkActor* actor);
+  void removeDecorations(NodeId id);
 
   vtkRenderer* Renderer;
   GeometryCache& Cache;
   Reporter* Target;
   std::map<NodeId, vtkSmartPointer<vtkActor>> Actors;
   std::map<NodeId, ObjectSpec> BuiltFrom;
+  std::map<NodeId, std::vector<vtkSmartPointer<vtkProp>>> Decorations;
+  std::set<NodeId> Decorated; // nodes whose actor the decorator has changed
   std::vector<std::string> Errors;
 };
 } // namespace parallax

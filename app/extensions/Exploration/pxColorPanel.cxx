@@ -2,12 +2,16 @@
 #include "pxColorPanel.h"
 
 #include "pxColorMap.h"
+#include "pxColorMapping.h"
 #include "pxError.h"
+#include "pxExplorationSection.h"
 #include "pxExplorationView.h"
+#include "pxGeometryCache.h"
 #include "pxMainWindow.h"
 #include "pxRenderView.h"
 #include "pxSceneRenderer.h"
 #include "pxSceneTreeView.h"
+#include "pxSectionEditCommand.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -16,6 +20,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 #include <QWidget>
 
@@ -27,6 +32,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProp.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 
 #include <cfloat>
 
@@ -36,10 +42,22 @@ namespace gui
 {
 namespace
 {
-vtkPolyData* surfaceOf(vtkActor* actor)
+/** The node's surface as the cache made it (its arrays; not the outline a volume shows). */
+vtkSmartPointer<vtkPolyData> surfaceOf(MainWindow& window, NodeId id)
 {
-  auto* mapper = actor ? vtkPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
-  return mapper ? mapper->GetInput() : nullptr;
+  const Node* node = window.document().scene().find(id);
+  if (!node || node->Object.Type == ObjectSpec::Kind::None)
+  {
+    return nullptr;
+  }
+  try
+  {
+    return window.cache().object(node->Object, window.document().scene());
+  }
+  catch (const Error&)
+  {
+    return nullptr;
+  }
 }
 } // namespace
 
@@ -104,6 +122,15 @@ ColorPanel::ColorPanel(MainWindow& window)
       this->Maximum->setEnabled(on);
     });
   QObject::connect(applyButton, &QPushButton::clicked, this, [this] { this->apply(); });
+  window.document().addListener(
+    [this](const SceneChange& change)
+    {
+      if (this->isVisible() &&
+          (change.What != SceneChange::Kind::Node || change.Id == this->Window.selectedNode()))
+      {
+        this->refresh();
+      }
+    });
   QObject::connect(clearButton, &QPushButton::clicked, this, [this] { this->clear(); });
   if (SceneTreeView* tree = window.sceneTree())
   {
@@ -115,14 +142,35 @@ ColorPanel::~ColorPanel() = default;
 
 vtkProp* ColorPanel::scalarBar() const
 {
-  return this->ScalarBar;
+  for (vtkProp* prop : this->Window.sceneRenderer().decorations(this->Window.selectedNode()))
+  {
+    if (vtkScalarBarActor::SafeDownCast(prop))
+    {
+      return prop;
+    }
+  }
+  return nullptr;
 }
 
 void ColorPanel::refresh()
 {
   const QString previous = this->Array->currentText();
+  const NodeId id = this->Window.selectedNode();
+  ExplorationSection section;
+  if (const Node* node = this->Window.document().scene().find(id))
+  {
+    try
+    {
+      section = ExplorationSection::of(*node);
+    }
+    catch (const Error& e)
+    {
+      this->Status->setText(QString::fromStdString(e.what()));
+    }
+  }
+  const QSignalBlocker block(this->Array);
   this->Array->clear();
-  vtkPolyData* poly = surfaceOf(this->Window.sceneRenderer().actor(this->Window.selectedNode()));
+  vtkSmartPointer<vtkPolyData> poly = surfaceOf(this->Window, id);
   if (!poly)
   {
     this->Status->setText(QObject::tr("Select an object with data arrays."));
@@ -151,10 +199,30 @@ void ColorPanel::refresh()
   };
   add(poly->GetPointData(), "point:");
   add(poly->GetCellData(), "cell:");
-  const int keep = this->Array->findText(previous);
+  const QString wanted =
+    section.ColorBy.empty() ? previous : QString::fromStdString(section.ColorBy);
+  int keep = this->Array->findText(wanted);
+  if (keep < 0 && !section.ColorBy.empty())
+  {
+    this->Array->addItem(wanted);
+    keep = this->Array->count() - 1;
+  }
   if (keep >= 0)
   {
     this->Array->setCurrentIndex(keep);
+  }
+  if (!section.ColorBy.empty())
+  {
+    this->Map->setCurrentText(
+      QString::fromStdString(section.ColorMap.empty() ? "viridis" : section.ColorMap));
+    this->Custom->setChecked(section.Range.has_value());
+    if (section.Range)
+    {
+      this->Minimum->setValue((*section.Range)[0]);
+      this->Maximum->setValue((*section.Range)[1]);
+    }
+    this->Log->setChecked(section.LogScale);
+    this->Bar->setChecked(section.ScalarBar);
   }
   this->Status->setText(
     this->Array->count() > 0 ? QString() : QObject::tr("The object has no arrays."));
@@ -162,45 +230,60 @@ void ColorPanel::refresh()
 
 bool ColorPanel::apply()
 {
-  vtkActor* actor = this->Window.sceneRenderer().actor(this->Window.selectedNode());
-  if (!actor || this->Array->currentText().isEmpty())
+  const NodeId id = this->Window.selectedNode();
+  const Node* node = this->Window.document().scene().find(id);
+  if (!node || node->Object.Type == ObjectSpec::Kind::None || this->Array->currentText().isEmpty())
   {
     this->Status->setText(QObject::tr("Select an object and one of its arrays."));
     return false;
   }
-  vtkRenderer* renderer = this->Window.view().renderer();
-  if (this->ScalarBar)
+  ExplorationSection section;
+  try
   {
-    renderer->RemoveViewProp(this->ScalarBar);
-    this->ScalarBar = nullptr;
+    section = ExplorationSection::of(*node);
   }
-  ExplorationView view;
-  view.ColorBy = this->Array->currentText().toStdString();
-  view.ColorMap = this->Map->currentText().toStdString();
-  view.LogScale = this->Log->isChecked();
-  view.ScalarBar = this->Bar->isChecked();
+  catch (const Error&)
+  {
+    section = ExplorationSection(); // a malformed section is replaced
+  }
+  section.ColorBy = this->Array->currentText().toStdString();
+  section.ColorMap = this->Map->currentText().toStdString();
+  section.LogScale = this->Log->isChecked();
+  section.ScalarBar = this->Bar->isChecked();
+  section.Range.reset();
   if (this->Custom->isChecked())
   {
-    view.Range = std::array<double, 2>{ this->Minimum->value(), this->Maximum->value() };
+    section.Range = std::array<double, 2>{ this->Minimum->value(), this->Maximum->value() };
   }
   try
   {
-    const ExplorationView::Outcome outcome = view.apply(renderer, actor, nullptr, true);
-    if (!outcome.Colored)
+    // Check before the edit, so a bad choice is reported here and not left in the scene.
+    ColorBy spec = ColorBy::parse(section.ColorBy);
+    spec.Map = section.ColorMap;
+    spec.Range = section.Range;
+    spec.LogScale = section.LogScale;
+    ColorMap::preset(spec.Map);
+    if (section.Range && !((*section.Range)[0] < (*section.Range)[1]))
     {
-      this->Status->setText(QString::fromStdString(outcome.Skipped));
-      return false;
+      throw Error("range", "the minimum must be below the maximum");
     }
-    for (const auto& prop : outcome.Props)
+    vtkSmartPointer<vtkPolyData> poly = surfaceOf(this->Window, id);
+    if (!poly)
     {
-      this->ScalarBar = prop; // the only prop a surface colouring adds is its bar
+      throw Error(node->Name, "the object could not be loaded");
     }
+    ColorMapping::make(poly, spec);
   }
   catch (const Error& e)
   {
     this->Status->setText(QString::fromStdString(e.what()));
     return false;
   }
+  this->Window.document().execute(std::make_unique<SectionEditCommand>(id,
+    ExplorationSection::Key,
+    section.toJson(),
+    "Colour by " + section.ColorBy,
+    SectionEditCommand::nextGesture()));
   this->Status->setText(
     QObject::tr("Coloured by %1 (%2).").arg(this->Array->currentText(), this->Map->currentText()));
   this->Window.requestRender();
@@ -209,22 +292,30 @@ bool ColorPanel::apply()
 
 void ColorPanel::clear()
 {
-  if (this->ScalarBar)
-  {
-    this->Window.view().renderer()->RemoveViewProp(this->ScalarBar);
-    this->ScalarBar = nullptr;
-  }
   const NodeId id = this->Window.selectedNode();
-  vtkActor* actor = this->Window.sceneRenderer().actor(id);
-  if (auto* mapper = actor ? vtkPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr)
+  const Node* node = this->Window.document().scene().find(id);
+  if (!node || !node->Sections.count(ExplorationSection::Key))
   {
-    // Undo what ColorMapping::apply set; the scene renderer then re-applies the material.
-    mapper->SetScalarModeToDefault();
-    mapper->SetLookupTable(nullptr);
-    mapper->UseLookupTableScalarRangeOff();
-    mapper->InterpolateScalarsBeforeMappingOff();
-    this->Window.sceneRenderer().updateNode(this->Window.document().scene(), id);
+    return;
   }
+  ExplorationSection section;
+  try
+  {
+    section = ExplorationSection::of(*node);
+  }
+  catch (const Error&)
+  {
+  }
+  section.ColorBy.clear();
+  section.ColorMap.clear();
+  section.Range.reset();
+  section.LogScale = false;
+  section.ScalarBar = true;
+  this->Window.document().execute(std::make_unique<SectionEditCommand>(id,
+    ExplorationSection::Key,
+    section.empty() ? std::nullopt : std::optional<std::string>(section.toJson()),
+    "Material colour",
+    SectionEditCommand::nextGesture()));
   this->Status->setText(QString());
   this->Window.requestRender();
 }

@@ -4,8 +4,6 @@
 
 #include <QDockWidget>
 
-#include <vtkSmartPointer.h>
-
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
@@ -21,9 +19,9 @@ class MainWindow;
 /**
  * The Colour dock (Tools > Colour by array): colour the selected object by one of its point or
  * cell arrays (component or magnitude) with a colour map, the data's or a custom range, a log
- * scale and a scalar bar, through the same ExplorationView as `parallax render --color-by`.
- * The colouring is a view setting: it is not saved in the scene and not undoable, and a
- * material edit of the object returns it to its material colour.
+ * scale and a scalar bar. The colouring is the node's "exploration" section
+ * (ExplorationSection): an undoable edit, saved in the scene file and drawn by the scene
+ * renderer, so `parallax render scene.parallax.json` shows it too.
  */
 class ColorPanel : public QDockWidget
 {
@@ -31,11 +29,12 @@ public:
   explicit ColorPanel(MainWindow& window);
   ~ColorPanel() override;
 
-  /** Fill the array list from the selected object. */
+  /** Fill the array list from the selected object and the controls from its section. */
   void refresh();
-  /** Colour the selected object as the controls say; false (reason in the status) if not. */
+  /** Colour the selected object as the controls say (one undo step); false (reason in the
+   * status) if not. */
   bool apply();
-  /** Back to the object's material colour; the scalar bar goes. */
+  /** Back to the object's material colour (one undo step; volume and slices stay). */
   void clear();
 
   QComboBox* arrayBox() const { return this->Array; }
@@ -46,7 +45,7 @@ public:
   QCheckBox* logBox() const { return this->Log; }
   QCheckBox* scalarBarBox() const { return this->Bar; }
   QLabel* statusLabel() const { return this->Status; }
-  /** The scalar bar while one is shown, else null. */
+  /** The selected object's scalar bar while one is shown, else null. */
   vtkProp* scalarBar() const;
 
 private:
@@ -59,7 +58,6 @@ private:
   QCheckBox* Log = nullptr;
   QCheckBox* Bar = nullptr;
   QLabel* Status = nullptr;
-  vtkSmartPointer<vtkProp> ScalarBar;
 };
 } // namespace gui
 } // namespace parallax

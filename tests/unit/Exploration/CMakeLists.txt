@@ -1,7 +1,8 @@
 # Parallax::Exploration: readers, colour maps, probes, transfer functions, slices, geo.
 parallax_add_gtest(ExplorationTests LABEL unit
-  SOURCES TestExplorationReaders.cxx TestGeo.cxx TestProbeAndColor.cxx
-  LIBRARIES Parallax::Exploration Parallax::IO Parallax::Core VTK::CommonDataModel
+  SOURCES TestExplorationReaders.cxx TestExplorationSection.cxx TestGeo.cxx
+    TestProbeAndColor.cxx
+  LIBRARIES Parallax::Exploration Parallax::Scene Parallax::IO Parallax::Core VTK::CommonDataModel
     VTK::RenderingCore VTK::RenderingVolume VTK::CommonColor)
 
 # Renders through the CLI's render extension (its source compiled in), against baselines.
@@ -109,3 +110,22 @@ exploration_cli_test(stats_json 0 ARGS stats;${ex_data}/simple.las;--array;Class
   CHECKS "-DSTDOUT_REGEX=\"count\": 1065.*\"histogram\": \\[[^]]*[0-9]+,[^]]*[0-9]+[^]]*\\].*\"max\": 2\\.0.*\"min\": 1\\.0")
 exploration_cli_test(error_stats_array 2 ARGS stats;${ex_data}/simple.las;--array;Nope
   CHECKS "-DSTDERR_REGEX=no array 'Nope'" -DSTDERR_ONE_LINE=ON)
+# A scene file whose node carries an "exploration" section (what the app saves): `render`
+# draws its volume, slices and window/level; a malformed section is the object's error.
+file(WRITE "${ex_out}/section.parallax.json" "{\"format\": \"parallax-scene\", \"version\": 1,
+  \"nodes\": [{\"name\": \"head\", \"object\": {\"file\": \"${ex_data}/HeadMRVolume.mhd\"},
+    \"exploration\": {\"volume\": true, \"volume_preset\": \"mr\",
+      \"slices\": [{\"axis\": \"z\", \"position\": 41}, {\"origin\": [94, 122, 82],
+        \"normal\": [1, 0, 1]}], \"window\": 60, \"level\": 50}}]}\n")
+file(WRITE "${ex_out}/bad-section.parallax.json" "{\"format\": \"parallax-scene\", \"version\": 1,
+  \"nodes\": [{\"name\": \"head\", \"object\": {\"file\": \"${ex_data}/HeadMRVolume.mhd\"},
+    \"exploration\": {\"slices\": [{\"axis\": \"w\", \"position\": 41}]}}]}\n")
+exploration_cli_test(render_scene_section 0
+  ARGS render;${ex_out}/section.parallax.json;-o;${ex_out}/section.png;-s;200x150
+  CHECKS "-DEXPECT_FILE=${ex_out}/section.png")
+exploration_cli_test(render_slice_oblique 0
+  ARGS render;${ex_data}/HeadMRVolume.mhd;--slice;oblique:94,122,82:1,0,1;-o;${ex_out}/oblique.png;-s;200x150
+  CHECKS "-DEXPECT_FILE=${ex_out}/oblique.png")
+exploration_cli_test(error_render_bad_section 2
+  ARGS render;${ex_out}/bad-section.parallax.json;-o;${ex_out}/x.png
+  CHECKS "-DSTDERR_REGEX='head': .*exploration.*slices/0/axis.*must be" -DSTDERR_ONE_LINE=ON)

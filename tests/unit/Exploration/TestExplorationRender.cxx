@@ -3,13 +3,25 @@
 // the CLI's render extension, compared with baselines in tests/baselines (exploration_*.png).
 #include "pxCliCommand.h"
 #include "pxError.h"
+#include "pxExplorationSection.h"
+#include "pxGeometryCache.h"
 #include "pxHeadlessRenderer.h"
 #include "pxImageComparison.h"
 #include "pxScene.h"
+#include "pxSceneFile.h"
+#include "pxSceneRenderer.h"
 
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
 #include <vtkImageData.h>
+#include <vtkMapper.h>
 #include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkVolume.h>
+#include <vtkVolumeCollection.h>
 
 #include <gtest/gtest.h>
 
@@ -124,4 +136,175 @@ TEST_F(ExplorationRender, BadOptionsFailClearly)
   o = options();
   o.Volume = true;
   EXPECT_THROW(renderer.render(cloud, o), Error); // a point cloud is no volume
+}
+
+namespace
+{
+bool samePixels(vtkImageData* a, vtkImageData* b)
+{
+  auto* pa = vtkUnsignedCharArray::SafeDownCast(a->GetPointData()->GetScalars());
+  auto* pb = vtkUnsignedCharArray::SafeDownCast(b->GetPointData()->GetScalars());
+  if (!pa || !pb || pa->GetNumberOfValues() != pb->GetNumberOfValues())
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < pa->GetNumberOfValues(); ++i)
+  {
+    if (pa->GetValue(i) != pb->GetValue(i))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+Scene withSection(const std::string& file, const ExplorationSection& section)
+{
+  Scene scene = Scene::fromDataFile(file);
+  scene.at(scene.roots().front()).Sections[ExplorationSection::Key] = section.toJson();
+  return scene;
+}
+} // namespace
+
+// A scene file's per-node section is drawn exactly as the same render options draw it.
+TEST_F(ExplorationRender, SceneSectionColoursLikeTheOptions)
+{
+  ExplorationSection section;
+  section.ColorBy = "Classification";
+  section.ColorMap = "categorical";
+  const Scene scene = withSection(Data + "simple.las", section);
+  RenderOptions o = options();
+  o.Preset = CameraPreset::Front;
+  HeadlessRenderer renderer;
+  vtkSmartPointer<vtkImageData> fromSection = renderer.render(scene, o);
+  // Through the scene file, as `parallax render scene.parallax.json` reads it.
+  const std::string dir = PARALLAX_TEST_OUTPUT_DIR "/exploration-section";
+  std::filesystem::create_directories(dir);
+  SceneFile::save(scene, dir + "/las.parallax.json");
+  vtkSmartPointer<vtkImageData> fromFile =
+    renderer.render(SceneFile::load(dir + "/las.parallax.json"), o);
+  RenderOptions direct = o;
+  direct.ColorBy = "Classification";
+  direct.ColorMap = "categorical";
+  vtkSmartPointer<vtkImageData> fromOptions =
+    renderer.render(Scene::fromDataFile(Data + "simple.las"), direct);
+  vtkSmartPointer<vtkImageData> plain =
+    renderer.render(Scene::fromDataFile(Data + "simple.las"), o);
+  EXPECT_TRUE(samePixels(fromSection, fromOptions));
+  EXPECT_TRUE(samePixels(fromFile, fromOptions));
+  EXPECT_FALSE(samePixels(fromSection, plain));
+}
+
+TEST_F(ExplorationRender, SceneSectionVolumeAndSlices)
+{
+  ExplorationSection section;
+  section.Slices = {
+    SliceSpec::parse("x:96"), SliceSpec::parse("y:120"), SliceSpec::parse("z:80")
+  };
+  section.ColorMap = "inferno";
+  RenderOptions o = options();
+  HeadlessRenderer renderer;
+  vtkSmartPointer<vtkImageData> fromSection =
+    renderer.render(withSection(Data + "HeadMRVolume.mhd", section), o);
+  RenderOptions direct = o;
+  direct.Slices = { "x:96", "y:120", "z:80" };
+  direct.ColorMap = "inferno";
+  EXPECT_TRUE(samePixels(
+    fromSection, renderer.render(Scene::fromDataFile(Data + "HeadMRVolume.mhd"), direct)));
+
+  // Window/level narrows the grey range: a different image from the full range.
+  ExplorationSection grey;
+  grey.Slices = { SliceSpec::parse("z:80") };
+  vtkSmartPointer<vtkImageData> full =
+    renderer.render(withSection(Data + "HeadMRVolume.mhd", grey), o);
+  grey.WindowLevel = std::array<double, 2>{ 40, 40 };
+  vtkSmartPointer<vtkImageData> windowed =
+    renderer.render(withSection(Data + "HeadMRVolume.mhd", grey), o);
+  EXPECT_FALSE(samePixels(full, windowed));
+  grey.WindowLevel.reset();
+  grey.Slices = { SliceSpec::parse("oblique:94,122,82:1,0,1") };
+  vtkSmartPointer<vtkImageData> oblique =
+    renderer.render(withSection(Data + "HeadMRVolume.mhd", grey), o);
+  EXPECT_FALSE(samePixels(full, oblique));
+
+  // An edited transfer function renders as the preset does when it has the preset's points.
+  ExplorationSection volume;
+  volume.Volume = true;
+  volume.VolumePreset = "mr";
+  vtkSmartPointer<vtkImageData> preset =
+    renderer.render(withSection(Data + "HeadMRVolume.mhd", volume), o);
+  volume.Transfer = TransferFunctionPreset::preset("mr").absolute({ 0, 255 });
+  EXPECT_TRUE(
+    samePixels(preset, renderer.render(withSection(Data + "HeadMRVolume.mhd", volume), o)));
+  EXPECT_GT(distinctColours(preset), 500u);
+}
+
+TEST_F(ExplorationRender, BadSectionIsTheObjectsError)
+{
+  ExplorationSection section;
+  section.ColorBy = "NoSuchArray";
+  HeadlessRenderer renderer;
+  try
+  {
+    renderer.render(withSection(Data + "simple.las", section), options());
+    ADD_FAILURE() << "no error";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("NoSuchArray"), std::string::npos) << e.what();
+  }
+  section = ExplorationSection();
+  section.Volume = true;
+  EXPECT_THROW(renderer.render(withSection(Data + "simple.las", section), options()), Error);
+}
+
+// Removing a section returns the actor to its plain surface and material (what undo does).
+TEST_F(ExplorationRender, RemovedSectionRestoresTheSurface)
+{
+  vtkNew<vtkRenderer> renderer;
+  GeometryCache cache;
+  SceneRenderer staged(renderer, cache);
+  ExplorationSection section;
+  section.Volume = true;
+  section.Slices = { SliceSpec::parse("z:80") };
+  Scene scene = withSection(Data + "HeadMRVolume.mhd", section);
+  const NodeId id = scene.roots().front();
+  staged.build(scene);
+  vtkActor* actor = staged.actor(id);
+  ASSERT_NE(actor, nullptr);
+  const std::vector<vtkProp*> props = staged.decorations(id);
+  ASSERT_EQ(props.size(), 3u); // volume, slice, scalar bar
+  EXPECT_NE(vtkVolume::SafeDownCast(props[0]), nullptr);
+  EXPECT_EQ(staged.nodeOf(props[1]), id);
+  EXPECT_EQ(renderer->GetVolumes()->GetNumberOfItems(), 1);
+  const vtkIdType outlinePoints = actor->GetMapper()->GetInput()->GetNumberOfPoints();
+  EXPECT_EQ(outlinePoints, 8);
+
+  // A slice edit keeps the volume (and its GPU resources); a transfer-function edit does not.
+  section.Slices = { SliceSpec::parse("z:40") };
+  scene.at(id).Sections[ExplorationSection::Key] = section.toJson();
+  staged.updateNode(scene, id);
+  std::vector<vtkProp*> after = staged.decorations(id);
+  ASSERT_EQ(after.size(), 3u);
+  EXPECT_EQ(after[0], props[0]);
+  EXPECT_NE(after[1], props[1]);
+  EXPECT_EQ(renderer->GetVolumes()->GetNumberOfItems(), 1);
+  EXPECT_EQ(renderer->GetActors()->GetNumberOfItems(), 2); // outline and the one slice
+  section.VolumePreset = "ct-bone";
+  scene.at(id).Sections[ExplorationSection::Key] = section.toJson();
+  staged.updateNode(scene, id);
+  after = staged.decorations(id);
+  ASSERT_EQ(after.size(), 3u);
+  EXPECT_NE(after[0], props[0]);
+  EXPECT_EQ(renderer->GetVolumes()->GetNumberOfItems(), 1);
+
+  scene.at(id).Sections.clear();
+  staged.updateNode(scene, id);
+  EXPECT_TRUE(staged.decorations(id).empty());
+  EXPECT_EQ(renderer->GetVolumes()->GetNumberOfItems(), 0);
+  EXPECT_EQ(renderer->GetActors()->GetNumberOfItems(), 1);
+  const vtkIdType surfacePoints = cache.object(scene.at(id).Object, scene)->GetNumberOfPoints();
+  EXPECT_EQ(staged.actor(id)->GetMapper()->GetInput()->GetNumberOfPoints(), surfacePoints);
+  EXPECT_GT(surfacePoints, 8);
+  EXPECT_TRUE(staged.actor(id)->GetProperty()->GetLighting());
 }

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Parallax::Exploration in the CLI: its readers in the registry (info, render, scene files)
-// and the render extension behind `render --color-by/--colormap/--volume/--slice`.
+// the render extension behind `render --color-by/--colormap/--volume/--slice` and the scene
+// decorator that shows the nodes' "exploration" sections of a scene file.
 #include "pxCliCommand.h"
 #include "pxError.h"
+#include "pxExplorationDecorator.h"
 #include "pxExplorationReaders.h"
 #include "pxExplorationView.h"
 #include "pxHeadlessRenderer.h"
@@ -88,5 +90,7 @@ const bool registered = parallax::registerCliStartup(
   {
     parallax::registerExplorationReaders(parallax::ReaderRegistry::instance());
     parallax::setRenderExtension(renderExploration);
+    // Scene files' per-node "exploration" sections (colouring saved by the app).
+    parallax::installExplorationDecorator();
   });
 } // namespace

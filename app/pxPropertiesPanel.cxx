@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxPropertiesPanel.h"
 
+#include "pxExtensionEditCommand.h"
 #include "pxFilterForm.h"
 #include "pxFilterRegistry.h"
 #include "pxPropertyEditCommand.h"
 #include "pxSceneDocument.h"
+#include "pxShadingSettings.h"
 
 #include <QCheckBox>
 #include <QColorDialog>
@@ -175,6 +177,29 @@ PropertiesPanel::PropertiesPanel(SceneDocument& document, QWidget* parent)
   materialForm->addRow(tr("Colour"), this->Color);
   materialForm->addRow(tr("Opacity"), opacityRow);
   materialForm->addRow(tr("Representation"), this->Style);
+  // Phong's reflection model: ka and kd in the scene's shading section, ks and n in the
+  // material (both saved with the scene, both undoable).
+  const char* const reflectionNames[4] = {
+    "AmbientBox", "DiffuseBox", "SpecularBox", "SpecularPowerBox"
+  };
+  const QString reflectionLabels[4] = {
+    tr("Ambient ka"), tr("Diffuse kd"), tr("Specular ks"), tr("Exponent n")
+  };
+  for (int i = 0; i < 4; ++i)
+  {
+    auto* box = new QDoubleSpinBox(this->MaterialGroup);
+    box->setObjectName(reflectionNames[i]);
+    box->setRange(0.0, i == 3 ? 128.0 : 1.0);
+    box->setDecimals(i == 3 ? 1 : 3);
+    box->setSingleStep(i == 3 ? 1.0 : 0.05);
+    box->setKeyboardTracking(false);
+    materialForm->addRow(reflectionLabels[i], box);
+    connect(box,
+      QOverload<double>::of(&QDoubleSpinBox::valueChanged),
+      this,
+      [this, i](double value) { this->editReflection(i, value); });
+    this->Reflection[static_cast<std::size_t>(i)] = box;
+  }
   layout->addWidget(this->MaterialGroup);
 
   // Filter: an editor generated from the filter's declared properties.
@@ -235,6 +260,11 @@ void PropertiesPanel::onSceneChanged(const SceneChange& change)
       }
       break;
     case SceneChange::Kind::Settings:
+      // ka and kd live in the scene's shading section (a settings change, e.g. their undo).
+      if (const Node* node = this->Document.scene().find(this->Current))
+      {
+        this->refreshReflection(*node);
+      }
       break;
   }
 }
@@ -362,6 +392,75 @@ void PropertiesPanel::refresh()
   {
     const QSignalBlocker block(this->Style);
     this->Style->setCurrentIndex(this->Style->findData(static_cast<int>(m.Style)));
+  }
+  this->refreshReflection(*node);
+}
+
+void PropertiesPanel::refreshReflection(const Node& node)
+{
+  ShadingMaterial look;
+  try
+  {
+    const ShadingSettings s = ShadingSettings::fromScene(this->Document.scene());
+    if (const ShadingSettings::Object* o = s.object(node.Name))
+    {
+      look = o->Look;
+    }
+  }
+  catch (const std::exception&)
+  {
+    // A broken section: show the defaults; an edit reports the error.
+  }
+  const PhongReflection::Coefficients k = look.coefficients(node.Look);
+  const double values[4] = { k.Ka, k.Kd, k.Ks, k.N };
+  for (int i = 0; i < 4; ++i)
+  {
+    QDoubleSpinBox* box = this->Reflection[static_cast<std::size_t>(i)];
+    const QSignalBlocker block(box);
+    box->setValue(values[i]);
+  }
+}
+
+void PropertiesPanel::editReflection(int which, double value)
+{
+  const Node* node = this->Document.scene().find(this->Current);
+  if (!node)
+  {
+    return;
+  }
+  QDoubleSpinBox* box = this->Reflection[static_cast<std::size_t>(which)];
+  try
+  {
+    ShadingSettings s = ShadingSettings::fromScene(this->Document.scene());
+    ShadingMaterial& look = s.Objects[node->Name].Look;
+    // ks and n: the material's own fields, unless the section overrides them.
+    if ((which == 2 && !look.Specular) || (which == 3 && !look.SpecularPower))
+    {
+      Material m = node->Look;
+      (which == 2 ? m.Specular : m.SpecularPower) = value;
+      this->editMaterial(box, m, which == 2 ? tr("specular") : tr("specular exponent"));
+      return;
+    }
+    std::optional<double>& field = which == 0   ? look.Ambient
+                                   : which == 1 ? look.Diffuse
+                                   : which == 2 ? look.Specular
+                                                : look.SpecularPower;
+    if (field && *field == value)
+    {
+      return;
+    }
+    field = value;
+    const char* const names[4] = { "ambient", "diffuse", "specular", "specular exponent" };
+    this->Document.execute(std::make_unique<ExtensionEditCommand>(
+      ExtensionEditCommand::Sections{
+        { "extensions", s.extensionsSection(this->Document.scene()) } },
+      std::string("Change ") + names[which] + " of " + node->Name,
+      this->gestureFor(box)));
+  }
+  catch (const std::exception& e)
+  {
+    emit this->editFailed(QString::fromStdString(e.what()));
+    this->refresh();
   }
 }
 

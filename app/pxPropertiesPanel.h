@@ -57,6 +57,11 @@ public:
   QPushButton* colorButton() const { return this->Color; }
   QSlider* opacitySlider() const { return this->Opacity; }
   QComboBox* representationCombo() const { return this->Style; }
+  /**
+   * Phong's reflection coefficients (lecture III.1): 0 ambient ka, 1 diffuse kd (the scene's
+   * shading section), 2 specular ks, 3 exponent n (the material).
+   */
+  QDoubleSpinBox* reflectionBox(int which) const { return this->Reflection[which]; }
   /** The generated editor of a filter node's properties (hidden for other nodes). */
   FilterForm* filterForm() const { return this->Filter; }
 
@@ -76,6 +81,8 @@ private:
   void onOpacityChanged(int percent);
   void onStyleChosen(int index);
   void onFilterEdited();
+  void editReflection(int which, double value);
+  void refreshReflection(const Node& node);
 
   SceneDocument& Document;
   int ListenerHandle = 0;
@@ -96,6 +103,7 @@ private:
   QSlider* Opacity = nullptr;
   QLabel* OpacityValue = nullptr;
   QComboBox* Style = nullptr;
+  std::array<QDoubleSpinBox*, 4> Reflection{};
   QGroupBox* FilterGroup = nullptr;
   QLabel* FilterHelp = nullptr;
   FilterForm* Filter = nullptr;

@@ -88,12 +88,13 @@ FightingSample DepthPrecisionExperiment::measure(double separation) const
   s.Separation = separation;
   for (int order = 0; order < 2; ++order)
   {
-    s.BackFraction = std::max(s.BackFraction, this->backFraction(separation, order == 1));
+    s.BackFraction = std::max(s.BackFraction, backFraction(this->image(separation, order == 1)));
   }
   return s;
 }
 
-double DepthPrecisionExperiment::backFraction(double separation, bool backFirst) const
+vtkSmartPointer<vtkImageData> DepthPrecisionExperiment::image(double separation,
+  bool backFirst) const
 {
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0, 0, 0);
@@ -150,7 +151,16 @@ double DepthPrecisionExperiment::backFraction(double separation, bool backFirst)
   grab->ReadFrontBufferOff();
   grab->ShouldRerenderOff();
   grab->Update();
-  vtkImageData* image = grab->GetOutput();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  this->Window->RemoveRenderer(renderer);
+  renderer->SetPass(nullptr);
+  framebuffer->ReleaseGraphicsResources(this->Window);
+  return image;
+}
+
+double DepthPrecisionExperiment::backFraction(vtkImageData* image)
+{
   const auto* rgb = static_cast<const unsigned char*>(image->GetScalarPointer());
   long long front = 0, back = 0;
   for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
@@ -159,9 +169,6 @@ double DepthPrecisionExperiment::backFraction(double separation, bool backFirst)
     front += p[0] > 128 && p[2] < 128 ? 1 : 0;
     back += p[2] > 128 && p[0] < 128 ? 1 : 0;
   }
-  this->Window->RemoveRenderer(renderer);
-  renderer->SetPass(nullptr);
-  framebuffer->ReleaseGraphicsResources(this->Window);
   return front + back > 0 ? static_cast<double>(back) / static_cast<double>(front + back) : 0.0;
 }
 

@@ -4,9 +4,12 @@
 
 #include "ParallaxRenderingModule.h"
 
+#include <vtkSmartPointer.h>
+
 #include <string>
 #include <vector>
 
+class vtkImageData;
 class vtkRenderWindow;
 
 namespace parallax
@@ -73,13 +76,20 @@ public:
 
   FightingSample measure(double separation) const;
   /**
+   * The two squares (front red, back blue) at separation, rendered into the own framebuffer
+   * with the chosen depth format: an RGB image of the window's size. backFirst: draw the back
+   * square first.
+   */
+  vtkSmartPointer<vtkImageData> image(double separation, bool backFirst = false) const;
+  /** Fraction of the squares' pixels in image where the back (blue) square shows. */
+  static double backFraction(vtkImageData* image);
+  /**
    * The smallest separation (to 5 %) from which the front square wins at at least 99 % of its
    * pixels, searched between 1e-4 and 1e4 times the analytic resolution.
    */
   double threshold() const;
 
 private:
-  double backFraction(double separation, bool backFirst) const;
   vtkRenderWindow* Window;
 };
 } // namespace parallax

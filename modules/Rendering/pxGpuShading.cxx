@@ -5,33 +5,51 @@
 #include <vtkProperty.h>
 #include <vtkShaderProperty.h>
 
+#include <string>
+
 namespace parallax
 {
 namespace
 {
-// Up to eight directional lights, named as VTK names them (the renderer sets the ones it has;
-// unset ones stay zero and add nothing). Declared the same way in both stages: one uniform.
-const char* const LightDeclarations = R"(
-uniform vec3 lightColor0; uniform vec3 lightDirectionVC0;
-uniform vec3 lightColor1; uniform vec3 lightDirectionVC1;
-uniform vec3 lightColor2; uniform vec3 lightDirectionVC2;
-uniform vec3 lightColor3; uniform vec3 lightDirectionVC3;
-uniform vec3 lightColor4; uniform vec3 lightDirectionVC4;
-uniform vec3 lightColor5; uniform vec3 lightDirectionVC5;
-uniform vec3 lightColor6; uniform vec3 lightDirectionVC6;
-uniform vec3 lightColor7; uniform vec3 lightDirectionVC7;
-)";
+// Up to eight lights, named as VTK names them (vtkOpenGLRenderer::UpdateLightingUniforms sets
+// the ones it has; positions only when a light is positional; unset ones stay zero and add
+// nothing). Declared the same way in both stages: one uniform.
+std::string lightDeclarations()
+{
+  std::string s;
+  for (int i = 0; i < 8; ++i)
+  {
+    const std::string k = std::to_string(i);
+    s += "uniform vec3 lightColor" + k + "; uniform vec3 lightDirectionVC" + k +
+         "; uniform vec3 lightPositionVC" + k + "; uniform int lightPositional" + k + ";\n";
+  }
+  return s;
+}
 
 // The Phong reflection model with VTK's lights: diffuse and specular intensities (colours
 // weighted by the light colours, not yet by the material) for normal n at position p (VC).
+// The highlight is (R.V)^n, or (N.H)^n with H = normalize(L + V) when PX_BLINN is defined.
+// Point lights (positional) shine from their position, without attenuation or cone (the
+// seed's point light; vtkLight's defaults give the same in VTK's own shaders).
 const char* const LightingFunction = R"(
-void pxLight(vec3 color, vec3 direction, vec3 n, vec3 v, float power, inout vec3 diffuse,
-  inout vec3 specular)
+void pxLight(vec3 color, vec3 direction, vec3 position, int positional, vec3 p, vec3 n, vec3 v,
+  float power, inout vec3 diffuse, inout vec3 specular)
 {
   if (dot(color, color) == 0.0) { return; }
-  vec3 l = dot(direction, direction) > 0.0 ? normalize(direction) : vec3(0.0, 0.0, -1.0);
+  vec3 l; // the direction the light travels
+  if (positional == 1) { l = normalize(p - position); }
+  else { l = dot(direction, direction) > 0.0 ? normalize(direction) : vec3(0.0, 0.0, -1.0); }
   float df = max(0.0, dot(n, -l));
-  float sf = df > 0.0 ? pow(max(0.0, dot(reflect(l, n), v)), power) : 0.0;
+  float sf = 0.0;
+  if (df > 0.0)
+  {
+#ifdef PX_BLINN
+    float c = dot(n, normalize(v - l));
+#else
+    float c = dot(reflect(l, n), v);
+#endif
+    sf = c > 0.0 ? pow(c, power) : 0.0;
+  }
   diffuse += df * color;
   specular += sf * color;
 }
@@ -41,16 +59,39 @@ void pxPhong(vec3 n, vec3 p, float power, out vec3 diffuse, out vec3 specular)
   if (dot(n, v) < 0.0) { n = -n; } // two-sided, as VTK
   diffuse = vec3(0.0);
   specular = vec3(0.0);
-  pxLight(lightColor0, lightDirectionVC0, n, v, power, diffuse, specular);
-  pxLight(lightColor1, lightDirectionVC1, n, v, power, diffuse, specular);
-  pxLight(lightColor2, lightDirectionVC2, n, v, power, diffuse, specular);
-  pxLight(lightColor3, lightDirectionVC3, n, v, power, diffuse, specular);
-  pxLight(lightColor4, lightDirectionVC4, n, v, power, diffuse, specular);
-  pxLight(lightColor5, lightDirectionVC5, n, v, power, diffuse, specular);
-  pxLight(lightColor6, lightDirectionVC6, n, v, power, diffuse, specular);
-  pxLight(lightColor7, lightDirectionVC7, n, v, power, diffuse, specular);
+  pxLight(lightColor0, lightDirectionVC0, lightPositionVC0, lightPositional0, p, n, v, power,
+    diffuse, specular);
+  pxLight(lightColor1, lightDirectionVC1, lightPositionVC1, lightPositional1, p, n, v, power,
+    diffuse, specular);
+  pxLight(lightColor2, lightDirectionVC2, lightPositionVC2, lightPositional2, p, n, v, power,
+    diffuse, specular);
+  pxLight(lightColor3, lightDirectionVC3, lightPositionVC3, lightPositional3, p, n, v, power,
+    diffuse, specular);
+  pxLight(lightColor4, lightDirectionVC4, lightPositionVC4, lightPositional4, p, n, v, power,
+    diffuse, specular);
+  pxLight(lightColor5, lightDirectionVC5, lightPositionVC5, lightPositional5, p, n, v, power,
+    diffuse, specular);
+  pxLight(lightColor6, lightDirectionVC6, lightPositionVC6, lightPositional6, p, n, v, power,
+    diffuse, specular);
+  pxLight(lightColor7, lightDirectionVC7, lightPositionVC7, lightPositional7, p, n, v, power,
+    diffuse, specular);
 }
 )";
+
+/** Declarations and the lighting functions for one highlight term. */
+std::string lightingCode(bool halfVector)
+{
+  return std::string(halfVector ? "#define PX_BLINN\n" : "") + lightDeclarations() +
+         LightingFunction;
+}
+
+// Per-fragment lighting with the normal VTK's Normal::Impl left in normalVCVSOutput (the
+// interpolated normal, or the facet normal from derivatives for flat shading).
+const char* const PerFragmentLighting =
+  "vec3 pxD; vec3 pxS;\n"
+  "pxPhong(normalize(normalVCVSOutput), vertexVCVSOutput.xyz / vertexVCVSOutput.w,\n"
+  "  specularPower, pxD, pxS);\n"
+  "gl_FragData[0] = vec4(ambientColor + pxD * diffuseColor + pxS * specularColor, opacity);\n";
 
 void clearShading(vtkShaderProperty* sp)
 {
@@ -61,26 +102,44 @@ void clearShading(vtkShaderProperty* sp)
 }
 } // namespace
 
-void applyShadingModel(vtkActor* actor, ShadingModel model)
+void applyShadingModel(vtkActor* actor, ShadingModel model, bool halfVector)
 {
   vtkShaderProperty* sp = actor->GetShaderProperty();
   clearShading(sp);
   vtkProperty* property = actor->GetProperty();
   // The replacements assume lit triangles with normals: VTK draws edges, wireframes and
   // points with other shader variants, so those keep VTK's per-pixel path.
-  if ((model == ShadingModel::Gouraud || model == ShadingModel::Hybrid) &&
+  if ((model == ShadingModel::Gouraud || model == ShadingModel::Hybrid || halfVector) &&
       (property->GetEdgeVisibility() || property->GetRepresentation() != VTK_SURFACE))
   {
-    property->SetInterpolationToPhong();
+    if (model == ShadingModel::Flat)
+    {
+      property->SetInterpolationToFlat();
+    }
+    else
+    {
+      property->SetInterpolationToPhong();
+    }
     return;
   }
   switch (model)
   {
     case ShadingModel::Flat:
-      property->SetInterpolationToFlat();
-      return;
     case ShadingModel::Phong:
-      property->SetInterpolationToPhong();
+      if (model == ShadingModel::Flat)
+      {
+        property->SetInterpolationToFlat();
+      }
+      else
+      {
+        property->SetInterpolationToPhong();
+      }
+      // R.V is VTK's own term; N.H replaces the lighting (same normals, same lights).
+      if (halfVector)
+      {
+        sp->AddFragmentShaderReplacement("//VTK::Light::Dec", true, lightingCode(true), false);
+        sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true, PerFragmentLighting, false);
+      }
       return;
     case ShadingModel::Gouraud:
     {
@@ -88,8 +147,8 @@ void applyShadingModel(vtkActor* actor, ShadingModel model)
       // Vertex stage: the whole reflection model per vertex.
       sp->AddVertexShaderReplacement("//VTK::Light::Dec",
         true,
-        std::string(LightDeclarations) + "uniform float specularPowerUniform;\n" +
-          LightingFunction + "out vec3 pxDiffuseVSOutput;\nout vec3 pxSpecularVSOutput;\n",
+        lightingCode(halfVector) + "uniform float specularPowerUniform;\n" +
+          "out vec3 pxDiffuseVSOutput;\nout vec3 pxSpecularVSOutput;\n",
         false);
       sp->AddVertexShaderReplacement("//VTK::Light::Impl",
         true,
@@ -111,8 +170,7 @@ void applyShadingModel(vtkActor* actor, ShadingModel model)
     case ShadingModel::Hybrid:
     {
       property->SetInterpolationToPhong();
-      sp->AddFragmentShaderReplacement(
-        "//VTK::Light::Dec", true, std::string(LightDeclarations) + LightingFunction, false);
+      sp->AddFragmentShaderReplacement("//VTK::Light::Dec", true, lightingCode(halfVector), false);
       // Even columns: the interpolated normal. Odd columns: the mean of the intensities at
       // the neighbours x-1 and x+1, whose normals the screen-space derivative gives.
       sp->AddFragmentShaderReplacement("//VTK::Light::Impl",

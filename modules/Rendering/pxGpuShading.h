@@ -24,14 +24,23 @@ namespace parallax
  *   between gets the mean of the intensities of its two neighbours (their normals from the
  *   screen-space derivative of the interpolated normal). On a GPU this saves nothing (a
  *   fragment shader cannot reuse its neighbour's result), it reproduces the look.
- * Lighting follows VTK's model (ambient + diffuse + specular with R.V, the renderer's
- * directional lights, two-sided), so the models differ only in where it is evaluated.
+ * Lighting follows VTK's model (ambient + diffuse + specular, the renderer's lights at
+ * infinity and point lights, two-sided), so the models differ only in where it is evaluated.
+ * The highlight is Phong's (R.V)^n, VTK's own term, or with halfVector Blinn's (N.H)^n,
+ * H = normalize(L + V) (seed III.1), for every model: flat and Phong then replace VTK's
+ * lighting code too. ka, kd, ks, n and the colours are the actor's vtkProperty
+ * (Ambient, Diffuse, Specular, SpecularPower; AmbientColor, DiffuseColor, SpecularColor).
  * Objects drawn with edges, as wireframe or as points keep the per-pixel path for Gouraud and
- * hybrid (VTK uses other shader variants for those).
+ * hybrid, and VTK's R.V (VTK uses other shader variants for those).
  */
 
-/** Configure actor for model (replaces earlier shading replacements; others are kept). */
-PARALLAXRENDERING_EXPORT void applyShadingModel(vtkActor* actor, ShadingModel model);
+/**
+ * Configure actor for model and highlight term (replaces earlier shading replacements; others
+ * are kept). halfVector: N.H (Blinn) instead of R.V (Phong).
+ */
+PARALLAXRENDERING_EXPORT void applyShadingModel(vtkActor* actor,
+  ShadingModel model,
+  bool halfVector = false);
 } // namespace parallax
 
 #endif

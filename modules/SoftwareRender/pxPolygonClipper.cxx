@@ -48,8 +48,13 @@ std::uint8_t PolygonClipper::outcode(const Vec4& c)
   return code;
 }
 
-std::vector<ClipVertex> PolygonClipper::clipAgainst(const std::vector<ClipVertex>& polygon,
-  Plane plane)
+namespace
+{
+/** One Sutherland-Hodgman pass with the signed distance d(vertex) and a snap for I. */
+template<typename Distance, typename Snap>
+std::vector<ClipVertex> clipPass(const std::vector<ClipVertex>& polygon,
+  Distance distance,
+  Snap snapOnto)
 {
   std::vector<ClipVertex> out;
   const std::size_t n = polygon.size();
@@ -59,11 +64,11 @@ std::vector<ClipVertex> PolygonClipper::clipAgainst(const std::vector<ClipVertex
   }
   out.reserve(n + 2);
   const ClipVertex* s = &polygon[n - 1];
-  double ds = distance(s->Clip, plane);
+  double ds = distance(s->Clip);
   for (std::size_t i = 0; i < n; ++i)
   {
     const ClipVertex* p = &polygon[i];
-    const double dp = distance(p->Clip, plane);
+    const double dp = distance(p->Clip);
     if ((ds > 0.0 && dp < 0.0) || (ds < 0.0 && dp > 0.0))
     {
       // From the inside vertex towards the outside one, whichever way the edge runs.
@@ -73,7 +78,7 @@ std::vector<ClipVertex> PolygonClipper::clipAgainst(const std::vector<ClipVertex
       const double dIn = sInside ? ds : dp;
       const double dOut = sInside ? dp : ds;
       ClipVertex v = ClipVertex::lerp(in, outside, dIn / (dIn - dOut));
-      snap(v.Clip, plane);
+      snapOnto(v.Clip);
       out.push_back(v);
     }
     if (dp >= 0.0)
@@ -84,6 +89,64 @@ std::vector<ClipVertex> PolygonClipper::clipAgainst(const std::vector<ClipVertex
     ds = dp;
   }
   return out;
+}
+} // namespace
+
+double PolygonClipper::distance(const Vec4& c, const Vec4& q)
+{
+  return q[0] * c[0] + q[1] * c[1] + q[2] * c[2] + q[3] * c[3];
+}
+
+std::vector<ClipVertex> PolygonClipper::clipAgainst(const std::vector<ClipVertex>& polygon,
+  const Vec4& plane)
+{
+  return clipPass(
+    polygon, [&plane](const Vec4& c) { return distance(c, plane); }, [](Vec4&) {});
+}
+
+bool PolygonClipper::clipSegment(ClipVertex& a, ClipVertex& b, const std::vector<Vec4>& planes)
+{
+  const ClipVertex a0 = a, b0 = b;
+  double t0 = 0.0, t1 = 1.0;
+  for (const Vec4& q : planes)
+  {
+    const double da = distance(a0.Clip, q);
+    const double db = distance(b0.Clip, q);
+    if (da < 0.0 && db < 0.0)
+    {
+      return false;
+    }
+    if (da < 0.0)
+    {
+      t0 = std::max(t0, da / (da - db));
+    }
+    else if (db < 0.0)
+    {
+      t1 = std::min(t1, da / (da - db));
+    }
+  }
+  if (t0 > t1)
+  {
+    return false;
+  }
+  if (t0 > 0.0)
+  {
+    a = ClipVertex::lerp(a0, b0, t0);
+  }
+  if (t1 < 1.0)
+  {
+    b = ClipVertex::lerp(a0, b0, t1);
+  }
+  return true;
+}
+
+std::vector<ClipVertex> PolygonClipper::clipAgainst(const std::vector<ClipVertex>& polygon,
+  Plane plane)
+{
+  return clipPass(
+    polygon,
+    [plane](const Vec4& c) { return distance(c, plane); },
+    [plane](Vec4& c) { snap(c, plane); });
 }
 
 std::vector<ClipVertex> PolygonClipper::clip(const std::vector<ClipVertex>& polygon)

@@ -59,6 +59,18 @@ public:
 
   /** Clip a segment (for wireframe); false if nothing is left. */
   static bool clipSegment(ClipVertex& a, ClipVertex& b);
+
+  /**
+   * User clipping planes (ClipPlane::inClipSpace): a homogeneous 4-vector q in clip
+   * coordinates, inside where q . c >= 0. The same Sutherland-Hodgman pass as for the view
+   * volume, with the plane's dot product as the signed distance (no snapping: the plane is
+   * not an axis of clip space).
+   */
+  static double distance(const Vec4& clip, const Vec4& plane);
+  static std::vector<ClipVertex> clipAgainst(const std::vector<ClipVertex>& polygon,
+    const Vec4& plane);
+  /** Liang-Barsky against the user planes only; false if nothing is left. */
+  static bool clipSegment(ClipVertex& a, ClipVertex& b, const std::vector<Vec4>& planes);
 };
 } // namespace parallax
 

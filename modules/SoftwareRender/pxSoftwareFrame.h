@@ -34,6 +34,15 @@ struct PARALLAXSOFTWARERENDER_EXPORT SoftwareStatistics
   double GeometrySeconds = 0; // transform, cull, clip, project (stages 1-4)
   double RasterSeconds = 0;   // scan conversion, z-buffer, shading (stages 5-7)
   double TotalSeconds = 0;
+  /** CPU time of all threads together (thread CPU clocks; independent of other load). */
+  double CpuSeconds = 0;
+  /**
+   * CPU time along the critical path: the main thread's serial work plus, for each parallel
+   * section, its longest part. On otherwise idle cores the wall time approaches this; the
+   * 1-thread CpuSeconds over the n-thread CriticalCpuSeconds estimates the speed-up that a
+   * loaded machine's wall clock cannot show.
+   */
+  double CriticalCpuSeconds = 0;
 };
 
 /** The result of SoftwareRenderer::render(). */

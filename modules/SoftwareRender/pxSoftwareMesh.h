@@ -4,12 +4,16 @@
 
 #include "ParallaxSoftwareRenderModule.h"
 
+#include "pxClipPlane.h"
 #include "pxScene.h"
+#include "pxShadingMaterial.h"
 #include "pxTransform.h"
 
 #include <vtkSmartPointer.h>
 
+#include <optional>
 #include <string>
+#include <vector>
 
 class vtkPolyData;
 
@@ -18,7 +22,8 @@ namespace parallax
 /**
  * One drawable: a surface (as GeometryCache gives it: polygons, strips, lines, vertices;
  * point normals and 8-bit RGB(A) point scalars are used when present), its world transform
- * and its material. SoftwareRenderer::meshes() makes these from a Scene.
+ * and its material. SoftwareRenderer::meshes() makes these from a Scene, with the coefficients
+ * and clipping planes of the scene's shading section (ShadingSettings).
  */
 struct PARALLAXSOFTWARERENDER_EXPORT SoftwareMesh
 {
@@ -26,6 +31,12 @@ struct PARALLAXSOFTWARERENDER_EXPORT SoftwareMesh
   Transform World;
   Material Look;
   std::string Name;
+  /** ka, kd, ks, n and the highlight colour (unset ones from Look and VTK's defaults). */
+  ShadingMaterial Shading;
+  /** Enabled clipping planes for this mesh (world coordinates), with the scene's. */
+  std::vector<ClipPlane> ClipPlanes;
+  /** R.V or N.H for this mesh; unset: SoftwareOptions::Highlight. */
+  std::optional<PhongReflection::Highlight> Highlight;
 };
 } // namespace parallax
 

@@ -4,6 +4,7 @@
 
 #include "ParallaxSoftwareRenderModule.h"
 
+#include "pxClipPlane.h"
 #include "pxPhongReflection.h"
 #include "pxShadingModel.h"
 #include "pxSoftwareLight.h"
@@ -57,6 +58,11 @@ struct PARALLAXSOFTWARERENDER_EXPORT SoftwareOptions
    * is visible. false (the default): translucent polygons are never culled, as in VTK.
    */
   bool CullTranslucent = false;
+  /**
+   * User clipping planes in world coordinates for every mesh (up to 6 with the meshes' own;
+   * see ClipPlane), clipped in homogeneous clip space after the view volume.
+   */
+  std::vector<ClipPlane> ClipPlanes;
   /** Keep, per pixel, the index of the triangle that wrote it (SoftwareFrame::TriangleIds). */
   bool TriangleIds = false;
 };

@@ -10,6 +10,7 @@
 #include "pxReporter.h"
 #include "pxScene.h"
 #include "pxSeedTransform.h"
+#include "pxShadingSettings.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -26,8 +27,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <exception>
 #include <iterator>
+#include <mutex>
 #include <set>
 #include <thread>
 #include <utility>
@@ -41,6 +44,44 @@ using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b)
 {
   return std::chrono::duration<double>(b - a).count();
+}
+
+/** CPU seconds of the calling thread. */
+double threadCpu()
+{
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/**
+ * CPU time of the parallel sections of one render: per section the parts' thread CPU times
+ * (part 0 runs on the calling thread).
+ */
+struct CpuLedger
+{
+  double Sum = 0.0;     // all parts of all sections
+  double Longest = 0.0; // per section the longest part, summed
+  double OnMain = 0.0;  // per section part 0 (already in the main thread's clock), summed
+  std::mutex Lock;
+  void add(const std::vector<double>& parts)
+  {
+    std::lock_guard<std::mutex> guard(this->Lock);
+    double longest = 0.0;
+    for (double p : parts)
+    {
+      this->Sum += p;
+      longest = std::max(longest, p);
+    }
+    this->Longest += longest;
+    this->OnMain += parts.empty() ? 0.0 : parts[0];
+  }
+};
+
+CpuLedger*& currentLedger()
+{
+  static thread_local CpuLedger* ledger = nullptr;
+  return ledger;
 }
 
 inline double dot(const Vec3& a, const Vec3& b)
@@ -78,6 +119,8 @@ void parallelParts(int parts, std::size_t count, F&& f)
     f(std::size_t{ 0 }, count, 0);
     return;
   }
+  CpuLedger* ledger = currentLedger();
+  std::vector<double> cpu(static_cast<std::size_t>(parts), 0.0);
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(parts));
   std::vector<std::thread> workers;
   for (int p = 1; p < parts; ++p)
@@ -85,6 +128,7 @@ void parallelParts(int parts, std::size_t count, F&& f)
     workers.emplace_back(
       [&, p]()
       {
+        const double c0 = threadCpu();
         try
         {
           const auto r = range(p);
@@ -94,8 +138,10 @@ void parallelParts(int parts, std::size_t count, F&& f)
         {
           errors[static_cast<std::size_t>(p)] = std::current_exception();
         }
+        cpu[static_cast<std::size_t>(p)] = threadCpu() - c0;
       });
   }
+  const double c0 = threadCpu();
   try
   {
     const auto r = range(0);
@@ -105,9 +151,14 @@ void parallelParts(int parts, std::size_t count, F&& f)
   {
     errors[0] = std::current_exception();
   }
+  cpu[0] = threadCpu() - c0;
   for (std::thread& t : workers)
   {
     t.join();
+  }
+  if (ledger)
+  {
+    ledger->add(cpu);
   }
   for (const auto& e : errors)
   {
@@ -228,7 +279,9 @@ struct PreparedMesh
   Color3 LineColor{ 0, 0, 0 };
   bool LinesUseVertexColors = false;
   PhongReflection::Coefficients K;
-  std::size_t FirstTriangle = 0; // global index of its first triangle
+  const PhongReflection* Lighting = nullptr; // R.V or N.H, as the mesh asks
+  std::vector<Vec4> UserPlanes;              // clipping planes in clip coordinates
+  std::size_t FirstTriangle = 0;             // global index of its first triangle
 };
 
 /** A polygon after stages 2-4, ready for scan conversion. */
@@ -281,16 +334,27 @@ PreparedMesh prepare(const SoftwareMesh& mesh,
   const SeedTransform& view,
   const SeedTransform& projection,
   const PhongReflection& lighting,
-  const SoftwareOptions& options)
+  const Transform& worldToClip,
+  const SoftwareOptions& options,
+  int threads)
 {
   PreparedMesh m;
   m.Source = &mesh;
+  m.Lighting = &lighting;
   vtkPolyData* poly = mesh.Surface;
   const Material& look = mesh.Look;
-  m.K.Ka = 0.0; // vtkProperty's defaults: ambient 0, diffuse 1
-  m.K.Kd = 1.0;
-  m.K.Ks = look.Specular;
-  m.K.N = look.SpecularPower;
+  // Unset coefficients: vtkProperty's defaults (ambient 0, diffuse 1) and the Material's.
+  m.K = mesh.Shading.coefficients(look);
+  for (const std::vector<ClipPlane>* planes : { &options.ClipPlanes, &mesh.ClipPlanes })
+  {
+    for (const ClipPlane& p : *planes)
+    {
+      if (p.Enabled)
+      {
+        m.UserPlanes.push_back(p.inClipSpace(worldToClip));
+      }
+    }
+  }
   vtkPoints* points = poly ? poly->GetPoints() : nullptr;
   if (!points || points->GetNumberOfPoints() == 0)
   {
@@ -302,26 +366,35 @@ PreparedMesh prepare(const SoftwareMesh& mesh,
   const SeedTransform normalMatrix = modelView.normalMatrix();
   m.Position.resize(static_cast<std::size_t>(np));
   m.Clip.resize(static_cast<std::size_t>(np));
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    double p[3];
-    points->GetPoint(i, p);
-    const Vec4 v = modelView.apply({ p[0], p[1], p[2], 1.0 });
-    const std::size_t k = static_cast<std::size_t>(i);
-    m.Position[k] = { v[0] / v[3], v[1] / v[3], v[2] / v[3] };
-    m.Clip[k] = projection.apply({ m.Position[k][0], m.Position[k][1], m.Position[k][2], 1.0 });
-  }
-  if (vtkDataArray* normals = poly->GetPointData()->GetNormals())
+  vtkDataArray* normals = poly->GetPointData()->GetNormals();
+  if (normals)
   {
     m.Normal.resize(static_cast<std::size_t>(np));
-    for (vtkIdType i = 0; i < np; ++i)
-    {
-      double n[3];
-      normals->GetTuple(i, n);
-      m.Normal[static_cast<std::size_t>(i)] =
-        unit(normalMatrix.applyDirection({ n[0], n[1], n[2] }));
-    }
   }
+  // Per vertex, in parallel over ranges of vertices for large meshes (only reads of the VTK
+  // arrays, GetPoint/GetTuple into caller storage, which are thread-safe; each range writes its
+  // own elements).
+  const int vertexParts = np >= 4096 ? threads : 1;
+  parallelParts(vertexParts,
+    static_cast<std::size_t>(np),
+    [&](std::size_t b, std::size_t e, int)
+    {
+      for (std::size_t k = b; k < e; ++k)
+      {
+        const vtkIdType i = static_cast<vtkIdType>(k);
+        double p[3];
+        points->GetPoint(i, p);
+        const Vec4 v = modelView.apply({ p[0], p[1], p[2], 1.0 });
+        m.Position[k] = { v[0] / v[3], v[1] / v[3], v[2] / v[3] };
+        m.Clip[k] = projection.apply({ m.Position[k][0], m.Position[k][1], m.Position[k][2], 1.0 });
+        if (normals)
+        {
+          double n[3];
+          normals->GetTuple(i, n);
+          m.Normal[k] = unit(normalMatrix.applyDirection({ n[0], n[1], n[2] }));
+        }
+      }
+    });
   vtkDataArray* scalars = poly->GetPointData()->GetScalars();
   if (look.ScalarColoring && scalars && scalars->GetNumberOfTuples() == np)
   {
@@ -374,12 +447,16 @@ PreparedMesh prepare(const SoftwareMesh& mesh,
   if (options.Shading == ShadingModel::Gouraud && !m.Normal.empty())
   {
     m.Lit.resize(static_cast<std::size_t>(np));
-    for (vtkIdType i = 0; i < np; ++i)
-    {
-      const std::size_t k = static_cast<std::size_t>(i);
-      m.Lit[k] =
-        clamp01(lighting.shade(m.Position[k], m.Normal[k], m.K, baseColor(static_cast<int>(i))));
-    }
+    parallelParts(vertexParts,
+      static_cast<std::size_t>(np),
+      [&](std::size_t b, std::size_t e, int)
+      {
+        for (std::size_t k = b; k < e; ++k)
+        {
+          m.Lit[k] = clamp01(
+            lighting.shade(m.Position[k], m.Normal[k], m.K, baseColor(static_cast<int>(k))));
+        }
+      });
   }
 
   // Cells: polygons (triangulated) and strips become triangles; lines and vertices stay.
@@ -471,7 +548,6 @@ void processTriangles(const std::vector<PreparedMesh>& meshes,
   std::size_t begin,
   std::size_t end,
   const Vec3& eye,
-  const PhongReflection& lighting,
   const SoftwareCamera& camera,
   const SoftwareOptions& options,
   GeometryOutput& out)
@@ -490,6 +566,7 @@ void processTriangles(const std::vector<PreparedMesh>& meshes,
     }
     const PreparedMesh& m = meshes[mi];
     const Material& look = m.Source->Look;
+    const PhongReflection& lighting = *m.Lighting;
     const std::array<int, 3>& t = m.Triangles[g - m.FirstTriangle];
     ++out.Stats.TrianglesIn;
     const Vec3& p0 = m.Position[static_cast<std::size_t>(t[0])];
@@ -510,6 +587,23 @@ void processTriangles(const std::vector<PreparedMesh>& meshes,
       oc[k] = PolygonClipper::outcode(m.Clip[static_cast<std::size_t>(t[k])]);
     }
     if (oc[0] & oc[1] & oc[2])
+    {
+      ++out.Stats.Rejected;
+      continue;
+    }
+    // The same for the user's clipping planes: entirely outside one of them is rejected.
+    bool userReject = false, userClip = false;
+    for (const Vec4& q : m.UserPlanes)
+    {
+      int outside = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        outside += PolygonClipper::distance(m.Clip[static_cast<std::size_t>(t[k])], q) < 0.0;
+      }
+      userReject = userReject || outside == 3;
+      userClip = userClip || outside > 0;
+    }
+    if (userReject)
     {
       ++out.Stats.Rejected;
       continue;
@@ -567,6 +661,26 @@ void processTriangles(const std::vector<PreparedMesh>& meshes,
         continue;
       }
     }
+    // Stage 4c: the user's planes, the same Sutherland-Hodgman pass in homogeneous space.
+    if (userClip)
+    {
+      if (!(oc[0] | oc[1] | oc[2]))
+      {
+        ++out.Stats.Clipped;
+      }
+      for (const Vec4& q : m.UserPlanes)
+      {
+        sp.Vertices = PolygonClipper::clipAgainst(sp.Vertices, q);
+        if (sp.Vertices.size() < 3)
+        {
+          break;
+        }
+      }
+      if (sp.Vertices.size() < 3)
+      {
+        continue;
+      }
+    }
     // Stage 3: division by w and the viewport.
     sp.Window.resize(sp.Vertices.size());
     for (std::size_t k = 0; k < sp.Vertices.size(); ++k)
@@ -581,7 +695,6 @@ void processTriangles(const std::vector<PreparedMesh>& meshes,
 }
 
 void processLinesAndPoints(const PreparedMesh& m,
-  const PhongReflection& lighting,
   const SeedTransform& projection,
   const Vec3& eye,
   const SoftwareCamera& camera,
@@ -589,6 +702,7 @@ void processLinesAndPoints(const PreparedMesh& m,
   GeometryOutput& out)
 {
   const Material& look = m.Source->Look;
+  const PhongReflection& lighting = *m.Lighting;
   // Edges on a surface: pulled towards the eye along the projector (same pixels, nearer).
   const double pull = look.Style == Representation::SurfaceWithEdges ? options.EdgeDepthBias : 0.0;
   auto vertex = [&](int i)
@@ -623,7 +737,8 @@ void processLinesAndPoints(const PreparedMesh& m,
   for (const auto& [ia, ib] : m.Lines)
   {
     ClipVertex a = vertex(ia), b = vertex(ib);
-    if (!PolygonClipper::clipSegment(a, b))
+    if (!PolygonClipper::clipSegment(a, b) ||
+        (!m.UserPlanes.empty() && !PolygonClipper::clipSegment(a, b, m.UserPlanes)))
     {
       continue;
     }
@@ -636,7 +751,10 @@ void processLinesAndPoints(const PreparedMesh& m,
   for (int i : m.Points)
   {
     const ClipVertex v = vertex(i);
-    if (PolygonClipper::outcode(v.Clip) != 0)
+    if (PolygonClipper::outcode(v.Clip) != 0 ||
+        std::any_of(m.UserPlanes.begin(),
+          m.UserPlanes.end(),
+          [&v](const Vec4& q) { return PolygonClipper::distance(v.Clip, q) < 0.0; }))
     {
       continue;
     }
@@ -705,6 +823,7 @@ std::vector<SoftwareMesh> SoftwareRenderer::meshes(const Scene& scene,
   std::vector<std::string>* errors)
 {
   std::vector<SoftwareMesh> out;
+  const ShadingSettings shading = ShadingSettings::fromScene(scene);
   for (NodeId id : scene.depthFirst())
   {
     const Node& node = scene.at(id);
@@ -720,6 +839,12 @@ std::vector<SoftwareMesh> SoftwareRenderer::meshes(const Scene& scene,
       m.World = scene.worldTransform(id);
       m.Look = node.Look;
       m.Name = node.Name;
+      if (const ShadingSettings::Object* o = shading.object(node.Name))
+      {
+        m.Shading = o->Look;
+      }
+      m.ClipPlanes = shading.planesFor(node.Name);
+      m.Highlight = shading.Highlight;
       if (m.Surface)
       {
         out.push_back(std::move(m));
@@ -837,6 +962,13 @@ SoftwareFrame SoftwareRenderer::render(const std::vector<SoftwareMesh>& meshes,
   const SoftwareOptions& options)
 {
   const Clock::time_point start = Clock::now();
+  const double mainCpu0 = threadCpu();
+  CpuLedger ledger;
+  currentLedger() = &ledger;
+  struct Detach
+  {
+    ~Detach() { currentLedger() = nullptr; }
+  } detach;
   if (camera.Width < 1 || camera.Height < 1)
   {
     throw Error("software renderer", "the image needs a size of at least 1 x 1");
@@ -846,17 +978,53 @@ SoftwareFrame SoftwareRenderer::render(const std::vector<SoftwareMesh>& meshes,
   threads = std::clamp(threads, 1, camera.Height);
 
   const Vec3 eye = PerspectiveProjection::centreOfProjection(camera.Projection);
-  const PhongReflection lighting(
-    options.Lights, camera.View, options.AmbientLight, options.Highlight, options.LocalViewer, eye);
+  // Both highlight terms; each mesh takes the one it asks for (else the options').
+  const PhongReflection lightingRV(options.Lights,
+    camera.View,
+    options.AmbientLight,
+    PhongReflection::Highlight::ReflectionVector,
+    options.LocalViewer,
+    eye);
+  const PhongReflection lightingNH(options.Lights,
+    camera.View,
+    options.AmbientLight,
+    PhongReflection::Highlight::HalfVector,
+    options.LocalViewer,
+    eye);
+  const Transform worldToClip = camera.Projection * camera.View;
+  std::size_t userPlanes = 0;
+  for (const ClipPlane& p : options.ClipPlanes)
+  {
+    userPlanes += p.Enabled;
+  }
   const SeedTransform view = SeedTransform::fromTransform(camera.View);
   const SeedTransform projection = SeedTransform::fromTransform(camera.Projection);
 
-  // Stage 1, per mesh. Serial on purpose: meshes may share one vtkPolyData (the cache hands
-  // the same surface to every node with the same source), and VTK objects are read here.
+  // Stage 1, mesh after mesh (meshes may share one vtkPolyData: the cache hands the same
+  // surface to every node with the same source); within a large mesh the per-vertex work runs
+  // on the threads, the cell traversal serially.
   std::vector<PreparedMesh> prepared(meshes.size());
   for (std::size_t i = 0; i < meshes.size(); ++i)
   {
-    prepared[i] = prepare(meshes[i], view, projection, lighting, options);
+    const PhongReflection::Highlight h = meshes[i].Highlight.value_or(options.Highlight);
+    std::size_t planes = userPlanes;
+    for (const ClipPlane& p : meshes[i].ClipPlanes)
+    {
+      planes += p.Enabled;
+    }
+    if (planes > static_cast<std::size_t>(ShadingSettings::MaxClipPlanes))
+    {
+      throw Error("software renderer",
+        "'" + meshes[i].Name + "' has " + std::to_string(planes) + " clipping planes; at most " +
+          std::to_string(ShadingSettings::MaxClipPlanes) + " are supported");
+    }
+    prepared[i] = prepare(meshes[i],
+      view,
+      projection,
+      h == PhongReflection::Highlight::HalfVector ? lightingNH : lightingRV,
+      worldToClip,
+      options,
+      threads);
   }
   std::size_t triangles = 0;
   for (PreparedMesh& m : prepared)
@@ -873,8 +1041,7 @@ SoftwareFrame SoftwareRenderer::render(const std::vector<SoftwareMesh>& meshes,
     {
       if (b < e)
       {
-        processTriangles(
-          prepared, b, e, eye, lighting, camera, options, parts[static_cast<std::size_t>(p)]);
+        processTriangles(prepared, b, e, eye, camera, options, parts[static_cast<std::size_t>(p)]);
       }
     });
   GeometryOutput geometry = std::move(parts[0]);
@@ -892,7 +1059,7 @@ SoftwareFrame SoftwareRenderer::render(const std::vector<SoftwareMesh>& meshes,
   {
     if (m.Source && !m.Position.empty())
     {
-      processLinesAndPoints(m, lighting, projection, eye, camera, options, geometry);
+      processLinesAndPoints(m, projection, eye, camera, options, geometry);
     }
   }
   // Translucent polygons back to front (most negative view z first), ties in scene order.
@@ -966,6 +1133,10 @@ SoftwareFrame SoftwareRenderer::render(const std::vector<SoftwareMesh>& meshes,
   frame.Stats.GeometrySeconds = seconds(start, geometryDone);
   frame.Stats.RasterSeconds = seconds(geometryDone, rasterDone);
   frame.Stats.TotalSeconds = seconds(start, Clock::now());
+  // Main thread alone (its serial work plus its parts) and the other threads' parts.
+  const double mainCpu = threadCpu() - mainCpu0;
+  frame.Stats.CpuSeconds = mainCpu + (ledger.Sum - ledger.OnMain);
+  frame.Stats.CriticalCpuSeconds = (mainCpu - ledger.OnMain) + ledger.Longest;
   return frame;
 }
 } // namespace parallax

@@ -33,8 +33,10 @@ class Scene;
  *  7 shade       Phong's reflection model, flat / Gouraud / Phong / hybrid
  *                (PhongReflection, PolygonRasterizer)
  *
- * Stage 1 runs per mesh (polygons with more than three corners are triangulated, strips
- * decomposed), serially, as it reads the VTK data. Stages 2-4 run per triangle, split over
+ * Stage 1 runs mesh by mesh (polygons with more than three corners are triangulated, strips
+ * decomposed; the cells serially, the vertices of large meshes split over the threads).
+ * User clipping planes (SoftwareOptions::ClipPlanes, SoftwareMesh::ClipPlanes) are a stage 4c
+ * after the view volume. Stages 2-4 run per triangle, split over
  * the threads by ranges of triangles and concatenated in order; stages 5-7 run per thread
  * on the thread's horizontal bands of the image (seed IV.3, "Partition"). Every band sees
  * the same triangles in the same order, so the image does not depend on the number of

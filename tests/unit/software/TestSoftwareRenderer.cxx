@@ -362,3 +362,29 @@ TEST(SoftwareRenderer, ObjectsThatFailToLoadAreReportedAndTheRestIsDrawn)
   EXPECT_NE(f.Errors[0].find("Missing"), std::string::npos);
   EXPECT_GT(coveredPixels(f), 500u);
 }
+
+TEST(SoftwareRenderer, ParallelVertexStageAndCpuAccounting)
+{
+  // A mesh large enough (> 4096 vertices) for stage 1 to split its vertices over the threads:
+  // the same image as one thread, for Gouraud (lit vertices) and Phong.
+  const std::vector<SoftwareMesh> meshes{ test::sphereMesh(1.0, 128, 64) };
+  ASSERT_GT(meshes[0].Surface->GetNumberOfPoints(), 4096);
+  const SoftwareCamera cam =
+    test::lookAtCamera({ 0, 0, 4 }, { 0, 0, 0 }, 40, 160, 120, 1, 10, { 0, 1, 0 });
+  for (ShadingModel shading : { ShadingModel::Gouraud, ShadingModel::Phong })
+  {
+    SoftwareOptions o;
+    o.Shading = shading;
+    o.Threads = 1;
+    const SoftwareFrame one = SoftwareRenderer::render(meshes, cam, o);
+    o.Threads = 2;
+    const SoftwareFrame two = SoftwareRenderer::render(meshes, cam, o);
+    EXPECT_TRUE(sameImage(one.Image, two.Image)) << shadingModelName(shading);
+    // One thread: all work is on the critical path. Two: the critical path is shorter than
+    // the work of both threads together, and not shorter than half of it.
+    EXPECT_GT(one.Stats.CpuSeconds, 0.0);
+    EXPECT_DOUBLE_EQ(one.Stats.CriticalCpuSeconds, one.Stats.CpuSeconds);
+    EXPECT_LT(two.Stats.CriticalCpuSeconds, two.Stats.CpuSeconds);
+    EXPECT_GE(two.Stats.CriticalCpuSeconds, 0.5 * two.Stats.CpuSeconds * 0.999);
+  }
+}

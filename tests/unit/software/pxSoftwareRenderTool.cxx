@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -28,6 +29,14 @@ using namespace parallax;
 
 namespace
 {
+double loadAverage()
+{
+  std::ifstream in("/proc/loadavg");
+  double l = 0.0;
+  in >> l;
+  return l;
+}
+
 double median(std::vector<double> v)
 {
   std::sort(v.begin(), v.end());
@@ -131,7 +140,7 @@ int main(int argc, char** argv)
     SoftwareRenderer renderer;
     const SoftwareCamera camera = renderer.camera(scene, width, height);
     renderer.render(scene, camera, options); // warm-up: loads the geometry into the cache
-    std::vector<double> total, geometry, raster;
+    std::vector<double> total, geometry, raster, cpu, critical;
     SoftwareFrame frame;
     options.TriangleIds = !reference.empty();
     for (int r = 0; r < repeat; ++r)
@@ -140,6 +149,8 @@ int main(int argc, char** argv)
       total.push_back(frame.Stats.TotalSeconds);
       geometry.push_back(frame.Stats.GeometrySeconds);
       raster.push_back(frame.Stats.RasterSeconds);
+      cpu.push_back(frame.Stats.CpuSeconds);
+      critical.push_back(frame.Stats.CriticalCpuSeconds);
     }
     for (const std::string& e : frame.Errors)
     {
@@ -169,6 +180,11 @@ int main(int argc, char** argv)
       1e3 * median(geometry),
       1e3 * median(raster),
       width * double(height) / t / 1e6);
+    // Thread CPU clocks: what the wall clock of a loaded machine cannot show.
+    std::printf("median-cpu-ms all-threads %.2f critical-path %.2f  (load %.1f)\n",
+      1e3 * median(cpu),
+      1e3 * median(critical),
+      loadAverage());
     if (!output.empty())
     {
       vtkNew<vtkPNGWriter> writer;

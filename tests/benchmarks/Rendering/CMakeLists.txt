@@ -1,0 +1,8 @@
+# px-bench-shading: GPU (OSMesa llvmpipe) frame time per shading model on a 1-million-triangle
+# mesh at 1280x720 side by side with the software pipeline (1 and 2 threads); see
+# docs/benchmarks/Rendering.md. Never registered with ctest.
+add_executable(px-bench-shading pxBenchShading.cxx)
+target_link_libraries(px-bench-shading PRIVATE
+  Parallax::SoftwareRender Parallax::Rendering Parallax::Scene Parallax::Core
+  VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2)
+parallax_use_offscreen(px-bench-shading)

@@ -3,6 +3,7 @@
 
 #include "pxPluginManager.h"
 
+#include <QColor>
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QHeaderView>
@@ -157,6 +158,23 @@ void PluginManagerDialog::refresh()
     {
       provides << tr("panels: %1").arg(joined(r.Panels));
     }
+    if (!r.RenderPasses.empty())
+    {
+      provides << tr("render passes: %1").arg(joined(r.RenderPasses));
+    }
+    if (!r.TrackerDrivers.empty())
+    {
+      provides << tr("tracker drivers: %1").arg(joined(r.TrackerDrivers));
+    }
+    if (!r.SoundSources.empty())
+    {
+      provides << tr("sound sources: %1").arg(joined(r.SoundSources));
+    }
+    if (!r.Warnings.empty())
+    {
+      status->setForeground(QColor(200, 120, 0));
+      status->setToolTip(tr("%n warning(s), see the details", "", int(r.Warnings.size())));
+    }
     set(ProvidesColumn, provides.join(QStringLiteral("; ")));
     set(PathColumn, QString::fromStdString(r.Path));
   }
@@ -186,6 +204,11 @@ void PluginManagerDialog::showDetails()
   {
     text += tr("<br><span style='color:red'>Error: %1</span>")
               .arg(QString::fromStdString(r.Error).toHtmlEscaped());
+  }
+  for (const std::string& w : r.Warnings)
+  {
+    text += tr("<br><span style='color:#c07800'>Warning: %1</span>")
+              .arg(QString::fromStdString(w).toHtmlEscaped());
   }
   this->Details->setText(text);
 }

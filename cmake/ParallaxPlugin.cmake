@@ -7,7 +7,9 @@
 #     SOURCES reader.cxx filter.cxx register.cxx
 #     MODULES Parallax::IO Parallax::Scene VTK::FiltersCore
 #     [READERS "Point list"] [FILTERS wave] [PANELS example_panel]   (metadata: listed unloaded)
+#     [RENDER_PASSES posterize] [TRACKER_DRIVERS sine] [SOUND_SOURCES chirp]
 #     [GUI]                       (links Qt5::Widgets for panels)
+#     [COMPONENT name]            (in-tree: the install component, default runtime)
 #     [OUTPUT_DIRECTORY dir])     (default: the build tree's plugin folder in-tree, else
 #                                  the current binary folder)
 #
@@ -16,8 +18,8 @@
 # and the function generates the plugin class, its JSON metadata and the Qt boilerplate.
 # The library is <NAME>.so; in-tree plugins are installed to <libdir>/parallax/plugins.
 function(parallax_add_plugin)
-  cmake_parse_arguments(arg "GUI" "NAME;VERSION;DESCRIPTION;OUTPUT_DIRECTORY"
-    "SOURCES;MODULES;READERS;FILTERS;PANELS" ${ARGN})
+  cmake_parse_arguments(arg "GUI" "NAME;VERSION;DESCRIPTION;OUTPUT_DIRECTORY;COMPONENT"
+    "SOURCES;MODULES;READERS;FILTERS;PANELS;RENDER_PASSES;TRACKER_DRIVERS;SOUND_SOURCES" ${ARGN})
   if(NOT arg_NAME OR NOT arg_NAME MATCHES "^[A-Za-z_][A-Za-z0-9_]*$")
     message(FATAL_ERROR "parallax_add_plugin: NAME must be a C identifier, got '${arg_NAME}'")
   endif()
@@ -36,7 +38,7 @@ function(parallax_add_plugin)
 
   # Metadata, readable without loading the library (QPluginLoader::metaData()).
   set(json_lists "")
-  foreach(kind READERS FILTERS PANELS)
+  foreach(kind READERS FILTERS PANELS RENDER_PASSES TRACKER_DRIVERS SOUND_SOURCES)
     string(TOLOWER "${kind}" key)
     set(items "")
     foreach(item IN LISTS arg_${kind})
@@ -89,8 +91,11 @@ public:
     set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${arg_OUTPUT_DIRECTORY}")
   elseif(PROJECT_NAME STREQUAL "Parallax" AND DEFINED PARALLAX_PLUGIN_BUILD_DIR)
     set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${PARALLAX_PLUGIN_BUILD_DIR}")
+    if(NOT arg_COMPONENT)
+      set(arg_COMPONENT runtime)
+    endif()
     install(TARGETS ${name} LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}/parallax/plugins"
-      COMPONENT runtime)
+      COMPONENT ${arg_COMPONENT})
   else()
     set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   endif()

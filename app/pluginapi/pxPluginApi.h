@@ -33,15 +33,23 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 class QWidget;
 
 #define PARALLAX_PLUGIN_API_VERSION 1
+/** Revision within version 1: 2 added render passes, tracker drivers, sound sources. */
+#define PARALLAX_PLUGIN_API_REVISION 2
 #define ParallaxPlugin_iid "org.parallax.Plugin/1"
 
 namespace parallax
 {
 class SceneDocument;
+// Contribution kinds of API version 1's second revision (declared in their modules' headers:
+// pxRenderPassRegistry.h, pxTrackerDriverRegistry.h, pxSoundSourceRegistry.h).
+struct RenderPassEntry;
+struct TrackerDriverEntry;
+struct SoundSourceEntry;
 
 /** What a GUI panel gets when the desktop app creates it. */
 struct PanelContext
@@ -82,6 +90,22 @@ public:
   virtual void addPanel(PanelEntry entry) = 0;
   /** The SDK version of the host (PARALLAX_PLUGIN_API_VERSION it was built with). */
   virtual int apiVersion() const = 0;
+
+  // Added after the first release of version 1 (new virtual functions go at the end, so
+  // plugins built against the older header keep loading; see PARALLAX_PLUGIN_API_REVISION).
+  /** A named render pass (pxRenderPassRegistry.h): `render --pass`, View > Render pass. */
+  virtual void addRenderPass(const RenderPassEntry& entry) = 0;
+  /** A head-tracker driver (pxTrackerDriverRegistry.h): `tracker`, the Display panel. */
+  virtual void addTrackerDriver(const TrackerDriverEntry& entry) = 0;
+  /** A sound-source generator (pxSoundSourceRegistry.h): scene "sounds" signal types. */
+  virtual void addSoundSource(const SoundSourceEntry& entry) = 0;
+  /** The plugin search path, in order (a plugin that loads scripts looks there). */
+  virtual std::vector<std::string> searchPaths() const = 0;
+  /**
+   * A problem that does not reject the plugin (a script that failed to load, ...): shown with
+   * the plugin in the log and the plugin manager. Name the file and line.
+   */
+  virtual void reportProblem(const std::string& message) = 0;
 };
 
 /** The interface a plugin's root object implements. */

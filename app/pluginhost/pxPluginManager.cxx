@@ -3,6 +3,11 @@
 
 #include "pxFilterRegistry.h"
 #include "pxReaderRegistry.h"
+#include "pxRenderPassRegistry.h"
+#include "pxTrackerDriverRegistry.h"
+#ifdef PARALLAX_HAVE_ACOUSTICS
+#include "pxSoundSourceRegistry.h"
+#endif
 
 #include <QCoreApplication>
 #include <QDir>
@@ -15,6 +20,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 #include <unistd.h>
 
@@ -41,15 +47,74 @@ std::vector<std::string> strings(const QJsonValue& value)
 class StagingRegistrar : public PluginRegistrar
 {
 public:
+  explicit StagingRegistrar(std::vector<std::string> paths)
+    : Paths(std::move(paths))
+  {
+  }
   void addReader(ReaderEntry entry) override { this->Readers.push_back(std::move(entry)); }
   void addFilter(FilterEntry entry) override { this->Filters.push_back(std::move(entry)); }
   void addPanel(PanelEntry entry) override { this->Panels.push_back(std::move(entry)); }
   int apiVersion() const override { return PARALLAX_PLUGIN_API_VERSION; }
+  void addRenderPass(const RenderPassEntry& entry) override { this->Passes.push_back(entry); }
+  void addTrackerDriver(const TrackerDriverEntry& entry) override
+  {
+    this->Trackers.push_back(entry);
+  }
+  void addSoundSource(const SoundSourceEntry& entry) override
+  {
+#ifdef PARALLAX_HAVE_ACOUSTICS
+    this->Sounds.push_back(entry);
+#else
+    (void)entry;
+    throw std::runtime_error("this Parallax was built without Parallax::Acoustics; it cannot "
+                             "take sound sources");
+#endif
+  }
+  std::vector<std::string> searchPaths() const override { return this->Paths; }
+  void reportProblem(const std::string& message) override { this->Problems.push_back(message); }
 
   std::vector<ReaderEntry> Readers;
   std::vector<FilterEntry> Filters;
   std::vector<PanelEntry> Panels;
+  std::vector<RenderPassEntry> Passes;
+  std::vector<TrackerDriverEntry> Trackers;
+#ifdef PARALLAX_HAVE_ACOUSTICS
+  std::vector<SoundSourceEntry> Sounds;
+#endif
+  std::vector<std::string> Problems;
+  std::vector<std::string> Paths;
 };
+
+/**
+ * The first problem with named entries of one kind: no name or factory, a name another
+ * plugin registered (taken), or a name repeated in this plugin; "" if none.
+ */
+template<class Entry, class HasFactory>
+std::string checkNames(const std::vector<Entry>& entries,
+  const std::set<std::string>& taken,
+  const char* kind,
+  HasFactory hasFactory)
+{
+  std::set<std::string> seen;
+  for (const Entry& e : entries)
+  {
+    if (e.Name.empty() || !hasFactory(e))
+    {
+      return std::string("registration rejected: a ") + kind + " without a name or factory";
+    }
+    if (taken.count(e.Name))
+    {
+      return std::string("registration rejected: another plugin already registered a ") + kind +
+             " named '" + e.Name + "'";
+    }
+    if (!seen.insert(e.Name).second)
+    {
+      return std::string("registration rejected: the plugin registers the ") + kind + " '" +
+             e.Name + "' twice";
+    }
+  }
+  return "";
+}
 
 std::string executableDir()
 {
@@ -186,6 +251,9 @@ void PluginManager::scan()
       r.Readers = strings(provides.value(QStringLiteral("readers")));
       r.Filters = strings(provides.value(QStringLiteral("filters")));
       r.Panels = strings(provides.value(QStringLiteral("panels")));
+      r.RenderPasses = strings(provides.value(QStringLiteral("render_passes")));
+      r.TrackerDrivers = strings(provides.value(QStringLiteral("tracker_drivers")));
+      r.SoundSources = strings(provides.value(QStringLiteral("sound_sources")));
       const std::string prefix = "org.parallax.Plugin/";
       if (r.Iid != ParallaxPlugin_iid)
       {
@@ -278,7 +346,7 @@ void PluginManager::load(PluginRecord& r)
     loader->unload();
     return;
   }
-  StagingRegistrar staged;
+  StagingRegistrar staged(this->searchPaths());
   try
   {
     plugin->registerComponents(staged);
@@ -341,6 +409,31 @@ void PluginManager::load(PluginRecord& r)
       }
     }
   }
+  std::string rejected = checkNames(
+    staged.Passes, this->PassNames, "render pass", [](const auto& e) { return bool(e.Create); });
+  if (rejected.empty())
+  {
+    rejected = checkNames(staged.Trackers,
+      this->TrackerNames,
+      "tracker driver",
+      [](const auto& e) { return bool(e.Create); });
+  }
+#ifdef PARALLAX_HAVE_ACOUSTICS
+  if (rejected.empty())
+  {
+    rejected = checkNames(staged.Sounds,
+      this->SoundNames,
+      "sound source",
+      [](const auto& e) { return bool(e.Generate); });
+  }
+#endif
+  if (!rejected.empty())
+  {
+    r.Status = PluginRecord::State::Failed;
+    r.Error = rejected;
+    this->Libraries->List.push_back(std::move(loader));
+    return;
+  }
   r.Readers.clear();
   r.Filters.clear();
   r.Panels.clear();
@@ -362,6 +455,33 @@ void PluginManager::load(PluginRecord& r)
     r.Panels.push_back(p.Name);
     this->Panels.push_back(std::move(p));
   }
+  r.RenderPasses.clear();
+  for (auto& e : staged.Passes)
+  {
+    r.RenderPasses.push_back(e.Name);
+    this->PassNames.insert(e.Name);
+    e.Provider = r.Name;
+    RenderPassRegistry::instance().add(std::move(e));
+  }
+  r.TrackerDrivers.clear();
+  for (auto& e : staged.Trackers)
+  {
+    r.TrackerDrivers.push_back(e.Name);
+    this->TrackerNames.insert(e.Name);
+    e.Provider = r.Name;
+    TrackerDriverRegistry::instance().add(std::move(e));
+  }
+  r.SoundSources.clear();
+#ifdef PARALLAX_HAVE_ACOUSTICS
+  for (auto& e : staged.Sounds)
+  {
+    r.SoundSources.push_back(e.Name);
+    this->SoundNames.insert(e.Name);
+    e.Provider = r.Name;
+    SoundSourceRegistry::instance().add(std::move(e));
+  }
+#endif
+  r.Warnings = std::move(staged.Problems);
   r.Status = PluginRecord::State::Loaded;
   r.Error.clear();
   this->Libraries->List.push_back(std::move(loader));

@@ -34,8 +34,13 @@ struct PluginRecord
   std::vector<std::string> Readers;
   std::vector<std::string> Filters;
   std::vector<std::string> Panels;
+  std::vector<std::string> RenderPasses;
+  std::vector<std::string> TrackerDrivers;
+  std::vector<std::string> SoundSources;
   State Status = State::Available;
   std::string Error;
+  /** Problems that did not reject the plugin (PluginRegistrar::reportProblem). */
+  std::vector<std::string> Warnings;
 };
 
 const char* pluginStateName(PluginRecord::State state);
@@ -48,7 +53,10 @@ const char* pluginStateName(PluginRecord::State state);
  * (<executable>/../<libdir>/parallax/plugins, the same in the build tree). scan() reads the JSON
  * metadata of every *.so without loading it; loadAll() loads them. A bad plugin (not a Parallax
  * plugin, another API version, a missing library or symbol, an exception or a duplicate name
- * during registration) is marked Failed with the reason and never stops the others. Loaded
+ * during registration) is marked Failed with the reason and never stops the others.
+ * Readers and filters go to the registries given to the constructor; render passes, tracker
+ * drivers and sound sources to RenderPassRegistry, TrackerDriverRegistry and
+ * SoundSourceRegistry::instance(). Loaded
  * plugins stay loaded for the life of the process (registries hold their factories).
  */
 class PluginManager
@@ -85,6 +93,9 @@ private:
   std::vector<PanelEntry> Panels;
   std::set<std::string> ReaderNames; // registered by plugins so far
   std::set<std::string> FilterNames;
+  std::set<std::string> PassNames;
+  std::set<std::string> TrackerNames;
+  std::set<std::string> SoundNames;
   struct Loaders;
   std::unique_ptr<Loaders> Libraries;
 };

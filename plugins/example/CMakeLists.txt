@@ -11,20 +11,36 @@ if(NOT PROJECT_NAME)
   find_package(Parallax REQUIRED COMPONENTS PluginSDK)
 endif()
 
+# The chirp sound source needs Parallax::Acoustics (a build may leave that module out).
+set(example_sound_modules)
+set(example_sound_sources)
+if(TARGET Parallax::Acoustics)
+  set(example_sound_modules Parallax::Acoustics)
+  set(example_sound_sources example_chirp)
+endif()
 parallax_add_plugin(NAME example
   VERSION 1.0.0
-  DESCRIPTION "Example: point-list reader (.pxpts), wave filter and a scene panel"
+  DESCRIPTION "Example: point-list reader (.pxpts), wave filter, scene panel, posterise pass, circling head tracker, chirp sound"
   GUI
   SOURCES
     vtkExamplePointListReader.h vtkExamplePointListReader.cxx
     vtkExampleWaveFilter.h vtkExampleWaveFilter.cxx
     pxExamplePanel.h pxExamplePanel.cxx
+    vtkExamplePosterizePass.h vtkExamplePosterizePass.cxx
+    pxExampleCircleTracker.h pxExampleCircleTracker.cxx
     pxExamplePlugin.cxx
-  MODULES Parallax::Scene Parallax::IO
-    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  MODULES Parallax::Scene Parallax::IO Parallax::Rendering Parallax::Display
+    ${example_sound_modules}
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingOpenGL2
   READERS "Point list (example plugin)"
   FILTERS example_wave
-  PANELS example_panel)
+  PANELS example_panel
+  RENDER_PASSES example_posterize
+  TRACKER_DRIVERS example_circle
+  SOUND_SOURCES ${example_sound_sources})
+if(TARGET Parallax::Acoustics)
+  target_compile_definitions(example PRIVATE EXAMPLE_WITH_SOUND)
+endif()
 
 # The plugin's own tests (in the Parallax tree; tests/sdk runs the out-of-tree build).
 if(PROJECT_NAME STREQUAL "Parallax" AND PARALLAX_BUILD_TESTING)

@@ -3,14 +3,17 @@
 // generated filter editor with undo, and bad plugins reported while the app keeps running.
 #include "pxGuiTestUtilities.h"
 
+#include "pxDisplayPanel.h"
 #include "pxFilterForm.h"
 #include "pxMainWindow.h"
 #include "pxPluginManager.h"
 #include "pxPropertiesPanel.h"
+#include "pxRenderView.h"
 #include "pxShadingComparison.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -97,6 +100,42 @@ TEST(Plugins, ExamplePluginReaderFilterAndPanel)
   window->document().undo(); // add
   EXPECT_EQ(scene.roots().size(), 1u);
   EXPECT_TRUE(scene.at(points).Visible);
+
+  // Its render pass in View > Render Pass: choosing it puts a pass on the view's renderer,
+  // None takes it away again.
+  QMenu* passes = window->findChild<QMenu*>("menuRenderPass");
+  ASSERT_NE(passes, nullptr);
+  emit passes->aboutToShow();
+  QAction* posterize = window->findChild<QAction*>("actionRenderPass_example_posterize");
+  ASSERT_NE(posterize, nullptr);
+  posterize->trigger();
+  EXPECT_NE(window->view().renderer()->GetPass(), nullptr);
+  window->view().render();
+  emit passes->aboutToShow();
+  QAction* none = window->findChild<QAction*>("actionRenderPass_none");
+  ASSERT_NE(none, nullptr);
+  none->trigger();
+  EXPECT_EQ(window->view().renderer()->GetPass(), nullptr);
+  EXPECT_TRUE(window->errors().isEmpty()) << window->errors().join("\n").toStdString();
+
+  // Its tracker driver in the Display panel: the head follows the driver's poses.
+  pg::DisplayPanel* display = window->displayPanel();
+  auto* drivers = display->findChild<QComboBox*>("TrackerDriverCombo");
+  ASSERT_NE(drivers, nullptr);
+  display->refreshTrackerDrivers(); // what showing the panel or opening the list does
+  EXPECT_GE(drivers->findData(QStringLiteral("example_circle")), 0);
+  EXPECT_GE(drivers->findData(QStringLiteral("opentrack")), 0);
+  const px::Vec3 before = display->settings().Head.Position;
+  ASSERT_TRUE(display->connectTracker(QStringLiteral("example_circle:?radius=0.5&rate=1")));
+  // A simulation has poses without end: one poll takes at most 1000 and shows the newest
+  // (t = 999 s, three quarters of a 4 s turn: x = -0.5).
+  EXPECT_EQ(display->pollTracker(), 1000);
+  EXPECT_NEAR(display->settings().Head.Position[0], -0.5, 1e-9);
+  EXPECT_TRUE(display->isTracking());
+  display->disconnectTracker();
+  EXPECT_EQ(display->settings().Head.Position, before) << "disconnecting restores the head";
+  EXPECT_FALSE(display->connectTracker(QStringLiteral("csv:/no/such/head.csv")));
+  EXPECT_FALSE(display->isTracking());
 }
 
 TEST(Plugins, BuiltinFilterEditsRebuildGeometry)
@@ -136,6 +175,7 @@ TEST(Plugins, BadPluginsReportedAppKeepsRunning)
     "bad_missing_symbol",
     "bad_missing_library",
     "bad_old_api",
+    "bad_duplicate_pass",
     "not_a_plugin" };
   const QStringList log = window.reporter().history();
   for (const char* name : bad)

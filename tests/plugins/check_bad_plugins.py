@@ -18,6 +18,7 @@ expected = {
     "bad_missing_library": ("failed", "libpx_hidden_dependency.so"),
     "bad_old_api": ("failed", "built for plugin API version 0; this Parallax provides version 1"),
     "not_a_plugin": ("failed", "not a Qt plugin"),
+    "bad_duplicate_pass": ("failed", "the plugin registers the render pass 'duplicate_pass' twice"),
     "example": ("loaded", ""),
 }
 failures = []
@@ -47,6 +48,16 @@ info = subprocess.run([exe, "--plugin-path", bad_dir, "info", "--json", points],
                       capture_output=True, text=True, timeout=60)
 if info.returncode != 0 or json.loads(info.stdout)["points"] != 4:
     failures.append(f"example reader broken next to bad plugins: {info.returncode} {info.stderr}")
+# Nothing of the rejected render-pass plugin is kept; the example's pass works beside it.
+passes = subprocess.run([exe, "--plugin-path", bad_dir, "passes", "--json"],
+                        capture_output=True, text=True, timeout=60)
+pass_names = [p["name"] for p in json.loads(passes.stdout)]
+if "duplicate_pass" in pass_names or "example_posterize" not in pass_names:
+    failures.append(f"unexpected render passes: {pass_names}")
+trackers = subprocess.run([exe, "--plugin-path", bad_dir, "tracker", "list", "--json"],
+                          capture_output=True, text=True, timeout=60)
+if "duplicate_pass_tracker" in [t["name"] for t in json.loads(trackers.stdout)]:
+    failures.append("the rejected plugin's tracker driver was registered")
 if failures:
     print("\n".join(failures))
     sys.exit(1)

@@ -36,4 +36,12 @@ PY
 "$px" --plugin-path "$work/example" apply "$source/plugins/example/data/triangle.pxpts" \
   --filter example_wave --set amplitude=0.5 -o "$work/wave.vtp" > /dev/null
 test -s "$work/wave.vtp"
+# The newer contribution kinds from the out-of-tree build: its render pass renders headless,
+# its tracker driver and sound source are registered.
+"$px" --plugin-path "$work/example" passes | grep -q '^example_posterize .*\[example\]'
+"$px" --plugin-path "$work/example" render "$source/data/demo/demo.parallax.json" \
+  --pass example_posterize -s 160x90 -o "$work/posterize.png" 2> "$work/render.err"
+test -s "$work/posterize.png"
+"$px" --plugin-path "$work/example" tracker echo 'example_circle:?count=2' --count 2 | grep -q '^t=0.0167 '
+"$px" --plugin-path "$work/example" sound-sources | grep -q '^example_chirp'
 echo "SDK test passed"

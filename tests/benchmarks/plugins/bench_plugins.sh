@@ -29,3 +29,12 @@ for label in "1 plugin (example)" "21 plugins"; do
   done | median)
   printf '%-20s  parallax formats: %6s ms   parallax-gui first frame: %6s ms\n' "$label" "$cli" "$gui"
 done
+# Python-authored filters: `parallax filters` without and with one *.py script on the plugin
+# path (the python_filters plugin starts the embedded interpreter and imports vtkmodules).
+scripts="$(dirname "$0")/../../../plugins/python/examples"
+if [[ -f "$build/lib/parallax/plugins/python_filters.so" ]]; then
+  none=$(for i in $(seq "$n"); do ms "$build/bin/parallax" filters; done | median)
+  one=$(for i in $(seq "$n"); do ms "$build/bin/parallax" --plugin-path "$scripts" filters; done | median)
+  printf '%-20s  parallax filters: %6s ms   with one Python filter script: %6s ms\n' \
+    "python_filters" "$none" "$one"
+fi

@@ -1,0 +1,54 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""A Parallax filter written in Python: scale a dataset's points about their centre.
+
+Put this file in a folder on the plugin path (--plugin-path DIR, PARALLAX_PLUGIN_PATH or
+Tools > Plugins); the python_filters plugin registers every VTKPythonAlgorithmBase subclass
+that has a ``parallax_filter`` declaration. Each declared property is set as an attribute of
+the instance (``self.factor``) before the filter runs.
+"""
+from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
+from vtkmodules.vtkCommonDataModel import vtkPointSet
+
+
+class ScaleFilter(VTKPythonAlgorithmBase):
+    parallax_filter = {
+        "name": "python_scale",
+        "label": "Scale (Python)",
+        "help": "Scale the points by factor about the centre of their bounds",
+        "properties": [
+            {"name": "factor", "type": "number", "default": 2.0, "min": 0.0,
+             "help": "Scale factor (1 keeps the size)"},
+            {"name": "axes", "type": "choice", "default": "xyz", "choices": ["xyz", "xy", "z"],
+             "help": "Which coordinates to scale"},
+        ],
+    }
+
+    def __init__(self):
+        VTKPythonAlgorithmBase.__init__(self, nInputPorts=1, inputType="vtkPointSet",
+                                        nOutputPorts=1, outputType="vtkPointSet")
+        self.factor = 2.0
+        self.axes = "xyz"
+
+    def RequestDataObject(self, request, inInfo, outInfo):
+        inp = vtkPointSet.GetData(inInfo[0])
+        out = vtkPointSet.GetData(outInfo)
+        if out is None or not out.IsA(inp.GetClassName()):
+            out = inp.NewInstance()
+            outInfo.GetInformationObject(0).Set(out.DATA_OBJECT(), out)
+        return 1
+
+    def RequestData(self, request, inInfo, outInfo):
+        inp = vtkPointSet.GetData(inInfo[0])
+        out = vtkPointSet.GetData(outInfo)
+        out.DeepCopy(inp)
+        b = inp.GetBounds()
+        centre = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
+        scaled = {"xyz": (0, 1, 2), "xy": (0, 1), "z": (2,)}[self.axes]
+        points = out.GetPoints()
+        for i in range(points.GetNumberOfPoints()):
+            p = list(points.GetPoint(i))
+            for k in scaled:
+                p[k] = centre[k] + self.factor * (p[k] - centre[k])
+            points.SetPoint(i, p)
+        points.Modified()
+        return 1

@@ -112,6 +112,13 @@ vtkProp* ViewNavigation::pickAt(const QPoint& widgetPosition)
   const double ratio = widget->devicePixelRatioF();
   const double x = std::floor(widgetPosition.x() * ratio);
   const double y = std::floor((widget->height() - 1 - widgetPosition.y()) * ratio);
+  if (this->Pick)
+  {
+    if (const std::optional<vtkProp*> picked = this->Pick(x, y))
+    {
+      return *picked;
+    }
+  }
   if (!this->Picker->Pick(x, y, 0.0, renderer))
   {
     return nullptr;

@@ -11,6 +11,9 @@
 #include <vtkNew.h>                            // for the members
 #include <vtkPropPicker.h>                     // for a vtkNew member
 
+#include <functional>
+#include <optional>
+
 class vtkCallbackCommand;
 class vtkObject;
 class vtkProp;
@@ -56,12 +59,17 @@ public:
   static QString modeName(Mode mode);
   static Mode parseMode(const QString& text, Mode fallback = Mode::Trackball);
 
-  /**
-   * Clicks select (default). Off while the view renders viewer-centred: the picker would use
-   * the interactive camera, not the eyes.
-   */
+  /** Clicks select (default). */
   void setPickingEnabled(bool on) { this->Picking = on; }
   bool pickingEnabled() const { return this->Picking; }
+
+  /**
+   * Another way to pick, given the display pixel (VTK: device pixels from the lower left);
+   * it returns std::nullopt to leave the click to VTK's prop picker. The viewer-centred view
+   * picks along the tracked eye's line of sight this way.
+   */
+  using PickFunction = std::function<std::optional<vtkProp*>(double x, double y)>;
+  void setPickFunction(PickFunction pick) { this->Pick = std::move(pick); }
 
   /** Pick at a widget position (Qt coordinates, origin top left); nullptr if nothing is there. */
   vtkProp* pickAt(const QPoint& widgetPosition);
@@ -85,6 +93,7 @@ private:
   QPoint PressPosition;
   bool Pressed = false;
   bool Picking = true;
+  PickFunction Pick;
 };
 } // namespace gui
 } // namespace parallax

@@ -3,6 +3,7 @@
 
 #include "pxVectorMath.h"
 
+#include "pxRayPicker.h"
 #include "pxRenderView.h"
 #include "vtkPxStereoPass.h"
 
@@ -31,6 +32,7 @@ bool validBounds(const double b[6])
 
 ViewerCentredMode::ViewerCentredMode()
   : Pass(vtkSmartPointer<vtkPxStereoPass>::New())
+  , Picker(std::make_unique<RayPicker>())
   , Navigation(vtkSmartPointer<vtkMatrix4x4>::New())
   , StartObserver(vtkCallbackCommand::New())
   , Current(ViewerSettings::defaults())
@@ -161,6 +163,40 @@ void ViewerCentredMode::resetNavigation()
 Transform ViewerCentredMode::navigation() const
 {
   return Transform::fromVtk(this->Navigation);
+}
+
+vtkProp* ViewerCentredMode::pick(double x, double y, Vec3* position)
+{
+  if (!this->Enabled || !this->Renderer || !this->Window)
+  {
+    return nullptr;
+  }
+  const int* size = this->Window->GetSize();
+  double vp[4];
+  this->Renderer->GetViewport(vp);
+  const double x0 = vp[0] * size[0], y0 = vp[1] * size[1];
+  const double w = (vp[2] - vp[0]) * size[0], h = (vp[3] - vp[1]) * size[1];
+  if (!(w > 0 && h > 0))
+  {
+    return nullptr;
+  }
+  // The pixel's centre in [0, 1] across the renderer's viewport; the bars are outside it.
+  const double u = (x + 0.5 - x0) / w, v = (y + 0.5 - y0) / h;
+  if (u < 0 || u > 1 || v < 0 || v > 1)
+  {
+    return nullptr;
+  }
+  Vec3 origin, direction;
+  if (!this->Pass->GetPickRay(u, v, origin.data(), direction.data()))
+  {
+    return nullptr;
+  }
+  const RayPicker::Hit hit = this->Picker->pick(this->Renderer, origin, direction);
+  if (position && hit.Prop)
+  {
+    *position = hit.Position;
+  }
+  return hit.Prop;
 }
 
 bool ViewerCentredMode::windowHasQuadBuffer() const

@@ -8,15 +8,19 @@
 
 #include <vtkSmartPointer.h> // for the members
 
+#include <memory>
+
 class vtkCallbackCommand;
 class vtkMatrix4x4;
 class vtkObject;
+class vtkProp;
 class vtkPxStereoPass;
 class vtkRenderWindow;
 class vtkRenderer;
 
 namespace parallax
 {
+class RayPicker;
 namespace gui
 {
 class RenderView;
@@ -83,6 +87,14 @@ public:
    */
   bool eyesInFront() const;
 
+  /**
+   * What the tracked viewer sees at a display pixel of the view (VTK: device pixels from the
+   * lower left): the nearest actor along the eye's line of sight through that point of the
+   * physical screen (vtkPxStereoPass::GetPickRay), nullptr for none, on the black bars or
+   * with the eye behind the screen. World position of the hit in `position` when given.
+   */
+  vtkProp* pick(double x, double y, Vec3* position = nullptr);
+
   /** The view's window does quad-buffer stereo (a stereo visual, CrystalEyes stereo). */
   bool windowHasQuadBuffer() const;
   /** What the pass shows for `requested` on this window (quad-buffer may fall back). */
@@ -106,6 +118,7 @@ private:
   SceneRenderer* Scene = nullptr;
   vtkRenderer* Renderer = nullptr;
   vtkSmartPointer<vtkPxStereoPass> Pass;
+  std::unique_ptr<RayPicker> Picker;
   vtkSmartPointer<vtkMatrix4x4> Navigation;
   vtkSmartPointer<vtkRenderer> Bars[2];
   vtkCallbackCommand* StartObserver = nullptr;

@@ -23,6 +23,7 @@
 #include <vtkTextureObject.h>
 
 #include <array>
+#include <cmath>
 
 using parallax::Eye;
 using parallax::StereoMode;
@@ -305,6 +306,65 @@ void vtkPxStereoPass::SetNavigation(vtkMatrix4x4* worldToRoom)
 bool vtkPxStereoPass::GetLastRenderValid() const
 {
   return this->P->Valid;
+}
+
+bool vtkPxStereoPass::GetPickRay(double u, double v, double origin[3], double direction[3]) const
+{
+  const Internals& p = *this->P;
+  Eye eye = Eye::Centre;
+  switch (p.Mode)
+  {
+    case StereoMode::Left:
+      eye = Eye::Left;
+      break;
+    case StereoMode::Right:
+      eye = Eye::Right;
+      break;
+    case StereoMode::SideBySide:
+    case StereoMode::SideBySideSqueezed:
+      eye = u < 0.5 ? Eye::Left : Eye::Right;
+      u = u < 0.5 ? 2.0 * u : 2.0 * u - 1.0;
+      break;
+    case StereoMode::TopBottom:
+      eye = v >= 0.5 ? Eye::Left : Eye::Right;
+      v = v >= 0.5 ? 2.0 * v - 1.0 : 2.0 * v;
+      break;
+    default:
+      break;
+  }
+  const parallax::Vec3 e = p.Head.eye(eye, p.Ipd);
+  if (p.Screen.distance(e) <= 1e-9)
+  {
+    return false;
+  }
+  // The point on the physical screen, then both ends of the sight line back into the world.
+  const parallax::Vec3 r = p.Screen.right(), up = p.Screen.up();
+  const double w = p.Screen.width(), h = p.Screen.height();
+  parallax::Vec3 onScreen;
+  for (int k = 0; k < 3; ++k)
+  {
+    onScreen[k] = p.Screen.LowerLeft[k] + u * w * r[k] + v * h * up[k];
+  }
+  const parallax::Transform roomToWorld =
+    p.Navigation ? parallax::Transform::fromVtk(p.Navigation).inverse() : parallax::Transform();
+  const parallax::Vec3 a = roomToWorld.applyPoint(e), b = roomToWorld.applyPoint(onScreen);
+  double length = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    origin[k] = a[k];
+    direction[k] = b[k] - a[k];
+    length += direction[k] * direction[k];
+  }
+  length = std::sqrt(length);
+  if (!(length > 0.0))
+  {
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    direction[k] /= length;
+  }
+  return true;
 }
 
 void vtkPxStereoPass::Render(const vtkRenderState* s)

@@ -68,6 +68,16 @@ public:
   /** False when the eye was on or behind the screen plane in the last Render (nothing drawn). */
   bool GetLastRenderValid() const;
 
+  /**
+   * The line of sight through a point of the image, in world (scene) coordinates: from the
+   * eye that drew it through the point on the physical screen, mapped back through the
+   * navigation. (u, v) are the point's coordinates in [0, 1] across the renderer's viewport,
+   * from its lower left corner. Side-by-side and top-bottom pick the half's eye; modes that
+   * overlay both eyes (anaglyphs, interlacing, quad-buffer) use the centre eye, where the
+   * viewer sees the fused image. False when that eye is on or behind the screen.
+   */
+  bool GetPickRay(double u, double v, double origin[3], double direction[3]) const;
+
   void Render(const vtkRenderState* s) override;
   void ReleaseGraphicsResources(vtkWindow* w) override;
 

@@ -8,8 +8,10 @@
 #include "pxHeadTrajectory.h"
 #include "pxLogPanel.h"
 #include "pxMainWindow.h"
+#include "pxOffAxisProjection.h"
 #include "pxRenderView.h"
 #include "pxRoomView.h"
+#include "pxScreenWindows.h"
 #include "pxUserPrompts.h"
 #include "pxViewerCentredMode.h"
 #include "vtkPxStereoPass.h"
@@ -323,6 +325,203 @@ TEST(DisplayPanel, NavigationComposesWithFit)
     EXPECT_NEAR(still[k], 0.0, 1e-6);
   }
   EXPECT_EQ(window->selectedNode(), px::NoNode) << "a drag in viewer-centred mode selected";
+}
+
+// In viewer-centred mode a click selects what the tracked eye sees at that point of the
+// screen: the pixel of the ball's centre (Kooima's projection of its room position) selects
+// the ball, mono and in either half of side-by-side; the background and the bars select nothing.
+TEST(DisplayPanel, ClickPicksAlongTheEyesLineOfSight)
+{
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  auto window = openScene(writeFile(dir, "grey.parallax.json", greyScene(nullptr, nullptr)));
+  ASSERT_TRUE(window->errors().isEmpty()) << window->errors().join("\n").toStdString();
+  pg::DisplayPanel* panel = window->displayPanel();
+  window->setViewerCentred(true);
+  panel->setStereoMode(px::StereoMode::Mono);
+  panel->setHead(head(0.05, -0.03, 0.6));
+  pg::ViewerCentredMode& viewer = window->viewerCentred();
+  frame(*window);
+  const px::Scene& scene = window->document().scene();
+  auto nameOf = [&](px::NodeId id)
+  {
+    const px::Node* node = scene.find(id);
+    return node ? node->Name : std::string("(nothing)");
+  };
+  QWidget* widget = window->view().widget();
+  vtkRenderer* renderer = window->view().renderer();
+  const int* size = window->view().renderWindow()->GetSize();
+  auto click = [&](double displayX, double displayY)
+  {
+    const QPoint at(static_cast<int>(std::floor(displayX)),
+      widget->height() - 1 - static_cast<int>(std::floor(displayY)));
+    window->selectNode(px::NoNode);
+    QTest::mouseClick(widget, Qt::LeftButton, Qt::NoModifier, at);
+    for (int i = 0; i < 5; ++i)
+    {
+      QTest::qWait(10);
+    }
+    return nameOf(window->selectedNode());
+  };
+  // Display pixel of a world point for one eye, in the sub-viewport [x0, x1] x [y0, y1] of the
+  // renderer's viewport (fractions).
+  auto pixelOf = [&](const px::Vec3& world, px::Eye eye, double x0, double x1)
+  {
+    const pg::ViewerSettings& s = viewer.settings();
+    const auto p = px::OffAxisProjection::kooima(s.screen(), s.Head.eye(eye, s.Ipd), s.Near, s.Far);
+    const px::Vec3 ndc = p.ndc(viewer.navigation().applyPoint(world));
+    double vp[4];
+    renderer->GetViewport(vp);
+    const double w = (vp[2] - vp[0]) * size[0], h = (vp[3] - vp[1]) * size[1];
+    const double u = x0 + (x1 - x0) * (ndc[0] + 1) / 2, v = (ndc[1] + 1) / 2;
+    return std::make_pair(vp[0] * size[0] + u * w, vp[1] * size[1] + v * h);
+  };
+  const px::Vec3 ball{ 0.0, 0.0, 0.0 };
+  auto [bx, by] = pixelOf(ball, px::Eye::Centre, 0.0, 1.0);
+  EXPECT_EQ(click(bx, by), "Ball") << "at " << bx << "," << by;
+  // The same pixel with the normal camera's picker would miss: the interactive camera is not
+  // the eye. A background pixel (the viewport's corner) and a bar select nothing.
+  double vp[4];
+  renderer->GetViewport(vp);
+  EXPECT_EQ(click(vp[0] * size[0] + 3, vp[1] * size[1] + 3), "(nothing)");
+  if (vp[0] > 0.02)
+  {
+    EXPECT_EQ(click(vp[0] * size[0] / 2, size[1] / 2.0), "(nothing)") << "a bar picked";
+  }
+  // Side-by-side: each half is its own eye.
+  panel->setStereoMode(px::StereoMode::SideBySide);
+  frame(*window);
+  auto [lx, ly] = pixelOf(ball, px::Eye::Left, 0.0, 0.5);
+  auto [rx, ry] = pixelOf(ball, px::Eye::Right, 0.5, 1.0);
+  EXPECT_EQ(click(lx, ly), "Ball") << "left half at " << lx;
+  EXPECT_EQ(click(rx, ry), "Ball") << "right half at " << rx;
+  // A head moved sideways: the ball's pixel moves, picking follows it.
+  panel->setStereoMode(px::StereoMode::AnaglyphRedCyan);
+  panel->setHead(head(-0.2, 0.05, 0.5));
+  frame(*window);
+  auto [ax, ay] = pixelOf(ball, px::Eye::Centre, 0.0, 1.0);
+  EXPECT_GT(std::abs(ax - bx), 5.0) << "the head move did not move the ball";
+  EXPECT_EQ(click(ax, ay), "Ball");
+  // With the mode off, the normal picker is back.
+  window->setViewerCentred(false);
+  frame(*window);
+  EXPECT_FALSE(viewer.isEnabled());
+}
+
+// View > Window per Screen: one window per wall of the CAVE, each drawn for the tracked head
+// with the main view's mode and navigation, live; another configuration gets as many windows
+// as it has screens; closing one window or leaving viewer-centred mode closes them all.
+TEST(ScreenWindows, OnePerScreenFollowingTheHead)
+{
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  auto window = openScene(writeFile(dir, "grey.parallax.json", greyScene(nullptr, nullptr)));
+  pg::DisplayPanel* panel = window->displayPanel();
+  ASSERT_TRUE(panel->chooseConfiguration("cave4"));
+  panel->setStereoMode(px::StereoMode::Mono);
+  panel->setHead(head(0.1, 1.6, 0.3));
+  pg::ScreenWindows& screens = window->screenWindows();
+  QAction* action = window->action("actionScreenWindows");
+  ASSERT_NE(action, nullptr);
+  action->trigger();
+  EXPECT_TRUE(window->isViewerCentred()) << "the windows need the viewer-centred mode";
+  ASSERT_TRUE(screens.isOpen());
+  const px::DisplayConfiguration& cave = panel->settings().Display;
+  ASSERT_EQ(screens.count(), static_cast<int>(cave.Screens.size()));
+  ASSERT_EQ(screens.count(), 4);
+  auto frames = [&]()
+  {
+    frame(*window);
+    settle();
+    screens.refresh();
+    std::vector<QImage> images;
+    for (int i = 0; i < screens.count(); ++i)
+    {
+      images.push_back(screens.view(i).grabFrame());
+    }
+    return images;
+  };
+  const std::vector<QImage> first = frames();
+  const px::Transform navigation = window->viewerCentred().navigation();
+  for (int i = 0; i < screens.count(); ++i)
+  {
+    const std::string name = cave.Screens[static_cast<std::size_t>(i)].Name;
+    SCOPED_TRACE(name);
+    EXPECT_TRUE(screens.window(i)->isVisible());
+    EXPECT_TRUE(screens.window(i)->windowTitle().contains(QString::fromStdString(name)));
+    EXPECT_EQ(screens.pass(i)->GetStereoMode(), px::StereoMode::Mono);
+    EXPECT_TRUE(screens.pass(i)->GetLastRenderValid());
+    ASSERT_FALSE(first[static_cast<std::size_t>(i)].isNull());
+    first[static_cast<std::size_t>(i)].save(
+      outputDir() + QString("/screen-window-%1.png").arg(QString::fromStdString(name)));
+    for (int j = 0; j < i; ++j)
+    {
+      EXPECT_GT(
+        differingPixels(first[static_cast<std::size_t>(i)], first[static_cast<std::size_t>(j)]),
+        100)
+        << "walls " << i << " and " << j << " show the same image";
+    }
+  }
+  // The front wall's window shows what the main view shows for the front wall: same pass
+  // state (screen, head, navigation) and the same scene, so the same ball pixel.
+  double origin[3], direction[3], mainOrigin[3], mainDirection[3];
+  const std::size_t front = 0;
+  panel->setScreen(static_cast<int>(front));
+  frames();
+  ASSERT_TRUE(screens.pass(0)->GetPickRay(0.3, 0.6, origin, direction));
+  ASSERT_TRUE(window->viewerCentred().pass()->GetPickRay(0.3, 0.6, mainOrigin, mainDirection));
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_NEAR(origin[k], mainOrigin[k], 1e-12);
+    EXPECT_NEAR(direction[k], mainDirection[k], 1e-12);
+  }
+  EXPECT_TRUE(window->viewerCentred().navigation().isApprox(navigation, 1e-12));
+
+  // The head moves: every wall's image changes. A scene edit reaches the windows too.
+  panel->setHead(head(-0.4, 1.5, -0.2));
+  const std::vector<QImage> moved = frames();
+  for (int i = 0; i < screens.count(); ++i)
+  {
+    EXPECT_GT(
+      differingPixels(moved[static_cast<std::size_t>(i)], first[static_cast<std::size_t>(i)]), 20)
+      << "wall " << i << " did not follow the head";
+  }
+  const px::Scene& scene = window->document().scene();
+  px::NodeId ball = px::NoNode;
+  for (px::NodeId id : scene.depthFirst())
+  {
+    if (scene.at(id).Name == "Ball")
+    {
+      ball = id;
+    }
+  }
+  ASSERT_NE(ball, px::NoNode);
+  window->document().setVisible(ball, false);
+  const std::vector<QImage> hidden = frames();
+  long long changed = 0;
+  for (int i = 0; i < screens.count(); ++i)
+  {
+    changed +=
+      differingPixels(hidden[static_cast<std::size_t>(i)], moved[static_cast<std::size_t>(i)]);
+  }
+  EXPECT_GT(changed, 100) << "hiding the ball did not reach the screen windows";
+
+  // Another configuration: as many windows as screens.
+  ASSERT_TRUE(panel->chooseConfiguration("workbench"));
+  frames();
+  EXPECT_EQ(screens.count(), static_cast<int>(panel->settings().Display.Screens.size()));
+  // Closing one window closes the set and unchecks the action.
+  screens.window(0)->close();
+  settle();
+  EXPECT_FALSE(screens.isOpen());
+  EXPECT_FALSE(action->isChecked());
+  // Reopened, then viewer-centred mode off: closed again.
+  action->trigger();
+  ASSERT_TRUE(screens.isOpen());
+  window->setViewerCentred(false);
+  frame(*window);
+  settle();
+  EXPECT_FALSE(screens.isOpen());
 }
 
 // The Room view shows every screen of every bundled configuration, the head and the frusta,

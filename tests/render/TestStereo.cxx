@@ -5,9 +5,18 @@
 #include "pxHeadlessRenderer.h"
 #include "pxImageComparison.h"
 #include "pxOffAxisProjection.h"
+#include "pxRayPicker.h"
 #include "pxSceneFile.h"
+#include "pxStereoMode.h"
+#include "vtkPxStereoPass.h"
 
+#include <vtkActor.h>
 #include <vtkImageData.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
 
 #include <gtest/gtest.h>
 
@@ -228,4 +237,102 @@ TEST_F(Stereo, CaveTilesAllWalls)
   EXPECT_EQ(d[1], 2 * 96);
   const auto cmp = ImageComparison::compare(tiled, "stereo_cave4_tiled");
   EXPECT_TRUE(cmp.Passed) << cmp.Message;
+}
+
+// Picking in viewer-centred views: the pass's line of sight through an image point runs from
+// the eye through the physical screen point, back through the navigation, and the ray picker
+// finds the nearest actor on it. Checked against Kooima's projection of a known ball (its
+// image point must give a ray through the ball's centre) with a navigation that scales and
+// moves the world, for mono and both halves of side-by-side.
+TEST(StereoPick, RayThroughTheImagePointHitsWhatIsThere)
+{
+  parallax::Screen screen; // the default 0.52 x 0.32 m monitor at z = 0
+  parallax::HeadPose head;
+  head.Position = { 0.07, 0.02, 0.55 };
+  const double ipd = 0.064;
+  // World to room: scale 0.1, then 0.2 m behind the screen and a little to the left.
+  vtkNew<vtkMatrix4x4> navigation;
+  for (int k = 0; k < 3; ++k)
+  {
+    navigation->SetElement(k, k, 0.1);
+  }
+  navigation->SetElement(0, 3, -0.05);
+  navigation->SetElement(2, 3, -0.2);
+  const parallax::Transform toRoom = parallax::Transform::fromVtk(navigation);
+
+  vtkNew<vtkSphereSource> sphere; // world: centre (0.4, -0.3, 0.5), radius 0.5
+  sphere->SetCenter(0.4, -0.3, 0.5);
+  sphere->SetRadius(0.5);
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(48);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  mapper->Update();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+
+  vtkNew<vtkPxStereoPass> pass;
+  pass->SetScreen(screen);
+  pass->SetHeadPose(head);
+  pass->SetIpd(ipd);
+  pass->SetNavigation(navigation);
+  parallax::RayPicker picker;
+  const parallax::Vec3 centre{ 0.4, -0.3, 0.5 };
+  struct Case
+  {
+    parallax::StereoMode Mode;
+    parallax::Eye Eye;
+    double U0, U1; // the eye's part of the image
+  };
+  for (const Case& c : { Case{ parallax::StereoMode::Mono, parallax::Eye::Centre, 0.0, 1.0 },
+         Case{ parallax::StereoMode::SideBySide, parallax::Eye::Left, 0.0, 0.5 },
+         Case{ parallax::StereoMode::SideBySide, parallax::Eye::Right, 0.5, 1.0 },
+         Case{ parallax::StereoMode::AnaglyphRedCyan, parallax::Eye::Centre, 0.0, 1.0 } })
+  {
+    pass->SetStereoMode(c.Mode);
+    const parallax::Vec3 eye = head.eye(c.Eye, ipd);
+    const auto p = parallax::OffAxisProjection::kooima(screen, eye, 0.05, 100.0);
+    const parallax::Vec3 ndc = p.ndc(toRoom.applyPoint(centre));
+    const double u = c.U0 + (c.U1 - c.U0) * (ndc[0] + 1) / 2, v = (ndc[1] + 1) / 2;
+    double origin[3], direction[3];
+    ASSERT_TRUE(pass->GetPickRay(u, v, origin, direction));
+    // The ray starts at the eye (in world coordinates) and passes through the ball's centre.
+    const parallax::Vec3 eyeWorld = toRoom.inverse().applyPoint(eye);
+    parallax::Vec3 toCentre;
+    double along = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_NEAR(origin[k], eyeWorld[k], 1e-9);
+      toCentre[k] = centre[k] - origin[k];
+      along += toCentre[k] * direction[k];
+    }
+    double miss = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double off = toCentre[k] - along * direction[k];
+      miss += off * off;
+    }
+    EXPECT_LT(std::sqrt(miss), 1e-9) << parallax::stereoModeName(c.Mode);
+    const auto hit = picker.pick(
+      renderer, { origin[0], origin[1], origin[2] }, { direction[0], direction[1], direction[2] });
+    ASSERT_EQ(hit.Prop, actor.Get());
+    // The near side of the ball: one radius before the centre (tessellation: within 0.3 %).
+    EXPECT_NEAR(hit.Distance, along - 0.5, 0.5 * 3e-3);
+    EXPECT_GE(hit.CellId, 0);
+  }
+  // A ray past the ball picks nothing; the eye behind the screen gives no ray.
+  pass->SetStereoMode(parallax::StereoMode::Mono);
+  double origin[3], direction[3];
+  ASSERT_TRUE(pass->GetPickRay(0.02, 0.98, origin, direction));
+  EXPECT_EQ(
+    picker
+      .pick(
+        renderer, { origin[0], origin[1], origin[2] }, { direction[0], direction[1], direction[2] })
+      .Prop,
+    nullptr);
+  head.Position = { 0.0, 0.0, -0.3 };
+  pass->SetHeadPose(head);
+  EXPECT_FALSE(pass->GetPickRay(0.5, 0.5, origin, direction));
 }

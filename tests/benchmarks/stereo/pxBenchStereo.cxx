@@ -178,7 +178,9 @@ void BM_HeadPoseUpdate(benchmark::State& state)
 } // namespace
 
 // Interleaved per size so that load changes on the shared machine hit all variants alike.
-#define PX_SIZES ->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)
+// Process CPU time: llvmpipe rasterises on worker threads, which per-thread CPU time misses.
+#define PX_SIZES                                                                                   \
+  ->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()
 BENCHMARK(BM_MonoPlainVtk) PX_SIZES;
 BENCHMARK(BM_MonoStereoPass) PX_SIZES;
 BENCHMARK(BM_AnaglyphStereoPass) PX_SIZES;

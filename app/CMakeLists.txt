@@ -29,6 +29,7 @@ set(parallax_gui_classes
   pxSceneLoader
   pxSceneTreeModel
   pxSceneTreeView
+  pxScreenWindows
   pxSelectionHighlight
   pxShadingComparison
   pxShortcutsDialog

@@ -5,11 +5,13 @@
 #include "pxExtensionEditCommand.h"
 #include "pxReporter.h"
 #include "pxSceneDocument.h"
+#include "pxTrackerDriverRegistry.h" // plugins/#9
 #include "pxUserPrompts.h"
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -17,6 +19,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSlider>
@@ -72,6 +75,8 @@ DisplayPanel::DisplayPanel(SceneDocument& document, Reporter* reporter, QWidget*
   this->StoredHead = this->Current.Head;
   this->Player.setInterval(30);
   connect(&this->Player, &QTimer::timeout, this, &DisplayPanel::onTick);
+  this->TrackerTimer.setInterval(16); // plugins/#9: about 60 Hz
+  connect(&this->TrackerTimer, &QTimer::timeout, this, [this]() { this->pollTracker(); });
   this->buildUi();
   this->refresh();
 }
@@ -250,6 +255,41 @@ void DisplayPanel::buildUi()
   this->TrajectoryLabel->setWordWrap(true);
   playLayout->addWidget(this->TrajectoryLabel);
   layout->addWidget(playback);
+
+  // Plugins/#9 hook: a tracker driver as the head's source (csv, opentrack, plugins').
+  auto* tracking = new QGroupBox(tr("Head tracker"), this);
+  tracking->setObjectName("TrackerGroup");
+  auto* trackLayout = new QFormLayout(tracking);
+  this->TrackerCombo = new QComboBox(tracking);
+  this->TrackerCombo->setObjectName("TrackerDriverCombo");
+  this->TrackerCombo->installEventFilter(this);
+  this->refreshTrackerDrivers();
+  this->TrackerEdit = new QLineEdit(tracking);
+  this->TrackerEdit->setObjectName("TrackerArgumentEdit");
+  this->TrackerEdit->setPlaceholderText(tr("argument, e.g. 4242 or head.csv?loop=1"));
+  this->TrackerButton = new QPushButton(tr("Connect"), tracking);
+  this->TrackerButton->setObjectName("TrackerConnectButton");
+  connect(this->TrackerButton,
+    &QPushButton::clicked,
+    this,
+    [this]()
+    {
+      if (this->Tracker)
+      {
+        this->disconnectTracker();
+        return;
+      }
+      this->connectTracker(
+        this->TrackerCombo->currentData().toString() + ":" + this->TrackerEdit->text().trimmed());
+    });
+  this->TrackerLabel = new QLabel(tr("Not connected"), tracking);
+  this->TrackerLabel->setObjectName("TrackerStatus");
+  this->TrackerLabel->setWordWrap(true);
+  trackLayout->addRow(tr("Driver"), this->TrackerCombo);
+  trackLayout->addRow(tr("Source"), this->TrackerEdit);
+  trackLayout->addRow(this->TrackerButton);
+  trackLayout->addRow(this->TrackerLabel);
+  layout->addWidget(tracking);
 
   this->Report = new QLabel(this);
   this->Report->setObjectName("DisplayReport");
@@ -775,6 +815,125 @@ void DisplayPanel::stopTrajectory()
   this->Player.stop();
   this->Current.Head = this->StoredHead;
   this->TrajectoryLabel->setText(tr("Stopped %1").arg(this->TrajectoryName));
+  this->refreshHead();
+  emit this->settingsChanged();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Tracker driver (plugins/#9)
+
+bool DisplayPanel::connectTracker(const QString& spec)
+{
+  std::unique_ptr<TrackerDriver> driver;
+  try
+  {
+    driver = TrackerDriverRegistry::instance().open(spec.toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    this->TrackerLabel->setText(tr("Not connected: %1").arg(QString::fromUtf8(e.what())));
+    emit this->errorOccurred(tr("Cannot open head tracker"), QString::fromUtf8(e.what()));
+    return false;
+  }
+  this->disconnectTracker();
+  this->stopTrajectory();
+  this->Tracker = std::move(driver);
+  this->TrackerSpecText = spec;
+  this->StoredHead = this->Current.Head;
+  this->TrackerButton->setText(tr("Disconnect"));
+  this->TrackerLabel->setText(tr("Connected to %1, waiting for poses").arg(spec));
+  this->PlayButton->setEnabled(false);
+  if (this->Target)
+  {
+    this->Target->info("head tracker " + spec.toStdString() + " connected");
+  }
+  this->TrackerTimer.start();
+  return true;
+}
+
+void DisplayPanel::refreshTrackerDrivers()
+{
+  const QString current = this->TrackerCombo->currentData().toString();
+  const QSignalBlocker block(this->TrackerCombo);
+  this->TrackerCombo->clear();
+  for (const auto& e : TrackerDriverRegistry::instance().entries())
+  {
+    this->TrackerCombo->addItem(
+      QString::fromStdString(e.Label + " [" + e.Provider + "]"), QString::fromStdString(e.Name));
+    this->TrackerCombo->setItemData(
+      this->TrackerCombo->count() - 1, QString::fromStdString(e.Help), Qt::ToolTipRole);
+  }
+  const int keep = this->TrackerCombo->findData(current);
+  this->TrackerCombo->setCurrentIndex(keep >= 0 ? keep : 0);
+}
+
+bool DisplayPanel::eventFilter(QObject* watched, QEvent* event)
+{
+  if (watched == this->TrackerCombo &&
+      (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::KeyPress))
+  {
+    this->refreshTrackerDrivers(); // the list about to open shows plugins' drivers too
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
+void DisplayPanel::showEvent(QShowEvent* event)
+{
+  this->refreshTrackerDrivers();
+  QWidget::showEvent(event);
+}
+
+int DisplayPanel::pollTracker()
+{
+  if (!this->Tracker)
+  {
+    return 0;
+  }
+  std::optional<TrackerSample> newest;
+  int taken = 0;
+  while (taken < 1000)
+  {
+    std::optional<TrackerSample> s = this->Tracker->poll(0.0);
+    if (!s)
+    {
+      break;
+    }
+    newest = s;
+    ++taken;
+  }
+  if (!this->Tracker->problem().empty())
+  {
+    this->TrackerLabel->setText(
+      tr("%1: %2").arg(this->TrackerSpecText, QString::fromStdString(this->Tracker->problem())));
+  }
+  if (newest)
+  {
+    this->Current.Head = newest->Pose;
+    this->TrackerLabel->setText(
+      tr("%1: t = %2 s").arg(this->TrackerSpecText).arg(newest->Time, 0, 'f', 3));
+    this->refreshHead();
+    emit this->settingsChanged();
+  }
+  if (this->Tracker->finished())
+  {
+    this->disconnectTracker();
+  }
+  return taken;
+}
+
+void DisplayPanel::disconnectTracker()
+{
+  if (!this->Tracker)
+  {
+    return;
+  }
+  this->TrackerTimer.stop();
+  this->Tracker->close();
+  this->Tracker.reset();
+  this->TrackerButton->setText(tr("Connect"));
+  this->TrackerLabel->setText(tr("Disconnected from %1").arg(this->TrackerSpecText));
+  this->PlayButton->setEnabled(true);
+  this->Current.Head = this->StoredHead;
   this->refreshHead();
   emit this->settingsChanged();
 }

@@ -3,6 +3,7 @@
 #define pxDisplayPanel_h
 
 #include "pxHeadTrajectory.h"
+#include "pxTrackerDriver.h" // plugins/#9: tracker-driver source
 #include "pxViewerSettings.h"
 
 #include <QElapsedTimer>
@@ -10,12 +11,14 @@
 #include <QWidget>
 
 #include <array>
+#include <memory>
 
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QGroupBox;
 class QLabel;
+class QLineEdit;
 class QPushButton;
 class QSlider;
 
@@ -76,6 +79,24 @@ public:
   /** Show the trajectory's pose this many seconds after its start (what the timer does). */
   void showTrajectoryAt(double seconds);
 
+  // Plugins/#9 hook: a live head from a tracker driver (TrackerDriverRegistry, plugins').
+  /** Open "DRIVER:ARGUMENT[?options]" and follow its poses; on failure errorOccurred(). */
+  bool connectTracker(const QString& spec);
+  void disconnectTracker();
+  bool isTracking() const { return static_cast<bool>(this->Tracker); }
+  /** Take the newest pose the tracker has (what the tracker timer does); poses taken. */
+  int pollTracker();
+  /**
+   * Fill the driver list from TrackerDriverRegistry (plugins load after the panel is built:
+   * done when the panel is shown and when the list is opened).
+   */
+  void refreshTrackerDrivers();
+
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+  void showEvent(QShowEvent* event) override;
+
+public:
   /** The line under the controls that says what the main view shows. */
   void setReport(const QString& text);
   QString report() const;
@@ -128,6 +149,9 @@ private:
   HeadPose StoredHead;
   QTimer Player;
   QElapsedTimer PlayClock;
+  std::unique_ptr<TrackerDriver> Tracker; // plugins/#9
+  QTimer TrackerTimer;
+  QString TrackerSpecText;
 
   QCheckBox* EnabledCheck = nullptr;
   QComboBox* ConfigCombo = nullptr;
@@ -144,6 +168,10 @@ private:
   QPushButton* PlayButton = nullptr;
   QPushButton* StopButton = nullptr;
   QLabel* TrajectoryLabel = nullptr;
+  QComboBox* TrackerCombo = nullptr; // plugins/#9
+  QLineEdit* TrackerEdit = nullptr;
+  QPushButton* TrackerButton = nullptr;
+  QLabel* TrackerLabel = nullptr;
   QLabel* Report = nullptr;
 
   int Gesture = 0;

@@ -15,12 +15,14 @@
 #include "pxQVTKStereoRenderView.h"
 #include "pxReaderRegistry.h"
 #include "pxRecentFiles.h"
+#include "pxRenderPassRegistry.h" // plugins/#9: View > Render pass
 #include "pxResources.h"
 #include "pxRoomView.h"
 #include "pxSceneFile.h"
 #include "pxSceneLoader.h"
 #include "pxSceneTreeModel.h"
 #include "pxSceneTreeView.h"
+#include "pxScreenWindows.h"
 #include "pxSelectionHighlight.h"
 #include "pxShadingComparison.h"
 #include "pxShortcutsDialog.h"
@@ -63,6 +65,7 @@
 #include <vtkMapper.h>
 #include <vtkMath.h>
 #include <vtkPolyData.h>
+#include <vtkRenderPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
@@ -152,6 +155,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   this->FrameObserver->SetCallback(&MainWindow::onRenderEnd);
   this->Viewer = std::make_unique<ViewerCentredMode>();
   this->attachView();
+  this->Screens = std::make_unique<ScreenWindows>(*this);
+  connect(this, &MainWindow::frameRendered, this->Screens.get(), &ScreenWindows::mainFrameDone);
 
   this->Loader = new SceneLoader(this->Cache, this->Reporter, this);
   connect(this->Loader, &SceneLoader::started, this, &MainWindow::onLoadStarted);
@@ -184,6 +189,7 @@ MainWindow::~MainWindow()
 {
   // Extensions may hold the document, the view and panels: they go first.
   this->Extensions.clear();
+  this->Screens.reset(); // its windows listen to the document and use the cache
   // The Display panel outlives this destructor's body (Qt deletes it later): nothing it says
   // may reach this window any more.
   disconnect(this->Display, nullptr, this, nullptr);
@@ -431,6 +437,10 @@ void MainWindow::loadPlugins()
     else if (r.Status == PluginRecord::State::Loaded)
     {
       this->Reporter.info("plugin " + r.Name + " " + r.Version + " loaded from " + r.Path);
+    }
+    for (const std::string& w : r.Warnings) // plugins/#9: e.g. a Python script that failed
+    {
+      this->Reporter.warning("plugin " + r.Name + ": " + w);
     }
   }
   this->addPluginPanels();
@@ -729,6 +739,86 @@ void MainWindow::createMenus()
   connect(compare, &QAction::triggered, this, [this]() { this->showShadingComparison(); });
   view->addSeparator();
   view->addAction(this->ViewerCentredAction);
+  {
+    // One top-level window per screen of the display (CAVE walls, workbench surfaces).
+    QAction* perScreen = view->addAction(tr("&Window per Screen"));
+    perScreen->setObjectName("actionScreenWindows");
+    perScreen->setCheckable(true);
+    perScreen->setStatusTip(
+      tr("Open a window for every screen of the display, each drawn for the tracked head"));
+    connect(perScreen, &QAction::toggled, this, [this](bool on) { this->Screens->setOpen(on); });
+    connect(this->Screens.get(),
+      &ScreenWindows::openChanged,
+      perScreen,
+      [perScreen](bool open)
+      {
+        const QSignalBlocker block(perScreen);
+        perScreen->setChecked(open);
+      });
+  }
+  // Plugins/#9 hook: View > Render pass, the passes of RenderPassRegistry (built-in and
+  // plugins'); "None" draws the scene as usual.
+  QMenu* passes = view->addMenu(tr("Render &Pass"));
+  passes->setObjectName("menuRenderPass");
+  auto* passGroup = new QActionGroup(passes);
+  connect(passes,
+    &QMenu::aboutToShow,
+    this,
+    [this, passes, passGroup]()
+    {
+      const QString current = passes->property("pxRenderPass").toString();
+      passes->clear();
+      const auto& entries = RenderPassRegistry::instance().entries();
+      QStringList names{ QString() };
+      for (const auto& e : entries)
+      {
+        names << QString::fromStdString(e.Name);
+      }
+      for (const QString& name : names)
+      {
+        const RenderPassEntry* e = RenderPassRegistry::instance().find(name.toStdString());
+        QAction* a = passes->addAction(e ? QString::fromStdString(e->Label) : tr("&None"));
+        a->setObjectName("actionRenderPass_" + (name.isEmpty() ? QStringLiteral("none") : name));
+        a->setCheckable(true);
+        a->setChecked(name == current);
+        a->setActionGroup(passGroup);
+        if (e)
+        {
+          a->setStatusTip(QString::fromStdString(e->Help + " [" + e->Provider + "]"));
+        }
+        connect(a,
+          &QAction::triggered,
+          this,
+          [this, passes, name]()
+          {
+            vtkRenderer* renderer = this->View->renderer();
+            if (this->ViewerCentredAction->isChecked())
+            {
+              this->Reporter.warning("render passes apply to the plain view; switch off "
+                                     "viewer-centred rendering first");
+              return;
+            }
+            try
+            {
+              vtkSmartPointer<vtkRenderPass> pass =
+                name.isEmpty()
+                  ? nullptr
+                  : RenderPassRegistry::instance().create(name.toStdString(), renderer);
+              if (vtkRenderPass* old = renderer->GetPass())
+              {
+                old->ReleaseGraphicsResources(renderer->GetRenderWindow());
+              }
+              renderer->SetPass(pass);
+              passes->setProperty("pxRenderPass", name);
+              this->requestRender();
+            }
+            catch (const std::exception& failure)
+            {
+              this->Reporter.error(failure.what());
+            }
+          });
+      }
+    });
   view->addSeparator();
   QMenu* panels = view->addMenu(tr("&Panels"));
   this->PanelsMenu = panels;
@@ -1587,10 +1677,6 @@ void MainWindow::onSelectionChanged(NodeId id)
 
 void MainWindow::onPropClicked(vtkProp* prop)
 {
-  if (this->Viewer->isEnabled())
-  {
-    return; // picking is not viewer-centred (see ViewNavigation::setPickingEnabled)
-  }
   this->selectNode(prop ? this->Renderer->nodeOf(prop) : NoNode);
 }
 
@@ -1751,6 +1837,16 @@ void MainWindow::attachView()
   this->Highlight = std::make_unique<SelectionHighlight>(this->View->renderer());
   this->Navigation = std::make_unique<ViewNavigation>(*this->View);
   connect(this->Navigation.get(), &ViewNavigation::propClicked, this, &MainWindow::onPropClicked);
+  // Viewer-centred frames are drawn for the tracked eye: pick along its line of sight.
+  this->Navigation->setPickFunction(
+    [this](double x, double y) -> std::optional<vtkProp*>
+    {
+      if (!this->Viewer->isEnabled())
+      {
+        return std::nullopt;
+      }
+      return this->Viewer->pick(x, y);
+    });
   this->FrameTag =
     this->View->renderWindow()->AddObserver(vtkCommand::EndEvent, this->FrameObserver);
   this->Viewer->attach(this->View.get(), this->Renderer.get());
@@ -1804,7 +1900,6 @@ bool MainWindow::setStereoView(bool on)
   this->Renderer->applySettings(scene);
   this->Renderer->applyCamera(camera);
   this->Navigation->setMode(mode);
-  this->Navigation->setPickingEnabled(!viewerCentred);
   if (viewerCentred)
   {
     this->Viewer->enable(this->Display->settings());
@@ -1879,7 +1974,6 @@ void MainWindow::onViewerSettingsChanged()
     this->Viewer->disable();
     this->Viewer->apply(settings);
   }
-  this->Navigation->setPickingEnabled(!this->Viewer->isEnabled());
   {
     const QSignalBlocker block(this->ViewerCentredAction);
     this->ViewerCentredAction->setChecked(on);

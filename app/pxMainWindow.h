@@ -44,6 +44,7 @@ class SceneTreeModel;
 class SceneTreeView;
 class SelectionHighlight;
 class ShadingComparison;
+class ScreenWindows;
 class ViewerCentredMode;
 struct LoadOutcome;
 struct LoadRequest;
@@ -151,6 +152,8 @@ public:
   DisplayPanel* displayPanel() const { return this->Display; }
   RoomView& roomView() { return *this->Room; }
   ViewerCentredMode& viewerCentred() { return *this->Viewer; }
+  /** View > Window per Screen: one top-level window per screen of the display. */
+  ScreenWindows& screenWindows() { return *this->Screens; }
   SelectionHighlight& highlight() { return *this->Highlight; }
   /** Errors shown to the user by this window (file + reason each), oldest first. */
   QStringList errors() const { return this->Errors; }
@@ -255,6 +258,7 @@ private:
   std::unique_ptr<SelectionHighlight> Highlight;
   std::unique_ptr<ViewNavigation> Navigation;
   std::unique_ptr<ViewerCentredMode> Viewer;
+  std::unique_ptr<ScreenWindows> Screens; // after Viewer: its windows use the viewer's state
   std::unique_ptr<RoomView> Room;
   SceneLoader* Loader = nullptr;
   SceneTreeModel* TreeModel = nullptr;

@@ -6,7 +6,7 @@ add_library(ParallaxOffscreen OBJECT
   pxOSMesaInterpose.cxx)
 target_include_directories(ParallaxOffscreen PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ParallaxOffscreen PUBLIC
-  Parallax::Rendering Parallax::Display Parallax::Scene Parallax::Core
+  Parallax::Rendering Parallax::SoftwareRender Parallax::Display Parallax::Scene Parallax::Core
   VTK::RenderingOpenGL2 VTK::RenderingCore VTK::IOImage VTK::CommonCore
   VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
   PkgConfig::OSMESA ${CMAKE_DL_LIBS})

@@ -2,11 +2,14 @@
 #include "pxHeadlessRenderer.h"
 
 #include "pxGpuShading.h"
+#include "pxSceneShading.h"
+#include "pxShadingSettings.h"
 
 #include "pxAtomicFile.h"
 #include "pxError.h"
 #include "pxGeometryCache.h"
 #include "pxOffscreenWindow.h"
+#include "pxRenderPassRegistry.h" // plugins/#9: --pass
 #include "vtkPxStereoPass.h"
 
 #include <vtkActor.h>
@@ -18,6 +21,7 @@
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkProperty.h>
+#include <vtkRenderPass.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 #include <vtkWindowToImageFilter.h>
@@ -129,6 +133,12 @@ vtkSmartPointer<vtkImageData> HeadlessRenderer::render(const Scene& scene,
     window->RemoveRenderer(renderer);
     throw Error("render", "unknown shading model '" + options.Shading + "'");
   }
+  // The scene's shading section (ka, kd, ks, n, R.V or N.H, lights, clipping planes).
+  const ShadingSettings shadingSection = ShadingSettings::fromScene(scene, "render");
+  if (!shadingSection.empty())
+  {
+    applySceneShading(renderer, sceneRenderer, scene, shadingSection, shading);
+  }
   if (options.FlatShading || options.BackfaceCulling || !options.Shading.empty())
   {
     vtkActorCollection* actors = renderer->GetActors();
@@ -191,12 +201,33 @@ vtkSmartPointer<vtkImageData> HeadlessRenderer::render(const Scene& scene,
   cam->OrthogonalizeViewUp();
   renderer->ResetCameraClippingRange();
 
+  // Plugins/#9 hook: a named render pass (built-in or from a plugin) draws the frame.
+  vtkSmartPointer<vtkRenderPass> pass;
+  if (!options.Pass.empty())
+  {
+    try
+    {
+      pass = RenderPassRegistry::instance().create(options.Pass, renderer);
+    }
+    catch (...)
+    {
+      window->RemoveRenderer(renderer);
+      throw;
+    }
+    renderer->SetPass(pass);
+  }
+
   const auto start = std::chrono::steady_clock::now();
   window->Render();
   this->FrameMs =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
   vtkSmartPointer<vtkImageData> image = grabImage(window);
+  if (pass)
+  {
+    pass->ReleaseGraphicsResources(window);
+    renderer->SetPass(nullptr);
+  }
   window->RemoveRenderer(renderer);
   return image;
 }

@@ -43,6 +43,8 @@ struct RenderOptions
   std::string Shading;
   /** Backface culling (the lecture's II.3) for every object. */
   bool BackfaceCulling = false;
+  /** Plugins/#9 hook: a named render pass of RenderPassRegistry ("" = none). */
+  std::string Pass;
 
   /**
    * Dataset exploration (carried out by the render extension, see setRenderExtension):

@@ -129,6 +129,23 @@ parallax_cli_test(render_gpu_gouraud 0
 parallax_cli_test(render_gpu_hybrid 0
   ARGS render;${demo};--shading;hybrid;-s;160x90;-o;${out}/gpu-hybrid.png
   CHECKS "-DEXPECT_FILE=${out}/gpu-hybrid.png")
+# The shading section from the command line: coefficients, highlight term, lights and user
+# clipping planes, on both renderers; bad values name the option.
+parallax_cli_test(render_gpu_blinn_clip 0
+  ARGS render;${demo};--specular;blinn;--ks;0.8;--exponent;40;--clip-plane;1,0,0,0;--light;directional:0,1,1;-s;160x90;-o;${out}/gpu-blinn-clip.png
+  CHECKS "-DEXPECT_FILE=${out}/gpu-blinn-clip.png")
+parallax_cli_test(render_software_blinn_clip 0
+  ARGS render;${demo};--renderer;software;--specular;blinn;--ka;0.2;--clip-plane;0,1,0,-0.1;-s;160x90;-o;${out}/sw-blinn-clip.png
+  CHECKS "-DEXPECT_FILE=${out}/sw-blinn-clip.png")
+parallax_cli_test(error_bad_clip_plane 2
+  ARGS render;${demo};--clip-plane;1,2;-o;${out}/bad-clip.png
+  CHECKS "-DSTDERR_REGEX=--clip-plane" -DNO_OUTPUT_FILE=${out}/bad-clip.png)
+parallax_cli_test(error_bad_light 2
+  ARGS render;${demo};--light;spot:1,2,3;-o;${out}/x.png
+  CHECKS "-DSTDERR_REGEX=--light")
+parallax_cli_test(error_ka_out_of_range 2
+  ARGS render;${demo};--ka;1.5;-o;${out}/x.png
+  CHECKS "-DSTDERR_REGEX=--ka")
 parallax_cli_test(error_depth_bits_needs_software 2
   ARGS render;${demo};--depth-bits;16;-o;${out}/x.png
   CHECKS "-DSTDERR_REGEX=options of the software" -DSTDERR_ONE_LINE=ON)

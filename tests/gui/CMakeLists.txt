@@ -56,6 +56,8 @@ set(gui_cases
   DisplayPanel.InvalidFilesReported
   DisplayPanel.PlaysHeadTrajectory
   DisplayPanel.SceneRoundTrip
+  DisplayPanel.ClickPicksAlongTheEyesLineOfSight
+  ScreenWindows.OnePerScreenFollowingTheHead
   RoomView.ShowsEveryScreen
   Plugins.ExamplePluginReaderFilterAndPanel
   Plugins.BuiltinFilterEditsRebuildGeometry

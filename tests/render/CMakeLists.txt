@@ -3,3 +3,5 @@ parallax_add_gtest(RenderTests LABEL render OFFSCREEN
   LIBRARIES Parallax::SoftwareRender Parallax::Rendering Parallax::Display Parallax::Scene Parallax::IO Parallax::Core VTK::ImagingCore VTK::IOImage
     VTK::RenderingOpenGL2)
 target_compile_definitions(RenderTests PRIVATE PARALLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Shading section (materials, R.V / N.H, lights, clipping planes): GPU against software.
+target_sources(RenderTests PRIVATE TestShadingMaterials.cxx)

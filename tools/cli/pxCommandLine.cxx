@@ -19,6 +19,8 @@
 #include "pxResources.h"
 #include "pxScene.h"
 #include "pxSceneFile.h"
+#include "pxShadingOverrides.h"
+#include "pxShadingSettings.h"
 #include "pxSoftwareRenderer.h"
 #include "pxViewerSetup.h"
 #include "vtkPxOutputWindow.h"
@@ -456,6 +458,7 @@ int renderSoftware(const Scene& scene,
   options.BackfaceCulling = culling;
   options.DepthBits = depthBits;
   options.Threads = threads;
+  ShadingSettings::fromScene(scene, "render").applyTo(options);
   const SoftwareFrame frame = SoftwareRenderer::render(meshes, camera, options);
   HeadlessRenderer::writePng(frame.Image, output);
   if (timing)
@@ -611,6 +614,12 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
     ->check(CLI::Range(1.0, 179.0));
   render->add_option("--zoom", zoom, "Zoom factor (> 1 magnifies)")->check(CLI::PositiveNumber);
   render->add_flag("--keep-going", keepGoing, "Render the rest when some objects fail to load");
+  // Plugins/#9 hook: a named render pass (built-in or from a plugin; `parallax passes`).
+  std::string renderPass;
+  render->add_option("--pass",
+    renderPass,
+    "Render pass: sobel, blur, ssao, edl, fxaa, tone-mapping, depth-of-field, ssaa or one a "
+    "plugin adds (list them with 'parallax passes')");
   render->add_flag("--timing", timing, "Print load and frame times on stderr");
   std::string renderDisplay, renderHead, renderStereo;
   bool renderTile = false, noFit = false;
@@ -652,6 +661,34 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
     ->add_option("--threads", threads, "Software renderer: threads (image bands); 0 = all cores")
     ->check(CLI::Range(0, 256))
     ->capture_default_str();
+  // The shading section's settings (both renderers): reflection coefficients for every
+  // object, the highlight term, lights and user clipping planes.
+  std::string specular;
+  std::optional<double> ka, kd, ks, exponent;
+  std::vector<std::string> lights, clipPlanes;
+  render
+    ->add_option("--specular",
+      specular,
+      "Highlight term: phong (reflection vector R.V) or blinn (halfway vector N.H)")
+    ->check(CLI::IsMember({ "phong", "blinn" }));
+  render->add_option("--ka", ka, "Ambient reflection coefficient of every object (0..1)")
+    ->check(CLI::Range(0.0, 1.0));
+  render->add_option("--kd", kd, "Diffuse reflection coefficient of every object (0..1)")
+    ->check(CLI::Range(0.0, 1.0));
+  render->add_option("--ks", ks, "Specular reflection coefficient of every object (0..1)")
+    ->check(CLI::Range(0.0, 1.0));
+  render->add_option("--exponent", exponent, "Specular exponent n of every object (0..128)")
+    ->check(CLI::Range(0.0, 128.0));
+  render
+    ->add_option("--light",
+      lights,
+      "Replace the lights (repeatable): directional:x,y,z[:camera|world][:I] or point:x,y,z[:I]")
+    ->take_all();
+  render
+    ->add_option("--clip-plane",
+      clipPlanes,
+      "Add a user clipping plane nx,ny,nz,d keeping n.x + d >= 0 (repeatable, up to 6)")
+    ->take_all();
   render->add_flag("--no-fit",
     noFit,
     "Viewer-centred: scene coordinates are room metres (default: fit the scene to the display)");
@@ -675,7 +712,8 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
     "Transfer function: ct-bone, ct-soft-tissue, mr or auto (default: from the data range)");
   render->add_option("--slice",
     slices,
-    "Slice image data: x|y|z:POSITION in world units (repeat for several planes)");
+    "Slice image data: x|y|z:POSITION or oblique:OX,OY,OZ:NX,NY,NZ in world units (repeat "
+    "for several planes)");
 
   std::vector<std::string> infoFiles;
   bool infoJson = false;
@@ -1009,6 +1047,12 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
         err << "parallax: error: --head, --stereo and --tile need --display\n";
         return ExitUsage;
       }
+      if (!renderDisplay.empty() && !renderPass.empty())
+      {
+        err << "parallax: error: --pass renders a plain view; it does not combine with a "
+               "display configuration (add --display none)\n";
+        return ExitUsage;
+      }
       if (!renderDisplay.empty())
       {
         ViewerOptions viewer;
@@ -1096,8 +1140,39 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
         options.Shading = shading;
       }
       options.BackfaceCulling = culling == "on" && render->count("--culling") > 0;
+      options.Pass = renderPass; // plugins/#9 hook
+      if (software && !renderPass.empty())
+      {
+        err << "parallax: error: --pass is an option of the OpenGL renderer\n";
+        return ExitUsage;
+      }
       const auto start = std::chrono::steady_clock::now();
-      const Scene scene = preloaded ? *preloaded : loadInput(renderInput);
+      Scene scene = preloaded ? *preloaded : loadInput(renderInput);
+      {
+        ShadingOverrides overrides;
+        if (!specular.empty())
+        {
+          PhongReflection::Highlight highlight{};
+          ShadingSettings::parseHighlight(specular, highlight);
+          overrides.Highlight = highlight;
+        }
+        overrides.Look.Ambient = ka;
+        overrides.Look.Diffuse = kd;
+        overrides.Look.Specular = ks;
+        overrides.Look.SpecularPower = exponent;
+        for (const std::string& light : lights)
+        {
+          overrides.Lights.push_back(ShadingOverrides::parseLight(light));
+        }
+        for (const std::string& plane : clipPlanes)
+        {
+          overrides.ClipPlanes.push_back(ClipPlane::parse(plane));
+        }
+        if (!overrides.empty())
+        {
+          overrides.applyTo(scene); // throws parallax::Error naming the option
+        }
+      }
       if (software)
       {
         return renderSoftware(scene,

@@ -30,42 +30,6 @@ namespace
 using Type = FilterProperty::Type;
 using Params = std::map<std::string, std::vector<double>>;
 
-FilterProperty property(std::string name,
-  std::string label,
-  Type kind,
-  std::vector<double> value,
-  double lo,
-  double hi,
-  std::string help)
-{
-  FilterProperty p;
-  p.Name = std::move(name);
-  p.Label = std::move(label);
-  p.Kind = kind;
-  p.Default = std::move(value);
-  p.Minimum = lo;
-  p.Maximum = hi;
-  p.Help = std::move(help);
-  return p;
-}
-
-FilterProperty textProperty(std::string name,
-  std::string label,
-  Type kind,
-  std::vector<std::string> choices,
-  std::string value,
-  std::string help)
-{
-  FilterProperty p;
-  p.Name = std::move(name);
-  p.Label = std::move(label);
-  p.Kind = kind;
-  p.Choices = std::move(choices);
-  p.DefaultText = std::move(value);
-  p.Help = std::move(help);
-  return p;
-}
-
 constexpr double Inf = std::numeric_limits<double>::infinity();
 
 vtkSmartPointer<vtkPolyData> triangulate(vtkPolyData* mesh)
@@ -132,37 +96,42 @@ void addFilters()
              "or Tools > Boolean operation.";
     e.Provider = "Parallax::Modeling";
     e.Properties = {
-      textProperty("operation",
+      FilterProperty::textual("operation",
         "Operation",
         Type::Choice,
         { "union", "intersection", "difference" },
         "union",
         "difference is the input minus the operand"),
-      textProperty("operand",
+      FilterProperty::textual("operand",
         "Second solid",
         Type::Choice,
         { "sphere", "box", "cylinder", "file" },
         "sphere",
         "a primitive or the mesh in 'file'"),
-      property("center", "Centre", Type::Vector3, { 0, 0, 0 }, -Inf, Inf, "primitive centre"),
-      property("radius", "Radius", Type::Number, { 0.5 }, 1e-12, Inf, "sphere, cylinder"),
-      property("size", "Box size", Type::Vector3, { 1, 1, 1 }, -Inf, Inf, "box edges x y z"),
-      property("height", "Height", Type::Number, { 1 }, 1e-12, Inf, "cylinder (along z)"),
-      property("resolution", "Resolution", Type::Integer, { 48 }, 3, 4096, "sphere, cylinder"),
-      textProperty("file",
+      FilterProperty::numeric(
+        "center", "Centre", Type::Vector3, { 0, 0, 0 }, -Inf, Inf, "primitive centre"),
+      FilterProperty::numeric(
+        "radius", "Radius", Type::Number, { 0.5 }, 1e-12, Inf, "sphere, cylinder"),
+      FilterProperty::numeric(
+        "size", "Box size", Type::Vector3, { 1, 1, 1 }, -Inf, Inf, "box edges x y z"),
+      FilterProperty::numeric(
+        "height", "Height", Type::Number, { 1 }, 1e-12, Inf, "cylinder (along z)"),
+      FilterProperty::numeric(
+        "resolution", "Resolution", Type::Integer, { 48 }, 3, 4096, "sphere, cylinder"),
+      FilterProperty::textual("file",
         "Mesh file",
         Type::Text,
         {},
         "",
         "operand 'file': a closed mesh (absolute, or relative to the working folder)"),
-      property("exact",
+      FilterProperty::numeric("exact",
         "Exact constructions",
         Type::Boolean,
         { 1 },
         0,
         1,
         "CGAL Epeck (off: Epick, faster, less robust)"),
-      property("check_inputs",
+      FilterProperty::numeric("check_inputs",
         "Check inputs for self-intersections",
         Type::Boolean,
         { 1 },
@@ -193,13 +162,14 @@ void addFilters()
              "docs/user/modeling.md) (Parallax::Modeling).";
     e.Provider = "Parallax::Modeling";
     e.Properties = {
-      textProperty("shape",
+      FilterProperty::textual("shape",
         "Shape (JSON)",
         Type::Text,
         {},
         R"({"primitive": "sphere", "center": [0, 0, 0], "radius": 0.5})",
         "the implicit shape, negative inside"),
-      property("inside", "Keep inside", Type::Boolean, { 1 }, 0, 1, "off: keep the outside"),
+      FilterProperty::numeric(
+        "inside", "Keep inside", Type::Boolean, { 1 }, 0, 1, "off: keep the outside"),
     };
     e.Create = [](const FilterParameters& p) -> vtkSmartPointer<vtkAlgorithm>
     {

@@ -81,9 +81,46 @@ const FilterProperty* FilterEntry::property(const std::string& name) const
   return nullptr;
 }
 
+FilterProperty FilterProperty::numeric(std::string name,
+  std::string label,
+  Type kind,
+  std::vector<double> value,
+  double lo,
+  double hi,
+  std::string help)
+{
+  FilterProperty p;
+  p.Name = std::move(name);
+  p.Label = std::move(label);
+  p.Kind = kind;
+  p.Default = std::move(value);
+  p.Minimum = lo;
+  p.Maximum = hi;
+  p.Help = std::move(help);
+  return p;
+}
+
+FilterProperty FilterProperty::textual(std::string name,
+  std::string label,
+  Type kind,
+  std::vector<std::string> choices,
+  std::string value,
+  std::string help)
+{
+  FilterProperty p;
+  p.Name = std::move(name);
+  p.Label = std::move(label);
+  p.Kind = kind;
+  p.Choices = std::move(choices);
+  p.DefaultText = std::move(value);
+  p.Help = std::move(help);
+  return p;
+}
+
 namespace
 {
 using Type = FilterProperty::Type;
+constexpr double Unbounded = std::numeric_limits<double>::infinity();
 
 FilterProperty number(std::string name,
   std::string label,
@@ -92,15 +129,8 @@ FilterProperty number(std::string name,
   double hi,
   std::string help)
 {
-  FilterProperty p;
-  p.Name = std::move(name);
-  p.Label = std::move(label);
-  p.Kind = Type::Number;
-  p.Default = { value };
-  p.Minimum = lo;
-  p.Maximum = hi;
-  p.Help = std::move(help);
-  return p;
+  return FilterProperty::numeric(
+    std::move(name), std::move(label), Type::Number, { value }, lo, hi, std::move(help));
 }
 
 FilterProperty integer(std::string name,
@@ -110,17 +140,19 @@ FilterProperty integer(std::string name,
   int hi,
   std::string help)
 {
-  FilterProperty p = number(std::move(name), std::move(label), value, lo, hi, std::move(help));
-  p.Kind = Type::Integer;
-  return p;
+  return FilterProperty::numeric(std::move(name),
+    std::move(label),
+    Type::Integer,
+    { static_cast<double>(value) },
+    lo,
+    hi,
+    std::move(help));
 }
 
 FilterProperty boolean(std::string name, std::string label, bool value, std::string help)
 {
-  FilterProperty p =
-    number(std::move(name), std::move(label), value ? 1 : 0, 0, 1, std::move(help));
-  p.Kind = Type::Boolean;
-  return p;
+  return FilterProperty::numeric(
+    std::move(name), std::move(label), Type::Boolean, { value ? 1.0 : 0.0 }, 0, 1, std::move(help));
 }
 
 FilterProperty vector3(std::string name,
@@ -128,24 +160,19 @@ FilterProperty vector3(std::string name,
   std::vector<double> value,
   std::string help)
 {
-  FilterProperty p;
-  p.Name = std::move(name);
-  p.Label = std::move(label);
-  p.Kind = Type::Vector3;
-  p.Default = std::move(value);
-  p.Help = std::move(help);
-  return p;
+  return FilterProperty::numeric(std::move(name),
+    std::move(label),
+    Type::Vector3,
+    std::move(value),
+    -Unbounded,
+    Unbounded,
+    std::move(help));
 }
 
 FilterProperty text(std::string name, std::string label, std::string value, std::string help)
 {
-  FilterProperty p;
-  p.Name = std::move(name);
-  p.Label = std::move(label);
-  p.Kind = Type::Text;
-  p.DefaultText = std::move(value);
-  p.Help = std::move(help);
-  return p;
+  return FilterProperty::textual(
+    std::move(name), std::move(label), Type::Text, {}, std::move(value), std::move(help));
 }
 
 FilterProperty choice(std::string name,
@@ -153,14 +180,13 @@ FilterProperty choice(std::string name,
   std::vector<std::string> choices,
   std::string help)
 {
-  FilterProperty p;
-  p.Name = std::move(name);
-  p.Label = std::move(label);
-  p.Kind = Type::Choice;
-  p.DefaultText = choices.front();
-  p.Choices = std::move(choices);
-  p.Help = std::move(help);
-  return p;
+  std::string first = choices.front();
+  return FilterProperty::textual(std::move(name),
+    std::move(label),
+    Type::Choice,
+    std::move(choices),
+    std::move(first),
+    std::move(help));
 }
 
 vtkSmartPointer<vtkPlane> plane(const FilterParameters& p)

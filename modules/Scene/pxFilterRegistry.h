@@ -59,6 +59,22 @@ struct PARALLAXSCENE_EXPORT FilterProperty
   double Maximum = std::numeric_limits<double>::infinity();
   std::vector<std::string> Choices;
   std::string Help;
+
+  /** A Number, Integer, Boolean or Vector3 property with its default(s) and range. */
+  static FilterProperty numeric(std::string name,
+    std::string label,
+    Type kind,
+    std::vector<double> value,
+    double lo,
+    double hi,
+    std::string help);
+  /** A Choice (one of `choices`, default `value`) or Text property. */
+  static FilterProperty textual(std::string name,
+    std::string label,
+    Type kind,
+    std::vector<std::string> choices,
+    std::string value,
+    std::string help);
 };
 
 PARALLAXSCENE_EXPORT const char* filterPropertyTypeName(FilterProperty::Type type);

@@ -23,38 +23,18 @@ namespace
 using Type = FilterProperty::Type;
 constexpr double Inf = std::numeric_limits<double>::infinity();
 
-FilterProperty property(std::string name,
-  std::string label,
-  Type kind,
-  std::vector<double> value,
-  double lo,
-  double hi,
-  std::string help)
-{
-  FilterProperty p;
-  p.Name = std::move(name);
-  p.Label = std::move(label);
-  p.Kind = kind;
-  p.Default = std::move(value);
-  p.Minimum = lo;
-  p.Maximum = hi;
-  p.Help = std::move(help);
-  return p;
-}
-
 FilterProperty choice(std::string name,
   std::string label,
   std::vector<std::string> choices,
   std::string help)
 {
-  FilterProperty p;
-  p.Name = std::move(name);
-  p.Label = std::move(label);
-  p.Kind = Type::Choice;
-  p.DefaultText = choices.front();
-  p.Choices = std::move(choices);
-  p.Help = std::move(help);
-  return p;
+  std::string first = choices.front();
+  return FilterProperty::textual(std::move(name),
+    std::move(label),
+    Type::Choice,
+    std::move(choices),
+    std::move(first),
+    std::move(help));
 }
 
 void addFilters()
@@ -71,8 +51,9 @@ void addFilters()
              "and the statistics as field data, or the vtkHyperTreeGrid (Parallax::Spatial).";
     e.Provider = "Parallax::Spatial";
     e.Properties = {
-      property("depth", "Depth", Type::Integer, { 5 }, 0, 12, "maximum subdivision (root = 0)"),
-      property("threshold",
+      FilterProperty::numeric(
+        "depth", "Depth", Type::Integer, { 5 }, 0, 12, "maximum subdivision (root = 0)"),
+      FilterProperty::numeric("threshold",
         "Threshold",
         Type::Number,
         { 0.5 },
@@ -83,7 +64,8 @@ void addFilters()
         "Output",
         { "leaves", "tree" },
         "leaves: one box per leaf (an unstructured grid); tree: the vtkHyperTreeGrid (.htg)"),
-      property("white", "Keep white leaves", Type::Boolean, { 0 }, 0, 1, "leaves output only"),
+      FilterProperty::numeric(
+        "white", "Keep white leaves", Type::Boolean, { 0 }, 0, 1, "leaves output only"),
     };
     e.Create = [](const FilterParameters& p) -> vtkSmartPointer<vtkAlgorithm>
     {
@@ -113,20 +95,27 @@ void addFilters()
              "moves (Parallax::Spatial).";
     e.Provider = "Parallax::Spatial";
     e.Properties = {
-      property("eye", "Eye", Type::Vector3, { 0, 0, 2 }, -Inf, Inf, "camera position"),
-      property("focal_point", "Focal point", Type::Vector3, { 0, 0, 0 }, -Inf, Inf, "look at"),
-      property("relative",
+      FilterProperty::numeric(
+        "eye", "Eye", Type::Vector3, { 0, 0, 2 }, -Inf, Inf, "camera position"),
+      FilterProperty::numeric(
+        "focal_point", "Focal point", Type::Vector3, { 0, 0, 0 }, -Inf, Inf, "look at"),
+      FilterProperty::numeric("relative",
         "Relative to the data",
         Type::Boolean,
         { 1 },
         0,
         1,
         "eye and focal point in bounding-box diagonals from the data's centre"),
-      property("view_angle", "View angle", Type::Number, { 30 }, 1, 179, "vertical, degrees"),
-      property("viewport", "Viewport height", Type::Integer, { 1080 }, 1, 100000, "pixels"),
-      property("pixels", "Pixel threshold", Type::Number, { 2 }, 0, 1e6, "node size on screen"),
-      property("culling", "Frustum culling", Type::Boolean, { 1 }, 0, 1, "skip unseen nodes"),
-      property("leaf_size", "Leaf size", Type::Integer, { 32 }, 1, 1 << 20, "points per leaf"),
+      FilterProperty::numeric(
+        "view_angle", "View angle", Type::Number, { 30 }, 1, 179, "vertical, degrees"),
+      FilterProperty::numeric(
+        "viewport", "Viewport height", Type::Integer, { 1080 }, 1, 100000, "pixels"),
+      FilterProperty::numeric(
+        "pixels", "Pixel threshold", Type::Number, { 2 }, 0, 1e6, "node size on screen"),
+      FilterProperty::numeric(
+        "culling", "Frustum culling", Type::Boolean, { 1 }, 0, 1, "skip unseen nodes"),
+      FilterProperty::numeric(
+        "leaf_size", "Leaf size", Type::Integer, { 32 }, 1, 1 << 20, "points per leaf"),
     };
     e.Create = [](const FilterParameters& p) -> vtkSmartPointer<vtkAlgorithm>
     {
@@ -157,23 +146,24 @@ void addFilters()
              "translucent surfaces blend correctly without depth peeling (Parallax::Spatial).";
     e.Provider = "Parallax::Spatial";
     e.Properties = {
-      property("eye", "Eye", Type::Vector3, { 0, 0, 2 }, -Inf, Inf, "eye point"),
-      property("relative",
+      FilterProperty::numeric("eye", "Eye", Type::Vector3, { 0, 0, 2 }, -Inf, Inf, "eye point"),
+      FilterProperty::numeric("relative",
         "Relative to the data",
         Type::Boolean,
         { 1 },
         0,
         1,
         "eye in bounding-box diagonals from the data's centre"),
-      property("candidates", "Candidates", Type::Integer, { 8 }, 1, 1000, "planes per node"),
-      property("split_weight",
+      FilterProperty::numeric(
+        "candidates", "Candidates", Type::Integer, { 8 }, 1, 1000, "planes per node"),
+      FilterProperty::numeric("split_weight",
         "Split weight",
         Type::Number,
         { 8 },
         0,
         1e6,
         "cost of one split polygon against one polygon of imbalance"),
-      property("tolerance",
+      FilterProperty::numeric("tolerance",
         "Tolerance",
         Type::Number,
         { 1e-6 },

@@ -130,14 +130,37 @@ const ReaderEntry* ReaderRegistry::find(const std::string& path) const
     return nullptr;
   }
   const std::string ext = extensionOf(path);
+  const ReaderEntry* fallback = nullptr;
+  const ReaderEntry* declined = nullptr;
   for (auto it = this->Entries.rbegin(); it != this->Entries.rend(); ++it)
   {
-    if (std::find(it->Extensions.begin(), it->Extensions.end(), ext) != it->Extensions.end())
+    if (std::find(it->Extensions.begin(), it->Extensions.end(), ext) == it->Extensions.end())
+    {
+      continue;
+    }
+    if (!it->Sniff)
+    {
+      fallback = fallback ? fallback : &*it;
+      continue;
+    }
+    // A content test that cannot read the file declines it; read() reports the real reason.
+    bool accepted = false;
+    try
+    {
+      accepted = it->Sniff(path);
+    }
+    catch (...)
+    {
+      accepted = false;
+    }
+    if (accepted)
     {
       return &*it;
     }
+    declined = declined ? declined : &*it;
   }
-  return nullptr;
+  // With no other reader for the extension, the (last) one that declined explains why.
+  return fallback ? fallback : declined;
 }
 
 std::vector<std::string> ReaderRegistry::extensions() const

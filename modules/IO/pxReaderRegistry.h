@@ -28,6 +28,12 @@ struct PARALLAXIO_EXPORT ReaderEntry
   std::function<std::string(const std::string& path)> Check;
   /** The reader also reads a folder as one dataset (a DICOM series); Create gets its path. */
   bool Folders = false;
+  /**
+   * Optional content test for extensions several formats share (".csv", ".txt"): when set,
+   * find() takes this entry only for files it returns true for (it reads the first bytes), and
+   * otherwise goes on to the entries registered before it, whatever the registration order.
+   */
+  std::function<bool(const std::string& path)> Sniff = nullptr;
 };
 
 /**
@@ -50,7 +56,11 @@ public:
   static void registerBuiltins(ReaderRegistry& registry);
 
   void add(ReaderEntry entry);
-  /** The entry for path's extension (case-insensitive; for a folder, a folder reader), or nullptr.
+  /**
+   * The entry for path's extension (case-insensitive; for a folder, a folder reader), or nullptr.
+   * Among entries for the same extension, those with a Sniff that accepts the file come first
+   * (the last registered wins), then the last one without a Sniff; when every entry for the
+   * extension has a Sniff and all decline, the last registered one (its Check says why).
    */
   const ReaderEntry* find(const std::string& path) const;
   const std::vector<ReaderEntry>& entries() const { return this->Entries; }

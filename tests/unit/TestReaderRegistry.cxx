@@ -89,6 +89,43 @@ TEST(ReaderRegistry, LaterRegistrationWins)
   EXPECT_EQ(r.find("a.stl")->Name, "Plugin STL");
 }
 
+TEST(ReaderRegistry, ContentSniffDecidesSharedExtensionsInAnyOrder)
+{
+  const fs::path dir = scratch();
+  const std::string markers = (dir / "markers.csv").string();
+  const std::string other = (dir / "other.csv").string();
+  std::ofstream(markers) << "frame,time,A_x,A_y,A_z\n";
+  std::ofstream(other) << "lat,lon\n";
+  const auto sniffMarkers = [](const std::string& path)
+  {
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    return line.rfind("frame,time,", 0) == 0;
+  };
+  const ReaderEntry markerEntry{ "Markers", { ".csv" }, nullptr, {}, false, sniffMarkers };
+  const ReaderEntry plainEntry{ "Plain CSV", { ".csv" }, nullptr, {}, false, {} };
+  for (const bool markerFirst : { true, false })
+  {
+    ReaderRegistry r;
+    r.add(markerFirst ? markerEntry : plainEntry);
+    r.add(markerFirst ? plainEntry : markerEntry);
+    EXPECT_EQ(r.find(markers)->Name, "Markers") << "marker entry first: " << markerFirst;
+    EXPECT_EQ(r.find(other)->Name, "Plain CSV") << "marker entry first: " << markerFirst;
+  }
+  // Alone, the declining entry is still found, so its Check can say why the file is not its kind.
+  ReaderRegistry alone;
+  alone.add(markerEntry);
+  EXPECT_EQ(alone.find(other)->Name, "Markers");
+  // A sniff that cannot read the file declines it.
+  ReaderRegistry missing;
+  missing.add(plainEntry);
+  missing.add({ "Throws", { ".csv" }, nullptr, {}, false, [](const std::string&) -> bool {
+                 throw std::runtime_error("unreadable");
+               } });
+  EXPECT_EQ(missing.find((dir / "absent.csv").string())->Name, "Plain CSV");
+}
+
 TEST(Readers, OpenMeshOff)
 {
   auto d = ReaderRegistry::instance().read(data("cube1.off"));

@@ -8,8 +8,17 @@
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
 
+#include <algorithm>
+#include <cctype>
+
 namespace parallax
 {
+namespace
+{
+// The innermost monitor on each thread (the GUI reads scenes on worker threads).
+thread_local AlgorithmMonitor* activeMonitor = nullptr;
+}
+
 AlgorithmMonitor::AlgorithmMonitor(vtkAlgorithm* algorithm, Reporter* reporter, std::string label)
   : Algorithm(algorithm)
   , Target(reporter)
@@ -26,6 +35,8 @@ AlgorithmMonitor::AlgorithmMonitor(vtkAlgorithm* algorithm, Reporter* reporter, 
   // going to the global output window as a second, cryptic error.
   this->Executive = algorithm->GetExecutive();
   this->Tags[3] = this->Executive->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+  this->Outer = activeMonitor;
+  activeMonitor = this;
 }
 
 AlgorithmMonitor::~AlgorithmMonitor()
@@ -36,6 +47,26 @@ AlgorithmMonitor::~AlgorithmMonitor()
   }
   this->Executive->RemoveObserver(this->Tags[3]);
   this->Callback->Delete();
+  activeMonitor = this->Outer;
+}
+
+bool AlgorithmMonitor::captureGlobalMessage(bool isError, const std::string& text)
+{
+  if (!activeMonitor)
+  {
+    return false;
+  }
+  std::string lower = text;
+  std::transform(lower.begin(),
+    lower.end(),
+    lower.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (!isError && lower.find("error") == std::string::npos)
+  {
+    return false;
+  }
+  activeMonitor->Errors.push_back(text);
+  return true;
 }
 
 std::string AlgorithmMonitor::firstError() const

@@ -40,6 +40,17 @@ public:
   /** Strip VTK's source-location prefix from an error or warning text. */
   static std::string cleanMessage(const std::string& vtkText);
 
+  /**
+   * Offer a message that went to VTK's global output window or logger rather than to an
+   * observed algorithm (VTK's PLY and legacy readers report a truncated file through
+   * vtkGenericWarningMacro or vtkLog and return the partial data). While a monitor is active
+   * on the calling thread, an error, or a warning whose text says "error", is added to that
+   * monitor's errors, so the read fails instead of returning silently wrong data; returns true
+   * when taken. Called by vtkPxOutputWindow; other messages return false and are reported
+   * as before.
+   */
+  static bool captureGlobalMessage(bool isError, const std::string& text);
+
 private:
   static void onEvent(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
 
@@ -52,6 +63,7 @@ private:
   std::vector<std::string> Errors;
   std::vector<std::string> Warnings;
   bool Aborted = false;
+  AlgorithmMonitor* Outer = nullptr; // the monitor active on this thread before this one
 };
 } // namespace parallax
 

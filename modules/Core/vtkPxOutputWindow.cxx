@@ -32,6 +32,11 @@ void onLog(void*, const vtkLogger::Message& message)
     std::lock_guard<std::mutex> lock(lastLoggedMutex);
     lastLogged = text;
   }
+  if (parallax::AlgorithmMonitor::captureGlobalMessage(
+        message.verbosity <= vtkLogger::VERBOSITY_ERROR, text))
+  {
+    return; // the running reader or filter fails with this message
+  }
   loggerTarget->message(message.verbosity <= vtkLogger::VERBOSITY_ERROR
                           ? parallax::Severity::Error
                           : parallax::Severity::Warning,
@@ -80,6 +85,11 @@ void vtkPxOutputWindow::DisplayText(const char* text)
       lastLogged.clear(); // already reported through vtkLogger
       return;
     }
+  }
+  if (parallax::AlgorithmMonitor::captureGlobalMessage(
+        this->GetCurrentMessageType() == vtkOutputWindow::MESSAGE_TYPE_ERROR, message))
+  {
+    return; // the running reader or filter fails with this message
   }
   this->Reporter->message(severity, "VTK: " + message);
 }

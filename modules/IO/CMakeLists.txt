@@ -5,12 +5,14 @@ vtk_module_add_module(Parallax::IO
   SOURCES
     pxDataWriter.cxx
     pxDatasetInfo.cxx
+    pxMeshFileChecks.cxx
     pxPlyCheck.cxx
     pxReaderRegistry.cxx
   # Plain C++ (namespace parallax): installed, not wrapped for Python.
   NOWRAP_HEADERS
     pxDataWriter.h
     pxDatasetInfo.h
+    pxMeshFileChecks.h
     pxPlyCheck.h
     pxReaderRegistry.h)
 

@@ -7,6 +7,7 @@
 #include <vtkDataArray.h>
 #include <vtkDataSet.h>
 #include <vtkFieldData.h>
+#include <vtkHyperTreeGrid.h>
 #include <vtkImageData.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -90,6 +91,20 @@ DatasetInfo DatasetInfo::describe(vtkDataObject* data)
       rg->GetDimensions(info.Dimensions.data());
     }
   }
+  else if (auto* htg = vtkHyperTreeGrid::SafeDownCast(data))
+  {
+    // Not a vtkDataSet: every tree node is a cell (the cell data has one tuple per node).
+    info.Cells = htg->GetNumberOfVertices();
+    info.Trees = htg->GetNumberOfNonEmptyTrees();
+    info.Leaves = htg->GetNumberOfLeaves();
+    info.Levels = htg->GetNumberOfLevels();
+    htg->GetBounds(info.Bounds.data());
+    int dims[3] = { 0, 0, 0 };
+    htg->GetDimensions(dims);
+    info.Dimensions = { dims[0], dims[1], dims[2] };
+    addArrays(info.Arrays, htg->GetCellData(), "cell");
+    addArrays(info.Arrays, htg->GetFieldData(), "field");
+  }
   else if (auto* cds = vtkCompositeDataSet::SafeDownCast(data))
   {
     info.Points = cds->GetNumberOfPoints();
@@ -147,6 +162,11 @@ std::string DatasetInfo::toText() const
   {
     out << "Blocks:     " << this->Blocks << "\n";
   }
+  if (this->Trees > 0)
+  {
+    out << "Trees:      " << this->Trees << " (" << this->Leaves << " leaves, " << this->Levels
+        << " levels)\n";
+  }
   if (this->Dimensions[0] > 0)
   {
     out << "Dimensions: " << this->Dimensions[0] << " x " << this->Dimensions[1] << " x "
@@ -189,6 +209,12 @@ std::string DatasetInfo::toJson() const
   if (this->Blocks > 0)
   {
     j["blocks"] = this->Blocks;
+  }
+  if (this->Trees > 0)
+  {
+    j["hyper_tree_grid"] = {
+      { "trees", this->Trees }, { "leaves", this->Leaves }, { "levels", this->Levels }
+    };
   }
   if (this->Dimensions[0] > 0)
   {

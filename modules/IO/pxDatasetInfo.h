@@ -37,6 +37,8 @@ struct PARALLAXIO_EXPORT DatasetInfo
   std::array<double, 3> Spacing{ 0.0, 0.0, 0.0 };
   std::array<double, 6> Bounds{ 0, 0, 0, 0, 0, 0 };
   long long Blocks = 0; // composite data only
+  // vtkHyperTreeGrid only (Cells is then the number of tree nodes, inner ones included).
+  long long Trees = 0, Leaves = 0, Levels = 0;
   std::vector<Array> Arrays;
 
   static DatasetInfo describe(vtkDataObject* data);

@@ -3,6 +3,7 @@
 
 #include "pxAlgorithmMonitor.h"
 #include "pxError.h"
+#include "pxMeshFileChecks.h"
 #include "pxPlyCheck.h"
 #include "pxReporter.h"
 #include "vtkPxOpenMeshReader.h"
@@ -83,12 +84,17 @@ void ReaderRegistry::registerBuiltins(ReaderRegistry& registry)
   registry.add(makeEntry<vtkXMLGenericDataObjectReader>(
     "VTK XML data", { ".vtp", ".vtu", ".vti", ".vts", ".vtr", ".vtm" }));
   registry.add(makeEntry<vtkDataSetReader>("VTK legacy data", { ".vtk" }));
-  registry.add(makeEntry<vtkSTLReader>("Stereolithography STL", { ".stl" }));
+  ReaderEntry stl = makeEntry<vtkSTLReader>("Stereolithography STL", { ".stl" });
+  stl.Check = checkStlFile;
+  registry.add(std::move(stl));
   registry.add(makeEntry<vtkOBJReader>("Wavefront OBJ", { ".obj" }));
   ReaderEntry ply = makeEntry<vtkPLYReader>("Stanford PLY", { ".ply" });
   ply.Check = checkPlyFile;
   registry.add(std::move(ply));
-  registry.add(makeEntry<vtkPxOpenMeshReader>("OpenMesh (OFF, OM)", { ".off", ".om" }));
+  ReaderEntry openMesh = makeEntry<vtkPxOpenMeshReader>("OpenMesh (OFF, OM)", { ".off", ".om" });
+  openMesh.Check = [](const std::string& path)
+  { return extensionOf(path) == ".off" ? checkOffFile(path) : std::string(); };
+  registry.add(std::move(openMesh));
   registry.add(makeEntry<vtkPxPCDReader>("PCL point cloud", { ".pcd" }));
 }
 

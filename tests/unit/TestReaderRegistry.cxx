@@ -4,6 +4,7 @@
 #include "pxError.h"
 #include "pxReaderRegistry.h"
 #include "pxReporter.h"
+#include "vtkPxOutputWindow.h"
 
 #include <vtkAppendFilter.h>
 #include <vtkDataObject.h>
@@ -293,6 +294,39 @@ TEST(ReaderErrors, NameTheFileAndTheReason)
     header + "property float x\nproperty float y\nproperty float z\nelement face 1\n"
              "property list uchar int corners\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   EXPECT_NE(errorOf((dir / "noindex.ply").string()).find("no vertex_indices"), std::string::npos);
+}
+
+// VTK's legacy and PLY readers and OpenMesh read these truncated copies of real files without
+// an error of their own (a global warning at most) and return part of the data; the registry
+// must refuse them instead of showing silently wrong data.
+TEST(ReaderErrors, TruncatedCopiesOfRealFilesAreRefused)
+{
+  NullReporter reporter;
+  vtkPxOutputWindow::Install(&reporter); // as the CLI and the GUI do
+  const fs::path dir = scratch();
+  struct Case
+  {
+    const char* file;
+    double keep; // fraction of the bytes kept
+    const char* reason;
+  };
+  for (const Case& c : { Case{ "color.ply", 0.9999, "" },
+         Case{ "ironProt.vtk", 0.5, "" },
+         Case{ "cube1.off", 0.5, "faces, the file ends after" },
+         Case{ "42400-IDGH.stl", 0.5, "triangles needs" } })
+  {
+    std::ifstream in(data(c.file), std::ios::binary);
+    const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(all.size(), 100u) << c.file;
+    const fs::path cut = dir / (std::string("cut-") + c.file);
+    writeFile(cut, all.substr(0, static_cast<std::size_t>(c.keep * all.size())));
+    const std::string msg = errorOf(cut.string());
+    EXPECT_NE(msg.find(cut.filename().string()), std::string::npos) << c.file << ": " << msg;
+    EXPECT_NE(msg.find(c.reason), std::string::npos) << c.file << ": " << msg;
+    // The whole file still reads.
+    EXPECT_TRUE(errorOf(data(c.file)).empty()) << c.file << ": " << errorOf(data(c.file));
+  }
+  vtkPxOutputWindow::Install(nullptr);
 }
 
 TEST(ReaderErrors, CancelledLoadIsReported)

@@ -4,6 +4,8 @@
 #include "pxGeometryCache.h"
 #include "pxGpuShading.h"
 #include "pxSceneRenderer.h"
+#include "pxSceneShading.h"
+#include "pxShadingSettings.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -37,6 +39,7 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <cmath>
+#include <exception>
 #include <map>
 #include <string>
 #include <vector>
@@ -271,8 +274,27 @@ void ShadingComparison::rebuild()
 
 void ShadingComparison::applyMaterial()
 {
+  // The current scene keeps its shading section (lights, ka/kd/ks/n, R.V or N.H, clipping
+  // planes), in all four viewports alike; a broken section leaves VTK's look.
+  ShadingSettings section;
+  if (this->What == Subject::CurrentScene)
+  {
+    try
+    {
+      section = ShadingSettings::fromScene(this->Shown, "scene");
+    }
+    catch (const std::exception&)
+    {
+      section = {};
+    }
+  }
   for (std::size_t i = 0; i < 4; ++i)
   {
+    if (!section.empty())
+    {
+      applySceneShading(this->Renderers[i], *this->Scenes[i], this->Shown, section, Models[i]);
+      continue;
+    }
     vtkActorCollection* actors = this->Renderers[i]->GetActors();
     actors->InitTraversal();
     while (vtkActor* a = actors->GetNextActor())

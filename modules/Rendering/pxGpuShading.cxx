@@ -14,10 +14,12 @@ namespace
 // Up to eight lights, named as VTK names them (vtkOpenGLRenderer::UpdateLightingUniforms sets
 // the ones it has; positions only when a light is positional; unset ones stay zero and add
 // nothing). Declared the same way in both stages: one uniform.
+constexpr int MaxLights = 8;
+
 std::string lightDeclarations()
 {
   std::string s;
-  for (int i = 0; i < 8; ++i)
+  for (int i = 0; i < MaxLights; ++i)
   {
     const std::string k = std::to_string(i);
     s += "uniform vec3 lightColor" + k + "; uniform vec3 lightDirectionVC" + k +
@@ -53,36 +55,34 @@ void pxLight(vec3 color, vec3 direction, vec3 position, int positional, vec3 p, 
   diffuse += df * color;
   specular += sf * color;
 }
-void pxPhong(vec3 n, vec3 p, float power, out vec3 diffuse, out vec3 specular)
-{
-  vec3 v = normalize(-p);
-  if (dot(n, v) < 0.0) { n = -n; } // two-sided, as VTK
-  diffuse = vec3(0.0);
-  specular = vec3(0.0);
-  pxLight(lightColor0, lightDirectionVC0, lightPositionVC0, lightPositional0, p, n, v, power,
-    diffuse, specular);
-  pxLight(lightColor1, lightDirectionVC1, lightPositionVC1, lightPositional1, p, n, v, power,
-    diffuse, specular);
-  pxLight(lightColor2, lightDirectionVC2, lightPositionVC2, lightPositional2, p, n, v, power,
-    diffuse, specular);
-  pxLight(lightColor3, lightDirectionVC3, lightPositionVC3, lightPositional3, p, n, v, power,
-    diffuse, specular);
-  pxLight(lightColor4, lightDirectionVC4, lightPositionVC4, lightPositional4, p, n, v, power,
-    diffuse, specular);
-  pxLight(lightColor5, lightDirectionVC5, lightPositionVC5, lightPositional5, p, n, v, power,
-    diffuse, specular);
-  pxLight(lightColor6, lightDirectionVC6, lightPositionVC6, lightPositional6, p, n, v, power,
-    diffuse, specular);
-  pxLight(lightColor7, lightDirectionVC7, lightPositionVC7, lightPositional7, p, n, v, power,
-    diffuse, specular);
-}
 )";
+
+/**
+ * pxPhong(): the sum over the eight light slots, one pxLight call per slot (GLSL 1.50 cannot
+ * index the separately named uniforms in a loop, so the calls are generated here).
+ */
+std::string sumOverLights()
+{
+  std::string s = "void pxPhong(vec3 n, vec3 p, float power, out vec3 diffuse, out vec3 specular)\n"
+                  "{\n"
+                  "  vec3 v = normalize(-p);\n"
+                  "  if (dot(n, v) < 0.0) { n = -n; } // two-sided, as VTK\n"
+                  "  diffuse = vec3(0.0);\n"
+                  "  specular = vec3(0.0);\n";
+  for (int i = 0; i < MaxLights; ++i)
+  {
+    const std::string k = std::to_string(i);
+    s += "  pxLight(lightColor" + k + ", lightDirectionVC" + k + ", lightPositionVC" + k +
+         ", lightPositional" + k + ", p, n, v, power, diffuse, specular);\n";
+  }
+  return s + "}\n";
+}
 
 /** Declarations and the lighting functions for one highlight term. */
 std::string lightingCode(bool halfVector)
 {
   return std::string(halfVector ? "#define PX_BLINN\n" : "") + lightDeclarations() +
-         LightingFunction;
+         LightingFunction + sumOverLights();
 }
 
 // Per-fragment lighting with the normal VTK's Normal::Impl left in normalVCVSOutput (the

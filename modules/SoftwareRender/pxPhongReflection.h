@@ -19,10 +19,10 @@ using Color3 = std::array<double, 3>;
  *
  *   I = Ia ka C + sum_i Ii ( kd C max(0, L_i . N) + ks Cs max(0, R_i . V)^n )
  *
- * with C the surface colour, Cs the specular colour (white: the highlight takes the colour
- * of the light, as the seed says), Ii = light colour x intensity, R_i = 2 (N . L_i) N - L_i
- * the mirrored light vector and V the unit vector towards the viewer. The specular term is
- * left out where L . N <= 0 (no highlight on the unlit side).
+ * with C the surface colour, Cs the specular colour (white for the seed's highlight in the
+ * light's colour; ShadingMaterial defaults it to C, as VTK), Ii = light colour x intensity, R_i = 2
+ * (N . L_i) N - L_i the mirrored light vector and V the unit vector towards the viewer. The
+ * specular term is left out where L . N <= 0 (no highlight on the unlit side).
  *
  * Options follow the seed's simplifications: Highlight::HalfVector replaces R . V by N . H
  * with H the unit vector along L + V (the seed writes H = (L + V) / 2, which is unit only

@@ -12,7 +12,8 @@ PhongReflection::Coefficients ShadingMaterial::coefficients(const Material& look
   k.Kd = this->Diffuse.value_or(1.0);
   k.Ks = this->Specular.value_or(look.Specular);
   k.N = this->SpecularPower.value_or(look.SpecularPower);
-  k.SpecularColor = this->SpecularColor.value_or(Color3{ 1, 1, 1 });
+  // As vtkProperty::SetColor (SceneRenderer): the highlight has the object's colour.
+  k.SpecularColor = this->SpecularColor.value_or(look.Color);
   return k;
 }
 } // namespace parallax

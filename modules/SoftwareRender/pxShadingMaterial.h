@@ -16,7 +16,8 @@ struct Material;
  * An object's coefficients for Phong's reflection model (seed III.1), the part of its look
  * that the scene's Material does not hold: ka, kd and the specular colour, plus ks and n when
  * they should differ from Material::Specular and Material::SpecularPower. Unset values fall
- * back to VTK's vtkProperty defaults (ka 0, kd 1, white highlight) and the Material.
+ * back to VTK's vtkProperty defaults (ka 0, kd 1) and the Material (ks, n, and the highlight
+ * colour: the object's colour, as vtkProperty::SetColor sets it in every OpenGL view).
  */
 struct PARALLAXSOFTWARERENDER_EXPORT ShadingMaterial
 {
@@ -24,7 +25,11 @@ struct PARALLAXSOFTWARERENDER_EXPORT ShadingMaterial
   std::optional<double> Diffuse;       // kd in [0, 1]
   std::optional<double> Specular;      // ks in [0, 1]
   std::optional<double> SpecularPower; // n in [0, 128]
-  /** Colour of the highlight; white (the light's colour, as the seed says) when unset. */
+  /**
+   * Colour of the highlight. Unset: the object's colour (Material::Color), what VTK's
+   * vtkProperty::SetColor gives the OpenGL view, so both paths agree without a section; set
+   * it to white for the seed's highlight in the light's colour (plastics, III.1).
+   */
   std::optional<Color3> SpecularColor;
 
   /** The coefficients for look (ks and n from it unless set here). */

@@ -33,8 +33,14 @@ struct PARALLAXSOFTWARERENDER_EXPORT SoftwareOptions
    * per thread (height / Threads rows each).
    */
   int BandRows = 16;
-  /** Default: VTK's light kit, as SceneRenderer uses for the OpenGL view. */
+  /**
+   * Default: VTK's light kit, as SceneRenderer uses for the OpenGL view. SoftwareRenderer::
+   * render(const Scene&, ...) replaces them by the scene shading section's lights when it has
+   * any and SceneLights is on (as applySceneShading does on the GPU path).
+   */
   std::vector<SoftwareLight> Lights = SoftwareLight::lightKit();
+  /** Rendering a Scene: its shading section's lights replace Lights (when it has any). */
+  bool SceneLights = true;
   Color3 AmbientLight{ 1, 1, 1 };
   PhongReflection::Highlight Highlight = PhongReflection::Highlight::ReflectionVector;
   /** false: the viewer at infinity (V = +z in view coordinates), the seed's simplification. */

@@ -952,7 +952,18 @@ SoftwareFrame SoftwareRenderer::render(const Scene& scene,
 {
   std::vector<std::string> errors;
   const std::vector<SoftwareMesh> list = this->meshes(scene, &errors);
-  SoftwareFrame frame = render(list, camera, options);
+  // The section's lights, as applySceneShading puts them into the OpenGL renderer (the
+  // highlight term is per mesh already).
+  SoftwareOptions withLights = options;
+  if (options.SceneLights)
+  {
+    const ShadingSettings shading = ShadingSettings::fromScene(scene);
+    if (!shading.Lights.empty())
+    {
+      withLights.Lights = shading.Lights;
+    }
+  }
+  SoftwareFrame frame = render(list, camera, withLights);
   frame.Errors = std::move(errors);
   return frame;
 }

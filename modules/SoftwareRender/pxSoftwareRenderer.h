@@ -58,7 +58,12 @@ public:
   SoftwareRenderer(const SoftwareRenderer&) = delete;
   SoftwareRenderer& operator=(const SoftwareRenderer&) = delete;
 
-  /** Render the visible nodes of a scene. Objects that fail to load are listed in Errors. */
+  /**
+   * Render the visible nodes of a scene with its shading section (ShadingSettings: per object
+   * ka, kd, ks, n, highlight colour and clipping planes, the highlight term, and its lights,
+   * which replace options.Lights unless options.SceneLights is off). Objects that fail to load
+   * are listed in Errors.
+   */
   SoftwareFrame render(const Scene& scene,
     const SoftwareCamera& camera,
     const SoftwareOptions& options = SoftwareOptions());

@@ -5,3 +5,7 @@ parallax_add_gtest(RenderTests LABEL render OFFSCREEN
 target_compile_definitions(RenderTests PRIVATE PARALLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Shading section (materials, R.V / N.H, lights, clipping planes): GPU against software.
 target_sources(RenderTests PRIVATE TestShadingMaterials.cxx)
+# The shading section's lights and the default highlight colour: GPU against software.
+target_sources(RenderTests PRIVATE TestShadingLights.cxx)
+# ClipPlaneDragger: the clipping-plane widget's planes.
+target_sources(RenderTests PRIVATE TestClipPlaneDragger.cxx)

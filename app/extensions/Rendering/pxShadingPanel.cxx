@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxShadingPanel.h"
 
+#include "pxClipPlaneDragger.h"
 #include "pxExtensionEditCommand.h"
 #include "pxGpuShading.h"
 #include "pxGuiReporter.h"
 #include "pxMainWindow.h"
 #include "pxRenderView.h"
+#include "pxScene.h"
 #include "pxSceneDocument.h"
 #include "pxSceneRenderer.h"
 #include "pxSceneShading.h"
@@ -28,7 +30,10 @@
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
+#include <iterator>
 #include <memory>
+#include <set>
 
 namespace parallax
 {
@@ -44,13 +49,15 @@ enum Column
   NzColumn = 3,
   DColumn = 4,
   FlipColumn = 5,
-  RemoveColumn = 6
+  RemoveColumn = 6,
+  DragColumn = 7
 };
 } // namespace
 
 ShadingPanel::ShadingPanel(MainWindow& window)
   : QDockWidget(tr("Shading"), &window)
   , Window(window)
+  , Dragger(std::make_unique<ClipPlaneDragger>())
 {
   this->setObjectName("ShadingPanel");
   auto* body = new QWidget(this);
@@ -65,9 +72,15 @@ ShadingPanel::ShadingPanel(MainWindow& window)
   form->addRow(tr("Highlight"), this->Highlight);
   layout->addLayout(form);
   layout->addWidget(new QLabel(tr("Clipping planes (kept: n . x + d >= 0, world units)"), body));
-  this->Planes = new QTableWidget(0, 7, body);
+  auto* targetRow = new QFormLayout;
+  this->Target = new QComboBox(body);
+  this->Target->setObjectName("ClipPlaneTargetCombo");
+  this->Target->setToolTip(tr("Planes that cut every object, or only the chosen one"));
+  targetRow->addRow(tr("Planes of"), this->Target);
+  layout->addLayout(targetRow);
+  this->Planes = new QTableWidget(0, 8, body);
   this->Planes->setObjectName("ClipPlaneTable");
-  this->Planes->setHorizontalHeaderLabels({ tr("On"), "nx", "ny", "nz", "d", "", "" });
+  this->Planes->setHorizontalHeaderLabels({ tr("On"), "nx", "ny", "nz", "d", "", "", "" });
   this->Planes->verticalHeader()->hide();
   this->Planes->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   layout->addWidget(this->Planes, 1);
@@ -102,6 +115,16 @@ ShadingPanel::ShadingPanel(MainWindow& window)
       ++this->Gesture;
       this->store(s, "Change highlight term");
     });
+  connect(this->Target,
+    QOverload<int>::of(&QComboBox::activated),
+    this,
+    [this](int)
+    {
+      this->setDragged(-1);
+      this->refresh();
+    });
+  this->Dragger->setCallback(
+    [this](const ClipPlane& p, bool finished) { this->draggedTo(p, finished); });
   connect(this->Add,
     &QPushButton::clicked,
     this,
@@ -126,6 +149,108 @@ ShadingPanel::~ShadingPanel()
   this->Window.document().removeListener(this->ListenerHandle);
 }
 
+std::string ShadingPanel::target() const
+{
+  return this->Target->currentData().toString().toStdString();
+}
+
+bool ShadingPanel::setTarget(const std::string& name)
+{
+  this->refreshTargets();
+  const int i = this->Target->findData(QString::fromStdString(name));
+  if (i < 0)
+  {
+    return false;
+  }
+  this->setDragged(-1);
+  this->Target->setCurrentIndex(i);
+  this->refresh();
+  return true;
+}
+
+std::vector<ClipPlane>& ShadingPanel::planesOf(ShadingSettings& s) const
+{
+  const std::string name = this->target();
+  return name.empty() ? s.ClipPlanes : s.Objects[name].ClipPlanes;
+}
+
+int ShadingPanel::room(const ShadingSettings& s) const
+{
+  const std::string name = this->target();
+  std::size_t used = s.ClipPlanes.size();
+  if (!name.empty())
+  {
+    const ShadingSettings::Object* o = s.object(name);
+    used += o ? o->ClipPlanes.size() : 0;
+  }
+  else
+  {
+    for (const auto& [key, o] : s.Objects)
+    {
+      used = std::max(used, s.ClipPlanes.size() + o.ClipPlanes.size());
+    }
+  }
+  return ShadingSettings::MaxClipPlanes - static_cast<int>(used);
+}
+
+bool ShadingPanel::setDragged(int row)
+{
+  if (row < 0)
+  {
+    this->DraggedRow = -1;
+    this->Dragger->hide();
+    this->Dragging = false;
+  }
+  else
+  {
+    ShadingSettings s = this->current();
+    const std::vector<ClipPlane>& planes = this->planesOf(s);
+    if (row >= static_cast<int>(planes.size()))
+    {
+      return false;
+    }
+    double b[6];
+    this->Window.sceneRenderer().visibleBounds(b);
+    this->Dragger->show(this->Window.view().interactor(),
+      this->Window.view().renderer(),
+      b,
+      planes[static_cast<std::size_t>(row)]);
+    this->DraggedRow = row;
+  }
+  for (int r = 0; r < this->Planes->rowCount(); ++r)
+  {
+    if (auto* drag = qobject_cast<QPushButton*>(this->Planes->cellWidget(r, DragColumn)))
+    {
+      const QSignalBlocker block(drag);
+      drag->setChecked(r == this->DraggedRow);
+    }
+  }
+  this->Window.requestRender();
+  return true;
+}
+
+void ShadingPanel::draggedTo(const ClipPlane& plane, bool finished)
+{
+  ShadingSettings s = this->current();
+  std::vector<ClipPlane>& planes = this->planesOf(s);
+  if (this->DraggedRow < 0 || this->DraggedRow >= static_cast<int>(planes.size()))
+  {
+    return;
+  }
+  if (!this->Dragging)
+  {
+    ++this->Gesture; // one undo step per drag
+    this->LastKey = -1;
+    this->Dragging = true;
+  }
+  planes[static_cast<std::size_t>(this->DraggedRow)] = plane;
+  this->store(s, "Drag clipping plane");
+  if (finished)
+  {
+    this->Dragging = false;
+  }
+}
+
 ShadingSettings ShadingPanel::current() const
 {
   try
@@ -138,8 +263,13 @@ ShadingSettings ShadingPanel::current() const
   }
 }
 
-bool ShadingPanel::store(const ShadingSettings& settings, const std::string& what)
+bool ShadingPanel::store(ShadingSettings settings, const std::string& what)
 {
+  // An object entry without planes and coefficients is no entry.
+  for (auto it = settings.Objects.begin(); it != settings.Objects.end();)
+  {
+    it = it->second.empty() ? settings.Objects.erase(it) : std::next(it);
+  }
   const Scene& scene = this->Window.document().scene();
   const std::optional<std::string> section = settings.extensionsSection(scene);
   const auto it = scene.Extensions.find("extensions");
@@ -157,15 +287,16 @@ bool ShadingPanel::store(const ShadingSettings& settings, const std::string& wha
 bool ShadingPanel::addPlane(double nx, double ny, double nz, double d)
 {
   ShadingSettings s = this->current();
-  if (static_cast<int>(s.ClipPlanes.size()) >= ShadingSettings::MaxClipPlanes)
+  if (this->room(s) <= 0)
   {
-    this->Status->setText(tr("At most %1 clipping planes.").arg(ShadingSettings::MaxClipPlanes));
+    this->Status->setText(tr("At most %1 clipping planes for an object, the scene's included.")
+                            .arg(ShadingSettings::MaxClipPlanes));
     return false;
   }
   ClipPlane p;
   p.Normal = { nx, ny, nz };
   p.D = d;
-  s.ClipPlanes.push_back(p);
+  this->planesOf(s).push_back(p);
   ++this->Gesture;
   this->LastKey = -1;
   return this->store(s, "Add clipping plane");
@@ -174,11 +305,12 @@ bool ShadingPanel::addPlane(double nx, double ny, double nz, double d)
 void ShadingPanel::removePlane(int row)
 {
   ShadingSettings s = this->current();
-  if (row < 0 || row >= static_cast<int>(s.ClipPlanes.size()))
+  std::vector<ClipPlane>& planes = this->planesOf(s);
+  if (row < 0 || row >= static_cast<int>(planes.size()))
   {
     return;
   }
-  s.ClipPlanes.erase(s.ClipPlanes.begin() + row);
+  planes.erase(planes.begin() + row);
   ++this->Gesture;
   this->store(s, "Remove clipping plane");
 }
@@ -186,12 +318,12 @@ void ShadingPanel::removePlane(int row)
 void ShadingPanel::flipPlane(int row)
 {
   ShadingSettings s = this->current();
-  if (row < 0 || row >= static_cast<int>(s.ClipPlanes.size()))
+  std::vector<ClipPlane>& planes = this->planesOf(s);
+  if (row < 0 || row >= static_cast<int>(planes.size()))
   {
     return;
   }
-  s.ClipPlanes[static_cast<std::size_t>(row)] =
-    s.ClipPlanes[static_cast<std::size_t>(row)].flipped();
+  planes[static_cast<std::size_t>(row)] = planes[static_cast<std::size_t>(row)].flipped();
   ++this->Gesture;
   this->store(s, "Flip clipping plane");
 }
@@ -199,11 +331,12 @@ void ShadingPanel::flipPlane(int row)
 void ShadingPanel::setPlaneEnabled(int row, bool on)
 {
   ShadingSettings s = this->current();
-  if (row < 0 || row >= static_cast<int>(s.ClipPlanes.size()))
+  std::vector<ClipPlane>& planes = this->planesOf(s);
+  if (row < 0 || row >= static_cast<int>(planes.size()))
   {
     return;
   }
-  s.ClipPlanes[static_cast<std::size_t>(row)].Enabled = on;
+  planes[static_cast<std::size_t>(row)].Enabled = on;
   ++this->Gesture;
   this->store(s, on ? "Enable clipping plane" : "Disable clipping plane");
 }
@@ -211,11 +344,12 @@ void ShadingPanel::setPlaneEnabled(int row, bool on)
 void ShadingPanel::setPlaneValue(int row, int column, double value)
 {
   ShadingSettings s = this->current();
-  if (row < 0 || row >= static_cast<int>(s.ClipPlanes.size()))
+  std::vector<ClipPlane>& planes = this->planesOf(s);
+  if (row < 0 || row >= static_cast<int>(planes.size()))
   {
     return;
   }
-  ClipPlane& p = s.ClipPlanes[static_cast<std::size_t>(row)];
+  ClipPlane& p = planes[static_cast<std::size_t>(row)];
   if (column == DColumn)
   {
     p.D = value;
@@ -258,7 +392,9 @@ void ShadingPanel::refresh()
     this->Status->setText(QString::fromStdString(e.what()));
   }
   this->Highlight->setCurrentIndex(s.highlight() == PhongReflection::Highlight::HalfVector ? 1 : 0);
-  const int rows = static_cast<int>(s.ClipPlanes.size());
+  this->refreshTargets();
+  const std::vector<ClipPlane>& planes = this->planesOf(s);
+  const int rows = static_cast<int>(planes.size());
   // Rebuild the rows only when their number changes (keeps a spin box being edited alive).
   if (this->Planes->rowCount() != rows)
   {
@@ -287,11 +423,19 @@ void ShadingPanel::refresh()
       auto* remove = new QPushButton(tr("Remove"), this->Planes);
       connect(remove, &QPushButton::clicked, this, [this, r] { this->removePlane(r); });
       this->Planes->setCellWidget(r, RemoveColumn, remove);
+      auto* drag = new QPushButton(tr("Drag"), this->Planes);
+      drag->setCheckable(true);
+      drag->setToolTip(tr("Move and turn this plane with the mouse in the 3D view"));
+      connect(drag,
+        &QPushButton::toggled,
+        this,
+        [this, r](bool checked) { this->setDragged(checked ? r : -1); });
+      this->Planes->setCellWidget(r, DragColumn, drag);
     }
   }
   for (int r = 0; r < rows; ++r)
   {
-    const ClipPlane& p = s.ClipPlanes[static_cast<std::size_t>(r)];
+    const ClipPlane& p = planes[static_cast<std::size_t>(r)];
     auto* on = qobject_cast<QCheckBox*>(this->Planes->cellWidget(r, EnabledColumn));
     const QSignalBlocker block(on);
     on->setChecked(p.Enabled);
@@ -303,8 +447,37 @@ void ShadingPanel::refresh()
       box->setValue(values[c - NxColumn]);
     }
   }
-  this->Add->setEnabled(rows < ShadingSettings::MaxClipPlanes);
+  this->Add->setEnabled(this->room(s) > 0);
+  // The widget follows edits made elsewhere (spin boxes, undo); it goes with its row.
+  if (this->DraggedRow >= rows)
+  {
+    this->setDragged(-1);
+  }
+  else if (this->DraggedRow >= 0 && !this->Dragging)
+  {
+    this->Dragger->setPlane(planes[static_cast<std::size_t>(this->DraggedRow)]);
+  }
   this->Refreshing = false;
+}
+
+void ShadingPanel::refreshTargets()
+{
+  const QString chosen = this->Target->currentData().toString();
+  const QSignalBlocker block(this->Target);
+  this->Target->clear();
+  this->Target->addItem(tr("Whole scene"), QString());
+  const Scene& scene = this->Window.document().scene();
+  std::set<std::string> names;
+  for (NodeId id : scene.depthFirst())
+  {
+    const Node& node = scene.at(id);
+    if (node.Object.Type != ObjectSpec::Kind::None && names.insert(node.Name).second)
+    {
+      this->Target->addItem(QString::fromStdString(node.Name), QString::fromStdString(node.Name));
+    }
+  }
+  // A renamed or deleted object: back to the whole scene.
+  this->Target->setCurrentIndex(std::max(0, this->Target->findData(chosen)));
 }
 
 void ShadingPanel::applyToView()

@@ -4,4 +4,7 @@ target_sources(ParallaxGuiTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/TestRenderin
 parallax_gui_cases(RenderingGui.ClipPlaneCutsTheViewAndUndoes RenderingGui.HighlightTermIsSaved
   RenderingGui.ReflectionCoefficientsInThePropertiesPanel
   RenderingGui.DepthPrecisionWindowShowsFightingAndTheChart
-  RenderingGui.VertexNormalsFilterIsInTheRegistry)
+  RenderingGui.VertexNormalsFilterIsInTheRegistry
+  RenderingGui.ObjectClipPlaneCutsOnlyThatObject
+  RenderingGui.DraggingAPlaneInTheViewIsOneUndoStep
+  RenderingGui.ComparisonViewportsUseTheSectionLights)

@@ -6,15 +6,19 @@
 #include "../pxGuiTestUtilities.h"
 #include "extensions/Rendering/pxDepthPrecisionWindow.h"
 #include "extensions/Rendering/pxShadingPanel.h"
+#include "pxClipPlaneDragger.h"
+#include "pxExtensionEditCommand.h"
 #include "pxFilterRegistry.h"
 #include "pxMainWindow.h"
 #include "pxPropertiesPanel.h"
 #include "pxRenderView.h"
 #include "pxSceneDocument.h"
 #include "pxSceneFile.h"
+#include "pxShadingComparison.h"
 #include "pxShadingSettings.h"
 
 #include <QAction>
+#include <QApplication>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -23,10 +27,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <vtkActor.h>
+#include <vtkLightCollection.h>
 #include <vtkMapper.h>
+#include <vtkPlane.h>
 #include <vtkPlaneCollection.h>
 #include <vtkProperty.h>
+#include <vtkRenderer.h>
 
 #include "pxSceneRenderer.h"
 
@@ -191,5 +200,148 @@ TEST(RenderingGui, VertexNormalsFilterIsInTheRegistry)
   ASSERT_NE(filtered, parallax::NoNode);
   ASSERT_TRUE(window->waitUntilIdle());
   EXPECT_NE(window->sceneRenderer().actor(filtered), nullptr);
+}
+
+TEST(RenderingGui, ObjectClipPlaneCutsOnlyThatObject)
+{
+  auto window = parallax::gui::test::makeWindow();
+  ShadingPanel* panel = shadingPanel(*window);
+  ASSERT_NE(panel, nullptr);
+  const parallax::NodeId a = window->addSource("sphere");
+  const parallax::NodeId b = window->addSource("cube");
+  ASSERT_TRUE(window->waitUntilIdle());
+  const std::string nameA = window->document().scene().at(a).Name;
+  ASSERT_NE(nameA, window->document().scene().at(b).Name);
+  EXPECT_FALSE(panel->setTarget("no such object"));
+  ASSERT_TRUE(panel->setTarget(nameA));
+  EXPECT_EQ(panel->target(), nameA);
+  EXPECT_GE(panel->targetCombo()->count(), 3); // whole scene + the two objects
+  ASSERT_TRUE(panel->addPlane(1, 0, 0, 0));
+  auto s = ShadingSettings::fromScene(window->document().scene());
+  EXPECT_TRUE(s.ClipPlanes.empty());
+  ASSERT_NE(s.object(nameA), nullptr);
+  ASSERT_EQ(s.object(nameA)->ClipPlanes.size(), 1u);
+  auto count = [&](parallax::NodeId id)
+  {
+    vtkPlaneCollection* planes =
+      window->sceneRenderer().actor(id)->GetMapper()->GetClippingPlanes();
+    return planes ? planes->GetNumberOfItems() : 0;
+  };
+  EXPECT_EQ(count(a), 1);
+  EXPECT_EQ(count(b), 0);
+  // A scene plane adds to both; the object takes 6 in all, the scene's included.
+  ASSERT_TRUE(panel->setTarget(""));
+  EXPECT_EQ(panel->planeTable()->rowCount(), 0);
+  ASSERT_TRUE(panel->addPlane(0, 1, 0, 5));
+  EXPECT_EQ(count(a), 2);
+  EXPECT_EQ(count(b), 1);
+  ASSERT_TRUE(panel->setTarget(nameA));
+  EXPECT_EQ(panel->planeTable()->rowCount(), 1);
+  for (int i = 0; i < 4; ++i)
+  {
+    EXPECT_TRUE(panel->addPlane(0, 0, 1, 10 + i));
+  }
+  EXPECT_FALSE(panel->addPlane(0, 0, 1, 20));
+  // Undo takes them away again, one by one; the object's entry goes with its last plane.
+  for (int i = 0; i < 5; ++i)
+  {
+    window->document().undo();
+  }
+  EXPECT_EQ(count(a), 1);
+  window->document().undo();
+  s = ShadingSettings::fromScene(window->document().scene());
+  EXPECT_TRUE(s.empty());
+  EXPECT_EQ(count(a), 0);
+  // Saved with the scene.
+  window->document().redo();
+  const QString path = QDir::temp().filePath("px-rendering-gui-object-plane.parallax.json");
+  ASSERT_TRUE(window->saveTo(path));
+  const auto loaded = ShadingSettings::fromScene(parallax::SceneFile::load(path.toStdString()));
+  ASSERT_NE(loaded.object(nameA), nullptr);
+  EXPECT_EQ(loaded.object(nameA)->ClipPlanes.size(), 1u);
+  QFile::remove(path);
+}
+
+TEST(RenderingGui, DraggingAPlaneInTheViewIsOneUndoStep)
+{
+  auto window = parallax::gui::test::makeWindow();
+  ShadingPanel* panel = shadingPanel(*window);
+  ASSERT_NE(panel, nullptr);
+  const parallax::NodeId sphere = window->addSource("sphere");
+  ASSERT_TRUE(window->waitUntilIdle());
+  window->resetView(parallax::CameraPreset::Front);
+  ASSERT_TRUE(panel->addPlane(1, 0, 0, 0));
+  EXPECT_FALSE(panel->setDragged(3));
+  ASSERT_TRUE(panel->setDragged(0));
+  EXPECT_TRUE(panel->dragger().visible());
+  // The widget starts on the stored plane.
+  const parallax::ClipPlane start = panel->dragger().plane();
+  EXPECT_NEAR(start.Normal[0], 1.0, 1e-12);
+  EXPECT_NEAR(start.D, 0.0, 1e-12);
+  const QImage before = parallax::gui::test::frame(*window);
+  // Drag: the plane through (0.2, 0, 0) turned to the normal (1, 1, 0).
+  panel->dragger().dragTo({ 0.2, 0, 0 }, { 1, 1, 0 });
+  auto s = ShadingSettings::fromScene(window->document().scene());
+  ASSERT_EQ(s.ClipPlanes.size(), 1u);
+  const double r = std::sqrt(0.5);
+  EXPECT_NEAR(s.ClipPlanes[0].Normal[0], r, 1e-9);
+  EXPECT_NEAR(s.ClipPlanes[0].Normal[1], r, 1e-9);
+  EXPECT_NEAR(s.ClipPlanes[0].D, -0.2 * r, 1e-9);
+  EXPECT_NEAR(s.ClipPlanes[0].value({ 0.2, 0, 0 }), 0.0, 1e-12);
+  vtkPlaneCollection* planes =
+    window->sceneRenderer().actor(sphere)->GetMapper()->GetClippingPlanes();
+  ASSERT_NE(planes, nullptr);
+  ASSERT_EQ(planes->GetNumberOfItems(), 1);
+  double n[3];
+  planes->GetItem(0)->GetNormal(n);
+  EXPECT_NEAR(n[1], r, 1e-9);
+  const QImage after = parallax::gui::test::frame(*window);
+  EXPECT_GT(parallax::gui::test::differingPixels(before, after), 200) << "the drag shows nothing";
+  // The spin boxes follow, and one undo brings the plane back (the widget with it).
+  auto* ny = qobject_cast<QDoubleSpinBox*>(panel->planeTable()->cellWidget(0, 2));
+  ASSERT_NE(ny, nullptr);
+  EXPECT_NEAR(ny->value(), r, 1e-3);
+  window->document().undo();
+  s = ShadingSettings::fromScene(window->document().scene());
+  ASSERT_EQ(s.ClipPlanes.size(), 1u);
+  EXPECT_EQ(s.ClipPlanes[0].Normal, (parallax::Vec3{ 1, 0, 0 }));
+  EXPECT_NEAR(panel->dragger().plane().Normal[1], 0.0, 1e-12);
+  // Removing the plane takes the widget away.
+  panel->removePlane(0);
+  EXPECT_FALSE(panel->dragger().visible());
+  EXPECT_EQ(panel->dragged(), -1);
+}
+
+TEST(RenderingGui, ComparisonViewportsUseTheSectionLights)
+{
+  auto window = parallax::gui::test::makeWindow();
+  window->addSource("sphere");
+  ASSERT_TRUE(window->waitUntilIdle());
+  // Without a section: VTK's light kit (5 lights) in every viewport.
+  parallax::gui::ShadingComparison* plain = window->showShadingComparison();
+  ASSERT_NE(plain, nullptr);
+  EXPECT_EQ(plain->renderer(parallax::ShadingModel::Phong)->GetLights()->GetNumberOfItems(), 5);
+  plain->close();
+  QApplication::processEvents();
+  // With one: its two lights, in all four.
+  const ShadingSettings s = ShadingSettings::fromJson(R"({ "specular": "blinn", "lights": [
+    { "type": "directional", "direction": [1, 1, 1] },
+    { "type": "point", "position": [0, 2, 2], "intensity": 0.5 } ] })",
+    "test");
+  window->document().execute(std::make_unique<parallax::gui::ExtensionEditCommand>(
+    parallax::gui::ExtensionEditCommand::Sections{
+      { "extensions", s.extensionsSection(window->document().scene()) } },
+    "lights",
+    1));
+  parallax::gui::ShadingComparison* lit = window->showShadingComparison();
+  ASSERT_NE(lit, nullptr);
+  for (parallax::ShadingModel m : { parallax::ShadingModel::Flat,
+         parallax::ShadingModel::Gouraud,
+         parallax::ShadingModel::Phong,
+         parallax::ShadingModel::Hybrid })
+  {
+    EXPECT_EQ(lit->renderer(m)->GetLights()->GetNumberOfItems(), 2)
+      << parallax::shadingModelName(m);
+  }
 }
 } // namespace

@@ -97,6 +97,7 @@ struct CoarseSphere
     Mesh.Look.Color = { 0.4, 0.4, 0.4 };
     Mesh.Look.Specular = 0.5;
     Mesh.Look.SpecularPower = 40;
+    Mesh.Shading.SpecularColor = Color3{ 1, 1, 1 }; // the seed's highlight in the light's colour
     // theta = 22.5 degrees (between meridians 0 and 45), phi = 75 degrees from the +z pole
     // (between the rings at 60 and 90 degrees).
     const double th = 22.5 * Pi / 180, ph = 75 * Pi / 180;

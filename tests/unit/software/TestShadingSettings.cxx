@@ -76,13 +76,15 @@ TEST(ShadingSettings, CoefficientsFallBackToTheMaterialAndVtkDefaults)
   Material look;
   look.Specular = 0.4;
   look.SpecularPower = 12;
+  look.Color = { 0.8, 0.3, 0.2 };
   ShadingMaterial none;
   const auto k0 = none.coefficients(look);
   EXPECT_EQ(k0.Ka, 0.0);
   EXPECT_EQ(k0.Kd, 1.0);
   EXPECT_EQ(k0.Ks, 0.4);
   EXPECT_EQ(k0.N, 12.0);
-  EXPECT_EQ(k0.SpecularColor, (Color3{ 1, 1, 1 }));
+  // The highlight colour defaults to the object's colour, as vtkProperty::SetColor.
+  EXPECT_EQ(k0.SpecularColor, (Color3{ 0.8, 0.3, 0.2 }));
   ShadingMaterial set;
   set.Ambient = 0.2;
   set.Specular = 0.9;

@@ -9,6 +9,7 @@ vtk_module_add_module(Parallax::Kinematics
     pxDltCalibration.cxx
     pxGapFilling.cxx
     pxMarkerMatching.cxx
+    pxMarkerTracker.cxx
     pxRigidFit.cxx
     pxSegmentDefinition.cxx
     pxSegmentFitter.cxx
@@ -23,6 +24,7 @@ vtk_module_add_module(Parallax::Kinematics
     pxDltCalibration.h
     pxGapFilling.h
     pxMarkerMatching.h
+    pxMarkerTracker.h
     pxRigidFit.h
     pxSegmentDefinition.h
     pxSegmentFitter.h

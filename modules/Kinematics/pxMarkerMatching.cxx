@@ -231,7 +231,29 @@ std::vector<ReconstructedMarker> reconstructMarkers(const std::vector<Camera>& c
         used[c][static_cast<std::size_t>(h.Blobs[c])] = true;
       }
     }
-    out.push_back({ h.Point, h.Blobs });
+    // Two views only: is another hypothesis using one of the same blobs (a rival pairing)?
+    bool rival = false;
+    if (h.Views == 2)
+    {
+      for (const Hypothesis& o : hypotheses)
+      {
+        if (&o == &h)
+        {
+          continue;
+        }
+        bool shares = false;
+        for (std::size_t c = 0; c < m; ++c)
+        {
+          shares = shares || (h.Blobs[c] >= 0 && o.Blobs[c] == h.Blobs[c]);
+        }
+        if (shares && o.Blobs != h.Blobs)
+        {
+          rival = true;
+          break;
+        }
+      }
+    }
+    out.push_back({ h.Point, h.Blobs, rival });
   }
   std::sort(out.begin(),
     out.end(),

@@ -27,6 +27,12 @@ struct ReconstructedMarker
 {
   TriangulatedPoint Point;
   std::vector<int> Blobs;
+  /**
+   * A possible ghost: the point has two views only and one of its two blobs also forms a
+   * valid hypothesis with another blob (both markers on one epipolar plane): two cameras
+   * cannot tell the true point from the ghost. Only with MinViews 2.
+   */
+  bool PossibleGhost = false;
 };
 
 /**

@@ -12,8 +12,6 @@
 
 #include <vtkNew.h>
 
-#include <memory>
-
 namespace parallax
 {
 namespace
@@ -42,7 +40,7 @@ std::string reasonOf(Read read)
 }
 } // namespace
 
-void registerMocapReaders(ReaderRegistry& registry, bool markerCsv)
+void registerMocapReaders(ReaderRegistry& registry)
 {
   registry.add({ "C3D motion capture",
     { ".c3d" },
@@ -69,51 +67,23 @@ void registerMocapReaders(ReaderRegistry& registry, bool markerCsv)
       return vtkSmartPointer<vtkAlgorithm>(reader.GetPointer());
     },
     [](const std::string& path) { return reasonOf([&] { readBvh(path); }); } });
-  if (markerCsv)
-  {
-    registerMarkerCsvReader(registry);
-  }
-}
-
-void registerMarkerCsvReader(ReaderRegistry& registry)
-{
-  // Marker CSV shares `.csv` with other formats: the header sniff decides, other CSV files go
-  // to the entry that had `.csv` before.
-  std::shared_ptr<const ReaderEntry> previous;
-  if (const ReaderEntry* before = registry.find("x.csv"))
-  {
-    previous = std::make_shared<const ReaderEntry>(*before);
-  }
-  const std::string others = previous ? " or " + previous->Name : std::string();
-  const std::string notMarkers =
-    "not a marker CSV (the first line is neither '# parallax-markers ...' nor "
-    "'frame,time,<label>_x,<label>_y,<label>_z,...') and no other CSV reader is available";
-  registry.add({ "Marker CSV (frame,time,<label>_x,...)" + others,
+  // Marker CSV shares `.csv` with other formats (GDAL/OGR's geo CSV): the header sniff
+  // (isMarkerCsv) makes the registry take this entry for marker files only, in any
+  // registration order; other CSV files go to the other `.csv` entries.
+  registry.add({ "Marker CSV (frame,time,<label>_x,<label>_y,<label>_z,...)",
     { ".csv" },
-    [previous, notMarkers](const std::string& path) -> vtkSmartPointer<vtkAlgorithm>
+    trialReader,
+    [](const std::string& path) -> std::string
     {
-      if (isMarkerCsv(path))
+      if (!isMarkerCsv(path))
       {
-        return trialReader(path);
+        return "not a marker CSV (the first line is neither '# parallax-markers ...' nor "
+               "'frame,time,<label>_x,<label>_y,<label>_z,...') and no other CSV reader is "
+               "available";
       }
-      if (previous && previous->Create)
-      {
-        return previous->Create(path);
-      }
-      throw Error(path, notMarkers);
+      return reasonOf([&] { readMarkerCsv(path); });
     },
-    [previous, notMarkers](const std::string& path) -> std::string
-    {
-      if (isMarkerCsv(path))
-      {
-        return reasonOf([&] { readMarkerCsv(path); });
-      }
-      if (previous)
-      {
-        return previous->Check ? previous->Check(path) : std::string();
-      }
-      return notMarkers;
-    },
-    previous && previous->Folders });
+    false,
+    [](const std::string& path) { return isMarkerCsv(path); } });
 }
 } // namespace parallax

@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 
 vtkStandardNewMacro(vtkPxMarkerTrialReader);
 
@@ -38,13 +39,15 @@ struct vtkPxMarkerTrialReader::Internals
   std::vector<double> Times;
   vtkSmartPointer<vtkTable> Trajectories;
   vtkSmartPointer<vtkTable> Analog;
+  vtkSmartPointer<vtkTable> Rotations;
+  std::string Error;
 };
 
 vtkPxMarkerTrialReader::vtkPxMarkerTrialReader()
   : Internal(new Internals)
 {
   this->SetNumberOfInputPorts(0);
-  this->SetNumberOfOutputPorts(3);
+  this->SetNumberOfOutputPorts(5);
 }
 
 vtkPxMarkerTrialReader::~vtkPxMarkerTrialReader()
@@ -71,6 +74,26 @@ vtkTable* vtkPxMarkerTrialReader::GetAnalogOutput()
   return vtkTable::SafeDownCast(this->GetOutputDataObject(2));
 }
 
+vtkPolyData* vtkPxMarkerTrialReader::GetRotationsOutput()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(3));
+}
+
+vtkTable* vtkPxMarkerTrialReader::GetRotationTrajectoriesOutput()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(4));
+}
+
+const parallax::C3DFile& vtkPxMarkerTrialReader::GetFile() const
+{
+  return this->Internal->File;
+}
+
+const std::string& vtkPxMarkerTrialReader::GetLastError() const
+{
+  return this->Internal->Error;
+}
+
 vtkIdType vtkPxMarkerTrialReader::GetNumberOfFrames() const
 {
   return static_cast<vtkIdType>(this->Internal->File.Points.Frames);
@@ -88,7 +111,7 @@ const std::vector<std::string>& vtkPxMarkerTrialReader::GetWarnings() const
 
 int vtkPxMarkerTrialReader::FillOutputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkPolyData" : "vtkTable");
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 || port == 3 ? "vtkPolyData" : "vtkTable");
   return 1;
 }
 
@@ -96,6 +119,7 @@ bool vtkPxMarkerTrialReader::Load()
 {
   if (!this->FileName || !*this->FileName)
   {
+    this->Internal->Error = "no FileName set";
     vtkErrorMacro("no FileName set");
     return false;
   }
@@ -105,6 +129,7 @@ bool vtkPxMarkerTrialReader::Load()
     return true;
   }
   this->Internal->Loaded.clear();
+  this->Internal->Error.clear();
   std::string ext = path.substr(std::min(path.size(), path.find_last_of('.')));
   std::transform(ext.begin(),
     ext.end(),
@@ -125,6 +150,8 @@ bool vtkPxMarkerTrialReader::Load()
   }
   catch (const std::exception& e)
   {
+    this->Internal->File = parallax::C3DFile();
+    this->Internal->Error = e.what();
     vtkErrorMacro(<< e.what());
     return false;
   }
@@ -137,6 +164,7 @@ bool vtkPxMarkerTrialReader::Load()
   this->Internal->Loaded = path;
   this->Internal->Trajectories = nullptr;
   this->Internal->Analog = nullptr;
+  this->Internal->Rotations = nullptr;
   return true;
 }
 
@@ -149,10 +177,10 @@ int vtkPxMarkerTrialReader::RequestInformation(vtkInformation*,
     return 0;
   }
   const auto& times = this->Internal->Times;
-  for (int port = 0; port < 3; ++port)
+  for (int port = 0; port < 5; ++port)
   {
     vtkInformation* info = outputVector->GetInformationObject(port);
-    if (port == 0 && !times.empty())
+    if ((port == 0 || port == 3) && !times.empty())
     {
       info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
         times.data(),
@@ -183,10 +211,10 @@ int vtkPxMarkerTrialReader::RequestData(vtkInformation*,
   const auto& times = this->Internal->Times;
 
   // Port 0: the markers of one frame.
+  std::size_t frame = 0;
   {
     vtkInformation* info = outputVector->GetInformationObject(0);
     vtkPolyData* out = vtkPolyData::GetData(info);
-    std::size_t frame = 0;
     if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()) && !times.empty())
     {
       const double t = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
@@ -262,6 +290,81 @@ int vtkPxMarkerTrialReader::RequestData(vtkInformation*,
     }
   }
 
+  // Port 3: the rotations' poses at the same frame.
+  {
+    vtkPolyData* out = vtkPolyData::GetData(outputVector->GetInformationObject(3));
+    const parallax::C3DRotations& rot = file.Rotations;
+    const std::size_t count = rot.Matrices.empty() ? 0 : rot.count();
+    const std::size_t sample = frame * std::max<std::size_t>(1, rot.Ratio);
+    const bool have = sample < rot.Samples;
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToFloat();
+    points->SetNumberOfPoints(static_cast<vtkIdType>(count));
+    vtkNew<vtkCellArray> verts;
+    vtkNew<vtkStringArray> labels;
+    labels->SetName("Label");
+    labels->SetNumberOfValues(static_cast<vtkIdType>(count));
+    vtkNew<vtkUnsignedCharArray> valid;
+    valid->SetName("Valid");
+    valid->SetNumberOfValues(static_cast<vtkIdType>(count));
+    vtkNew<vtkFloatArray> reliability;
+    reliability->SetName("Reliability");
+    reliability->SetNumberOfValues(static_cast<vtkIdType>(count));
+    vtkNew<vtkFloatArray> orientation;
+    orientation->SetName("Orientation");
+    orientation->SetNumberOfComponents(9);
+    orientation->SetNumberOfTuples(static_cast<vtkIdType>(count));
+    vtkSmartPointer<vtkFloatArray> axes[3];
+    const char* axisNames[3] = { "AxisX", "AxisY", "AxisZ" };
+    for (int a = 0; a < 3; ++a)
+    {
+      axes[a] = vtkSmartPointer<vtkFloatArray>::New();
+      axes[a]->SetName(axisNames[a]);
+      axes[a]->SetNumberOfComponents(3);
+      axes[a]->SetNumberOfTuples(static_cast<vtkIdType>(count));
+    }
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    for (std::size_t r = 0; r < count; ++r)
+    {
+      const auto id = static_cast<vtkIdType>(r);
+      const bool ok = have && rot.valid(sample, r);
+      const float* m = have ? rot.matrix(sample, r) : nullptr;
+      auto at = [&](int i, int j) { return ok ? m[4 * i + j] : nan; };
+      points->SetPoint(id, at(0, 3), at(1, 3), at(2, 3));
+      labels->SetValue(id, rot.Labels[r]);
+      valid->SetValue(id, ok ? 1 : 0);
+      reliability->SetValue(id, have ? rot.Reliability[sample * rot.count() + r] : -1.0f);
+      for (int i = 0; i < 3; ++i)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          orientation->SetComponent(id, 3 * i + j, at(i, j));
+          axes[j]->SetComponent(id, i, at(i, j));
+        }
+      }
+      if (ok)
+      {
+        verts->InsertNextCell(1, &id);
+      }
+    }
+    out->SetPoints(points);
+    out->SetVerts(verts);
+    out->GetPointData()->AddArray(labels);
+    out->GetPointData()->AddArray(valid);
+    out->GetPointData()->AddArray(reliability);
+    out->GetPointData()->AddArray(orientation);
+    for (const auto& a : axes)
+    {
+      out->GetPointData()->AddArray(a);
+    }
+    vtkPolyData* markerOutput = vtkPolyData::GetData(outputVector->GetInformationObject(0));
+    out->GetFieldData()->ShallowCopy(markerOutput->GetFieldData());
+    if (frame < times.size())
+    {
+      out->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), times[frame]);
+    }
+  }
+
   // Port 1: trajectories (built once per file).
   if (this->ReadTables && !this->Internal->Trajectories)
   {
@@ -325,8 +428,73 @@ int vtkPxMarkerTrialReader::RequestData(vtkInformation*,
       table->AddColumn(column);
     }
   }
+  // Port 4: rotation trajectories (built once per file).
+  if (this->ReadTables && !this->Internal->Rotations)
+  {
+    vtkNew<vtkTable> table;
+    this->Internal->Rotations = table;
+    const parallax::C3DRotations& rot = file.Rotations;
+    const std::size_t count = rot.Matrices.empty() ? 0 : rot.count();
+    const std::size_t samples = count ? rot.Samples : 0;
+    vtkNew<vtkDoubleArray> sampleColumn;
+    sampleColumn->SetName("Sample");
+    sampleColumn->SetNumberOfValues(static_cast<vtkIdType>(samples));
+    vtkNew<vtkDoubleArray> timeColumn;
+    timeColumn->SetName("Time");
+    timeColumn->SetNumberOfValues(static_cast<vtkIdType>(samples));
+    for (std::size_t k = 0; k < samples; ++k)
+    {
+      sampleColumn->SetValue(static_cast<vtkIdType>(k), static_cast<double>(k));
+      timeColumn->SetValue(static_cast<vtkIdType>(k),
+        rot.Rate > 0.0 ? static_cast<double>(k) / rot.Rate : static_cast<double>(k));
+    }
+    table->AddColumn(sampleColumn);
+    table->AddColumn(timeColumn);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    for (std::size_t r = 0; r < count; ++r)
+    {
+      // R00..R22 are matrix entries (i, j); PX, PY, PZ the translation column.
+      const int entries[12][2] = { { 0, 0 },
+        { 0, 1 },
+        { 0, 2 },
+        { 1, 0 },
+        { 1, 1 },
+        { 1, 2 },
+        { 2, 0 },
+        { 2, 1 },
+        { 2, 2 },
+        { 0, 3 },
+        { 1, 3 },
+        { 2, 3 } };
+      const char* suffixes[12] = {
+        "_R00", "_R01", "_R02", "_R10", "_R11", "_R12", "_R20", "_R21", "_R22", "_PX", "_PY", "_PZ"
+      };
+      for (int e = 0; e < 12; ++e)
+      {
+        vtkNew<vtkFloatArray> column;
+        column->SetName((rot.Labels[r] + suffixes[e]).c_str());
+        column->SetNumberOfValues(static_cast<vtkIdType>(samples));
+        for (std::size_t k = 0; k < samples; ++k)
+        {
+          column->SetValue(static_cast<vtkIdType>(k),
+            rot.valid(k, r) ? rot.matrix(k, r)[4 * entries[e][0] + entries[e][1]] : nan);
+        }
+        table->AddColumn(column);
+      }
+      vtkNew<vtkFloatArray> column;
+      column->SetName((rot.Labels[r] + "_Reliability").c_str());
+      column->SetNumberOfValues(static_cast<vtkIdType>(samples));
+      for (std::size_t k = 0; k < samples; ++k)
+      {
+        column->SetValue(static_cast<vtkIdType>(k), rot.Reliability[k * rot.count() + r]);
+      }
+      table->AddColumn(column);
+    }
+  }
   if (this->ReadTables)
   {
+    vtkTable::GetData(outputVector->GetInformationObject(4))
+      ->ShallowCopy(this->Internal->Rotations);
     vtkTable::GetData(outputVector->GetInformationObject(1))
       ->ShallowCopy(this->Internal->Trajectories);
     vtkTable::GetData(outputVector->GetInformationObject(2))->ShallowCopy(this->Internal->Analog);

@@ -32,11 +32,22 @@ struct C3DFile;
  *   (NaN where invalid).
  * - Output 2 (vtkTable): C3D analog channels: "Time" and one column per channel (scaled
  *   values). Empty for other formats.
+ * - Output 3 (vtkPolyData): the C3D ROTATION group's poses at the frame (sample frame x
+ *   ROTATION ratio): one point per rotation at its translation, a vertex for the valid ones
+ *   (invalid: NaN point, no vertex). Point data: "Label", "Valid" (0/1), "Reliability",
+ *   "Orientation" (9 components, the rotation matrix row-major: R00 R01 R02 R10 ...), and
+ *   "AxisX", "AxisY", "AxisZ" (the matrix columns: the body's axes in lab coordinates, for
+ *   oriented glyphs, vtkGlyph3D with one of them as the orientation vectors). Field data as
+ *   output 0. Empty (no points) for files without rotations.
+ * - Output 4 (vtkTable): whole rotation trajectories: "Sample", "Time", then for every
+ *   rotation <label>_R00 .. <label>_R22, <label>_PX, _PY, _PZ (NaN where invalid) and
+ *   <label>_Reliability.
  * The tables are built once per file (a second copy of the samples), and only while
  * ReadTables is on (default); switch it off when only the markers per frame are needed.
  *
- * The file is parsed once and kept until FileName changes; errors are reported with
- * vtkErrorMacro as "<file>: <reason>".
+ * The file is parsed once and kept until FileName changes; GetFile() shares the parsed file
+ * (the app charts it without reading it again). Errors are reported with vtkErrorMacro as
+ * "<file>: <reason>" and kept in GetLastError().
  */
 class PARALLAXMOCAP_EXPORT vtkPxMarkerTrialReader : public vtkPolyDataAlgorithm
 {
@@ -53,6 +64,16 @@ public:
 
   vtkTable* GetTrajectoriesOutput();
   vtkTable* GetAnalogOutput();
+  vtkPolyData* GetRotationsOutput();
+  vtkTable* GetRotationTrajectoriesOutput();
+
+  /**
+   * The parsed trial (after UpdateInformation; markers in Points for every format, analog
+   * channels and rotations for C3D). Valid until FileName changes and the reader updates.
+   */
+  const parallax::C3DFile& GetFile() const;
+  /** "<file>: <reason>" of the last failed load, "" after a successful one. */
+  const std::string& GetLastError() const;
 
   /** Frames and markers of the loaded trial (after UpdateInformation). */
   vtkIdType GetNumberOfFrames() const;

@@ -2,8 +2,10 @@
 #include "pxMocapChart.h"
 
 #include <QFontMetrics>
+#include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
@@ -98,6 +100,141 @@ void MocapChart::ranges(double& x0, double& x1, double& y0, double& y1) const
   y1 = this->Y1;
 }
 
+void MocapChart::dataRanges(double& x0, double& x1, double& y0, double& y1) const
+{
+  x0 = this->DX0;
+  x1 = this->DX1;
+  y0 = this->DY0;
+  y1 = this->DY1;
+}
+
+void MocapChart::zoom(double factor, double centre, bool yAxis)
+{
+  if (!(factor > 0.0) || !std::isfinite(factor) || !std::isfinite(centre))
+  {
+    return;
+  }
+  double& a = yAxis ? this->Y0 : this->X0;
+  double& b = yAxis ? this->Y1 : this->X1;
+  const double span = (b - a) / factor;
+  // Not below a millionth of the data's span (nor of 1e-9): numbers stay readable.
+  const double full = yAxis ? this->DY1 - this->DY0 : this->DX1 - this->DX0;
+  if (span < std::max(1e-9, 1e-6 * full))
+  {
+    return;
+  }
+  const double t = (centre - a) / (b - a);
+  a = centre - t * span;
+  b = a + span;
+  this->Zoomed = true;
+  this->update();
+}
+
+void MocapChart::pan(double dx, double dy)
+{
+  if (!std::isfinite(dx) || !std::isfinite(dy))
+  {
+    return;
+  }
+  this->X0 += dx;
+  this->X1 += dx;
+  this->Y0 += dy;
+  this->Y1 += dy;
+  this->Zoomed = true;
+  this->update();
+}
+
+void MocapChart::resetView()
+{
+  this->X0 = this->DX0;
+  this->X1 = this->DX1;
+  this->Y0 = this->DY0;
+  this->Y1 = this->DY1;
+  this->Zoomed = false;
+  this->update();
+}
+
+QRectF MocapChart::plotArea() const
+{
+  const QFontMetrics metrics(this->font());
+  const int line = metrics.height();
+  const double left = metrics.horizontalAdvance(QStringLiteral("-00000.0")) + line + 6.0;
+  return QRectF(left,
+    line + 6.0,
+    std::max(10.0, this->width() - left - 10.0),
+    std::max(10.0, this->height() - 3.0 * line - 12.0));
+}
+
+void MocapChart::wheelEvent(QWheelEvent* event)
+{
+  const QRectF plot = this->plotArea();
+  const double steps = event->angleDelta().y() / 120.0;
+  if (steps == 0.0)
+  {
+    event->ignore();
+    return;
+  }
+  const QPointF at = event->position();
+  const double factor = std::pow(1.25, steps);
+  if (event->modifiers() & Qt::ControlModifier)
+  {
+    this->zoom(
+      factor, this->Y1 - (at.y() - plot.top()) / plot.height() * (this->Y1 - this->Y0), true);
+  }
+  else
+  {
+    this->zoom(factor, this->X0 + (at.x() - plot.left()) / plot.width() * (this->X1 - this->X0));
+  }
+  event->accept();
+}
+
+void MocapChart::mousePressEvent(QMouseEvent* event)
+{
+  if (event->button() == Qt::LeftButton)
+  {
+    this->Dragging = true;
+    this->DragStart = event->localPos();
+    this->setCursor(Qt::ClosedHandCursor);
+    event->accept();
+    return;
+  }
+  QWidget::mousePressEvent(event);
+}
+
+void MocapChart::mouseMoveEvent(QMouseEvent* event)
+{
+  if (!this->Dragging)
+  {
+    QWidget::mouseMoveEvent(event);
+    return;
+  }
+  const QRectF plot = this->plotArea();
+  const QPointF d = event->localPos() - this->DragStart;
+  this->DragStart = event->localPos();
+  // The data follows the mouse: moving right shows earlier times.
+  this->pan(
+    -d.x() / plot.width() * (this->X1 - this->X0), d.y() / plot.height() * (this->Y1 - this->Y0));
+  event->accept();
+}
+
+void MocapChart::mouseReleaseEvent(QMouseEvent* event)
+{
+  if (this->Dragging && event->button() == Qt::LeftButton)
+  {
+    this->Dragging = false;
+    this->unsetCursor();
+    event->accept();
+    return;
+  }
+  QWidget::mouseReleaseEvent(event);
+}
+
+void MocapChart::mouseDoubleClickEvent(QMouseEvent* event)
+{
+  this->resetView();
+  event->accept();
+}
+
 void MocapChart::updateRanges()
 {
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
@@ -140,10 +277,17 @@ void MocapChart::updateRanges()
     y0 -= pad;
     y1 += pad;
   }
-  this->X0 = x0;
-  this->X1 = x1;
-  this->Y0 = y0;
-  this->Y1 = y1;
+  this->DX0 = x0;
+  this->DX1 = x1;
+  this->DY0 = y0;
+  this->DY1 = y1;
+  if (!this->Zoomed)
+  {
+    this->X0 = x0;
+    this->X1 = x1;
+    this->Y0 = y0;
+    this->Y1 = y1;
+  }
 }
 
 void MocapChart::paintEvent(QPaintEvent*)
@@ -153,11 +297,7 @@ void MocapChart::paintEvent(QPaintEvent*)
   painter.setRenderHint(QPainter::Antialiasing, true);
   const QFontMetrics metrics(this->font());
   const int line = metrics.height();
-  const QRectF plot(metrics.horizontalAdvance(QStringLiteral("-00000.0")) + line + 6.0,
-    line + 6.0,
-    std::max(
-      10.0, this->width() - metrics.horizontalAdvance(QStringLiteral("-00000.0")) - line - 16.0),
-    std::max(10.0, this->height() - 3.0 * line - 12.0));
+  const QRectF plot = this->plotArea();
   const QColor text = this->palette().text().color();
   painter.setPen(text);
   painter.drawText(QRectF(0, 2, this->width(), line), Qt::AlignHCenter, this->Title);
@@ -208,10 +348,19 @@ void MocapChart::paintEvent(QPaintEvent*)
     QPainterPath path;
     bool open = false;
     const std::size_t n = std::min(s.X.size(), s.Y.size());
-    // Long series: draw at most about two samples per pixel column.
-    const std::size_t stride =
-      std::max<std::size_t>(1, n / std::max(1, 2 * static_cast<int>(plot.width())));
-    for (std::size_t k = 0; k < n; k += stride)
+    // The visible samples (X increases) and one beyond each side; long series: at most about
+    // two samples per pixel column.
+    const auto first = static_cast<std::size_t>(
+      std::lower_bound(s.X.begin(), s.X.begin() + static_cast<std::ptrdiff_t>(n), this->X0) -
+      s.X.begin());
+    const auto last = static_cast<std::size_t>(
+      std::upper_bound(s.X.begin(), s.X.begin() + static_cast<std::ptrdiff_t>(n), this->X1) -
+      s.X.begin());
+    const std::size_t begin = first > 0 ? first - 1 : 0;
+    const std::size_t end = std::min(n, last + 1);
+    const std::size_t stride = std::max<std::size_t>(
+      1, (end - begin) / static_cast<std::size_t>(std::max(1, 2 * static_cast<int>(plot.width()))));
+    for (std::size_t k = begin; k < end; k += stride)
     {
       if (!std::isfinite(s.Y[k]))
       {

@@ -11,12 +11,12 @@
 #include "vtkPxMarkerTrialReader.h"
 
 #include <QCheckBox>
-#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QListWidget>
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
@@ -29,6 +29,7 @@
 #include <vtkActor.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -41,6 +42,7 @@
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkStringArray.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
@@ -104,15 +106,21 @@ MocapPanel::MocapPanel(MainWindow& window)
   this->Table->setMinimumHeight(60);
 
   auto* choices = new QHBoxLayout();
-  choices->addWidget(new QLabel(tr("Marker"), body));
-  this->MarkerChoice = new QComboBox(body);
+  // Several markers / channels at once (Ctrl- or Shift-click), charted together.
+  this->MarkerChoice = new QListWidget(body);
   this->MarkerChoice->setObjectName("MocapChartMarker");
-  this->MarkerChoice->setToolTip(tr("The marker whose coordinates and residual are charted"));
-  choices->addWidget(this->MarkerChoice, 1);
-  choices->addWidget(new QLabel(tr("Analog"), body));
-  this->AnalogChoice = new QComboBox(body);
+  this->MarkerChoice->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  this->MarkerChoice->setToolTip(
+    tr("The markers whose coordinates and residuals are charted (Ctrl/Shift: several)"));
+  this->AnalogChoice = new QListWidget(body);
   this->AnalogChoice->setObjectName("MocapChartAnalog");
-  choices->addWidget(this->AnalogChoice, 1);
+  this->AnalogChoice->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  this->AnalogChoice->setToolTip(tr("The analog channels that are charted (Ctrl/Shift: several)"));
+  for (QListWidget* list : { this->MarkerChoice, this->AnalogChoice })
+  {
+    list->setMaximumWidth(160);
+    list->setMinimumHeight(60);
+  }
   choices->addWidget(new QLabel(tr("Trail"), body));
   this->TrailFrames = new QSpinBox(body);
   this->TrailFrames->setObjectName("MocapTrailFrames");
@@ -139,11 +147,24 @@ MocapPanel::MocapPanel(MainWindow& window)
   this->Charts->addTab(this->CoordinateChart, tr("Coordinates"));
   this->Charts->addTab(this->ResidualChart, tr("Residual"));
   this->Charts->addTab(this->AnalogChart, tr("Analog"));
+  for (MocapChart* chart : { this->CoordinateChart, this->ResidualChart, this->AnalogChart })
+  {
+    chart->setToolTip(tr("Wheel: zoom time (Ctrl: values); drag: pan; double click: reset"));
+  }
+  auto* lists = new QWidget(body);
+  auto* listLayout = new QVBoxLayout(lists);
+  listLayout->setContentsMargins(0, 0, 0, 0);
+  listLayout->addWidget(new QLabel(tr("Markers"), lists));
+  listLayout->addWidget(this->MarkerChoice, 2);
+  listLayout->addWidget(new QLabel(tr("Analog"), lists));
+  listLayout->addWidget(this->AnalogChoice, 1);
   auto* split = new QSplitter(Qt::Horizontal, body);
   split->addWidget(this->Table);
+  split->addWidget(lists);
   split->addWidget(this->Charts);
   split->setStretchFactor(0, 1);
-  split->setStretchFactor(1, 2);
+  split->setStretchFactor(1, 0);
+  split->setStretchFactor(2, 2);
   layout->addWidget(split, 1);
   this->setWidget(body);
 
@@ -155,13 +176,13 @@ MocapPanel::MocapPanel(MainWindow& window)
     [this] { this->isPlaying() ? this->pause() : this->play(); });
   connect(back, &QPushButton::clicked, this, [this] { this->step(-1); });
   connect(this->MarkerChoice,
-    QOverload<int>::of(&QComboBox::currentIndexChanged),
+    &QListWidget::itemSelectionChanged,
     this,
-    [this](int) { this->updateMarkerCharts(); });
+    [this] { this->updateMarkerCharts(); });
   connect(this->AnalogChoice,
-    QOverload<int>::of(&QComboBox::currentIndexChanged),
+    &QListWidget::itemSelectionChanged,
     this,
-    [this](int) { this->updateAnalogChart(); });
+    [this] { this->updateAnalogChart(); });
   connect(this->TrailFrames,
     QOverload<int>::of(&QSpinBox::valueChanged),
     this,
@@ -204,6 +225,7 @@ MocapPanel::MocapPanel(MainWindow& window)
       }
     });
 
+  this->Reader = vtkSmartPointer<vtkPxMarkerTrialReader>::New();
   this->Reader->ReadTablesOff();
   this->Mapper->SetInputConnection(this->Reader->GetOutputPort(0));
   this->Mapper->ScalarVisibilityOff();
@@ -227,6 +249,13 @@ MocapPanel::MocapPanel(MainWindow& window)
   this->TrailActor->GetProperty()->LightingOff();
   this->TrailActor->SetPickable(false);
   this->TrailActor->VisibilityOff();
+  this->RotationMapper->SetInputData(this->RotationAxes);
+  this->RotationMapper->SetScalarModeToUseCellData();
+  this->RotationActor->SetMapper(this->RotationMapper);
+  this->RotationActor->GetProperty()->SetLineWidth(3.0f);
+  this->RotationActor->GetProperty()->LightingOff();
+  this->RotationActor->SetPickable(false);
+  this->RotationActor->VisibilityOff();
 }
 
 MocapPanel::~MocapPanel()
@@ -238,6 +267,7 @@ MocapPanel::~MocapPanel()
     this->Renderer->RemoveActor(this->Actor);
     this->Renderer->RemoveActor(this->SkeletonActor);
     this->Renderer->RemoveActor(this->TrailActor);
+    this->Renderer->RemoveActor(this->RotationActor);
     for (const auto& label : this->Labels)
     {
       this->Renderer->RemoveActor(label);
@@ -245,69 +275,47 @@ MocapPanel::~MocapPanel()
   }
 }
 
+vtkPxMarkerTrialReader* MocapPanel::reader() const
+{
+  return this->Reader;
+}
+
+const MarkerTrial* MocapPanel::trial() const
+{
+  return this->HasTrial ? &this->Reader->GetFile().Points : nullptr;
+}
+
 bool MocapPanel::openTrial(const QString& path)
 {
   this->pause();
   this->show();
   this->raise();
-  vtkNew<vtkPxMarkerTrialReader> probe;
-  probe->SetFileName(path.toStdString().c_str());
-  probe->ReadTablesOff();
+  // The one parse of the file: the reader keeps it, the charts, trails and table use its
+  // samples (GetFile()); a file that fails leaves the open trial as it is.
+  auto reader = vtkSmartPointer<vtkPxMarkerTrialReader>::New();
+  reader->SetFileName(path.toStdString().c_str());
+  reader->ReadTablesOff();
   const int warnings = vtkObject::GetGlobalWarningDisplay();
   vtkObject::GlobalWarningDisplayOff();
-  probe->UpdateInformation();
+  reader->UpdateInformation();
   vtkObject::SetGlobalWarningDisplay(warnings);
-  if (probe->GetNumberOfFrames() == 0 && probe->GetNumberOfMarkers() == 0)
+  if (!reader->GetLastError().empty())
   {
-    // Read again through the plain reader for the error text.
-    try
-    {
-      std::vector<std::string> ignored;
-      parallax::readMarkerTrial(path.toStdString(), &ignored);
-      this->Window.reporter().error(path.toStdString() + ": the trial has no frames");
-      this->FileText->setText(tr("%1: the trial has no frames").arg(path));
-    }
-    catch (const std::exception& e)
-    {
-      this->Window.reporter().error(e.what());
-      this->FileText->setText(QString::fromStdString(e.what()));
-    }
+    this->Window.reporter().error(reader->GetLastError());
+    this->FileText->setText(QString::fromStdString(reader->GetLastError()));
     return false;
   }
-  // The samples behind the charts and trails (the reader gives one frame at a time).
-  auto trial = std::make_unique<MarkerTrial>();
-  this->AnalogLabels.clear();
-  this->AnalogUnits.clear();
-  this->Analog.clear();
-  this->AnalogPerFrame = 1;
-  this->AnalogRate = 0.0;
-  try
+  const C3DFile& file = reader->GetFile();
+  if (file.Points.Frames == 0 && file.Rotations.Samples == 0)
   {
-    if (QFileInfo(path).suffix().toLower() == QLatin1String("c3d"))
-    {
-      C3DFile c3d = readC3D(path.toStdString());
-      *trial = std::move(c3d.Points);
-      this->AnalogLabels = std::move(c3d.AnalogLabels);
-      this->AnalogUnits = std::move(c3d.AnalogUnits);
-      this->Analog = std::move(c3d.Analog);
-      this->AnalogPerFrame = std::max<std::size_t>(1, c3d.AnalogSamplesPerFrame);
-      this->AnalogRate = c3d.AnalogRate;
-    }
-    else
-    {
-      *trial = readMarkerTrial(path.toStdString());
-    }
-  }
-  catch (const std::exception& e)
-  {
-    this->Window.reporter().error(e.what());
-    this->FileText->setText(QString::fromStdString(e.what()));
+    this->Window.reporter().error(path.toStdString() + ": the trial has no frames");
+    this->FileText->setText(tr("%1: the trial has no frames").arg(path));
     return false;
   }
-  this->Trial = std::move(trial);
+  this->Reader = reader;
+  this->Mapper->SetInputConnection(this->Reader->GetOutputPort(0));
+  this->HasTrial = true;
   this->Path = path;
-  this->Reader->SetFileName(path.toStdString().c_str());
-  this->Reader->UpdateInformation();
   for (const auto& w : this->Reader->GetWarnings())
   {
     this->Window.reporter().warning(path.toStdString() + ": " + w);
@@ -324,11 +332,16 @@ bool MocapPanel::openTrial(const QString& path)
   this->Rate = this->Times.size() > 1 && this->Times[1] > this->Times[0]
                  ? 1.0 / (this->Times[1] - this->Times[0])
                  : 0.0;
-  this->FileText->setText(tr("%1: %2 markers, %3 frames at %4 Hz")
-                            .arg(QFileInfo(path).fileName())
-                            .arg(this->Reader->GetNumberOfMarkers())
-                            .arg(this->Frames)
-                            .arg(this->Rate));
+  QString summary = tr("%1: %2 markers, %3 frames at %4 Hz")
+                      .arg(QFileInfo(path).fileName())
+                      .arg(this->Reader->GetNumberOfMarkers())
+                      .arg(this->Frames)
+                      .arg(this->Rate);
+  if (!file.Rotations.empty())
+  {
+    summary += tr(", %1 rotations").arg(file.Rotations.count());
+  }
+  this->FileText->setText(summary);
   this->Slider->setEnabled(this->Frames > 0);
   this->Slider->setRange(0, std::max(0, this->Frames - 1));
   if (!this->Renderer)
@@ -337,6 +350,7 @@ bool MocapPanel::openTrial(const QString& path)
     this->Renderer->AddActor(this->Actor);
     this->Renderer->AddActor(this->SkeletonActor);
     this->Renderer->AddActor(this->TrailActor);
+    this->Renderer->AddActor(this->RotationActor);
   }
   this->Actor->VisibilityOn();
   for (const auto& label : this->Labels)
@@ -344,7 +358,7 @@ bool MocapPanel::openTrial(const QString& path)
     this->Renderer->RemoveActor(label);
   }
   this->Labels.clear();
-  for (const std::string& name : this->Trial->Labels)
+  for (const std::string& name : file.Points.Labels)
   {
     vtkNew<vtkBillboardTextActor3D> label;
     label->SetInput(name.c_str());
@@ -360,16 +374,28 @@ bool MocapPanel::openTrial(const QString& path)
     const QSignalBlocker blockMarkers(this->MarkerChoice);
     const QSignalBlocker blockAnalog(this->AnalogChoice);
     this->MarkerChoice->clear();
-    for (const std::string& label : this->Trial->Labels)
+    for (const std::string& label : file.Points.Labels)
     {
       this->MarkerChoice->addItem(QString::fromStdString(label));
     }
+    if (this->MarkerChoice->count() > 0)
+    {
+      this->MarkerChoice->item(0)->setSelected(true);
+    }
     this->AnalogChoice->clear();
-    for (const std::string& label : this->AnalogLabels)
+    for (const std::string& label : file.AnalogLabels)
     {
       this->AnalogChoice->addItem(QString::fromStdString(label));
     }
-    this->AnalogChoice->setEnabled(!this->AnalogLabels.empty());
+    if (this->AnalogChoice->count() > 0)
+    {
+      this->AnalogChoice->item(0)->setSelected(true);
+    }
+    this->AnalogChoice->setEnabled(!file.AnalogLabels.empty());
+  }
+  for (MocapChart* chart : { this->CoordinateChart, this->ResidualChart, this->AnalogChart })
+  {
+    chart->resetView();
   }
   this->updateMarkerCharts();
   this->updateAnalogChart();
@@ -456,34 +482,149 @@ void MocapPanel::showFrame()
   }
   this->updateTrails();
   this->updateLabels(markers);
+  this->updateRotations();
   this->Window.requestRender();
   Q_EMIT this->frameChanged(this->Frame, t);
 }
+
+namespace
+{
+void selectRows(QListWidget* list, const std::vector<int>& rows)
+{
+  {
+    const QSignalBlocker block(list);
+    list->clearSelection();
+    for (int r : rows)
+    {
+      if (r >= 0 && r < list->count())
+      {
+        list->item(r)->setSelected(true);
+      }
+    }
+  }
+  Q_EMIT list->itemSelectionChanged();
+}
+
+std::vector<int> selectedRows(const QListWidget* list)
+{
+  std::vector<int> rows;
+  for (int r = 0; r < list->count(); ++r)
+  {
+    if (list->item(r)->isSelected())
+    {
+      rows.push_back(r);
+    }
+  }
+  return rows;
+}
+} // namespace
 
 void MocapPanel::selectMarker(int marker)
 {
   if (marker >= 0 && marker < this->MarkerChoice->count())
   {
-    this->MarkerChoice->setCurrentIndex(marker);
+    selectRows(this->MarkerChoice, { marker });
   }
+}
+
+void MocapPanel::selectMarkers(const std::vector<int>& markers)
+{
+  selectRows(this->MarkerChoice, markers);
 }
 
 int MocapPanel::selectedMarker() const
 {
-  return this->MarkerChoice->currentIndex();
+  const std::vector<int> rows = selectedRows(this->MarkerChoice);
+  return rows.empty() ? -1 : rows.front();
+}
+
+std::vector<int> MocapPanel::selectedMarkers() const
+{
+  return selectedRows(this->MarkerChoice);
 }
 
 void MocapPanel::selectAnalogChannel(int channel)
 {
   if (channel >= 0 && channel < this->AnalogChoice->count())
   {
-    this->AnalogChoice->setCurrentIndex(channel);
+    selectRows(this->AnalogChoice, { channel });
   }
+}
+
+void MocapPanel::selectAnalogChannels(const std::vector<int>& channels)
+{
+  selectRows(this->AnalogChoice, channels);
 }
 
 int MocapPanel::selectedAnalogChannel() const
 {
-  return this->AnalogChoice->currentIndex();
+  const std::vector<int> rows = selectedRows(this->AnalogChoice);
+  return rows.empty() ? -1 : rows.front();
+}
+
+std::vector<int> MocapPanel::selectedAnalogChannels() const
+{
+  return selectedRows(this->AnalogChoice);
+}
+
+int MocapPanel::analogChannelCount() const
+{
+  return this->HasTrial ? static_cast<int>(this->Reader->GetFile().AnalogLabels.size()) : 0;
+}
+
+void MocapPanel::setRotationAxisLength(double length)
+{
+  this->AxisLength = length;
+  this->updateRotations();
+  this->Window.requestRender();
+}
+
+void MocapPanel::updateRotations()
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetName("Colors");
+  colors->SetNumberOfComponents(3);
+  vtkPolyData* poses = this->HasTrial ? this->Reader->GetRotationsOutput() : nullptr;
+  vtkDataArray* valid = poses ? poses->GetPointData()->GetArray("Valid") : nullptr;
+  vtkDataArray* axes[3] = { nullptr, nullptr, nullptr };
+  if (poses)
+  {
+    axes[0] = poses->GetPointData()->GetArray("AxisX");
+    axes[1] = poses->GetPointData()->GetArray("AxisY");
+    axes[2] = poses->GetPointData()->GetArray("AxisZ");
+  }
+  const std::string units = this->HasTrial ? this->Reader->GetFile().Points.Units : "mm";
+  const double length = this->AxisLength > 0.0 ? this->AxisLength : (units == "m" ? 0.1 : 100.0);
+  const unsigned char rgb[3][3] = { { 230, 40, 40 }, { 40, 200, 40 }, { 50, 90, 240 } };
+  if (valid && axes[0] && axes[1] && axes[2])
+  {
+    for (vtkIdType r = 0; r < poses->GetNumberOfPoints(); ++r)
+    {
+      if (valid->GetTuple1(r) < 0.5)
+      {
+        continue;
+      }
+      double origin[3];
+      poses->GetPoint(r, origin);
+      const vtkIdType o = points->InsertNextPoint(origin);
+      for (int a = 0; a < 3; ++a)
+      {
+        const double* d = axes[a]->GetTuple3(r);
+        const vtkIdType tip = points->InsertNextPoint(
+          origin[0] + length * d[0], origin[1] + length * d[1], origin[2] + length * d[2]);
+        const vtkIdType ids[2] = { o, tip };
+        lines->InsertNextCell(2, ids);
+        colors->InsertNextTypedTuple(rgb[a]);
+      }
+    }
+  }
+  this->RotationAxes->SetPoints(points);
+  this->RotationAxes->SetLines(lines);
+  this->RotationAxes->GetCellData()->SetScalars(colors);
+  this->RotationAxes->Modified();
+  this->RotationActor->SetVisibility(lines->GetNumberOfCells() > 0);
 }
 
 void MocapPanel::setTrailLength(int frames)
@@ -533,10 +674,10 @@ void MocapPanel::updateTrails()
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> lines;
   const int length = this->TrailFrames->value();
-  if (this->Trial && length > 0 && this->Frame >= 0 &&
-      static_cast<std::size_t>(this->Frame) < this->Trial->Frames)
+  if (this->trial() && length > 0 && this->Frame >= 0 &&
+      static_cast<std::size_t>(this->Frame) < this->trial()->Frames)
   {
-    const MarkerTrial& trial = *this->Trial;
+    const MarkerTrial& trial = *this->trial();
     const auto last = static_cast<std::size_t>(this->Frame);
     const std::size_t first = last + 1 >= static_cast<std::size_t>(length)
                                 ? last + 1 - static_cast<std::size_t>(length)
@@ -568,23 +709,48 @@ void MocapPanel::updateTrails()
   this->Trails->SetPoints(points);
   this->Trails->SetLines(lines);
   this->Trails->Modified();
-  this->TrailActor->SetVisibility(this->Trial && length > 0 && lines->GetNumberOfCells() > 0);
+  this->TrailActor->SetVisibility(this->HasTrial && length > 0 && lines->GetNumberOfCells() > 0);
 }
+
+namespace
+{
+/** Distinct colours (Tableau 10) for the series of several markers or channels. */
+QColor seriesColor(std::size_t i)
+{
+  static const QColor colors[10] = { QColor(214, 39, 40),
+    QColor(44, 160, 44),
+    QColor(31, 119, 180),
+    QColor(255, 127, 14),
+    QColor(148, 103, 189),
+    QColor(140, 86, 75),
+    QColor(227, 119, 194),
+    QColor(127, 127, 127),
+    QColor(188, 189, 34),
+    QColor(23, 190, 207) };
+  return colors[i % 10];
+}
+} // namespace
 
 void MocapPanel::updateMarkerCharts()
 {
   this->CoordinateChart->clear();
   this->ResidualChart->clear();
-  const int marker = this->MarkerChoice->currentIndex();
-  if (!this->Trial || marker < 0 || static_cast<std::size_t>(marker) >= this->Trial->markerCount())
+  const MarkerTrial* open = this->trial();
+  std::vector<std::size_t> markers;
+  for (int r : this->selectedMarkers())
+  {
+    if (open && static_cast<std::size_t>(r) < open->markerCount())
+    {
+      markers.push_back(static_cast<std::size_t>(r));
+    }
+  }
+  if (markers.empty())
   {
     this->CoordinateChart->setTitle(tr("No marker"));
     this->ResidualChart->setTitle(tr("No marker"));
     return;
   }
-  const MarkerTrial& trial = *this->Trial;
-  const auto m = static_cast<std::size_t>(marker);
-  const QString label = QString::fromStdString(trial.Labels[m]);
+  const MarkerTrial& trial = *open;
   const QString units = QString::fromStdString(trial.Units);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> times(trial.Frames);
@@ -593,36 +759,51 @@ void MocapPanel::updateMarkerCharts()
     times[f] = trial.time(f);
   }
   const char* axes[3] = { "x", "y", "z" };
-  const QColor colors[3] = { QColor(214, 39, 40), QColor(44, 160, 44), QColor(31, 119, 180) };
-  for (int k = 0; k < 3; ++k)
+  const bool several = markers.size() > 1;
+  const bool residuals =
+    trial.Residuals.size() == trial.Frames * trial.markerCount() && trial.Frames > 0;
+  QStringList names;
+  for (std::size_t i = 0; i < markers.size(); ++i)
   {
-    MocapChart::Series series{ QString::fromLatin1(axes[k]), colors[k], times, {} };
-    series.Y.resize(trial.Frames);
-    for (std::size_t f = 0; f < trial.Frames; ++f)
+    const std::size_t m = markers[i];
+    const QString label = QString::fromStdString(trial.Labels[m]);
+    names << label;
+    for (int k = 0; k < 3; ++k)
     {
-      series.Y[f] = trial.valid(f, m) ? static_cast<double>(trial.position(f, m)[k]) : nan;
+      // One marker: x, y, z in red, green, blue; several: "<label> x" in their own colours.
+      MocapChart::Series series{ several ? label + " " + QString::fromLatin1(axes[k])
+                                         : QString::fromLatin1(axes[k]),
+        seriesColor(several ? 3 * i + static_cast<std::size_t>(k) : static_cast<std::size_t>(k)),
+        times,
+        {} };
+      series.Y.resize(trial.Frames);
+      for (std::size_t f = 0; f < trial.Frames; ++f)
+      {
+        series.Y[f] = trial.valid(f, m) ? static_cast<double>(trial.position(f, m)[k]) : nan;
+      }
+      this->CoordinateChart->addSeries(std::move(series));
     }
-    this->CoordinateChart->addSeries(std::move(series));
+    if (residuals)
+    {
+      MocapChart::Series series{ several ? label : tr("residual"),
+        several ? seriesColor(i) : QColor(148, 103, 189),
+        times,
+        {} };
+      series.Y.resize(trial.Frames);
+      for (std::size_t f = 0; f < trial.Frames; ++f)
+      {
+        const float r = trial.Residuals[f * trial.markerCount() + m];
+        series.Y[f] = r >= 0.0f ? static_cast<double>(r) : nan; // invalid: a gap
+      }
+      this->ResidualChart->addSeries(std::move(series));
+    }
   }
-  this->CoordinateChart->setTitle(tr("%1: position (%2)").arg(label, units));
+  const QString title = names.join(QStringLiteral(", "));
+  this->CoordinateChart->setTitle(tr("%1: position (%2)").arg(title, units));
   this->CoordinateChart->setValueLabel(units);
-  if (trial.Residuals.size() == trial.Frames * trial.markerCount() && trial.Frames > 0)
-  {
-    MocapChart::Series series{ tr("residual"), QColor(148, 103, 189), times, {} };
-    series.Y.resize(trial.Frames);
-    for (std::size_t f = 0; f < trial.Frames; ++f)
-    {
-      const float r = trial.Residuals[f * trial.markerCount() + m];
-      series.Y[f] = r >= 0.0f ? static_cast<double>(r) : nan; // invalid: a gap
-    }
-    this->ResidualChart->addSeries(std::move(series));
-    this->ResidualChart->setTitle(
-      tr("%1: residual (%2; gaps are invalid samples)").arg(label, units));
-  }
-  else
-  {
-    this->ResidualChart->setTitle(tr("%1: the file has no residuals").arg(label));
-  }
+  this->ResidualChart->setTitle(
+    residuals ? tr("%1: residual (%2; gaps are invalid samples)").arg(title, units)
+              : tr("%1: the file has no residuals").arg(title));
   this->ResidualChart->setValueLabel(units);
   const double t = this->Frame >= 0 ? trial.time(static_cast<std::size_t>(this->Frame)) : nan;
   this->CoordinateChart->setCursorTime(t);
@@ -632,36 +813,62 @@ void MocapPanel::updateMarkerCharts()
 void MocapPanel::updateAnalogChart()
 {
   this->AnalogChart->clear();
-  const int channel = this->AnalogChoice->currentIndex();
-  const std::size_t channels = this->AnalogLabels.size();
-  if (channels == 0 || channel < 0 || static_cast<std::size_t>(channel) >= channels ||
-      this->AnalogRate <= 0.0)
+  const C3DFile* file = this->HasTrial ? &this->Reader->GetFile() : nullptr;
+  const std::size_t channels = file ? file->AnalogLabels.size() : 0;
+  std::vector<std::size_t> chosen;
+  for (int r : this->selectedAnalogChannels())
+  {
+    if (static_cast<std::size_t>(r) < channels)
+    {
+      chosen.push_back(static_cast<std::size_t>(r));
+    }
+  }
+  if (channels == 0 || file->AnalogRate <= 0.0)
   {
     this->AnalogChart->setTitle(tr("The trial has no analog channels"));
     return;
   }
-  const auto c = static_cast<std::size_t>(channel);
-  const std::size_t samples = this->Analog.size() / channels;
-  MocapChart::Series series{
-    QString::fromStdString(this->AnalogLabels[c]), QColor(255, 127, 14), {}, {}
-  };
-  series.X.resize(samples);
-  series.Y.resize(samples);
+  if (chosen.empty())
+  {
+    this->AnalogChart->setTitle(tr("No analog channel chosen"));
+    return;
+  }
+  const std::size_t samples = file->Analog.size() / channels;
+  std::vector<double> times(samples);
   for (std::size_t s = 0; s < samples; ++s)
   {
-    series.X[s] = static_cast<double>(s) / this->AnalogRate;
-    series.Y[s] = static_cast<double>(this->Analog[s * channels + c]);
+    times[s] = static_cast<double>(s) / file->AnalogRate;
   }
-  const QString units =
-    c < this->AnalogUnits.size() ? QString::fromStdString(this->AnalogUnits[c]) : QString();
-  this->AnalogChart->addSeries(std::move(series));
-  this->AnalogChart->setTitle(tr("Analog %1 (%2, %3 Hz)")
-                                .arg(QString::fromStdString(this->AnalogLabels[c]), units)
-                                .arg(this->AnalogRate));
-  this->AnalogChart->setValueLabel(units);
-  if (this->Trial && this->Frame >= 0)
+  QStringList names;
+  QStringList unitList;
+  for (std::size_t i = 0; i < chosen.size(); ++i)
   {
-    this->AnalogChart->setCursorTime(this->Trial->time(static_cast<std::size_t>(this->Frame)));
+    const std::size_t c = chosen[i];
+    MocapChart::Series series{ QString::fromStdString(file->AnalogLabels[c]),
+      chosen.size() > 1 ? seriesColor(i) : QColor(255, 127, 14),
+      times,
+      {} };
+    series.Y.resize(samples);
+    for (std::size_t s = 0; s < samples; ++s)
+    {
+      series.Y[s] = static_cast<double>(file->Analog[s * channels + c]);
+    }
+    names << series.Name;
+    const QString unit =
+      c < file->AnalogUnits.size() ? QString::fromStdString(file->AnalogUnits[c]) : QString();
+    if (!unitList.contains(unit))
+    {
+      unitList << unit;
+    }
+    this->AnalogChart->addSeries(std::move(series));
+  }
+  const QString units = unitList.join(QStringLiteral(", "));
+  this->AnalogChart->setTitle(
+    tr("Analog %1 (%2, %3 Hz)").arg(names.join(QStringLiteral(", ")), units).arg(file->AnalogRate));
+  this->AnalogChart->setValueLabel(units);
+  if (this->Frame >= 0)
+  {
+    this->AnalogChart->setCursorTime(file->Points.time(static_cast<std::size_t>(this->Frame)));
   }
 }
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-class QComboBox;
+class QListWidget;
 class QLabel;
 class QSpinBox;
 class QTabWidget;
@@ -44,9 +44,12 @@ class MocapChart;
  * view (valid markers as spheres; a BVH's joints with its skeleton as lines), a timeline
  * (play/pause, step, scrub, speed, loop; frame number and time shown) and a marker table (label,
  * valid, x, y, z of the current frame), marker labels, marker trails (the last N frames of every
- * marker as polylines in the 3D view) and charts of the selected marker's coordinates and residual
- * and of the analog channels, with a cursor at the current time. frameChanged() tells other docks
- * (the Segments dock) where the timeline is.
+ * marker as polylines in the 3D view), the axes of every C3D ROTATION pose at the frame, and
+ * charts of the coordinates and residuals of the markers chosen in the marker list and of the
+ * analog channels chosen in the analog list (several at once), with a cursor at the current time
+ * (zoom, pan, reset: MocapChart). The file is read once: the charts, trails and table use the
+ * samples the VTK reader parsed. frameChanged() tells other docks (the Segments dock) where the
+ * timeline is.
  */
 class MocapPanel : public QDockWidget
 {
@@ -76,16 +79,29 @@ public:
   vtkActor* skeletonActor() const { return this->SkeletonActor; }
 
   /** The open trial's markers (as readMarkerTrial gives them), or nullptr. */
-  const MarkerTrial* trial() const { return this->Trial.get(); }
+  const MarkerTrial* trial() const;
+  /** The reader of the open trial (it holds the parsed file). */
+  vtkPxMarkerTrialReader* reader() const;
   /** The open file (empty if none). */
   QString filePath() const { return this->Path; }
-  /** Select the marker whose coordinates and residual are charted (index into the labels). */
+  /** Chart this marker alone (index into the labels). */
   void selectMarker(int marker);
+  /** Chart these markers (x, y, z of each; a residual series each). */
+  void selectMarkers(const std::vector<int>& markers);
+  /** The first charted marker, -1 if none. */
   int selectedMarker() const;
-  /** Select the analog channel that is charted (C3D files with analog data). */
+  std::vector<int> selectedMarkers() const;
+  /** Chart this analog channel alone (C3D files with analog data). */
   void selectAnalogChannel(int channel);
+  void selectAnalogChannels(const std::vector<int>& channels);
   int selectedAnalogChannel() const;
-  int analogChannelCount() const { return static_cast<int>(this->AnalogLabels.size()); }
+  std::vector<int> selectedAnalogChannels() const;
+  int analogChannelCount() const;
+  /** The C3D ROTATION poses at the frame: three lines (x red, y green, z blue) per valid pose. */
+  vtkActor* rotationActor() const { return this->RotationActor; }
+  vtkPolyData* rotationAxes() const { return this->RotationAxes; }
+  /** Length of the drawn rotation axes (file units; default 100 mm, 0.1 m). */
+  void setRotationAxisLength(double length);
   /** Trails: the last `frames` frames of every marker (0: off). */
   void setTrailLength(int frames);
   int trailLength() const;
@@ -110,9 +126,10 @@ private:
   void updateLabels(vtkPolyData* markers);
   void updateMarkerCharts();
   void updateAnalogChart();
+  void updateRotations();
 
   MainWindow& Window;
-  vtkNew<vtkPxMarkerTrialReader> Reader;
+  vtkSmartPointer<vtkPxMarkerTrialReader> Reader;
   vtkNew<vtkPolyDataMapper> Mapper;
   vtkNew<vtkActor> Actor;
   vtkNew<vtkPxBvhReader> Skeleton;
@@ -128,8 +145,8 @@ private:
   QCheckBox* Loop = nullptr;
   QTableWidget* Table = nullptr;
   QTimer* Timer = nullptr;
-  QComboBox* MarkerChoice = nullptr;
-  QComboBox* AnalogChoice = nullptr;
+  QListWidget* MarkerChoice = nullptr;
+  QListWidget* AnalogChoice = nullptr;
   QSpinBox* TrailFrames = nullptr;
   QCheckBox* ShowLabels = nullptr;
   std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> Labels;
@@ -140,14 +157,12 @@ private:
   vtkNew<vtkPolyData> Trails;
   vtkNew<vtkPolyDataMapper> TrailMapper;
   vtkNew<vtkActor> TrailActor;
-  std::unique_ptr<MarkerTrial> Trial;
+  vtkNew<vtkPolyData> RotationAxes;
+  vtkNew<vtkPolyDataMapper> RotationMapper;
+  vtkNew<vtkActor> RotationActor;
+  double AxisLength = 0.0; // 0: from the units
+  bool HasTrial = false;
   QString Path;
-  std::vector<std::string> AnalogLabels;
-  std::vector<std::string> AnalogUnits;
-  /** Sample-major analog values, AnalogSamplesPerFrame per point frame. */
-  std::vector<float> Analog;
-  std::size_t AnalogPerFrame = 1;
-  double AnalogRate = 0.0;
   int Frames = 0;
   int Frame = 0;
   double Rate = 0.0;

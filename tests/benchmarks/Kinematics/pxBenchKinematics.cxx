@@ -4,6 +4,7 @@
 // triangulation (points per second, 2 and 4 views, and OpenCV's two-view triangulatePoints).
 #include "pxDltCalibration.h"
 #include "pxMarkerMatching.h"
+#include "pxMarkerTracker.h"
 #include "pxMarkerTrial.h"
 #include "pxRigidFit.h"
 #include "pxSegmentFitter.h"
@@ -218,6 +219,41 @@ void BM_ReconstructFrame(benchmark::State& state)
     benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsRate);
 }
 
+/**
+ * Tracking alone: 30 markers on circles (10 mm per frame, at least 60 mm apart) over 1000
+ * frames, shuffled per frame, as reconstructMarkers would give them.
+ */
+void BM_TrackMarkers(benchmark::State& state)
+{
+  static const std::vector<std::vector<std::array<double, 3>>> points = []
+  {
+    std::vector<std::vector<std::array<double, 3>>> frames(1000);
+    std::mt19937 rng(3);
+    for (std::size_t f = 0; f < frames.size(); ++f)
+    {
+      for (int m = 0; m < 30; ++m)
+      {
+        const double a = 0.21 * m + 0.02 * static_cast<double>(f);
+        const double r = 500.0 + 60.0 * (m % 5);
+        frames[f].push_back({ r * std::cos(a), r * std::sin(a), 300.0 + 60.0 * m });
+      }
+      std::shuffle(frames[f].begin(), frames[f].end(), rng);
+    }
+    return frames;
+  }();
+  TrackingOptions options;
+  std::size_t tracks = 0;
+  for (auto _ : state)
+  {
+    const TrackingResult r = trackMarkers(points, options);
+    tracks += r.Trial.markerCount();
+    benchmark::DoNotOptimize(r.Trial.Positions.data());
+  }
+  state.counters["tracks"] = static_cast<double>(tracks) / static_cast<double>(state.iterations());
+  state.counters["frames_per_s"] = benchmark::Counter(
+    static_cast<double>(state.iterations() * points.size()), benchmark::Counter::kIsRate);
+}
+
 /** One camera's view of a 48-point 3-D calibration lattice (0.3 px noise). */
 CalibrationView calibrationView()
 {
@@ -274,6 +310,7 @@ void BM_CalibrateOpenCv(benchmark::State& state)
 } // namespace
 
 BENCHMARK(BM_ReconstructFrame)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrackMarkers)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CalibrateDlt)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CalibrateOpenCv)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FitRigidFast);

@@ -2,8 +2,18 @@
 // px-bench-mocap read FILE REPEATS    -> one line: median seconds, MB/s, peak RSS, decoded bytes
 // px-bench-mocap write OUT FRAMES MARKERS CHANNELS SAMPLES_PER_FRAME
 //                                      -> a synthetic C3D written with writeC3D
+// px-bench-mocap open FILE REPEATS    -> the app's trial loading, before and after sharing the
+//                                        parsed trial (interleaved runs, medians, ratio)
 #include "pxC3DFile.h"
 #include "pxError.h"
+#include "pxMarkerTrial.h"
+#include "vtkPxMarkerTrialReader.h"
+
+#include <vtkInformation.h>
+#include <vtkNew.h>
+#include <vtkObject.h>
+#include <vtkPolyData.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 
 #include <algorithm>
 #include <chrono>
@@ -77,6 +87,85 @@ int readCommand(const std::string& path, int repeats)
   return 0;
 }
 
+/**
+ * What MocapPanel::openTrial did to show a trial's first frame and its charts. Before (the
+ * previous stop): a probe reader's UpdateInformation (parse 1), readC3D for the charts
+ * (parse 2), the view's reader (parse 3) and its first frame. After: one reader, its first
+ * frame, the charts from GetFile(). Returns a checksum.
+ */
+double openBefore(const std::string& path)
+{
+  vtkNew<vtkPxMarkerTrialReader> probe;
+  probe->SetFileName(path.c_str());
+  probe->ReadTablesOff();
+  probe->UpdateInformation();
+  const parallax::C3DFile charts = parallax::readC3D(path);
+  vtkNew<vtkPxMarkerTrialReader> view;
+  view->SetFileName(path.c_str());
+  view->ReadTablesOff();
+  view->UpdateInformation();
+  view->UpdateTimeStep(0.0);
+  return static_cast<double>(view->GetOutput()->GetNumberOfPoints()) +
+         static_cast<double>(charts.Points.Positions.size());
+}
+
+double openAfter(const std::string& path)
+{
+  vtkNew<vtkPxMarkerTrialReader> view;
+  view->SetFileName(path.c_str());
+  view->ReadTablesOff();
+  view->UpdateInformation();
+  view->UpdateTimeStep(0.0);
+  const parallax::C3DFile& charts = view->GetFile();
+  return static_cast<double>(view->GetOutput()->GetNumberOfPoints()) +
+         static_cast<double>(charts.Points.Positions.size());
+}
+
+double cpuSeconds()
+{
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/** Wall and process CPU time (the machine is shared: CPU time is the steadier one). */
+int openCommand(const std::string& path, int repeats)
+{
+  vtkObject::GlobalWarningDisplayOff();
+  std::vector<double> wall[2];
+  std::vector<double> cpu[2];
+  double checksum = 0.0;
+  for (int r = 0; r < repeats; ++r)
+  {
+    for (int which = 0; which < 2; ++which)
+    {
+      const double c0 = cpuSeconds();
+      const auto start = std::chrono::steady_clock::now();
+      checksum += which == 0 ? openBefore(path) : openAfter(path);
+      const auto stop = std::chrono::steady_clock::now();
+      cpu[which].push_back(cpuSeconds() - c0);
+      wall[which].push_back(std::chrono::duration<double>(stop - start).count());
+    }
+  }
+  auto median = [](std::vector<double> v)
+  {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  std::printf("{\"file\": \"%s\", \"before_wall_s\": %.6f, \"after_wall_s\": %.6f, "
+              "\"before_cpu_s\": %.6f, \"after_cpu_s\": %.6f, \"cpu_ratio\": %.2f, "
+              "\"repeats\": %d, \"checksum\": %g}\n",
+    path.c_str(),
+    median(wall[0]),
+    median(wall[1]),
+    median(cpu[0]),
+    median(cpu[1]),
+    median(cpu[0]) / median(cpu[1]),
+    repeats,
+    checksum);
+  return 0;
+}
+
 int writeCommand(const std::string& path,
   std::size_t frames,
   std::size_t markers,
@@ -134,6 +223,10 @@ int main(int argc, char** argv)
     {
       return readCommand(argv[2], std::atoi(argv[3]));
     }
+    if (mode == "open" && argc == 4)
+    {
+      return openCommand(argv[2], std::atoi(argv[3]));
+    }
     if (mode == "write" && argc == 7)
     {
       return writeCommand(argv[2],
@@ -144,7 +237,8 @@ int main(int argc, char** argv)
     }
     std::fprintf(stderr,
       "usage: px-bench-mocap read FILE REPEATS\n"
-      "       px-bench-mocap write OUT FRAMES MARKERS CHANNELS SAMPLES_PER_FRAME\n");
+      "       px-bench-mocap write OUT FRAMES MARKERS CHANNELS SAMPLES_PER_FRAME\n"
+      "       px-bench-mocap open FILE REPEATS\n");
     return 2;
   }
   catch (const parallax::Error& e)

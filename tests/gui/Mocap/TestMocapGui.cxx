@@ -5,14 +5,17 @@
 #include "extensions/Mocap/pxMocapPanel.h"
 #include "pxC3DFile.h"
 #include "pxMainWindow.h"
+#include "vtkPxMarkerTrialReader.h"
 
 #include <QApplication>
 #include <QColor>
 #include <QImage>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QPixmap>
 #include <QTableWidget>
 #include <QTest>
+#include <QWheelEvent>
 
 #include <gtest/gtest.h>
 
@@ -24,6 +27,7 @@
 #include <vtkPolyData.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 namespace
@@ -287,5 +291,147 @@ TEST(MocapGui, BadTrialIsReported)
   EXPECT_EQ(panel->frameCount(), 1);
   EXPECT_EQ(panel->markerTable()->rowCount(), 14);
   EXPECT_FALSE(panel->skeletonActor()->GetVisibility());
+}
+
+// Several markers and analog channels at once, zoom (wheel), pan (drag) and reset (double
+// click); the charts use the samples the 3-D view's reader parsed (the file is read once).
+TEST(MocapGui, SeveralSeriesZoomAndPan)
+{
+  auto window = parallax::gui::test::makeWindow();
+  auto* panel = window->findChild<MocapPanel*>("MocapPanel");
+  ASSERT_NE(panel, nullptr);
+  ASSERT_TRUE(panel->openTrial(trial("Eb015pi.c3d")));
+  EXPECT_EQ(panel->trial(), &panel->reader()->GetFile().Points) << "a second copy of the trial";
+  const parallax::C3DFile file = parallax::readC3D(trial("Eb015pi.c3d").toStdString());
+  panel->selectMarkers({ 0, 3 });
+  ASSERT_EQ(panel->selectedMarkers(), (std::vector<int>{ 0, 3 }));
+  auto* xyz = panel->coordinateChart();
+  ASSERT_EQ(xyz->seriesCount(), 6);
+  EXPECT_EQ(xyz->series(3).Name.toStdString(), file.Points.Labels[3] + " x");
+  for (std::size_t f = 0; f < file.Points.Frames; f += 37)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const double v = xyz->series(3 + k).Y[f];
+      if (file.Points.valid(f, 3))
+      {
+        EXPECT_FLOAT_EQ(static_cast<float>(v), file.Points.position(f, 3)[k]);
+      }
+      else
+      {
+        EXPECT_TRUE(std::isnan(v));
+      }
+    }
+  }
+  EXPECT_EQ(panel->residualChart()->seriesCount(), 2);
+  panel->selectAnalogChannels({ 1, 2, 5 });
+  auto* analog = panel->analogChart();
+  ASSERT_EQ(analog->seriesCount(), 3);
+  EXPECT_FLOAT_EQ(static_cast<float>(analog->series(2).Y[9]), file.Analog[9 * 16 + 5]);
+
+  // Zoom and pan through the API, then with the mouse.
+  xyz->resize(600, 240);
+  xyz->show();
+  double x0, x1, y0, y1, d0, d1, e0, e1;
+  xyz->dataRanges(d0, d1, e0, e1);
+  xyz->ranges(x0, x1, y0, y1);
+  EXPECT_DOUBLE_EQ(x0, d0);
+  EXPECT_DOUBLE_EQ(x1, d1);
+  xyz->zoom(2.0, 4.0);
+  xyz->ranges(x0, x1, y0, y1);
+  EXPECT_NEAR(x1 - x0, 0.5 * (d1 - d0), 1e-9);
+  EXPECT_NEAR((4.0 - x0) / (x1 - x0), (4.0 - d0) / (d1 - d0), 1e-9); // 4 s stays in place
+  xyz->pan(1.0, 0.0);
+  double p0, p1;
+  xyz->ranges(p0, p1, y0, y1);
+  EXPECT_NEAR(p0, x0 + 1.0, 1e-9);
+  xyz->resetView();
+  EXPECT_FALSE(xyz->isZoomed());
+  const QRectF plot = xyz->plotArea();
+  const QPointF centre = plot.center();
+  QWheelEvent wheel(centre,
+    QPointF(xyz->mapToGlobal(centre.toPoint())),
+    QPoint(),
+    QPoint(0, 240),
+    Qt::NoButton,
+    Qt::NoModifier,
+    Qt::NoScrollPhase,
+    false);
+  QApplication::sendEvent(xyz, &wheel);
+  xyz->ranges(x0, x1, y0, y1);
+  EXPECT_TRUE(xyz->isZoomed());
+  EXPECT_NEAR(x1 - x0, (d1 - d0) / (1.25 * 1.25), 1e-9);
+  // Dragging right by a tenth of the plot shows earlier times by a tenth of the span.
+  const QPointF to = centre + QPointF(plot.width() / 10.0, 0.0);
+  QMouseEvent press(
+    QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(xyz, &press);
+  QMouseEvent move(QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(xyz, &move);
+  QMouseEvent release(QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+  QApplication::sendEvent(xyz, &release);
+  xyz->ranges(p0, p1, y0, y1);
+  EXPECT_NEAR(p0 - x0, -(x1 - x0) / 10.0, 1e-6);
+  QTest::mouseDClick(xyz, Qt::LeftButton, Qt::NoModifier, centre.toPoint());
+  xyz->ranges(x0, x1, y0, y1);
+  EXPECT_FALSE(xyz->isZoomed());
+  EXPECT_DOUBLE_EQ(x0, d0);
+  EXPECT_DOUBLE_EQ(x1, d1);
+  // A zoomed chart stays zoomed when the chosen markers change.
+  xyz->zoom(4.0, 2.0);
+  panel->selectMarker(1);
+  EXPECT_TRUE(xyz->isZoomed());
+  EXPECT_EQ(xyz->seriesCount(), 3);
+}
+
+// The C3D ROTATION group in the 3-D view: three axis lines per valid pose at the frame; the
+// pelvis at sample 100 (ezc3d 1.7.2's matrix, TestC3DReader) at its translation, its x axis
+// along the matrix's first column.
+TEST(MocapGui, RotationsAreDrawnAsAxes)
+{
+  const std::string path =
+    std::string(PARALLAX_MOCAP_SHARED_DIR) + "/mocap/ezc3d-testFiles/C3DRotationExample.c3d";
+  if (!std::filesystem::exists(path))
+  {
+    GTEST_SKIP() << "shared data file absent: " << path;
+  }
+  auto window = parallax::gui::test::makeWindow();
+  auto* panel = window->findChild<MocapPanel*>("MocapPanel");
+  ASSERT_NE(panel, nullptr);
+  ASSERT_TRUE(panel->openTrial(QString::fromStdString(path)));
+  EXPECT_EQ(panel->frameCount(), 340);
+  panel->setRotationAxisLength(100.0);
+  panel->setFrame(100);
+  EXPECT_TRUE(panel->rotationActor()->GetVisibility());
+  const parallax::C3DRotations& r = panel->reader()->GetFile().Rotations;
+  std::size_t valid = 0;
+  for (std::size_t k = 0; k < r.count(); ++k)
+  {
+    valid += r.valid(100, k) ? 1 : 0;
+  }
+  vtkPolyData* axes = panel->rotationAxes();
+  EXPECT_EQ(axes->GetNumberOfLines(), static_cast<vtkIdType>(3 * valid));
+  const double origin[3] = { -273.2303162, 693.9060059, 922.7565918 };
+  const double xAxis[3] = { 0.9988728, -0.0474468, 0.0014194 };
+  bool found = false;
+  vtkNew<vtkIdList> ids;
+  axes->GetLines()->InitTraversal();
+  while (axes->GetLines()->GetNextCell(ids))
+  {
+    double a[3], b[3];
+    axes->GetPoint(ids->GetId(0), a);
+    axes->GetPoint(ids->GetId(1), b);
+    if (std::abs(a[0] - origin[0]) < 1e-2 && std::abs(a[1] - origin[1]) < 1e-2 &&
+        std::abs(b[0] - a[0] - 100.0 * xAxis[0]) < 1e-2 &&
+        std::abs(b[1] - a[1] - 100.0 * xAxis[1]) < 1e-2 &&
+        std::abs(b[2] - a[2] - 100.0 * xAxis[2]) < 1e-2)
+    {
+      found = true;
+    }
+  }
+  EXPECT_TRUE(found) << "no pelvis x axis at frame 101";
+  // A marker trial has no rotations: the axes are hidden.
+  ASSERT_TRUE(panel->openTrial(trial("MyCube.c3d")));
+  EXPECT_FALSE(panel->rotationActor()->GetVisibility());
 }
 } // namespace

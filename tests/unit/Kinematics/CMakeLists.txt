@@ -6,6 +6,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 parallax_add_gtest(KinematicsTests LABEL unit
   SOURCES TestRigidFit.cxx TestSegmentFitter.cxx TestCardanAngles.cxx TestGapFilling.cxx
     TestTriangulation.cxx TestSharedTrials.cxx TestSegmentAxesSource.cxx TestReconstruction.cxx
+    TestTracking.cxx
   LIBRARIES Parallax::Kinematics Parallax::Mocap Parallax::Core nlohmann_json::nlohmann_json
     VTK::CommonTransforms VTK::CommonMath VTK::CommonDataModel opencv_core opencv_calib3d Eigen3::Eigen)
 
@@ -117,7 +118,7 @@ kinematics_cli_test(triangulate_empty_cameras 2 SHARED
 kinematics_cli_test(reconstruct_images 0
   ARGS reconstruct;--cameras;${kin_data}/ring3.cameras.yml;--images;${kin_data}/ring3_cam0.png;${kin_data}/ring3_cam1.png;${kin_data}/ring3_cam2.png;-o;${kin_out}/ring3.csv;--blobs-output;${kin_out}/ring3-blobs.csv;--json
   CHECKS "-DOUTPUT_FILE=${kin_out}/ring3.csv" -DOUTPUT_LINES=9
-    "-DOUTPUT_REGEX=^frame,point,x,y,z,views,reprojection_rms,reprojection_max,cameras\n.*\n1,8,(499\\.[0-9]*|500(\\.[0-9]*)?),(299\\.[0-9]*|300(\\.[0-9]*)?),(1199\\.[0-9]*|1200(\\.[0-9]*)?),3,[^\n]*,cam0;cam1;cam2\n"
+    "-DOUTPUT_REGEX=^frame,point,x,y,z,views,reprojection_rms,reprojection_max,cameras,possible_ghost,track\n.*\n1,8,(499\\.[0-9]*|500(\\.[0-9]*)?),(299\\.[0-9]*|300(\\.[0-9]*)?),(1199\\.[0-9]*|1200(\\.[0-9]*)?),3,[^\n]*,cam0;cam1;cam2,0,\n"
     "-DSTDOUT_REGEX=\"points\": 8.*\"unused_blobs\": 0")
 # The blob list written above reconstructs to the same points.
 kinematics_cli_test(reconstruct_blobs 0
@@ -125,6 +126,36 @@ kinematics_cli_test(reconstruct_blobs 0
   CHECKS "-DOUTPUT_FILE=${kin_out}/ring3-from-blobs.csv" -DOUTPUT_LINES=9
     "-DSTDOUT_REGEX=\"blobs\": 24.*\"points\": 8")
 set_tests_properties(cli.kinematics.reconstruct_blobs PROPERTIES DEPENDS cli.kinematics.reconstruct_images)
+# A sequence (tests/data/Kinematics/sequence.blobs.csv, written by MarkerTracking's generator:
+# six markers on circles seen by four cameras over 40 frames, marker C hidden in frames 16-18):
+# per-frame reconstruction, tracking and labelling from reference.csv (the frame-1 positions),
+# written as a C3D trial that `info` and `export` read: 6 labelled tracks, C with 37 frames.
+kinematics_cli_test(reconstruct_sequence 0
+  ARGS reconstruct;--cameras;${kin_data}/ring4.cameras.yml;--blobs;${kin_data}/sequence.blobs.csv;-o;${kin_out}/sequence.csv;--trial;${kin_out}/sequence.c3d;--labels;${kin_data}/sequence.reference.csv;--max-distance;15;--rate;120;--json
+  CHECKS "-DOUTPUT_FILE=${kin_out}/sequence.csv" -DOUTPUT_LINES=238
+    "-DOUTPUT_REGEX=\n16,[1-5],[^\n]*,0,[ABDEF]\n"
+    "-DSTDOUT_REGEX=\"possible_ghosts\": 0.*\"tracking\": {.*\"dropped_tracks\": 0.*\"labelled\": 6.*\"tracks\": \\[.*\"first_frame\": 1,.*\"frames\": 37,[^}]*\"label\": \"C\"")
+kinematics_cli_test(reconstruct_sequence_info 0 ARGS info;--json;${kin_out}/sequence.c3d
+  CHECKS "-DSTDOUT_REGEX=\"frames\": 40.*\"labels\": \\[[^]]*\"A\",[^]]*\"F\"[^]]*\].*\"point_rate\": 120.0.*\"points\": 6")
+set_tests_properties(cli.kinematics.reconstruct_sequence_info PROPERTIES
+  DEPENDS cli.kinematics.reconstruct_sequence)
+kinematics_cli_test(reconstruct_sequence_trc 0
+  ARGS reconstruct;--cameras;${kin_data}/ring4.cameras.yml;--blobs;${kin_data}/sequence.blobs.csv;-o;${kin_out}/sequence2.csv;--trial;${kin_out}/sequence.trc;--max-distance;15
+  CHECKS "-DOUTPUT_FILE=${kin_out}/sequence.trc"
+    "-DOUTPUT_REGEX=NumFrames\tNumMarkers[^\n]*\n100\t100\t40\t6\tmm.*T1\t\t\tT2\t\t\tT3\t\t\tT4\t\t\tT5\t\t\tT6")
+# Two markers on one epipolar plane of cam0 and cam1 (ghosts.blobs.csv, same generator): with
+# --min-views 2 both accepted points are flagged (here both are in fact ghosts, neither true
+# marker is found) and a warning names the count; the default (3 views with 4 cameras) accepts none.
+kinematics_cli_test(reconstruct_ghosts 0
+  ARGS reconstruct;--cameras;${kin_data}/ring4.cameras.yml;--blobs;${kin_data}/ghosts.blobs.csv;-o;${kin_out}/ghosts.csv;--min-views;2;--tolerance;0.5;--json
+  CHECKS "-DOUTPUT_FILE=${kin_out}/ghosts.csv" -DOUTPUT_LINES=3 "-DOUTPUT_REGEX=\n1,1,[^\n]*,2,[^\n]*,cam0;cam1,1,\n1,2,[^\n]*,cam0;cam1,1,\n"
+    "-DSTDOUT_REGEX=\"possible_ghosts\": 2" "-DSTDERR_REGEX=2 points have two views only and a rival pairing")
+kinematics_cli_test(reconstruct_ghosts_three_views 0
+  ARGS reconstruct;--cameras;${kin_data}/ring4.cameras.yml;--blobs;${kin_data}/ghosts.blobs.csv;-o;${kin_out}/ghosts3.csv;--tolerance;0.5;--json
+  CHECKS "-DOUTPUT_FILE=${kin_out}/ghosts3.csv" -DOUTPUT_LINES=1 "-DSTDOUT_REGEX=\"points\": 0,.*\"possible_ghosts\": 0")
+kinematics_cli_test(reconstruct_bad_trial 2
+  ARGS reconstruct;--cameras;${kin_data}/ring4.cameras.yml;--blobs;${kin_data}/sequence.blobs.csv;-o;${kin_out}/never.csv;--trial;${kin_out}/never.xyz
+  CHECKS "-DSTDERR_REGEX=never.xyz: the trial must be .c3d, .trc or .csv" -DSTDERR_ONE_LINE=ON "-DNO_OUTPUT_FILE=${kin_out}/never.csv")
 kinematics_cli_test(reconstruct_wrong_image_count 2
   ARGS reconstruct;--cameras;${kin_data}/ring3.cameras.yml;--images;${kin_data}/ring3_cam0.png;-o;${kin_out}/never.csv
   CHECKS "-DSTDERR_REGEX=--images: 1 images for 3 cameras" -DSTDERR_ONE_LINE=ON "-DNO_OUTPUT_FILE=${kin_out}/never.csv")

@@ -107,9 +107,23 @@ mocap_cli_test(info_c3d_rotations_text 0
   CHECKS "-DSTDOUT_REGEX=Rotations: 21 \\(4x4\\) at 85.0 Hz, 78 invalid samples")
 
 # Marker CSV through the reader registry (header sniff): info and render open it.
+# Marker facts (labels, frames, rate, gaps), not generic dataset facts; 226 invalid samples as
+# in PROVENANCE (c3d 0.6.0), GAPS_EB015 gaps counted by tests/unit/Mocap/count_gaps.py.
+set(GAPS_EB015 12)
 mocap_cli_test(info_marker_csv 0 ARGS info;--json;${mocap_out}/eb015.csv
-  CHECKS "-DSTDOUT_REGEX=\"format\": \"Marker CSV[^\"]*\".*\"points\": 26")
+  CHECKS "-DSTDOUT_REGEX=\"first_frame\": 1,.*\"format\": \"marker-csv\".*\"frames\": 450.*\"gaps\": ${GAPS_EB015},.*\"invalid_samples\": 226.*\"labels\": \\[.*\"RFT1\".*\"markers\": \\[.*\"longest_gap\".*\"point_rate\": 50.0.*\"points\": 26")
 set_tests_properties(cli.mocap.info_marker_csv PROPERTIES DEPENDS cli.mocap.export_csv)
+mocap_cli_test(info_marker_csv_text 0 ARGS info;${mocap_out}/eb015.csv
+  CHECKS "-DSTDOUT_REGEX=Format: marker CSV.*Points: 26.*Frames: 450 \\(1..450\\) at 50.0 Hz.*Labels: .*RFT1.*Gaps: ${GAPS_EB015} \\(226 invalid samples\\)")
+set_tests_properties(cli.mocap.info_marker_csv_text PROPERTIES DEPENDS cli.mocap.export_csv)
+# Another CSV is not taken for markers: with no other CSV reader in the build, info fails with
+# the rule (with the geo CSV reader of Exploration it goes there: the unit test
+# MarkerText.RegistryOpensMarkerCsvAndPassesOtherCsvOn covers both registration orders).
+file(WRITE "${mocap_out}/not-markers.csv" "x,y,z\n1,2,3\n")
+if(NOT TARGET Parallax::Exploration)
+  mocap_cli_test(info_other_csv 2 ARGS info;${mocap_out}/not-markers.csv
+    CHECKS "-DSTDERR_REGEX=not-markers.csv: cannot be read as Marker CSV.*: not a marker CSV" -DSTDERR_ONE_LINE=ON)
+endif()
 mocap_cli_test(render_marker_csv 0
   ARGS render;${mocap_out}/eb015.csv;--output;${mocap_out}/eb015-csv.png;--size;160x120
   CHECKS "-DEXPECT_FILE=${mocap_out}/eb015-csv.png")

@@ -338,20 +338,34 @@ TEST(MarkerText, RegistryOpensMarkerCsvAndPassesOtherCsvOn)
     const std::string broken = write("registry-broken.csv", "frame,time,A_x,A_y,A_z\n1,0,1,zz,3\n");
     EXPECT_THROW(registry.read(broken), parallax::Error);
   }
+  for (const bool before : { true, false })
   {
-    // With a CSV reader registered before: other CSV files go to it.
+    // With another CSV reader, registered before or after: other CSV files go to it, marker
+    // files to the marker reader (ReaderEntry::Sniff), whatever the order.
+    SCOPED_TRACE(before ? "other reader registered before" : "other reader registered after");
     parallax::ReaderRegistry registry;
     int previousCalls = 0;
-    registry.add({ "other CSV",
+    const parallax::ReaderEntry otherEntry{ "other CSV",
       { ".csv", ".txt" },
       [&previousCalls](const std::string& path) -> vtkSmartPointer<vtkAlgorithm>
       {
         ++previousCalls;
-        throw parallax::Error(path, "the previous CSV reader was asked");
+        throw parallax::Error(path, "the other CSV reader was asked");
       },
-      nullptr });
+      nullptr };
+    if (before)
+    {
+      registry.add(otherEntry);
+    }
     parallax::registerMocapReaders(registry);
-    EXPECT_NE(registry.find("a.csv")->Name.find("Marker CSV"), std::string::npos);
+    if (!before)
+    {
+      registry.add(otherEntry);
+    }
+    ASSERT_NE(registry.find(markers), nullptr);
+    EXPECT_NE(registry.find(markers)->Name.find("Marker CSV"), std::string::npos);
+    ASSERT_NE(registry.find(other), nullptr);
+    EXPECT_EQ(registry.find(other)->Name, "other CSV");
     EXPECT_NO_THROW(registry.read(markers));
     EXPECT_EQ(previousCalls, 0);
     try
@@ -361,7 +375,7 @@ TEST(MarkerText, RegistryOpensMarkerCsvAndPassesOtherCsvOn)
     }
     catch (const parallax::Error& e)
     {
-      EXPECT_NE(std::string(e.what()).find("the previous CSV reader was asked"), std::string::npos);
+      EXPECT_NE(std::string(e.what()).find("the other CSV reader was asked"), std::string::npos);
     }
     EXPECT_EQ(previousCalls, 1);
     EXPECT_EQ(registry.find("a.txt")->Name, "other CSV");

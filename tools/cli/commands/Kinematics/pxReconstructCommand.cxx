@@ -3,15 +3,22 @@
 // or more calibrated cameras: bright-blob detection, epipolar matching, DLT triangulation.
 #include "pxAtomicFile.h"
 #include "pxBlobDetection.h"
+#include "pxC3DFile.h"
 #include "pxCamera.h"
 #include "pxCliCommand.h"
 #include "pxError.h"
+#include "pxMarkerCsv.h"
 #include "pxMarkerMatching.h"
+#include "pxMarkerTracker.h"
+#include "pxMarkerTrial.h"
+#include "pxReaderRegistry.h"
 #include "pxReporter.h"
+#include "pxTrcFile.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -149,8 +156,26 @@ public:
     cmd
       ->add_option("-o,--output",
         this->Output,
-        "Point CSV: frame,point,x,y,z,views,reprojection_rms,reprojection_max,cameras")
+        "Point CSV: frame,point,x,y,z,views,reprojection_rms,reprojection_max,cameras,"
+        "possible_ghost,track")
       ->required();
+    cmd->add_option("--trial",
+      this->Trial,
+      "Track the points over the frames and write the trial (.c3d, .trc or marker .csv)");
+    cmd->add_option("--rate", this->Rate, "Frames per second of the trial (default 100)");
+    cmd->add_option("--max-distance",
+      this->MaxDistance,
+      "Tracking: largest distance of a point from its track's prediction (world units, "
+      "default 20)");
+    cmd->add_option(
+      "--max-gap", this->MaxGap, "Tracking: frames a track may be unseen and go on (default 5)");
+    cmd->add_option(
+      "--min-track", this->MinTrack, "Tracking: tracks with fewer frames are dropped (default 3)");
+    cmd->add_option("--labels",
+      this->Labels,
+      "Tracking: name tracks after the nearest marker of this labelled trial (first valid "
+      "sample of each; C3D, TRC, marker CSV)");
+    cmd->add_option("--units", this->Units, "Length unit of the cameras' world (default mm)");
     cmd->add_option("--threshold",
       this->Threshold,
       "Blob threshold (grey value; default: Otsu's threshold of each image)");
@@ -211,11 +236,85 @@ public:
     {
       frames = readBlobs(this->Blobs, cameras);
     }
+    const std::string trialExt = ReaderRegistry::extensionOf(this->Trial);
+    if (!this->Trial.empty() && trialExt != ".c3d" && trialExt != ".trc" && trialExt != ".csv")
+    {
+      throw Error(this->Trial, "the trial must be .c3d, .trc or .csv, not '" + trialExt + "'");
+    }
+    std::vector<ReferenceMarker> reference;
+    if (!this->Labels.empty())
+    {
+      reference = referenceMarkers(readMarkerTrial(this->Labels));
+      if (reference.empty())
+      {
+        throw Error(this->Labels, "the trial has no valid marker sample to label tracks with");
+      }
+    }
     MatchingOptions mo;
     mo.Tolerance = this->Tolerance;
     mo.MinViews = this->MinViews;
+    // Per frame the reconstructed markers; tracked over the frames (--trial) afterwards.
+    std::vector<std::vector<ReconstructedMarker>> found(frames.size());
+    for (std::size_t i = 0; i < frames.size(); ++i)
+    {
+      found[i] = reconstructMarkers(cameras, frames[i].second, mo);
+    }
+    TrackingResult tracked;
+    std::size_t ghosts = 0;
+    for (const auto& f : found)
+    {
+      for (const auto& r : f)
+      {
+        ghosts += r.PossibleGhost ? 1 : 0;
+      }
+    }
+    long long firstFrame = 0;
+    long long lastFrame = -1;
+    if (!frames.empty())
+    {
+      firstFrame = frames.front().first;
+      lastFrame = frames.front().first;
+      for (const auto& f : frames)
+      {
+        firstFrame = std::min(firstFrame, f.first);
+        lastFrame = std::max(lastFrame, f.first);
+      }
+    }
+    if (!this->Trial.empty())
+    {
+      if (frames.empty())
+      {
+        throw Error(this->Blobs, "no frames to track");
+      }
+      // One slot per file frame from the first to the last: frames without blobs are gaps.
+      const auto count = static_cast<std::size_t>(lastFrame - firstFrame + 1);
+      if (count > 10000000)
+      {
+        throw Error(this->Blobs,
+          "frames " + std::to_string(firstFrame) + " to " + std::to_string(lastFrame) +
+            " span too many frames to track");
+      }
+      std::vector<std::vector<std::array<double, 3>>> points(count);
+      for (std::size_t i = 0; i < frames.size(); ++i)
+      {
+        auto& slot = points[static_cast<std::size_t>(frames[i].first - firstFrame)];
+        for (const auto& r : found[i])
+        {
+          slot.push_back(r.Point.X);
+        }
+      }
+      TrackingOptions to;
+      to.MaxDistance = this->MaxDistance;
+      to.MaxGap = this->MaxGap;
+      to.MinFrames = this->MinTrack;
+      to.Rate = this->Rate;
+      to.FirstFrame = firstFrame;
+      to.Units = this->Units;
+      tracked = trackMarkers(points, to, reference);
+    }
     std::ostringstream csv;
-    csv << "frame,point,x,y,z,views,reprojection_rms,reprojection_max,cameras\n";
+    csv << "frame,point,x,y,z,views,reprojection_rms,reprojection_max,cameras,possible_ghost,"
+           "track\n";
     std::ostringstream blobCsv;
     blobCsv << "frame,camera,u,v\n";
     std::size_t points = 0;
@@ -223,9 +322,10 @@ public:
     std::size_t unused = 0;
     double sum = 0.0;
     json perFrame = json::array();
-    for (const auto& [frame, blobs] : frames)
+    for (std::size_t fi = 0; fi < frames.size(); ++fi)
     {
-      const std::vector<ReconstructedMarker> found = reconstructMarkers(cameras, blobs, mo);
+      const long long frame = frames[fi].first;
+      const auto& blobs = frames[fi].second;
       std::size_t n = 0;
       for (std::size_t c = 0; c < blobs.size(); ++c)
       {
@@ -237,7 +337,7 @@ public:
         }
       }
       std::size_t usedBlobs = 0;
-      for (const ReconstructedMarker& r : found)
+      for (const ReconstructedMarker& r : found[fi])
       {
         ++n;
         std::string names;
@@ -252,7 +352,13 @@ public:
         csv << frame << "," << n << "," << number(r.Point.X[0]) << "," << number(r.Point.X[1])
             << "," << number(r.Point.X[2]) << "," << r.Point.Views << ","
             << number(r.Point.ReprojectionRms) << "," << number(r.Point.ReprojectionMax) << ","
-            << names << "\n";
+            << names << "," << (r.PossibleGhost ? 1 : 0) << ",";
+        if (!this->Trial.empty())
+        {
+          const int track = tracked.Assignment[static_cast<std::size_t>(frame - firstFrame)][n - 1];
+          csv << (track >= 0 ? tracked.Trial.Labels[static_cast<std::size_t>(track)] : "");
+        }
+        csv << "\n";
         sum += r.Point.ReprojectionRms * r.Point.ReprojectionRms;
       }
       std::size_t frameBlobs = 0;
@@ -265,6 +371,30 @@ public:
       perFrame.push_back({ { "frame", frame }, { "points", n }, { "blobs", frameBlobs } });
     }
     writeTextAtomically(this->Output, csv.str());
+    if (!this->Trial.empty())
+    {
+      if (trialExt == ".c3d")
+      {
+        writeC3D(this->Trial, makeC3DFile(tracked.Trial));
+      }
+      else if (trialExt == ".trc")
+      {
+        writeTrc(this->Trial, tracked.Trial);
+      }
+      else
+      {
+        writeMarkerCsv(this->Trial, tracked.Trial);
+      }
+      reporter.info("wrote " + this->Trial + ": " + std::to_string(tracked.Trial.markerCount()) +
+                    " tracks over " + std::to_string(tracked.Trial.Frames) + " frames");
+    }
+    if (ghosts > 0)
+    {
+      reporter.warning(std::to_string(ghosts) +
+                       " points have two views only and a rival pairing of their blobs: "
+                       "possible ghosts (column possible_ghost; a third camera or --min-views 3 "
+                       "resolves them)");
+    }
     if (!this->BlobsOutput.empty())
     {
       writeTextAtomically(this->BlobsOutput, blobCsv.str());
@@ -285,6 +415,22 @@ public:
       summary["reprojection_rms"] =
         points ? json(std::sqrt(sum / static_cast<double>(points))) : json(nullptr);
       summary["output"] = this->Output;
+      summary["possible_ghosts"] = ghosts;
+      if (!this->Trial.empty())
+      {
+        json tracks = json::array();
+        for (std::size_t i = 0; i < tracked.Trial.markerCount(); ++i)
+        {
+          tracks.push_back({ { "label", tracked.Trial.Labels[i] },
+            { "first_frame", firstFrame + static_cast<long long>(tracked.FirstFrames[i]) },
+            { "frames", tracked.Lengths[i] } });
+        }
+        summary["tracking"] = { { "trial", this->Trial },
+          { "tracks", tracks },
+          { "labelled", tracked.LabelledTracks },
+          { "dropped_tracks", tracked.DroppedTracks },
+          { "dropped_points", tracked.DroppedPoints } };
+      }
       out << summary.dump(2) << "\n";
     }
     return 0;
@@ -302,6 +448,13 @@ private:
   double Tolerance = 2.0;
   int MinViews = 0;
   bool Json = false;
+  std::string Trial;
+  std::string Labels;
+  std::string Units = "mm";
+  double Rate = 100.0;
+  double MaxDistance = 20.0;
+  int MaxGap = 5;
+  int MinTrack = 3;
 };
 
 const bool registered =

@@ -4,6 +4,7 @@
 #include "pxBvhFile.h"
 #include "pxC3DFile.h"
 #include "pxCliCommand.h"
+#include "pxDatasetInfo.h"
 #include "pxError.h"
 #include "pxMarkerCsv.h"
 #include "pxMarkerTrial.h"
@@ -15,7 +16,13 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <vtkDataObject.h>
+#include <vtkSmartPointer.h>
+
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <sstream>
 
 namespace
@@ -205,6 +212,43 @@ json describeC3D(const std::string& path)
   return facts;
 }
 
+/**
+ * Gaps of each marker: a gap is a maximal run of invalid frames (leading and trailing runs
+ * included); `gaps` is the number of runs, `longest_gap` the longest one in frames.
+ */
+json gapFacts(const parallax::MarkerTrial& t, std::size_t* totalInvalid, std::size_t* totalGaps)
+{
+  json markers = json::array();
+  *totalInvalid = 0;
+  *totalGaps = 0;
+  for (std::size_t m = 0; m < t.markerCount(); ++m)
+  {
+    std::size_t invalid = 0;
+    std::size_t gaps = 0;
+    std::size_t longest = 0;
+    std::size_t run = 0;
+    for (std::size_t f = 0; f < t.Frames; ++f)
+    {
+      if (t.valid(f, m))
+      {
+        run = 0;
+        continue;
+      }
+      ++invalid;
+      gaps += run == 0 ? 1 : 0;
+      longest = std::max(longest, ++run);
+    }
+    markers.push_back({ { "label", t.Labels[m] },
+      { "valid_samples", t.Frames - invalid },
+      { "invalid_samples", invalid },
+      { "gaps", gaps },
+      { "longest_gap", longest } });
+    *totalInvalid += invalid;
+    *totalGaps += gaps;
+  }
+  return markers;
+}
+
 json describeTrc(const std::string& path)
 {
   std::vector<std::string> warnings;
@@ -231,9 +275,62 @@ json describeTrc(const std::string& path)
     }
   }
   facts["invalid_samples"] = invalid;
+  std::size_t gaps = 0;
+  facts["markers"] = gapFacts(t, &invalid, &gaps);
+  facts["gaps"] = gaps;
   facts["header"] = header.Fields;
   facts["warnings"] = warnings;
   return facts;
+}
+
+json describeMarkerCsv(const std::string& path)
+{
+  std::vector<std::string> warnings;
+  const parallax::MarkerTrial t = parallax::readMarkerCsv(path, &warnings);
+  json facts;
+  facts["file"] = path;
+  facts["format"] = "marker-csv";
+  facts["points"] = t.markerCount();
+  facts["frames"] = t.Frames;
+  facts["first_frame"] = t.FirstFrame;
+  facts["last_frame"] = t.FirstFrame + static_cast<long long>(t.Frames) - 1;
+  facts["point_rate"] = t.Rate;
+  facts["units"] = t.Units;
+  facts["labels"] = t.Labels;
+  std::size_t invalid = 0;
+  std::size_t gaps = 0;
+  facts["markers"] = gapFacts(t, &invalid, &gaps);
+  facts["invalid_samples"] = invalid;
+  facts["gaps"] = gaps;
+  facts["warnings"] = warnings;
+  return facts;
+}
+
+/** Texts of the generic (non-marker) CSV files `info` described, by path. */
+std::map<std::string, std::string>& genericCsvTexts()
+{
+  static std::map<std::string, std::string> texts;
+  return texts;
+}
+
+/**
+ * A `.csv` that is not a marker CSV: the generic dataset facts `parallax info` prints for
+ * any registry format (the info provider is chosen by extension, so it must cover them too).
+ */
+json describeOtherCsv(const std::string& path, parallax::Reporter& reporter)
+{
+  auto& registry = parallax::ReaderRegistry::instance();
+  vtkSmartPointer<vtkDataObject> data = registry.read(path, &reporter);
+  parallax::DatasetInfo facts = parallax::DatasetInfo::describe(data);
+  facts.File = path;
+  facts.Format = registry.find(path)->Name;
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec))
+  {
+    facts.FileSize = static_cast<long long>(std::filesystem::file_size(path, ec));
+  }
+  genericCsvTexts()[path] = facts.toText();
+  return json::parse(facts.toJson());
 }
 
 json describeBvh(const std::string& path)
@@ -288,7 +385,11 @@ std::string textOf(const json& facts)
   }
   else
   {
-    out << "Format: " << (format == "trc" ? "TRC" : "BVH") << "\n";
+    out << "Format: "
+        << (format == "trc"           ? "TRC"
+             : format == "marker-csv" ? "marker CSV"
+                                      : "BVH")
+        << "\n";
   }
   out << "Points: " << facts["points"] << "\n";
   out << "Frames: " << facts["frames"] << " (" << facts["first_frame"] << ".."
@@ -323,6 +424,20 @@ std::string textOf(const json& facts)
     labels += (labels.empty() ? "" : ", ") + l.get<std::string>();
   }
   out << "Labels: " << labels << "\n";
+  if (facts.contains("gaps"))
+  {
+    out << "Units: " << facts.value("units", "") << "\n";
+    out << "Gaps: " << facts["gaps"] << " (" << facts["invalid_samples"] << " invalid samples)\n";
+    for (const auto& m : facts["markers"])
+    {
+      if (m["gaps"].get<std::size_t>() > 0)
+      {
+        out << "  " << m["label"].get<std::string>() << ": " << m["gaps"] << " gaps, "
+            << m["invalid_samples"] << " invalid samples, longest " << m["longest_gap"]
+            << " frames\n";
+      }
+    }
+  }
   for (const auto& w : facts["warnings"])
   {
     out << "Warning: " << w.get<std::string>() << "\n";
@@ -431,24 +546,8 @@ private:
   double Scale = 0.0;
 };
 
-/**
- * The marker-CSV reader wraps the `.csv` reader registered before it (geo CSV), so it must
- * come after every other module's startup: the command factories run in main, after all
- * static registrations and before the startup actions, so an action added here runs last.
- */
-void registerMarkerCsvLast()
-{
-  static const bool once = parallax::registerCliStartup(
-    [] { parallax::registerMarkerCsvReader(parallax::ReaderRegistry::instance()); });
-  (void)once;
-}
-
-const bool exportRegistered = parallax::registerCliCommand(
-  []
-  {
-    registerMarkerCsvLast();
-    return std::make_unique<ExportCommand>();
-  });
+const bool exportRegistered =
+  parallax::registerCliCommand([] { return std::make_unique<ExportCommand>(); });
 
 const bool infoRegistered = parallax::registerCliInfoProvider({ { ".c3d", ".trc", ".bvh" },
   [](const std::string& path, parallax::Reporter& reporter) -> json
@@ -466,6 +565,30 @@ const bool infoRegistered = parallax::registerCliInfoProvider({ { ".c3d", ".trc"
   },
   textOf });
 
+const bool csvInfoRegistered = parallax::registerCliInfoProvider({ { ".csv" },
+  [](const std::string& path, parallax::Reporter& reporter) -> json
+  {
+    if (!parallax::isMarkerCsv(path))
+    {
+      return describeOtherCsv(path, reporter);
+    }
+    json facts = sanitized(describeMarkerCsv(path));
+    for (const auto& w : facts["warnings"])
+    {
+      reporter.info(path + ": " + w.get<std::string>());
+    }
+    return facts;
+  },
+  [](const json& facts) -> std::string
+  {
+    if (facts.value("format", "") == "marker-csv")
+    {
+      return textOf(facts);
+    }
+    const auto it = genericCsvTexts().find(facts.value("file", ""));
+    return it != genericCsvTexts().end() ? it->second : facts.dump(2) + "\n";
+  } });
+
 const bool readersRegistered = parallax::registerCliStartup(
-  [] { parallax::registerMocapReaders(parallax::ReaderRegistry::instance(), false); });
+  [] { parallax::registerMocapReaders(parallax::ReaderRegistry::instance()); });
 } // namespace

@@ -76,6 +76,11 @@ if(Python3_Interpreter_FOUND)
     COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/check_projection.py"
       "$<TARGET_FILE:parallax>" "${CMAKE_SOURCE_DIR}/data/displays")
   set_tests_properties(cli.projection_values PROPERTIES LABELS cli)
+  # Random bytes and truncated copies of every test file through every reader.
+  add_test(NAME cli.damaged_inputs
+    COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/check_damaged_inputs.py"
+      "$<TARGET_FILE:parallax>" "${PARALLAX_TEST_DATA_DIR}" "${out}/damaged")
+  set_tests_properties(cli.damaged_inputs PROPERTIES LABELS cli TIMEOUT 900)
 endif()
 parallax_cli_test(projection_text 0 ARGS projection;--display;cave5;--head;0,1.7,0,30,0,0
   CHECKS "-DSTDOUT_REGEX=Screen front.*Screen left.*Screen right.*Screen back.*Screen floor")

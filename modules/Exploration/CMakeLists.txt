@@ -1,18 +1,23 @@
 vtk_module_add_module(Parallax::Exploration
   CLASSES
     vtkPxLASReader
+    vtkPxPVDReader
   SOURCES
     pxArrayStatistics.cxx
     pxColorMap.cxx
     pxColorMapping.cxx
     pxExplorationDecorator.cxx
+    pxExplorationFilters.cxx
     pxExplorationReaders.cxx
     pxExplorationSection.cxx
     pxExplorationView.cxx
     pxGeoFrame.cxx
     pxGeoReader.cxx
+    pxMeasure.cxx
+    pxMeasureWidgets.cxx
     pxImageSlice.cxx
     pxProbe.cxx
+    pxTimeRange.cxx
     pxVolumePresets.cxx
   # Plain C++ (namespace parallax): installed, not wrapped for Python.
   NOWRAP_HEADERS
@@ -20,13 +25,17 @@ vtk_module_add_module(Parallax::Exploration
     pxColorMap.h
     pxColorMapping.h
     pxExplorationDecorator.h
+    pxExplorationFilters.h
     pxExplorationReaders.h
     pxExplorationSection.h
     pxExplorationView.h
     pxGeoFrame.h
     pxGeoReader.h
+    pxMeasure.h
+    pxMeasureWidgets.h
     pxImageSlice.h
     pxProbe.h
+    pxTimeRange.h
     pxVolumePresets.h)
 
 # GDCM (DICOM through its VTK bridge), GDAL/OGR and GeographicLib stay inside the .cxx files.

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxExplorationDecorator.h"
 
+#include "pxColorMapping.h"
 #include "pxError.h"
 #include "pxExplorationSection.h"
 #include "pxGeometryCache.h"
 #include "pxScene.h"
 #include "pxSceneRenderer.h"
+#include "pxTimeRange.h"
 
 #include <vtkActor.h>
 #include <vtkDataObject.h>
@@ -84,7 +86,23 @@ std::vector<vtkSmartPointer<vtkProp>> decorate(vtkRenderer* renderer,
   {
     return {};
   }
-  const ExplorationView view = section.view();
+  ExplorationView view = section.view();
+  if (section.RangeOverTime)
+  {
+    if (node.Object.Type != ObjectSpec::Kind::File)
+    {
+      throw Error("exploration",
+        "\"range\": \"over_time\" needs an object read from a file (a time-varying one "
+        "such as a .pvd collection)");
+    }
+    ColorBy spec = ColorBy::parse(section.ColorBy);
+    spec.LogScale = section.LogScale;
+    const TimeRange overTime = TimeRange::ofFile(scene.resolvePath(node.Object.File), spec);
+    if (overTime.Range[0] < overTime.Range[1]) // else constant: the data's range is the same
+    {
+      view.Range = overTime.Range;
+    }
+  }
   vtkSmartPointer<vtkDataObject> data;
   if (view.needsData())
   {

@@ -5,6 +5,7 @@
 #include "pxGeoReader.h"
 #include "pxReaderRegistry.h"
 #include "vtkPxLASReader.h"
+#include "vtkPxPVDReader.h"
 
 #include <gdcmDirectory.h>
 #include <gdcmIPPSorter.h>
@@ -236,6 +237,15 @@ void registerExplorationReaders(ReaderRegistry& registry)
     [](const std::string& path)
     {
       auto reader = vtkSmartPointer<vtkPxLASReader>::New();
+      reader->SetFileName(path.c_str());
+      return vtkSmartPointer<vtkAlgorithm>(reader);
+    },
+    nullptr });
+  registry.add({ "ParaView data collection (time steps)",
+    { ".pvd" },
+    [](const std::string& path)
+    {
+      auto reader = vtkSmartPointer<vtkPxPVDReader>::New();
       reader->SetFileName(path.c_str());
       return vtkSmartPointer<vtkAlgorithm>(reader);
     },

@@ -18,9 +18,10 @@ class ReaderRegistry;
 /**
  * Add the exploration formats to registry: MetaImage (.mhd .mha, vtkMetaImageReader), NRRD
  * (.nrrd .nhdr, vtkNrrdReader), DICOM (.dcm: the whole series in the file's folder, through
- * GDCM's VTK bridge), LAS point clouds (.las, vtkPxLASReader) and the geo formats read through
- * GDAL/OGR (.gpx .geojson .dem .gtx, see pxGeoReader.h; lat/lon data without an
- * origin is placed around its own first point).
+ * GDCM's VTK bridge), LAS point clouds (.las, vtkPxLASReader), ParaView collections of time
+ * steps (.pvd, vtkPxPVDReader: the first step, with TIME_STEPS advertised) and the geo formats read
+ * through GDAL/OGR (.gpx .geojson .dem .gtx, see pxGeoReader.h; lat/lon data without an origin is
+ * placed around its own first point).
  */
 PARALLAXEXPLORATION_EXPORT void registerExplorationReaders(ReaderRegistry& registry);
 

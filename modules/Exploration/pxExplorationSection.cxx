@@ -84,7 +84,7 @@ ExplorationView ExplorationSection::view() const
   ExplorationView v;
   v.ColorBy = this->ColorBy;
   v.ColorMap = this->ColorMap;
-  v.Range = this->Range;
+  v.Range = this->RangeOverTime ? std::nullopt : this->Range;
   v.LogScale = this->LogScale;
   v.ScalarBar = this->ScalarBar;
   v.Volume = this->Volume;
@@ -109,7 +109,11 @@ std::string ExplorationSection::toJson() const
   {
     j["colormap"] = this->ColorMap;
   }
-  if (this->Range)
+  if (this->RangeOverTime)
+  {
+    j["range"] = "over_time";
+  }
+  else if (this->Range)
   {
     j["range"] = { (*this->Range)[0], (*this->Range)[1] };
   }
@@ -216,7 +220,19 @@ ExplorationSection ExplorationSection::fromJson(const std::string& text, const s
   {
     s.ColorMap = r.string(j["colormap"], "colormap");
   }
-  if (j.contains("range"))
+  if (j.contains("range") && j["range"].is_string())
+  {
+    if (j["range"].get<std::string>() != "over_time")
+    {
+      r.fail("range", "must be [min, max] or \"over_time\"");
+    }
+    if (!j.contains("color_by"))
+    {
+      r.fail("range", "\"over_time\" needs \"color_by\" (the array whose range is taken)");
+    }
+    s.RangeOverTime = true;
+  }
+  else if (j.contains("range"))
   {
     s.Range = r.numbers<2>(j["range"], "range");
     if (!((*s.Range)[0] < (*s.Range)[1]))

@@ -25,6 +25,8 @@ struct Node;
  *
  *   "exploration": { "color_by": "point:Elevation", "colormap": "viridis",
  *     "range": [0, 100], "log": false, "scalar_bar": true,
+ *       ("range": "over_time": the range of color_by over every time step of a time-varying
+ *        source, such as a .pvd collection; see TimeRange),
  *     "volume": true, "volume_preset": "mr",
  *     "transfer_function": { "colors": [[v, r, g, b], ...], "opacities": [[v, a], ...] },
  *     "slices": [ { "axis": "z", "position": 40.5 },
@@ -38,6 +40,8 @@ struct PARALLAXEXPLORATION_EXPORT ExplorationSection
   std::string ColorBy;
   std::string ColorMap;
   std::optional<std::array<double, 2>> Range;
+  /** The colour range is color_by's over all time steps (Range is then unused). */
+  bool RangeOverTime = false;
   bool LogScale = false;
   bool ScalarBar = true;
   bool Volume = false;

@@ -10,6 +10,7 @@
 #include <vtkActor.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkImageSlice.h>
 #include <vtkLookupTable.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
@@ -95,9 +96,7 @@ ExplorationView::Outcome ExplorationView::apply(vtkRenderer* renderer,
       for (const std::string& text : this->Slices)
       {
         const SliceSpec slice = SliceSpec::parse(text);
-        vtkSmartPointer<vtkPolyData> cut = slice.cut(image);
-        vtkNew<vtkPolyDataMapper> sliceMapper;
-        sliceMapper->SetInputData(cut);
+        slice.check(image);
         ::parallax::ColorBy sliceSpec;
         if (spec)
         {
@@ -132,6 +131,24 @@ ExplorationView::Outcome ExplorationView::apply(vtkRenderer* renderer,
           sliceSpec.Range = ColorMapping::dataRange(
             ColorMapping::findArray(image, sliceSpec), sliceSpec.Component, sliceSpec.LogScale);
         }
+        vtkDataArray* sliceArray = ColorMapping::findArray(image, sliceSpec);
+        if (!slice.Oblique && sliceArray->GetNumberOfComponents() == 1)
+        {
+          // Axis slices of volumes: VTK's image slice (vtkImageResliceMapper), fast to drag.
+          ColorMapping m = ColorMapping::make(image, sliceSpec);
+          vtkSmartPointer<vtkImageSlice> imageSlice =
+            slice.imageSlice(image, sliceSpec.Array, m.Table);
+          imageSlice->SetUserMatrix(matrix);
+          renderer->AddViewProp(imageSlice);
+          outcome.Props.push_back(imageSlice);
+          ++outcome.Slices;
+          used = m;
+          continue;
+        }
+        // Oblique slices and components of vectors: the cut polygons, coloured by the mapper.
+        vtkSmartPointer<vtkPolyData> cut = slice.cut(image);
+        vtkNew<vtkPolyDataMapper> sliceMapper;
+        sliceMapper->SetInputData(cut);
         ColorMapping m = ColorMapping::apply(sliceMapper, cut, sliceSpec);
         auto sliceActor = vtkSmartPointer<vtkActor>::New();
         sliceActor->SetMapper(sliceMapper);

@@ -5,15 +5,20 @@
 
 #include <vtkCellArray.h>
 #include <vtkCutter.h>
+#include <vtkDataArray.h>
 #include <vtkDataSet.h>
 #include <vtkDoubleArray.h>
 #include <vtkImageData.h>
+#include <vtkImageProperty.h>
+#include <vtkImageResliceMapper.h>
+#include <vtkImageSlice.h>
 #include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkPlane.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkScalarsToColors.h>
 
 #include <algorithm>
 #include <cmath>
@@ -242,7 +247,7 @@ void SliceSpec::plane(double origin[3], double normal[3]) const
   normal[this->Axis] = 1.0;
 }
 
-vtkSmartPointer<vtkPolyData> SliceSpec::cut(vtkDataSet* data) const
+void SliceSpec::check(vtkDataSet* data) const
 {
   double b[6];
   data->GetBounds(b);
@@ -280,6 +285,13 @@ vtkSmartPointer<vtkPolyData> SliceSpec::cut(vtkDataSet* data) const
       throw Error("--slice", what.str());
     }
   }
+}
+
+vtkSmartPointer<vtkPolyData> SliceSpec::cut(vtkDataSet* data) const
+{
+  this->check(data);
+  double origin[3], normal[3];
+  this->plane(origin, normal);
   if (auto* image = vtkImageData::SafeDownCast(data); image && !this->Oblique)
   {
     if (vtkSmartPointer<vtkPolyData> fast = axisSlice(image, this->Axis, this->Position))
@@ -297,5 +309,56 @@ vtkSmartPointer<vtkPolyData> SliceSpec::cut(vtkDataSet* data) const
   auto out = vtkSmartPointer<vtkPolyData>::New();
   out->ShallowCopy(cutter->GetOutput());
   return out;
+}
+
+vtkSmartPointer<vtkImageSlice> SliceSpec::imageSlice(vtkImageData* image,
+  const std::string& array,
+  vtkScalarsToColors* table) const
+{
+  this->check(image);
+  vtkSmartPointer<vtkImageData> input = image;
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  if (!array.empty() && (!scalars || !scalars->GetName() || array != scalars->GetName()))
+  {
+    if (!image->GetPointData()->GetArray(array.c_str()))
+    {
+      throw Error("--slice", "the image has no point array '" + array + "'");
+    }
+    input = vtkSmartPointer<vtkImageData>::New();
+    input->ShallowCopy(image);
+    input->GetPointData()->SetActiveScalars(array.c_str());
+  }
+  vtkNew<vtkImageResliceMapper> mapper;
+  mapper->SetInputData(input);
+  mapper->SliceFacesCameraOff();
+  mapper->SliceAtFocalPointOff();
+  mapper->JumpToNearestSliceOff();
+  // Reslice at the image's resolution and draw it as a texture (not once per screen pixel):
+  // trilinear samples of the plane, 8 times fewer on a 256^3 volume at 800 x 600.
+  mapper->ResampleToScreenPixelsOff();
+  vtkNew<vtkPlane> plane;
+  mapper->SetSlicePlane(plane);
+  auto slice = vtkSmartPointer<vtkImageSlice>::New();
+  slice->SetMapper(mapper);
+  vtkImageProperty* property = slice->GetProperty();
+  property->SetLookupTable(table);
+  property->UseLookupTableScalarRangeOn();
+  property->SetInterpolationTypeToLinear(); // the two voxel layers around the plane
+  this->moveImageSlice(slice);
+  return slice;
+}
+
+void SliceSpec::moveImageSlice(vtkImageSlice* slice) const
+{
+  auto* mapper = slice ? vtkImageResliceMapper::SafeDownCast(slice->GetMapper()) : nullptr;
+  if (!mapper || !mapper->GetSlicePlane())
+  {
+    return;
+  }
+  double origin[3], normal[3];
+  this->plane(origin, normal);
+  mapper->GetSlicePlane()->SetOrigin(origin);
+  mapper->GetSlicePlane()->SetNormal(normal);
+  mapper->Modified();
 }
 } // namespace parallax

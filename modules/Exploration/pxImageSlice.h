@@ -10,7 +10,10 @@
 #include <string>
 
 class vtkDataSet;
+class vtkImageData;
+class vtkImageSlice;
 class vtkPolyData;
+class vtkScalarsToColors;
 
 namespace parallax
 {
@@ -41,6 +44,20 @@ struct PARALLAXEXPLORATION_EXPORT SliceSpec
    * when the plane misses the data's bounds.
    */
   vtkSmartPointer<vtkPolyData> cut(vtkDataSet* data) const;
+  /** Throws parallax::Error (as cut() does) when the plane misses data's bounds. */
+  void check(vtkDataSet* data) const;
+  /**
+   * The slice of an image as VTK draws image slices: a vtkImageSlice with a
+   * vtkImageResliceMapper on the plane (linear interpolation between the voxel layers, the
+   * same values as cut()), coloured through table (its range used). array: the point array
+   * shown ("" = the active scalars). The app's and `parallax render`'s axis slices of volumes.
+   * Throws parallax::Error when the plane misses the image or the array does not exist.
+   */
+  vtkSmartPointer<vtkImageSlice> imageSlice(vtkImageData* image,
+    const std::string& array,
+    vtkScalarsToColors* table) const;
+  /** Put a slice made by imageSlice() on this plane (a drag). */
+  void moveImageSlice(vtkImageSlice* slice) const;
   bool operator==(const SliceSpec& o) const
   {
     return Oblique == o.Oblique && (Oblique ? Origin == o.Origin && Normal == o.Normal

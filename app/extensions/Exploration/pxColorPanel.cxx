@@ -12,6 +12,7 @@
 #include "pxSceneRenderer.h"
 #include "pxSceneTreeView.h"
 #include "pxSectionEditCommand.h"
+#include "pxTimeRange.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -93,6 +94,11 @@ ColorPanel::ColorPanel(MainWindow& window)
   range->addWidget(this->Minimum);
   range->addWidget(this->Maximum);
   form->addRow(QObject::tr("Min / max"), range);
+  this->OverTime = new QCheckBox(QObject::tr("Range over all time steps"), body);
+  this->OverTime->setObjectName("colorRangeOverTime");
+  this->OverTime->setToolTip(QObject::tr(
+    "The colour range of the array over every time step of a time-varying file (.pvd)"));
+  form->addRow(this->OverTime);
   this->Log = new QCheckBox(QObject::tr("Log scale"), body);
   form->addRow(this->Log);
   this->Bar = new QCheckBox(QObject::tr("Scalar bar"), body);
@@ -120,6 +126,21 @@ ColorPanel::ColorPanel(MainWindow& window)
     {
       this->Minimum->setEnabled(on);
       this->Maximum->setEnabled(on);
+      if (on)
+      {
+        this->OverTime->setChecked(false);
+      }
+    });
+  // From the data (neither box), custom, or over time: one of the three.
+  QObject::connect(this->OverTime,
+    &QCheckBox::toggled,
+    this,
+    [this](bool on)
+    {
+      if (on)
+      {
+        this->Custom->setChecked(false);
+      }
     });
   QObject::connect(applyButton, &QPushButton::clicked, this, [this] { this->apply(); });
   window.document().addListener(
@@ -215,7 +236,8 @@ void ColorPanel::refresh()
   {
     this->Map->setCurrentText(
       QString::fromStdString(section.ColorMap.empty() ? "viridis" : section.ColorMap));
-    this->Custom->setChecked(section.Range.has_value());
+    this->Custom->setChecked(section.Range.has_value() && !section.RangeOverTime);
+    this->OverTime->setChecked(section.RangeOverTime);
     if (section.Range)
     {
       this->Minimum->setValue((*section.Range)[0]);
@@ -251,7 +273,8 @@ bool ColorPanel::apply()
   section.LogScale = this->Log->isChecked();
   section.ScalarBar = this->Bar->isChecked();
   section.Range.reset();
-  if (this->Custom->isChecked())
+  section.RangeOverTime = this->OverTime->isChecked();
+  if (this->Custom->isChecked() && !section.RangeOverTime)
   {
     section.Range = std::array<double, 2>{ this->Minimum->value(), this->Maximum->value() };
   }
@@ -273,6 +296,21 @@ bool ColorPanel::apply()
       throw Error(node->Name, "the object could not be loaded");
     }
     ColorMapping::make(poly, spec);
+    if (section.RangeOverTime)
+    {
+      if (node->Object.Type != ObjectSpec::Kind::File)
+      {
+        throw Error(node->Name, "a range over time needs an object read from a file");
+      }
+      const TimeRange overTime =
+        TimeRange::ofFile(this->Window.document().scene().resolvePath(node->Object.File), spec);
+      {
+        const QSignalBlocker block(this->Minimum), blockMax(this->Maximum);
+        this->Minimum->setValue(overTime.Range[0]);
+        this->Maximum->setValue(overTime.Range[1]);
+      }
+      this->TimeSteps = static_cast<int>(overTime.PerStep.size());
+    }
   }
   catch (const Error& e)
   {
@@ -284,8 +322,14 @@ bool ColorPanel::apply()
     section.toJson(),
     "Colour by " + section.ColorBy,
     SectionEditCommand::nextGesture()));
-  this->Status->setText(
-    QObject::tr("Coloured by %1 (%2).").arg(this->Array->currentText(), this->Map->currentText()));
+  this->Status->setText(section.RangeOverTime
+                          ? QObject::tr("Coloured by %1 (%2), range %3 .. %4 over %5 time step(s).")
+                              .arg(this->Array->currentText(), this->Map->currentText())
+                              .arg(this->Minimum->value())
+                              .arg(this->Maximum->value())
+                              .arg(this->TimeSteps)
+                          : QObject::tr("Coloured by %1 (%2).")
+                              .arg(this->Array->currentText(), this->Map->currentText()));
   this->Window.requestRender();
   return true;
 }
@@ -309,6 +353,7 @@ void ColorPanel::clear()
   section.ColorBy.clear();
   section.ColorMap.clear();
   section.Range.reset();
+  section.RangeOverTime = false;
   section.LogScale = false;
   section.ScalarBar = true;
   this->Window.document().execute(std::make_unique<SectionEditCommand>(id,

@@ -40,6 +40,8 @@ public:
   QComboBox* arrayBox() const { return this->Array; }
   QComboBox* mapBox() const { return this->Map; }
   QCheckBox* customRangeBox() const { return this->Custom; }
+  /** "Range over all time steps" (of a time-varying file, such as a .pvd collection). */
+  QCheckBox* overTimeBox() const { return this->OverTime; }
   QDoubleSpinBox* minimumBox() const { return this->Minimum; }
   QDoubleSpinBox* maximumBox() const { return this->Maximum; }
   QCheckBox* logBox() const { return this->Log; }
@@ -53,6 +55,8 @@ private:
   QComboBox* Array = nullptr;
   QComboBox* Map = nullptr;
   QCheckBox* Custom = nullptr;
+  QCheckBox* OverTime = nullptr;
+  int TimeSteps = 0;
   QDoubleSpinBox* Minimum = nullptr;
   QDoubleSpinBox* Maximum = nullptr;
   QCheckBox* Log = nullptr;

@@ -21,6 +21,7 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <vtkActor.h>
@@ -138,10 +139,25 @@ ProbePanel::ProbePanel(MainWindow& window)
   this->Measure = new QLabel(pickGroup);
   this->Measure->setWordWrap(true);
   auto* clearButton = new QPushButton(QObject::tr("Clear picks"), pickGroup);
+  auto* widgetButtons = new QHBoxLayout;
+  auto* distanceButton = new QPushButton(QObject::tr("Distance widget"), pickGroup);
+  distanceButton->setObjectName("measureDistanceWidget");
+  auto* angleButton = new QPushButton(QObject::tr("Angle widget"), pickGroup);
+  angleButton->setObjectName("measureAngleWidget");
+  auto* removeButton = new QPushButton(QObject::tr("Remove"), pickGroup);
+  widgetButtons->addWidget(distanceButton);
+  widgetButtons->addWidget(angleButton);
+  widgetButtons->addWidget(removeButton);
+  this->WidgetValues = new QLabel(pickGroup);
+  this->WidgetValues->setObjectName("measureWidgetValues");
+  this->WidgetValues->setWordWrap(true);
+  this->WidgetValues->setTextInteractionFlags(Qt::TextSelectableByMouse);
   pickLayout->addWidget(this->PickOn);
   pickLayout->addWidget(this->PickText);
   pickLayout->addWidget(this->Measure);
   pickLayout->addWidget(clearButton);
+  pickLayout->addLayout(widgetButtons);
+  pickLayout->addWidget(this->WidgetValues);
   layout->addWidget(pickGroup);
 
   auto* lineGroup = new QGroupBox(QObject::tr("Line probe"), body);
@@ -202,7 +218,68 @@ ProbePanel::ProbePanel(MainWindow& window)
 
   QObject::connect(
     this->PickOn, &QCheckBox::toggled, this, [this](bool on) { this->installMouse(on); });
+  // The main window may put a new view (and interactor) in the centre (quad-buffer stereo
+  // swaps QVTKOpenGLNativeWidget for QVTKOpenGLStereoWidget): follow it at its first frame.
+  QObject::connect(&this->Main,
+    &MainWindow::frameRendered,
+    this,
+    [this]
+    {
+      QTimer::singleShot(0,
+        this,
+        [this]
+        {
+          if (this->PickOn->isChecked() && this->Observed.Get() != this->Main.view().interactor())
+          {
+            this->installMouse(true);
+          }
+        });
+    });
   QObject::connect(clearButton, &QPushButton::clicked, this, [this] { this->clearPicks(); });
+  QObject::connect(
+    distanceButton, &QPushButton::clicked, this, [this] { this->showDistanceWidget(); });
+  QObject::connect(angleButton, &QPushButton::clicked, this, [this] { this->showAngleWidget(); });
+  QObject::connect(removeButton, &QPushButton::clicked, this, [this] { this->removeWidgets(); });
+  this->Widgets.OnChange = [this]
+  {
+    if (this->Widgets.hasDistance())
+    {
+      this->DistancePoints = this->Widgets.distancePoints();
+    }
+    if (this->Widgets.hasAngle())
+    {
+      this->AnglePoints = this->Widgets.anglePoints();
+    }
+    this->updateWidgetLabel();
+  };
+  // After a view swap the widgets move to the new view's interactor, at the same points (the
+  // old view's interactor takes its widgets with it).
+  QObject::connect(&this->Main,
+    &MainWindow::frameRendered,
+    this,
+    [this]
+    {
+      QTimer::singleShot(0,
+        this,
+        [this]
+        {
+          vtkRenderWindowInteractor* now = this->Main.view().interactor();
+          if (!now || this->Widgets.interactor() == now)
+          {
+            return;
+          }
+          if (this->WantDistance)
+          {
+            const auto d = this->DistancePoints;
+            this->Widgets.showDistance(now, d[0], d[1]);
+          }
+          if (this->WantAngle)
+          {
+            const auto a = this->AnglePoints;
+            this->Widgets.showAngle(now, a[0], a[1], a[2]);
+          }
+        });
+    });
   QObject::connect(probeButton, &QPushButton::clicked, this, [this] { this->probeLine(); });
   QObject::connect(fromPicks,
     &QPushButton::clicked,
@@ -233,6 +310,113 @@ ProbePanel::ProbePanel(MainWindow& window)
 ProbePanel::~ProbePanel()
 {
   this->installMouse(false);
+  this->Widgets.OnChange = nullptr;
+  this->Widgets.clear();
+}
+
+namespace
+{
+/** Three points across the visible scene: its lower x/y corner and the ends along x and y. */
+std::array<parallax::Measure::Point, 3> scenePoints(vtkRenderer* renderer)
+{
+  double b[6] = { 0, 1, 0, 1, 0, 1 };
+  renderer->ComputeVisiblePropBounds(b);
+  if (!(b[0] <= b[1]))
+  {
+    b[0] = b[2] = b[4] = 0.0;
+    b[1] = b[3] = b[5] = 1.0;
+  }
+  const double z = 0.5 * (b[4] + b[5]);
+  return { parallax::Measure::Point{ b[1], b[2], z },
+    parallax::Measure::Point{ b[0], b[2], z },
+    parallax::Measure::Point{ b[0], b[3], z } };
+}
+} // namespace
+
+bool ProbePanel::showDistanceWidget()
+{
+  vtkRenderWindowInteractor* interactor = this->Main.view().interactor();
+  if (!interactor)
+  {
+    this->Status->setText(QObject::tr("The view has no interactor."));
+    return false;
+  }
+  parallax::Measure::Point a{}, b{};
+  if (this->Picks.size() >= 2)
+  {
+    a = this->Picks[this->Picks.size() - 2];
+    b = this->Picks.back();
+  }
+  else
+  {
+    const auto p = scenePoints(this->Main.view().renderer());
+    a = p[1];
+    b = p[0];
+  }
+  this->WantDistance = true;
+  this->Widgets.showDistance(interactor, a, b);
+  this->Main.requestRender();
+  return true;
+}
+
+bool ProbePanel::showAngleWidget()
+{
+  vtkRenderWindowInteractor* interactor = this->Main.view().interactor();
+  if (!interactor)
+  {
+    this->Status->setText(QObject::tr("The view has no interactor."));
+    return false;
+  }
+  std::array<parallax::Measure::Point, 3> p{};
+  if (this->Picks.size() >= 3)
+  {
+    p = { this->Picks[0], this->Picks[1], this->Picks[2] };
+  }
+  else
+  {
+    p = scenePoints(this->Main.view().renderer());
+  }
+  this->WantAngle = true;
+  this->Widgets.showAngle(interactor, p[0], p[1], p[2]);
+  this->Main.requestRender();
+  return true;
+}
+
+void ProbePanel::removeWidgets()
+{
+  this->WantDistance = false;
+  this->WantAngle = false;
+  this->Widgets.clear();
+  this->updateWidgetLabel();
+  this->Main.requestRender();
+}
+
+void ProbePanel::updateWidgetLabel()
+{
+  QString text;
+  auto point = [](const parallax::Measure::Point& p)
+  {
+    return QStringLiteral("(%1, %2, %3)")
+      .arg(p[0], 0, 'g', 6)
+      .arg(p[1], 0, 'g', 6)
+      .arg(p[2], 0, 'g', 6);
+  };
+  if (this->Widgets.hasDistance())
+  {
+    const auto d = this->Widgets.distancePoints();
+    text += QObject::tr("Distance widget: %1 from %2 to %3")
+              .arg(this->Widgets.distance(), 0, 'g', 7)
+              .arg(point(d[0]), point(d[1]));
+  }
+  if (this->Widgets.hasAngle())
+  {
+    const auto a = this->Widgets.anglePoints();
+    text += (text.isEmpty() ? QString() : QStringLiteral("\n")) +
+            QObject::tr("Angle widget: %1 degrees at %2")
+              .arg(this->Widgets.angleDegrees(), 0, 'g', 6)
+              .arg(point(a[1]));
+  }
+  this->WidgetValues->setText(text);
 }
 
 void ProbePanel::refresh()

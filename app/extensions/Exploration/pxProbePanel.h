@@ -2,6 +2,7 @@
 #ifndef pxProbePanel_h
 #define pxProbePanel_h
 
+#include "pxMeasureWidgets.h"
 #include "pxScene.h"
 
 #include <QDockWidget>
@@ -52,7 +53,8 @@ struct PickResult
 /**
  * The Probe dock (Tools > Probe and measure): click in the view to see the position, point
  * and cell ids and every array value there (a volume's voxel value); the distance between the
- * last two picks and the angle at the middle one of the last three; a line probe with a chart
+ * last two picks and the angle at the middle one of the last three; distance and angle
+ * widgets (vtkDistanceWidget, vtkAngleWidget) with draggable handles; a line probe with a chart
  * of an array along the line; statistics (range, mean, standard deviation, histogram) of an
  * array of the selected object.
  */
@@ -73,6 +75,17 @@ public:
   double angle() const;
   void clearPicks();
 
+  /**
+   * VTK's measurement widgets in the view (vtkDistanceWidget, vtkAngleWidget): placed at the
+   * last two (three) picks, else across the scene's bounds; their handles can be dragged and
+   * widgetLabel() shows the values. False (status) without a scene.
+   */
+  bool showDistanceWidget();
+  bool showAngleWidget();
+  void removeWidgets();
+  MeasureWidgets& measureWidgets() { return this->Widgets; }
+  QLabel* widgetLabel() const { return this->WidgetValues; }
+
   /** Probe the selected object along the line in the controls; false (status) if not. */
   bool probeLine();
   /** Statistics of the array chosen in the controls; false (status) if not. */
@@ -81,6 +94,8 @@ public:
   void refresh();
 
   QCheckBox* pickBox() const { return this->PickOn; }
+  /** The interactor picking listens to (null when off). */
+  vtkObject* observedInteractor() const { return this->Observed; }
   QDoubleSpinBox* lineEnd(int end, int k) const { return this->LineEnds[3 * end + k]; }
   QSpinBox* samplesBox() const { return this->Samples; }
   QComboBox* lineArrayBox() const { return this->LineArray; }
@@ -97,6 +112,7 @@ private:
   void installMouse(bool on);
   static void onMouse(vtkObject* caller, unsigned long event, void* self, void* data);
   void updateMarkers();
+  void updateWidgetLabel();
 
   MainWindow& Main;
   PickResult Last;
@@ -109,6 +125,11 @@ private:
   QCheckBox* PickOn = nullptr;
   QPlainTextEdit* PickText = nullptr;
   QLabel* Measure = nullptr;
+  QLabel* WidgetValues = nullptr;
+  MeasureWidgets Widgets;
+  bool WantDistance = false, WantAngle = false; // shown (again after a view swap)
+  std::array<parallax::Measure::Point, 2> DistancePoints{};
+  std::array<parallax::Measure::Point, 3> AnglePoints{};
   std::array<QDoubleSpinBox*, 6> LineEnds{};
   QSpinBox* Samples = nullptr;
   QComboBox* LineArray = nullptr;

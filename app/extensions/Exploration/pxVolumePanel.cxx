@@ -19,6 +19,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSlider>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <vtkActor.h>
@@ -26,11 +27,14 @@
 #include <vtkCellPicker.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkImageProperty.h>
+#include <vtkImageSlice.h>
 #include <vtkMapper.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkProp3D.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkScalarsToColors.h>
@@ -257,6 +261,24 @@ VolumePanel::VolumePanel(MainWindow& window)
   }
   QObject::connect(
     this->Mouse, &QCheckBox::toggled, this, [this](bool on) { this->installMouse(on); });
+  // The main window may put a new view (and interactor) in the centre (quad-buffer stereo
+  // swaps QVTKOpenGLNativeWidget for QVTKOpenGLStereoWidget): follow it at its first frame.
+  QObject::connect(&this->Main,
+    &MainWindow::frameRendered,
+    this,
+    [this]
+    {
+      // Not inside the frame (this is the render window's end event): just after it.
+      QTimer::singleShot(0,
+        this,
+        [this]
+        {
+          if (this->Mouse->isChecked() && this->Observed.Get() != this->Main.view().interactor())
+          {
+            this->installMouse(true);
+          }
+        });
+    });
   if (SceneTreeView* tree = window.sceneTree())
   {
     QObject::connect(tree, &SceneTreeView::currentNodeChanged, this, [this] { this->refresh(); });
@@ -503,7 +525,8 @@ int VolumePanel::sliceOfProp(vtkObject* prop) const
   int index = 0;
   for (vtkProp* p : this->Main.sceneRenderer().decorations(this->Node))
   {
-    if (vtkVolume::SafeDownCast(p) || !vtkActor::SafeDownCast(p))
+    if (vtkVolume::SafeDownCast(p) ||
+        !(vtkActor::SafeDownCast(p) || vtkImageSlice::SafeDownCast(p)))
     {
       continue;
     }
@@ -528,7 +551,7 @@ bool VolumePanel::beginSliceDrag(int x, int y)
   picker->PickFromListOn();
   for (vtkProp* p : this->Main.sceneRenderer().decorations(this->Node))
   {
-    if (vtkActor::SafeDownCast(p))
+    if (vtkActor::SafeDownCast(p) || vtkImageSlice::SafeDownCast(p))
     {
       picker->AddPickList(p);
     }
@@ -557,12 +580,12 @@ void VolumePanel::dragSliceTo(int x, int y)
   {
     return;
   }
-  vtkActor* sliceActor = nullptr;
+  vtkProp3D* sliceActor = nullptr;
   for (vtkProp* p : this->Main.sceneRenderer().decorations(this->Node))
   {
     if (this->sliceOfProp(p) == this->DragSlice)
     {
-      sliceActor = vtkActor::SafeDownCast(p);
+      sliceActor = vtkProp3D::SafeDownCast(p);
     }
   }
   if (!sliceActor)
@@ -620,10 +643,18 @@ void VolumePanel::dragSliceTo(int x, int y)
   }
   try
   {
-    vtkSmartPointer<vtkPolyData> cut = moved.cut(this->Image);
-    if (auto* mapper = vtkPolyDataMapper::SafeDownCast(sliceActor->GetMapper()))
+    if (auto* imageSlice = vtkImageSlice::SafeDownCast(sliceActor))
     {
-      mapper->SetInputData(cut);
+      moved.check(this->Image); // an axis slice (vtkImageResliceMapper): move its plane
+      moved.moveImageSlice(imageSlice);
+    }
+    else if (auto* actor = vtkActor::SafeDownCast(sliceActor))
+    {
+      vtkSmartPointer<vtkPolyData> cut = moved.cut(this->Image);
+      if (auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper()))
+      {
+        mapper->SetInputData(cut);
+      }
     }
   }
   catch (const Error&)
@@ -693,6 +724,12 @@ void VolumePanel::dragWindowLevelTo(int x, int y)
         actor->GetMapper()->GetLookupTable())
     {
       actor->GetMapper()->GetLookupTable()->SetRange(level - 0.5 * window, level + 0.5 * window);
+    }
+    else if (auto* imageSlice = vtkImageSlice::SafeDownCast(p);
+             imageSlice && imageSlice->GetProperty()->GetLookupTable())
+    {
+      imageSlice->GetProperty()->GetLookupTable()->SetRange(
+        level - 0.5 * window, level + 0.5 * window);
     }
   }
   this->Main.view().render();

@@ -63,6 +63,8 @@ public:
   QDoubleSpinBox* windowBox() const { return this->Window; }
   QDoubleSpinBox* levelBox() const { return this->Level; }
   QCheckBox* mouseBox() const { return this->Mouse; }
+  /** The interactor the mouse modes listen to (null when off). */
+  vtkObject* observedInteractor() const { return this->Observed; }
   QLabel* statusLabel() const { return this->Status; }
 
   /** World position of a slider step (axis-aligned slices). */

@@ -8,10 +8,11 @@
 // (vtkHausdorffDistancePointSetFilter, in the blade's units and per mille of its diagonal).
 //
 // Slice dragging: frames per second while a z slice moves through a volume (headsq 64 x 64 x
-// 93 and a generated 256^3 volume) on Mesa's llvmpipe through OSMesa: Parallax's slice (what
-// the app redraws while dragging: SliceSpec::cut, the two voxel layers around the plane
-// interpolated into coloured quads) against VTK's
-// vtkImageResliceMapper (a textured reslice plane), each with and without the volume
+// 93 and a generated 256^3 volume) on Mesa's llvmpipe through OSMesa: Parallax's axis slice
+// (what the app and `render --slice` draw: SliceSpec::imageSlice, a vtkImageSlice with
+// vtkImageResliceMapper coloured through the slice's lookup table, moved by
+// SliceSpec::moveImageSlice) against plain vtkImageResliceMapper with window/level, and the
+// cut quads (SliceSpec::cut, still used for oblique slices), each with and without the volume
 // rendering (vtkSmartVolumeMapper, the MR preset) behind it.
 #include "pxColorMapping.h"
 #include "pxExplorationReaders.h"
@@ -34,6 +35,7 @@
 #include <vtkImageProperty.h>
 #include <vtkImageResliceMapper.h>
 #include <vtkImageSlice.h>
+#include <vtkLookupTable.h>
 #include <vtkPlane.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -189,8 +191,8 @@ vtkSmartPointer<vtkImageData> volumeOf(int which)
   return v;
 }
 
-/** range(0): volume (0 headsq, 1 256^3); range(1): 0 ours, 1 vtkImageResliceMapper; range(2):
- * volume rendering behind the slice. */
+/** range(0): volume (0 headsq, 1 256^3); range(1): 0 ours (SliceSpec::imageSlice), 1 plain
+ * vtkImageResliceMapper, 2 the cut quads (SliceSpec::cut); range(2): volume rendering behind. */
 void BM_SliceDrag(benchmark::State& state)
 {
   vtkSmartPointer<vtkImageData> image = volumeOf(static_cast<int>(state.range(0)));
@@ -200,6 +202,7 @@ void BM_SliceDrag(benchmark::State& state)
     return;
   }
   const bool ours = state.range(1) == 0;
+  const bool quads = state.range(1) == 2;
   const bool withVolume = state.range(2) != 0;
   OffscreenWindow offscreen(800, 600);
   vtkGenericOpenGLRenderWindow* window = offscreen.window();
@@ -224,7 +227,15 @@ void BM_SliceDrag(benchmark::State& state)
   grey.Array = image->GetPointData()->GetScalars()->GetName();
   grey.Map = "grey";
   grey.Range = std::array<double, 2>{ range[0], range[1] };
+  vtkSmartPointer<vtkImageSlice> oursSlice;
   if (ours)
+  {
+    slice.Position = 0.5 * (bounds[4] + bounds[5]);
+    const ColorMapping m = ColorMapping::make(image, grey);
+    oursSlice = slice.imageSlice(image, grey.Array, m.Table);
+    renderer->AddViewProp(oursSlice);
+  }
+  else if (quads)
   {
     slice.Position = 0.5 * (bounds[4] + bounds[5]);
     vtkSmartPointer<vtkPolyData> cut = slice.cut(image);
@@ -261,6 +272,11 @@ void BM_SliceDrag(benchmark::State& state)
     if (ours)
     {
       slice.Position = z;
+      slice.moveImageSlice(oursSlice);
+    }
+    else if (quads)
+    {
+      slice.Position = z;
       sliceMapper->SetInputData(slice.cut(image));
     }
     else
@@ -279,13 +295,14 @@ void BM_SliceDrag(benchmark::State& state)
     dims[0],
     dims[1],
     dims[2],
-    ours ? "parallax slice (SliceSpec::cut quads)" : "vtkImageResliceMapper",
+    ours ? "parallax slice (SliceSpec::imageSlice)"
+         : (quads ? "cut quads (SliceSpec::cut)" : "vtkImageResliceMapper"),
     withVolume ? " + volume" : "");
   state.SetLabel(label);
   window->RemoveRenderer(renderer);
 }
 BENCHMARK(BM_SliceDrag)
-  ->ArgsProduct({ { 0, 1 }, { 0, 1 }, { 0, 1 } })
+  ->ArgsProduct({ { 0, 1 }, { 0, 1, 2 }, { 0, 1 } })
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime() // llvmpipe renders on its own threads: frames per second of the wall clock
   ->MinTime(2.0);

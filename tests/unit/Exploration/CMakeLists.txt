@@ -1,9 +1,9 @@
 # Parallax::Exploration: readers, colour maps, probes, transfer functions, slices, geo.
 parallax_add_gtest(ExplorationTests LABEL unit
   SOURCES TestExplorationReaders.cxx TestExplorationSection.cxx TestGeo.cxx
-    TestProbeAndColor.cxx
+    TestProbeAndColor.cxx TestTimeAndMeasure.cxx TestExplorationFilters.cxx
   LIBRARIES Parallax::Exploration Parallax::Scene Parallax::IO Parallax::Core VTK::CommonDataModel
-    VTK::RenderingCore VTK::RenderingVolume VTK::CommonColor)
+    VTK::RenderingCore VTK::RenderingVolume VTK::CommonColor VTK::CommonExecutionModel VTK::IOXML VTK::FiltersGeneral)
 
 # Renders through the CLI's render extension (its source compiled in), against baselines.
 parallax_add_gtest(ExplorationRenderTests LABEL render OFFSCREEN
@@ -12,9 +12,10 @@ parallax_add_gtest(ExplorationRenderTests LABEL render OFFSCREEN
     "${CMAKE_SOURCE_DIR}/tools/cli/commands/Exploration/pxExplorationStartup.cxx"
     "${CMAKE_SOURCE_DIR}/tests/render/pxImageComparison.cxx"
   LIBRARIES Parallax::Exploration Parallax::Scene Parallax::IO Parallax::Core
-    nlohmann_json::nlohmann_json VTK::ImagingCore VTK::IOImage VTK::RenderingOpenGL2)
+    nlohmann_json::nlohmann_json VTK::ImagingCore VTK::IOImage VTK::IOXML VTK::RenderingOpenGL2)
 target_include_directories(ExplorationRenderTests PRIVATE
-  "${CMAKE_SOURCE_DIR}/tools/cli" "${CMAKE_SOURCE_DIR}/tests/render")
+  "${CMAKE_SOURCE_DIR}/tools/cli" "${CMAKE_SOURCE_DIR}/tools/cli/commands/Exploration"
+  "${CMAKE_SOURCE_DIR}/tests/render")
 
 # End-to-end tests of `parallax` for the exploration formats and commands (label cli).
 set(ex_out "${CMAKE_BINARY_DIR}/Testing/Temporary/cli-exploration")
@@ -90,6 +91,8 @@ exploration_cli_test(error_render_software 2
 if(EXISTS "${ex_shared}/volumes/DICOM_Stack/1-1.dcm")
   exploration_cli_test(info_dicom 0 ARGS info;${ex_shared}/volumes/DICOM_Stack/1-2.dcm
     CHECKS "-DSTDOUT_REGEX=DICOM series.*Dimensions: 512 x 512 x 3.*range \\[0, 346\\]")
+  exploration_cli_test(info_dicom_folder 0 ARGS info;${ex_shared}/volumes/DICOM_Stack
+    CHECKS "-DSTDOUT_REGEX=DICOM series.*Dimensions: 512 x 512 x 3")
 endif()
 if(EXISTS "${ex_shared}/volumes/headsq/quarter.nhdr")
   exploration_cli_test(info_nrrd 0 ARGS info;${ex_shared}/volumes/headsq/quarter.nhdr
@@ -129,3 +132,34 @@ exploration_cli_test(render_slice_oblique 0
 exploration_cli_test(error_render_bad_section 2
   ARGS render;${ex_out}/bad-section.parallax.json;-o;${ex_out}/x.png
   CHECKS "-DSTDERR_REGEX='head': .*exploration.*slices/0/axis.*must be" -DSTDERR_ONE_LINE=ON)
+# Time-varying data (.pvd): the colour range over all time steps, in stats and render.
+set(ex_series "${ex_data}/timeseries")
+exploration_cli_test(info_pvd 0 ARGS info;${ex_series}/wave.pvd
+  CHECKS "-DSTDOUT_REGEX=ParaView data collection.*Points: +20")
+exploration_cli_test(stats_over_time 0 ARGS stats;${ex_series}/wave.pvd;--array;height;--over-time
+  CHECKS "-DSTDOUT_REGEX=Over time \\(3 time steps\\): range -2.44383 \\.\\. 2.49374\n  t = 0: -0.756802 \\.\\. 0.909297\n  t = 0.5: -1.4663 \\.\\. 1.49624\n  t = 1.5: -2.44383 \\.\\. 2.49374")
+exploration_cli_test(stats_over_time_json 0
+  ARGS stats;${ex_series}/wave.pvd;--array;cell:pressure;--over-time;--json
+  CHECKS "-DSTDOUT_REGEX=\"over_time\": {[^}]*\"range\": \\[[^]]*0\\.0,[^]]*26\\.0[^]]*\\]")
+exploration_cli_test(render_range_over_time 0
+  ARGS render;${ex_series}/wave.pvd;--color-by;height;--range-over-time;-o;${ex_out}/wave-time.png;-s;200x150
+  CHECKS "-DEXPECT_FILE=${ex_out}/wave-time.png")
+exploration_cli_test(error_range_over_time_alone 2
+  ARGS render;${ex_series}/wave.pvd;--range-over-time;-o;${ex_out}/x.png
+  CHECKS "-DSTDERR_REGEX=--range-over-time requires --color-by" -DSTDERR_ONE_LINE=ON)
+# Distance and angle: coordinates and point ids (the plane's corners 0 and 19 are 5 apart).
+exploration_cli_test(measure_coordinates 0
+  ARGS measure;--distance;0,0,0;3,4,12;--angle;1,0,0;0,0,0;1,1,0
+  CHECKS "-DSTDOUT_REGEX=Distance: 13 from \\(0, 0, 0\\) to \\(3, 4, 12\\)\nAngle: 45 degrees at \\(0, 0, 0\\)")
+exploration_cli_test(measure_ids_json 0
+  ARGS measure;${ex_series}/wave_000.vtp;--distance;id:0;id:19;--angle;id:4;id:0;id:19;--json
+  CHECKS "-DSTDOUT_REGEX=\"degrees\": 36\\.8698976458440[0-9]*.*\"value\": 5\\.0")
+exploration_cli_test(error_measure_id 2
+  ARGS measure;${ex_series}/wave_000.vtp;--distance;id:0;id:20
+  CHECKS "-DSTDERR_REGEX=--distance: point id 20 does not exist \\(the data has 20 points\\)" -DSTDERR_ONE_LINE=ON)
+exploration_cli_test(error_measure_nothing 2 ARGS measure;${ex_series}/wave_000.vtp
+  CHECKS "-DSTDERR_REGEX=give --distance" -DSTDERR_ONE_LINE=ON)
+# The clip_box filter from the command line (8 points of the plane lie in the box).
+exploration_cli_test(apply_clip_box 0
+  ARGS apply;${ex_series}/wave_000.vtp;-f;clip_box;--set;min=0.5,0.5,-1;--set;max=2.5,2,1;-o;${ex_out}/clip-box.vtu;--json
+  CHECKS "-DSTDOUT_REGEX=\"tuples\": 8" "-DEXPECT_FILE=${ex_out}/clip-box.vtu" "-DEXPECT_FILE_PREFIX=<")

@@ -3,6 +3,7 @@
 // the CLI's render extension, compared with baselines in tests/baselines (exploration_*.png).
 #include "pxCliCommand.h"
 #include "pxError.h"
+#include "pxExplorationCli.h"
 #include "pxExplorationSection.h"
 #include "pxGeometryCache.h"
 #include "pxHeadlessRenderer.h"
@@ -14,6 +15,7 @@
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
 #include <vtkImageData.h>
+#include <vtkImageSlice.h>
 #include <vtkMapper.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -22,9 +24,11 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 #include <vtkVolumeCollection.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -289,7 +293,9 @@ TEST_F(ExplorationRender, RemovedSectionRestoresTheSurface)
   EXPECT_EQ(after[0], props[0]);
   EXPECT_NE(after[1], props[1]);
   EXPECT_EQ(renderer->GetVolumes()->GetNumberOfItems(), 1);
-  EXPECT_EQ(renderer->GetActors()->GetNumberOfItems(), 2); // outline and the one slice
+  EXPECT_EQ(renderer->GetActors()->GetNumberOfItems(), 1);   // the outline
+  EXPECT_NE(vtkImageSlice::SafeDownCast(after[1]), nullptr); // the slice: vtkImageResliceMapper
+  EXPECT_TRUE(renderer->HasViewProp(after[1]));
   section.VolumePreset = "ct-bone";
   scene.at(id).Sections[ExplorationSection::Key] = section.toJson();
   staged.updateNode(scene, id);
@@ -307,4 +313,46 @@ TEST_F(ExplorationRender, RemovedSectionRestoresTheSurface)
   EXPECT_EQ(staged.actor(id)->GetMapper()->GetInput()->GetNumberOfPoints(), surfacePoints);
   EXPECT_GT(surfacePoints, 8);
   EXPECT_TRUE(staged.actor(id)->GetProperty()->GetLighting());
+}
+
+// "Range over time": the scene section and `render --range-over-time` colour a time-varying
+// file (.pvd) with the range of all its steps, computed here independently file by file.
+TEST_F(ExplorationRender, RangeOverTimeColoursWithTheRangeOfAllSteps)
+{
+  const std::string series = PARALLAX_TEST_DATA_DIR "/Exploration/timeseries/";
+  std::array<double, 2> all{ 1e300, -1e300 };
+  for (const char* file : { "wave_000.vtp", "wave_001.vtp", "wave_002.vtp" })
+  {
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName((series + file).c_str());
+    reader->Update();
+    const double* r = reader->GetOutput()->GetPointData()->GetArray("height")->GetRange();
+    all[0] = std::min(all[0], r[0]);
+    all[1] = std::max(all[1], r[1]);
+  }
+  RenderOptions o = options();
+  o.Preset = CameraPreset::Front;
+  HeadlessRenderer renderer;
+  ExplorationSection section;
+  section.ColorBy = "height";
+  section.RangeOverTime = true;
+  vtkSmartPointer<vtkImageData> fromSection =
+    renderer.render(withSection(series + "wave.pvd", section), o);
+  RenderOptions custom = o;
+  custom.ColorBy = "height";
+  custom.ColorRange = all;
+  vtkSmartPointer<vtkImageData> fromRange =
+    renderer.render(Scene::fromDataFile(series + "wave.pvd"), custom);
+  RenderOptions first = o;
+  first.ColorBy = "height";
+  vtkSmartPointer<vtkImageData> firstStep =
+    renderer.render(Scene::fromDataFile(series + "wave.pvd"), first);
+  EXPECT_TRUE(samePixels(fromSection, fromRange));
+  EXPECT_FALSE(samePixels(fromSection, firstStep)); // the first step's own range is narrower
+  renderRangeOverTime() = true;
+  vtkSmartPointer<vtkImageData> fromFlag =
+    renderer.render(Scene::fromDataFile(series + "wave.pvd"), first);
+  EXPECT_THROW(renderer.render(Scene::fromDataFile(series + "wave.pvd"), custom), Error);
+  renderRangeOverTime() = false;
+  EXPECT_TRUE(samePixels(fromFlag, fromRange));
 }

@@ -3,8 +3,11 @@
 // the render extension behind `render --color-by/--colormap/--volume/--slice` and the scene
 // decorator that shows the nodes' "exploration" sections of a scene file.
 #include "pxCliCommand.h"
+#include "pxColorMapping.h"
 #include "pxError.h"
+#include "pxExplorationCli.h"
 #include "pxExplorationDecorator.h"
+#include "pxExplorationFilters.h"
 #include "pxExplorationReaders.h"
 #include "pxExplorationView.h"
 #include "pxHeadlessRenderer.h"
@@ -12,6 +15,7 @@
 #include "pxReporter.h"
 #include "pxScene.h"
 #include "pxSceneRenderer.h"
+#include "pxTimeRange.h"
 
 #include <vtkActor.h>
 #include <vtkDataObject.h>
@@ -19,6 +23,15 @@
 
 #include <string>
 #include <vector>
+
+namespace parallax
+{
+bool& renderRangeOverTime()
+{
+  static bool overTime = false;
+  return overTime;
+}
+} // namespace parallax
 
 namespace
 {
@@ -40,6 +53,15 @@ void renderExploration(vtkRenderer* renderer,
   bool colored = false, volume = false, sliced = false, bar = false;
   std::string why;
   std::vector<std::string> skipped;
+  const bool overTime = parallax::renderRangeOverTime();
+  if (overTime && options.ColorBy.empty())
+  {
+    throw parallax::Error("--range-over-time", "needs --color-by (the array whose range is taken)");
+  }
+  if (overTime && options.ColorRange)
+  {
+    throw parallax::Error("--range-over-time", "give either --range or --range-over-time");
+  }
   for (parallax::NodeId id : scene.depthFirst())
   {
     const parallax::Node& node = scene.at(id);
@@ -52,6 +74,27 @@ void renderExploration(vtkRenderer* renderer,
     if (view.needsData() && node.Object.Type == parallax::ObjectSpec::Kind::File)
     {
       data = parallax::ReaderRegistry::instance().read(scene.resolvePath(node.Object.File));
+    }
+    view.Range = options.ColorRange;
+    if (overTime && node.Object.Type == parallax::ObjectSpec::Kind::File)
+    {
+      parallax::ColorBy spec = parallax::ColorBy::parse(options.ColorBy);
+      spec.LogScale = options.LogScale;
+      try
+      {
+        const auto overTimeRange =
+          parallax::TimeRange::ofFile(scene.resolvePath(node.Object.File), spec);
+        if (overTimeRange.Range[0] < overTimeRange.Range[1])
+        {
+          view.Range = overTimeRange.Range;
+        }
+      }
+      catch (const parallax::Error& e)
+      {
+        why = node.Name + ": " + e.what();
+        skipped.push_back(why);
+        continue;
+      }
     }
     const auto outcome = view.apply(renderer, actor, data, !bar);
     colored = colored || outcome.Colored;
@@ -89,6 +132,7 @@ const bool registered = parallax::registerCliStartup(
   []
   {
     parallax::registerExplorationReaders(parallax::ReaderRegistry::instance());
+    parallax::registerExplorationFilters(); // clip_box
     parallax::setRenderExtension(renderExploration);
     // Scene files' per-node "exploration" sections (colouring saved by the app).
     parallax::installExplorationDecorator();

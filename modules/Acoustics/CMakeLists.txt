@@ -10,6 +10,7 @@ vtk_module_add_module(Parallax::Acoustics
     pxDirectivity.cxx
     pxFft.cxx
     pxHeadTrackFile.cxx
+    pxHeadTrial.cxx
     pxHrtfAnalysis.cxx
     pxHrtfLookup.cxx
     pxHrtfSet.cxx
@@ -31,6 +32,7 @@ vtk_module_add_module(Parallax::Acoustics
     pxDirectivity.h
     pxFft.h
     pxHeadTrackFile.h
+    pxHeadTrial.h
     pxHrtfAnalysis.h
     pxHrtfLookup.h
     pxHrtfSet.h
@@ -40,7 +42,8 @@ vtk_module_add_module(Parallax::Acoustics
     pxSoundScene.h
     pxSoundSourceRegistry.h
     pxStreamingRenderer.h
-    pxTrackedCrosstalk.h)
+    pxTrackedCrosstalk.h
+    pxTripleBuffer.h)
 
 # libmysofa, FFTW (single precision), libsndfile, PortAudio, ALSA and JACK stay inside the .cxx files
 # of this module.

@@ -9,11 +9,61 @@
 #include <algorithm>
 #include <cmath>
 
+// The spectral interpolation loop: also compiled for AVX2 + FMA, chosen at load time
+// (function multiversioning; see pxPartitionedConvolver.cxx).
+#if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__)
+#define PX_SIMD_CLONES __attribute__((target_clones("arch=haswell", "default")))
+#else
+#define PX_SIMD_CLONES
+#endif
+
 namespace parallax
 {
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
+
+/** o = sum of g[s] b[s] over count (1..3) arrays of n floats. */
+PX_SIMD_CLONES void weightedSum(float* __restrict o,
+  const float* __restrict b0,
+  const float* __restrict b1,
+  const float* __restrict b2,
+  float g0,
+  float g1,
+  float g2,
+  int count,
+  std::size_t n)
+{
+  if (count >= 3)
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      o[i] = g0 * b0[i] + g1 * b1[i] + g2 * b2[i];
+    }
+  }
+  else if (count == 2)
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      o[i] = g0 * b0[i] + g1 * b1[i];
+    }
+  }
+  else if (count == 1)
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      o[i] = g0 * b0[i];
+    }
+  }
+  else
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      o[i] = 0.0f;
+    }
+  }
+}
+
 enum
 {
   Same = 0,
@@ -190,24 +240,16 @@ void BinauralRenderer::spectraFor(const SourceDirection& d,
   std::complex<float>* out[2] = { left, right };
   for (int ear = 0; ear < 2; ++ear)
   {
-    float* __restrict o = reinterpret_cast<float*>(out[ear]);
-    const float* __restrict b0 = reinterpret_cast<const float*>(
-      this->Bank.data() + (2 * static_cast<std::size_t>(w.Index[0]) + ear) * size);
-    const float g0 = w.Weight[0];
-    for (std::size_t i = 0; i < 2 * size; ++i)
+    const float* b[3] = { nullptr, nullptr, nullptr };
+    float g[3] = { 0, 0, 0 };
+    for (int s = 0; s < w.Count && s < 3; ++s)
     {
-      o[i] = g0 * b0[i];
-    }
-    for (int s = 1; s < w.Count; ++s)
-    {
-      const float* __restrict b = reinterpret_cast<const float*>(
+      b[s] = reinterpret_cast<const float*>(
         this->Bank.data() + (2 * static_cast<std::size_t>(w.Index[s]) + ear) * size);
-      const float g = w.Weight[s];
-      for (std::size_t i = 0; i < 2 * size; ++i)
-      {
-        o[i] += g * b[i];
-      }
+      g[s] = w.Weight[s];
     }
+    weightedSum(
+      reinterpret_cast<float*>(out[ear]), b[0], b[1], b[2], g[0], g[1], g[2], w.Count, 2 * size);
   }
 }
 

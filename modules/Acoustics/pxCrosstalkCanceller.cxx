@@ -218,20 +218,51 @@ CrosstalkCanceller::Plant CrosstalkCanceller::plant(const HrtfLookup& lookup,
   Plant p;
   p.SampleRate = lookup.sampleRate();
   const double az[2] = { g.LeftAzimuth, g.RightAzimuth };
+  // The moved head's rotation in the calibrated head frame (x front, y left, z up): yaw about
+  // z, then pitch about the turned y (looking up lifts the front: -y), then roll about the
+  // turned x (the top of the head towards the left shoulder: about -x).
+  const double yaw = g.HeadYaw * Pi / 180, pitch = g.HeadPitch * Pi / 180,
+               roll = g.HeadRoll * Pi / 180;
+  const double cy = std::cos(yaw), sy = std::sin(yaw), cp = std::cos(pitch), sp = std::sin(pitch),
+               cr = std::cos(roll), sr = std::sin(roll);
+  const double rz[3][3] = { { cy, -sy, 0 }, { sy, cy, 0 }, { 0, 0, 1 } };
+  const double ry[3][3] = { { cp, 0, -sp }, { 0, 1, 0 }, { sp, 0, cp } };
+  const double rx[3][3] = { { 1, 0, 0 }, { 0, cr, sr }, { 0, -sr, cr } };
+  double rzy[3][3] = {}, rot[3][3] = {};
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        rzy[i][j] += rz[i][k] * ry[k][j];
+      }
+    }
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        rot[i][j] += rzy[i][k] * rx[k][j];
+      }
+    }
+  }
   for (int spk = 0; spk < 2; ++spk)
   {
-    // Loudspeaker in the calibrated head frame (x front, y left, z up).
+    // Loudspeaker relative to the moved head centre, in the calibrated head frame.
     const double a = az[spk] * Pi / 180, e = g.Elevation * Pi / 180;
-    const double sx = g.Distance * std::cos(e) * std::cos(a) - g.ShiftFront;
-    const double sy = g.Distance * std::cos(e) * std::sin(a) - g.ShiftLeft;
-    const double sz = g.Distance * std::sin(e);
-    // Into the rotated head frame.
-    const double yaw = g.HeadYaw * Pi / 180;
-    const double hx = std::cos(yaw) * sx + std::sin(yaw) * sy;
-    const double hy = -std::sin(yaw) * sx + std::cos(yaw) * sy;
-    const double dist = std::sqrt(hx * hx + hy * hy + sz * sz);
+    const double rel[3] = { g.Distance * std::cos(e) * std::cos(a) - g.ShiftFront,
+      g.Distance * std::cos(e) * std::sin(a) - g.ShiftLeft,
+      g.Distance * std::sin(e) - g.ShiftUp };
+    // Into the moved head's frame: rot^T v.
+    const double hx = rot[0][0] * rel[0] + rot[1][0] * rel[1] + rot[2][0] * rel[2];
+    const double hy = rot[0][1] * rel[0] + rot[1][1] * rel[1] + rot[2][1] * rel[2];
+    const double hz = rot[0][2] * rel[0] + rot[1][2] * rel[1] + rot[2][2] * rel[2];
+    const double dist = std::sqrt(hx * hx + hy * hy + hz * hz);
     const double azimuth = std::atan2(hy, hx) * 180 / Pi;
-    const double elevation = std::atan2(sz, std::hypot(hx, hy)) * 180 / Pi;
+    const double elevation = std::atan2(hz, std::hypot(hx, hy)) * 180 / Pi;
     const double extra = (dist - g.Distance) / g.SpeedOfSound * lookup.sampleRate();
     const float gain = static_cast<float>(g.Distance / dist);
     for (int ear = 0; ear < 2; ++ear)

@@ -45,10 +45,19 @@ public:
     double Elevation = 0;
     /** Loudspeaker distance from the calibrated head centre, metres. */
     double Distance = 2.0;
-    /** Head rotation (positive = turned left) and head shift (x front, y left), metres. */
+    /**
+     * The head relative to the calibrated one: rotation yaw (about up, positive = turned
+     * left), then pitch (about the turned left-right axis, positive = looking up), then roll
+     * (about the view axis, positive = the top of the head towards the left shoulder), degrees, as
+     * HeadKeyframe's T(p) Ry(yaw) Rx(pitch) Rz(roll); and the head centre's shift in the
+     * calibrated head frame (front, left, up), metres.
+     */
     double HeadYaw = 0;
+    double HeadPitch = 0;
+    double HeadRoll = 0;
     double ShiftFront = 0;
     double ShiftLeft = 0;
+    double ShiftUp = 0;
     double SpeedOfSound = 343.0;
   };
 
@@ -90,7 +99,12 @@ public:
     double MinDb = 0;
   };
 
-  /** The plant of a geometry from HRTFs (propagation difference and 1/r from the head shift). */
+  /**
+   * The plant of a geometry from HRTFs: each loudspeaker's direction in the moved head's frame
+   * (interpolated HRTFs, so pitch and roll need measured elevations around it), the
+   * propagation difference |s - c| - Distance and the gain Distance / |s - c| (s the
+   * loudspeaker, c the moved head centre).
+   */
   static Plant plant(const HrtfLookup& lookup, const Geometry& geometry, int taps);
   static Filters designClosedForm(const Plant& plant, const Settings& settings);
   static Filters designIterative(const Plant& plant, const Settings& settings);

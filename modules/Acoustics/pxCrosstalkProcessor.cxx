@@ -49,6 +49,41 @@ void CrosstalkProcessor::setFilters(const CrosstalkCanceller::Filters& filters)
   this->HasFilters = true;
 }
 
+void CrosstalkProcessor::swapFilters(Spectra& spectra)
+{
+  for (int s = 0; s < 2; ++s)
+  {
+    for (int e = 0; e < 2; ++e)
+    {
+      if (spectra[s][e].size() != this->Current[s][e].size())
+      {
+        throw Error("crosstalk cancellation", "filter spectra of the wrong size");
+      }
+    }
+  }
+  if (this->HasFilters && this->Fading)
+  {
+    // A second update before the fade ran: the pending filters become the current ones.
+    for (int s = 0; s < 2; ++s)
+    {
+      for (int e = 0; e < 2; ++e)
+      {
+        std::swap(this->Current[s][e], this->Next[s][e]);
+      }
+    }
+  }
+  auto& target = this->HasFilters ? this->Next : this->Current;
+  for (int s = 0; s < 2; ++s)
+  {
+    for (int e = 0; e < 2; ++e)
+    {
+      std::swap(target[s][e], spectra[s][e]);
+    }
+  }
+  this->Fading = this->HasFilters;
+  this->HasFilters = true;
+}
+
 void CrosstalkProcessor::process(const float* left,
   const float* right,
   float* speakerLeft,

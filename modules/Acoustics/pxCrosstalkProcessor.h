@@ -7,6 +7,8 @@
 #include "pxCrosstalkCanceller.h"
 #include "pxPartitionedConvolver.h"
 
+#include <array>
+
 namespace parallax
 {
 /**
@@ -20,6 +22,16 @@ class PARALLAXACOUSTICS_EXPORT CrosstalkProcessor
 public:
   CrosstalkProcessor(int blockSize, int maxTaps);
   void setFilters(const CrosstalkCanceller::Filters& filters);
+  /** Partition spectra of the four filters, [speaker][ear], spectrumSize() values each. */
+  using Spectra = std::array<std::array<AlignedComplex, 2>, 2>;
+  /**
+   * Crossfade to filters given as partition spectra (PartitionedConvolver::filterSpectrum of
+   * each C[s][e] for this block size and length, made elsewhere, e.g. on a worker thread) over
+   * the next block: the vectors are swapped in, spectra gets the old storage back; nothing is
+   * allocated or transformed (safe in an audio callback).
+   */
+  void swapFilters(Spectra& spectra);
+  int spectrumSize() const { return this->Input[0].spectrumSize(); }
   void process(const float* left, const float* right, float* speakerLeft, float* speakerRight);
   int blockSize() const { return this->Input[0].blockSize(); }
 

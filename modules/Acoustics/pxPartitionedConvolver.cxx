@@ -6,8 +6,34 @@
 #include <algorithm>
 #include <cmath>
 
+// The complex multiply-accumulate is the inner loop of all block processing: also compiled for
+// AVX2 + FMA, chosen at load time on CPUs that have them (GCC/Clang function multiversioning).
+#if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__)
+#define PX_SIMD_CLONES __attribute__((target_clones("arch=haswell", "default")))
+#else
+#define PX_SIMD_CLONES
+#endif
+
 namespace parallax
 {
+namespace
+{
+// a[b] += x[b] h[b] over nb complex bins, written out on re/im so that it vectorises
+// (std::complex * does not by default); the arrays never alias.
+PX_SIMD_CLONES void multiplyAccumulate(const float* __restrict xf,
+  const float* __restrict hf,
+  float* __restrict af,
+  int nb)
+{
+  for (int b = 0; b < nb; ++b)
+  {
+    const float xr = xf[2 * b], xi = xf[2 * b + 1], hr = hf[2 * b], hi = hf[2 * b + 1];
+    af[2 * b] += xr * hr - xi * hi;
+    af[2 * b + 1] += xr * hi + xi * hr;
+  }
+}
+}
+
 float crossfadeIn(int i, int n)
 {
   const double s = std::sin(1.57079632679489662 * (i + 0.5) / n);
@@ -104,17 +130,10 @@ void PartitionedConvolver::accumulate(const std::complex<float>* spectrum,
     const int slot = (this->Head + k) % this->P;
     const std::complex<float>* x = this->Fdl.data() + static_cast<std::size_t>(slot) * this->Stride;
     const std::complex<float>* h = spectrum + static_cast<std::size_t>(k) * this->Stride;
-    // Written out on re/im so the compiler vectorises it (std::complex * is not, by default).
-    // __restrict: acc never aliases the FDL or the filter, so the loop needs no overlap checks.
-    const float* __restrict xf = reinterpret_cast<const float*>(x);
-    const float* __restrict hf = reinterpret_cast<const float*>(h);
-    float* __restrict af = reinterpret_cast<float*>(acc);
-    for (int b = 0; b < nb; ++b)
-    {
-      const float xr = xf[2 * b], xi = xf[2 * b + 1], hr = hf[2 * b], hi = hf[2 * b + 1];
-      af[2 * b] += xr * hr - xi * hi;
-      af[2 * b + 1] += xr * hi + xi * hr;
-    }
+    multiplyAccumulate(reinterpret_cast<const float*>(x),
+      reinterpret_cast<const float*>(h),
+      reinterpret_cast<float*>(acc),
+      nb);
   }
 }
 

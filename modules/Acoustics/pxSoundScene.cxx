@@ -3,6 +3,7 @@
 
 #include "pxCrosstalkCanceller.h"
 #include "pxError.h"
+#include "pxHeadTrial.h"
 #include "pxHrtfLookup.h"
 #include "pxHrtfSet.h"
 #include "pxReporter.h"
@@ -164,6 +165,55 @@ std::vector<HeadKeyframe> readTrajectory(const Reader& r,
     {
       r.fail(where + ".unit", "expected \"m\", \"cm\" or \"mm\"");
     }
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(),
+      ext.end(),
+      ext.begin(),
+      [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext == ".c3d" || ext == ".trc" || t.contains("segments") || t.contains("static"))
+    {
+      // A motion-capture trial: the head segment fitted frame by frame (pxHeadTrial.h).
+      if (path.empty())
+      {
+        r.fail(where + ".file", "missing");
+      }
+      HeadTrial::Options h;
+      h.Up = o.Up;
+      h.Scale = o.ScaleSet ? o.Scale : 0.0;
+      h.Markers = { o.Markers.begin(), o.Markers.end() };
+      if (t.contains("markers"))
+      {
+        const json& m = t["markers"];
+        h.Markers.clear();
+        for (std::size_t i = 0; m.is_array() && i < m.size(); ++i)
+        {
+          if (!m[i].is_string())
+          {
+            r.fail(where + ".markers", "expected marker names");
+          }
+          h.Markers.push_back(m[i].get<std::string>());
+        }
+        if (!m.is_array() || h.Markers.size() < 3)
+        {
+          r.fail(where + ".markers", "expected at least 3 head-segment markers");
+        }
+      }
+      if (t.contains("segments"))
+      {
+        h.Markers.clear();
+        h.SegmentFile = resolve(baseDir, r.text(t, "segments", where));
+        h.Segment = o.Segment;
+      }
+      h.StaticTrial = resolve(baseDir, r.text(t, "static", where));
+      if (t.contains("head_centre"))
+      {
+        h.Centre = r.vec3(t, "head_centre", where, { 0, 0, 0 });
+      }
+      h.FacingYaw = r.number(t, "facing_yaw", where, 0, -360, 360);
+      h.Offset = r.vec3(t, "offset", where, { 0, 0, 0 });
+      h.TimeOffset = r.number(t, "time_offset", where, 0, -3600, 3600);
+      return HeadTrial::fit(path, h).Keyframes;
+    }
     if (t.contains("markers"))
     {
       const json& m = t["markers"];
@@ -190,6 +240,17 @@ std::vector<HeadKeyframe> readTrajectory(const Reader& r,
   if (path.empty())
   {
     r.fail(where + ".file", "missing");
+  }
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(),
+    ext.end(),
+    ext.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".c3d" || ext == ".trc")
+  {
+    HeadTrial::Options h; // the Plug-in Gait head markers
+    h.Markers = { o.Markers.begin(), o.Markers.end() };
+    return HeadTrial::fit(path, h).Keyframes;
   }
   return HeadTrackFile::read(path, o);
 }
@@ -473,7 +534,8 @@ std::vector<StreamingRenderer::Source> SoundScene::sources(const NodeLookup& nod
 }
 
 std::unique_ptr<StreamingRenderer> SoundScene::stream(bool crosstalkCancellation,
-  const NodeLookup& nodePosition) const
+  const NodeLookup& nodePosition,
+  bool realTime) const
 {
   const std::string hrtf = this->Hrtf.empty() ? HrtfSet::defaultPath() : this->Hrtf;
   auto lookup = std::make_shared<const HrtfLookup>(HrtfSet::load(hrtf, this->SampleRate));
@@ -505,6 +567,7 @@ std::unique_ptr<StreamingRenderer> SoundScene::stream(bool crosstalkCancellation
     cs.Beta = this->Beta;
     TrackedCrosstalk::Settings ts;
     ts.Track = this->TrackHead;
+    ts.Asynchronous = realTime;
     // Calibrated for the listener's first pose: the loudspeakers stand where it put them.
     renderer->setCrosstalk(std::make_unique<TrackedCrosstalk>(
       *lookup, g, this->headPose(0), cs, ts, renderer->blockSize()));

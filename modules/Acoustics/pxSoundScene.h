@@ -78,10 +78,14 @@ struct PARALLAXACOUSTICS_EXPORT SoundScene
   /**
    * A block renderer of the scene (headphones, or loudspeaker feeds with crosstalk
    * cancellation calibrated for the listener's first pose, recomputed from the tracked head
-   * when TrackHead): what real-time output pulls and render() collects.
+   * when TrackHead): what real-time output pulls and render() collects. realTime: the
+   * crosstalk filters are redesigned on a worker thread, never in the audio callback
+   * (TrackedCrosstalk::Settings::Asynchronous); offline rendering designs in line (the same
+   * samples every run).
    */
   std::unique_ptr<StreamingRenderer> stream(bool crosstalkCancellation,
-    const NodeLookup& nodePosition) const;
+    const NodeLookup& nodePosition,
+    bool realTime = false) const;
 
   /** Render to a binaural signal (or loudspeaker feeds with crosstalk cancellation). */
   SoundBuffer render(bool crosstalkCancellation,

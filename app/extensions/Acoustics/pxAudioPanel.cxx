@@ -4,6 +4,7 @@
 #include "pxAudioOutput.h"
 #include "pxDisplayPanel.h"
 #include "pxExtensionEditCommand.h"
+#include "pxHeadTrial.h"
 #include "pxHrtfSet.h"
 #include "pxMainWindow.h"
 #include "pxRenderView.h"
@@ -171,6 +172,35 @@ AudioPanel::AudioPanel(MainWindow& window)
   this->FollowHead->setToolTip(QObject::tr(
     "Use the Display dock's head pose (or the head trajectory it plays) as the listener"));
   form->addRow(this->FollowHead);
+  this->HeadTrialFile = new QLineEdit(body);
+  this->HeadTrialFile->setObjectName("audioHeadTrial");
+  this->HeadTrialFile->setPlaceholderText(QObject::tr("C3D / TRC trial (optional)"));
+  this->HeadTrialFile->setToolTip(QObject::tr(
+    "The listener's head from a motion-capture trial: its head segment fitted in every frame"));
+  auto* browseTrial = new QPushButton(QObject::tr("..."), body);
+  auto* trialRow = new QHBoxLayout;
+  trialRow->addWidget(this->HeadTrialFile);
+  trialRow->addWidget(browseTrial);
+  form->addRow(QObject::tr("Head trial"), trialRow);
+  this->HeadSegment = new QLineEdit(QStringLiteral("markers LFHD,RFHD,LBHD,RBHD"), body);
+  this->HeadSegment->setObjectName("audioHeadSegment");
+  this->HeadSegment->setToolTip(
+    QObject::tr("\"markers A,B,C[,...]\" or a segment-definition file (FILE or FILE:SEGMENT)"));
+  form->addRow(QObject::tr("Head segment"), this->HeadSegment);
+  QObject::connect(browseTrial,
+    &QPushButton::clicked,
+    this,
+    [this]
+    {
+      const QString file = QFileDialog::getOpenFileName(this,
+        QObject::tr("Head trial"),
+        QString(),
+        QObject::tr("Motion capture (*.c3d *.trc *.csv)"));
+      if (!file.isEmpty())
+      {
+        this->HeadTrialFile->setText(file);
+      }
+    });
   this->Device = new QLineEdit(body);
   this->Device->setObjectName("audioDevice");
   this->Device->setPlaceholderText(QObject::tr("default device"));
@@ -414,6 +444,19 @@ std::shared_ptr<AudioPanel::Job> AudioPanel::prepare(const QString& path, QStrin
       k.Roll = head.Roll;
       job->Sounds.Listener = { k };
     }
+    else if (!this->HeadTrialFile->text().trimmed().isEmpty())
+    {
+      // The head segment of a motion-capture trial, fitted frame by frame.
+      const std::string file = this->HeadTrialFile->text().trimmed().toStdString();
+      HeadTrial::Options o;
+      HeadTrial::parseSegmentArgument(this->HeadSegment->text().trimmed().toStdString(), o);
+      const HeadTrial::Result fit = HeadTrial::fit(file, o);
+      job->Sounds.Listener = fit.Keyframes;
+      job->Sounds.Trajectory = file;
+      this->Window.reporter().info("Audio: head from " + file + ": fitted in " +
+                                   std::to_string(fit.Fitted) + " of " +
+                                   std::to_string(fit.Frames) + " frames");
+    }
   }
   catch (const std::exception& e)
   {
@@ -533,12 +576,14 @@ bool AudioPanel::play(QString* why)
     {
       throw std::runtime_error(reason.toStdString());
     }
-    std::shared_ptr<StreamingRenderer> renderer = job->Sounds.stream(job->Ctc,
+    std::shared_ptr<StreamingRenderer> renderer = job->Sounds.stream(
+      job->Ctc,
       [job](const std::string& name) -> std::optional<Vec3>
       {
         const auto it = job->Nodes.find(name);
         return it == job->Nodes.end() ? std::nullopt : std::optional<Vec3>(it->second);
-      });
+      },
+      true);
     if (this->FollowHead->isChecked())
     {
       renderer->setLiveHead(this->listenerHead());

@@ -79,6 +79,13 @@ public:
   QCheckBox* directionsBox() const { return this->Directions; }
   QProgressBar* progressBar() const { return this->Progress; }
   QCheckBox* followHeadBox() const { return this->FollowHead; }
+  /**
+   * A motion-capture trial (C3D, TRC, marker CSV) whose fitted head segment is the listener
+   * (when not following the head pose); empty: the sounds section's listener.
+   */
+  QLineEdit* headTrialEdit() const { return this->HeadTrialFile; }
+  /** The head segment: "markers A,B,C[,...]" or a segment-definition file. */
+  QLineEdit* headSegmentEdit() const { return this->HeadSegment; }
   /** Output device for Play: a name, part of one, or an index; empty: the default device. */
   QLineEdit* deviceEdit() const { return this->Device; }
   /** The renderer the sound card is playing (nullptr when not playing). */
@@ -107,6 +114,8 @@ private:
   QProgressBar* Progress;
   QLabel* Status;
   QCheckBox* FollowHead;
+  QLineEdit* HeadTrialFile;
+  QLineEdit* HeadSegment;
   QLineEdit* Device;
   QPushButton* PlayButton;
   QPushButton* StopButton;

@@ -284,15 +284,15 @@ BENCHMARK(BM_CtcPlantAndDesign)->Unit(benchmark::kMicrosecond);
 
 // TrackedCrosstalk per block along a moving head (yaw and a sideways shift change every
 // block, so every block redesigns the filters and crossfades): the real cost of item 4.
+// Arg 1: asynchronous (real-time output): the CPU time is the audio thread's (the callback
+// path: post the head, swap finished filters in, process); the worker designs on the other core.
 void BM_CtcTrackedBlock(benchmark::State& state)
 {
   const parallax::Transform calibrated;
-  parallax::TrackedCrosstalk ctc(lookup(),
-    geometry(0),
-    calibrated,
-    parallax::CrosstalkCanceller::Settings{},
-    parallax::TrackedCrosstalk::Settings{},
-    Block);
+  parallax::TrackedCrosstalk::Settings ts;
+  ts.Asynchronous = state.range(0) != 0;
+  parallax::TrackedCrosstalk ctc(
+    lookup(), geometry(0), calibrated, parallax::CrosstalkCanceller::Settings{}, ts, Block);
   const auto x = noise(2);
   std::vector<float> l(Block), r(Block);
   long long block = 0;
@@ -308,8 +308,10 @@ void BM_CtcTrackedBlock(benchmark::State& state)
   report(state, 1);
   state.counters["designs_per_block"] =
     static_cast<double>(ctc.designs()) / std::max<long long>(block, 1);
+  state.counters["swaps_per_block"] =
+    static_cast<double>(ctc.swaps()) / std::max<long long>(block, 1);
 }
-BENCHMARK(BM_CtcTrackedBlock)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CtcTrackedBlock)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_CtcProcess(benchmark::State& state)
 {

@@ -15,4 +15,5 @@ target_compile_definitions(ParallaxGuiTests PRIVATE
   PARALLAX_GUI_ALSA_CONF="${gui_alsa_dir}/parallax-test.asoundrc"
   PARALLAX_GUI_ALSA_RAW="${gui_alsa_dir}/parallax_test.raw")
 parallax_gui_cases(AcousticsGui.AttachRenderAndDirections AcousticsGui.ListenerFollowsTheHeadPose
-  AcousticsGui.PlayWithoutADeviceSaysWhy AcousticsGui.PlayOnAnAlsaFileDeviceWithTheLiveHead)
+  AcousticsGui.PlayWithoutADeviceSaysWhy AcousticsGui.PlayOnAnAlsaFileDeviceWithTheLiveHead
+  AcousticsGui.ListenerFromAMotionCaptureTrial)

@@ -4,6 +4,7 @@
 #include "../pxGuiTestUtilities.h"
 #include "extensions/Acoustics/pxAudioPanel.h"
 #include "pxDisplayPanel.h"
+#include "pxHeadTrial.h"
 #include "pxMainWindow.h"
 #include "pxRenderView.h"
 #include "pxSceneDocument.h"
@@ -172,6 +173,43 @@ TEST(AcousticsGui, ListenerFollowsTheHeadPose)
   ASSERT_TRUE(panel->renderToFile(followed, &why)) << why.toStdString();
   const Energies b = energies(followed);
   EXPECT_GT(b.Right, 2 * b.Left) << "the listener did not follow the head pose";
+}
+
+TEST(AcousticsGui, ListenerFromAMotionCaptureTrial)
+{
+  if (!QFile::exists(PARALLAX_KEMAR_SOFA) || !parallax::HeadTrial::available())
+  {
+    GTEST_SKIP() << "needs " PARALLAX_KEMAR_SOFA " and the Kinematics module";
+  }
+  auto window = parallax::gui::test::makeWindow();
+  AudioPanel* panel = noiseOnTheLeft(*window);
+  ASSERT_NE(panel, nullptr);
+  // The source 2 m ahead of where the trial's head starts (scene (1, 1.6, -2), facing -z);
+  // the head then turns 90 degrees left, so for most of the file the source is on its right.
+  const parallax::Scene& scene = window->document().scene();
+  parallax::NodeId node = parallax::NoNode;
+  for (parallax::NodeId id : scene.depthFirst())
+  {
+    node = id; // the sphere the noise is attached to, added last
+  }
+  ASSERT_NE(node, parallax::NoNode);
+  parallax::TransformSpec ahead;
+  ahead.Translate = { 1.0, 1.6, -4.0 };
+  window->document().setTransform(node, ahead);
+  QString why;
+  const QString plain = parallax::gui::test::outputDir() + "/audio-no-trial.wav";
+  ASSERT_TRUE(panel->renderToFile(plain, &why)) << why.toStdString();
+  panel->headTrialEdit()->setText(PARALLAX_TEST_DATA_DIR "/Acoustics/head-turn.trc");
+  EXPECT_EQ(panel->headSegmentEdit()->text().toStdString(), "markers LFHD,RFHD,LBHD,RBHD");
+  const QString turned = parallax::gui::test::outputDir() + "/audio-head-trial.wav";
+  ASSERT_TRUE(panel->renderToFile(turned, &why)) << why.toStdString();
+  const Energies a = energies(plain), b = energies(turned);
+  EXPECT_GT(b.Right, 4 * b.Left) << "the listener did not turn with the trial's head";
+  EXPECT_GT(b.Right / b.Left, 2 * a.Right / a.Left);
+  // A bad segment is a clear error, not a crash.
+  panel->headSegmentEdit()->setText("markers LFHD,RFHD,NOSE");
+  EXPECT_FALSE(panel->renderToFile(turned, &why));
+  EXPECT_NE(why.toStdString().find("has no marker 'NOSE'"), std::string::npos) << why.toStdString();
 }
 
 TEST(AcousticsGui, PlayWithoutADeviceSaysWhy)

@@ -1,8 +1,23 @@
+set(acoustics_test_sources TestHrtfSet.cxx TestHrtfAnalysis.cxx TestHrtfLookup.cxx
+  TestConvolution.cxx TestBinauralRenderer.cxx TestCrosstalk.cxx TestSoundFile.cxx
+  TestSoundScene.cxx TestDirectivity.cxx TestStreaming.cxx TestTrackedCrosstalk.cxx
+  TestHeadTrackFile.cxx)
+set(acoustics_test_libraries Parallax::Acoustics Parallax::Core VTK::CommonCore
+  VTK::CommonDataModel)
+# Head trajectories from motion-capture trials need the (optional) Kinematics module.
+if(TARGET Parallax::Kinematics AND TARGET Parallax::Mocap)
+  list(APPEND acoustics_test_sources TestHeadTrial.cxx)
+  list(APPEND acoustics_test_libraries Parallax::Mocap Parallax::Kinematics)
+endif()
 parallax_add_gtest(AcousticsTests LABEL unit
-  SOURCES TestHrtfSet.cxx TestHrtfAnalysis.cxx TestHrtfLookup.cxx TestConvolution.cxx
-    TestBinauralRenderer.cxx TestCrosstalk.cxx TestSoundFile.cxx TestSoundScene.cxx
-    TestDirectivity.cxx TestStreaming.cxx TestTrackedCrosstalk.cxx TestHeadTrackFile.cxx
-  LIBRARIES Parallax::Acoustics Parallax::Core VTK::CommonCore VTK::CommonDataModel)
+  SOURCES ${acoustics_test_sources}
+  LIBRARIES ${acoustics_test_libraries})
+# Its own executable: it replaces the C allocator to count allocations in the audio path.
+parallax_add_gtest(AcousticsRealtimeTests LABEL unit
+  SOURCES TestRealtimeCrosstalk.cxx
+  LIBRARIES Parallax::Acoustics Parallax::Core)
+target_compile_definitions(AcousticsRealtimeTests PRIVATE
+  PARALLAX_KEMAR_SOFA="/usr/share/libmysofa/MIT_KEMAR_normal_pinna.sofa")
 target_compile_definitions(AcousticsTests PRIVATE
   PARALLAX_KEMAR_SOFA="/usr/share/libmysofa/MIT_KEMAR_normal_pinna.sofa")
 
@@ -118,6 +133,23 @@ if(TARGET parallax)
     acoustics_cli_test(auralize_ctc_untracked 0
       ARGS auralize;${orbit};--ctc;--no-track;--output;${acoustics_out}/orbit-ctc-fixed.wav
       CHECKS "-DSTDOUT_REGEX=crosstalk cancellation \\(not tracked\\)")
+    if(TARGET Parallax::Kinematics)
+      # The listener's head from a motion-capture trial (TRC), its head segment fitted.
+      set(head_scene "${PARALLAX_TEST_DATA_DIR}/Acoustics/head-trial.parallax.json")
+      set(head_trc "${PARALLAX_TEST_DATA_DIR}/Acoustics/head-turn.trc")
+      acoustics_cli_test(auralize_head_trial 0
+        ARGS auralize;${head_scene};--head-trial;${head_trc};--output;${acoustics_out}/head-trial.wav
+        CHECKS "-DSTDOUT_REGEX=Head from .*head-turn.trc: segment of 4 markers fitted in 81 of 81 frames, mean RMS [0-9.e-]+ mm, orientation at the reference from LFHD/RFHD/LBHD/RBHD.*70560 frames, 2 channels at 44100 Hz, 1 sources, headphones")
+      acoustics_cli_test(auralize_head_trial_ctc 0
+        ARGS auralize;${head_scene};--head-trial;${head_trc};--head-segment;markers=LFHD,RFHD,RBHD;--head-facing;0;--ctc;--output;${acoustics_out}/head-trial-ctc.wav
+        CHECKS "-DSTDOUT_REGEX=segment of 3 markers fitted in 81 of 81 frames.*upright, facing yaw 0.*loudspeakers with crosstalk cancellation")
+      acoustics_cli_test(error_head_trial_marker 2
+        ARGS auralize;${head_scene};--head-trial;${head_trc};--head-segment;markers=LFHD,RFHD,NOSE;--output;${acoustics_out}/x.wav
+        CHECKS "-DSTDERR_REGEX=head-turn.trc: has no marker 'NOSE' of the head segment" -DSTDERR_ONE_LINE=ON)
+      acoustics_cli_test(error_head_trial_segment 2
+        ARGS auralize;${head_scene};--head-trial;${head_trc};--head-segment;markers=LFHD,RFHD;--output;${acoustics_out}/x.wav
+        CHECKS "-DSTDERR_REGEX=--head-segment: a segment needs at least 3 markers" -DSTDERR_ONE_LINE=ON)
+    endif()
     acoustics_cli_test(error_speakers 2 ARGS ctc;--speakers;30;--report;${acoustics_out}/r.json
       CHECKS "-DSTDERR_REGEX=--speakers: expected two" -DSTDERR_ONE_LINE=ON)
   endif()

@@ -175,3 +175,132 @@ TEST(TrackedCrosstalk, FeedsRenderedAlongTheMovementSeparateAtTheEars)
   EXPECT_NEAR(tracked, matched, 1.0);
   EXPECT_LT(fixed, matched - 15.0);
 }
+
+namespace
+{
+// The plant of a head pose computed the other way round: the loudspeakers' world positions,
+// taken into the head frame by the pose's inverse; direction, path length and 1/r from there.
+CrosstalkCanceller::Plant geometricPlant(const parallax::HrtfLookup& lookup,
+  const Transform& head,
+  int taps)
+{
+  CrosstalkCanceller::Plant p;
+  p.SampleRate = lookup.sampleRate();
+  const double az[2] = { 30, -30 };
+  for (int s = 0; s < 2; ++s)
+  {
+    const double a = az[s] * 3.14159265358979323846 / 180;
+    // Head frame x right, y up, -z forward: 2 m away in the horizontal plane.
+    const parallax::Vec3 world =
+      calibrated.applyPoint({ -2.0 * std::sin(a), 0.0, -2.0 * std::cos(a) });
+    const parallax::Vec3 h = head.inverse().applyPoint(world);
+    const double front = -h[2], left = -h[0], up = h[1];
+    const double dist = std::sqrt(front * front + left * left + up * up);
+    const double azimuth = std::atan2(left, front) * 180 / 3.14159265358979323846;
+    const double elevation = std::atan2(up, std::hypot(front, left)) * 180 / 3.14159265358979323846;
+    const double extra = (dist - 2.0) / 343.0 * lookup.sampleRate();
+    for (int e = 0; e < 2; ++e)
+    {
+      p.Ir[e][s] = lookup.response(azimuth, elevation, e, taps, extra);
+      for (float& v : p.Ir[e][s])
+      {
+        v *= static_cast<float>(2.0 / dist);
+      }
+    }
+  }
+  return p;
+}
+
+Transform pose(double x, double y, double z, double yaw, double pitch, double roll)
+{
+  return calibrated * Transform::translation({ x, y, z }) * Transform::rotation(yaw, { 0, 1, 0 }) *
+         Transform::rotation(pitch, { 1, 0, 0 }) * Transform::rotation(roll, { 0, 0, 1 });
+}
+}
+
+TEST(TrackedCrosstalk, FullHeadPoseMatchesTheGeometricPaths)
+{
+  PX_REQUIRE_KEMAR(0);
+  const parallax::HrtfLookup lookup(*kemarSet);
+  const int taps = kemarSet->taps() + 32;
+  // The angles and the 3-D shift come back from a pose.
+  const auto g =
+    TrackedCrosstalk::geometryFor(standard(), calibrated, pose(-0.04, 0.05, -0.03, 20, -10, 6));
+  EXPECT_NEAR(g.HeadYaw, 20, 1e-9);
+  EXPECT_NEAR(g.HeadPitch, -10, 1e-9);
+  EXPECT_NEAR(g.HeadRoll, 6, 1e-9);
+  EXPECT_NEAR(g.ShiftLeft, 0.04, 1e-12);
+  EXPECT_NEAR(g.ShiftUp, 0.05, 1e-12);
+  EXPECT_NEAR(g.ShiftFront, 0.03, 1e-12);
+  // Raised by 10 cm: both paths grow by sqrt(2^2 + 0.1^2) - 2 = 2.498 mm (0.321 samples at
+  // 44.1 kHz), seen by the plant as a delay of every response.
+  {
+    const auto raised =
+      TrackedCrosstalk::geometryFor(standard(), calibrated, pose(0, 0.1, 0, 0, 0, 0));
+    const auto p = CrosstalkCanceller::plant(lookup, raised, taps);
+    const double samples = (std::sqrt(4.01) - 2.0) / 343.0 * lookup.sampleRate();
+    EXPECT_NEAR(samples, 0.3212, 1e-3);
+    const auto level =
+      lookup.response(30, std::atan2(-0.1, 2.0) * 180 / 3.14159265358979323846, 0, taps, samples);
+    double worst = 0;
+    for (std::size_t i = 0; i < level.size(); ++i)
+    {
+      const double d = p.Ir[0][0][i] - level[i] * static_cast<float>(2.0 / std::sqrt(4.01));
+      worst = std::max(worst, std::fabs(d));
+    }
+    EXPECT_LT(worst, 1e-6);
+  }
+  // Poses with pitch, roll and 3-D shifts: the plant equals the geometric one.
+  for (const Transform& head : { pose(0, 0.1, 0, 0, 0, 0),
+         pose(0, 0, 0, 0, 15, 0),
+         pose(0, 0, 0, 0, 0, 10),
+         pose(0.05, -0.04, 0.08, 20, -10, 5) })
+  {
+    const auto p = CrosstalkCanceller::plant(
+      lookup, TrackedCrosstalk::geometryFor(standard(), calibrated, head), taps);
+    const auto ref = geometricPlant(lookup, head, taps);
+    double worst = 0, peak = 0;
+    for (int e = 0; e < 2; ++e)
+    {
+      for (int s = 0; s < 2; ++s)
+      {
+        for (std::size_t i = 0; i < ref.Ir[e][s].size(); ++i)
+        {
+          worst = std::max(worst, static_cast<double>(std::fabs(p.Ir[e][s][i] - ref.Ir[e][s][i])));
+          peak = std::max(peak, static_cast<double>(std::fabs(ref.Ir[e][s][i])));
+        }
+      }
+    }
+    EXPECT_LT(worst, 1e-5 * peak);
+  }
+}
+
+TEST(TrackedCrosstalk, PitchRollAndHeightAreTracked)
+{
+  PX_REQUIRE_KEMAR(0);
+  const parallax::HrtfLookup lookup(*kemarSet);
+  const int taps = kemarSet->taps() + 32;
+  CrosstalkCanceller::Settings design;
+  for (const Transform& head :
+    { pose(0, 0.06, 0, 0, 0, 0), pose(0, 0, 0, 0, 12, 0), pose(0, 0, 0, 0, 0, 10) })
+  {
+    TrackedCrosstalk::Settings ts;
+    TrackedCrosstalk ctc(lookup, standard(), calibrated, design, ts, 128);
+    ctc.setHead(head);
+    EXPECT_EQ(ctc.designs(), 2);
+    const auto now = TrackedCrosstalk::geometryFor(standard(), calibrated, head);
+    const auto truth = CrosstalkCanceller::plant(lookup, now, taps);
+    // Tracking only yaw and the horizontal shift (as before): pitch, roll, height ignored.
+    auto flat = now;
+    flat.HeadPitch = flat.HeadRoll = flat.ShiftUp = 0;
+    const auto flatFilters =
+      CrosstalkCanceller::designClosedForm(CrosstalkCanceller::plant(lookup, flat, taps), design);
+    const double full = CrosstalkCanceller::separation(truth, ctc.filters()).MeanDb;
+    const double partial = CrosstalkCanceller::separation(truth, flatFilters).MeanDb;
+    std::cout << "pitch " << now.HeadPitch << ", roll " << now.HeadRoll << ", up " << now.ShiftUp
+              << ": separation tracked " << full << " dB, yaw/horizontal only " << partial
+              << " dB\n";
+    EXPECT_GE(full, 40.0);
+    EXPECT_LT(partial, full - 10.0);
+  }
+}

@@ -8,6 +8,7 @@
 #include "pxCliCommand.h"
 #include "pxCrosstalkCanceller.h"
 #include "pxError.h"
+#include "pxHeadTrial.h"
 #include "pxHrtfAnalysis.h"
 #include "pxHrtfLookup.h"
 #include "pxHrtfSet.h"
@@ -614,6 +615,27 @@ public:
       this->HeadPose,
       "Listen from the scene's viewer set-up: its \"head_pose\" section (the Display dock's "
       "head pose) instead of the sounds section's listener");
+    cmd->add_option("--head-trial",
+      this->HeadTrialFile,
+      "Listener's head from a motion-capture trial (C3D, TRC or marker CSV): the head segment "
+      "fitted in every frame (least squares, as `parallax fit`), its pose the listener's");
+    cmd
+      ->add_option("--head-segment",
+        this->HeadSegment,
+        "With --head-trial: \"markers A,B,C[,...]\" (or markers=A,B,C) or a segment-definition "
+        "file (FILE or FILE:SEGMENT, as `parallax fit --segments` takes it)")
+      ->capture_default_str();
+    cmd->add_option("--head-static",
+      this->HeadStatic,
+      "With --head-trial: static trial for the segment model (default: the trial's first frame "
+      "with every head marker)");
+    cmd->add_option("--head-up", this->HeadUp, "With --head-trial: the lab's up axis, z or y")
+      ->check(CLI::IsMember({ "y", "z" }))
+      ->capture_default_str();
+    cmd->add_option("--head-facing",
+      this->HeadFacing,
+      "With --head-trial: scene yaw (degrees) the subject faced at the reference, unless the "
+      "segment has the Plug-in Gait head markers LFHD, RFHD, LBHD, RBHD");
     cmd->add_flag("--play", this->Play, "Play in real time through PortAudio (the sound card)");
     cmd->add_option(
       "--device", this->Device, "With --play: output device (name, part of a name, or index)");
@@ -712,6 +734,35 @@ public:
       }
       sounds.Listener = { k };
     }
+    if (!this->HeadTrialFile.empty())
+    {
+      if (this->HeadPose)
+      {
+        throw parallax::Error("auralize", "give --head-pose or --head-trial, not both");
+      }
+      parallax::HeadTrial::Options h;
+      parallax::HeadTrial::parseSegmentArgument(this->HeadSegment, h);
+      h.StaticTrial = this->HeadStatic;
+      h.Up = this->HeadUp;
+      h.FacingYaw = this->HeadFacing;
+      const parallax::HeadTrial::Result trial = parallax::HeadTrial::fit(this->HeadTrialFile, h);
+      sounds.Listener = trial.Keyframes;
+      sounds.Trajectory = this->HeadTrialFile;
+      std::ostringstream line;
+      line << std::setprecision(4) << "Head from " << this->HeadTrialFile << ": segment of "
+           << (h.Markers.empty() ? h.SegmentFile : std::to_string(h.Markers.size()) + " markers")
+           << " fitted in " << trial.Fitted << " of " << trial.Frames << " frames, mean RMS "
+           << trial.MeanRms << " " << trial.Units << ", orientation at the reference ";
+      if (trial.OrientationFromMarkers)
+      {
+        line << "from LFHD/RFHD/LBHD/RBHD\n";
+      }
+      else
+      {
+        line << "upright, facing yaw " << h.FacingYaw << " deg\n";
+      }
+      out << line.str();
+    }
     auto nodePosition = [&scene](const std::string& name) -> std::optional<parallax::Vec3>
     {
       for (parallax::NodeId id : scene.depthFirst())
@@ -752,7 +803,8 @@ private:
     std::ostream& out,
     parallax::Reporter& reporter)
   {
-    std::shared_ptr<parallax::StreamingRenderer> renderer = sounds.stream(this->Ctc, nodePosition);
+    std::shared_ptr<parallax::StreamingRenderer> renderer =
+      sounds.stream(this->Ctc, nodePosition, true);
     parallax::AudioOutput::Options o;
     o.Device = this->Device;
     o.SampleRate = renderer->sampleRate();
@@ -780,6 +832,9 @@ private:
 
   CLI::App* App = nullptr;
   std::string Scene, Output, Device;
+  std::string HeadTrialFile, HeadStatic, HeadUp = "z";
+  std::string HeadSegment = "markers LFHD,RFHD,LBHD,RBHD";
+  double HeadFacing = 0;
   double Latency = -1;
   bool Ctc = false, NoTrack = false, Play = false, List = false, HeadPose = false;
 };

@@ -179,6 +179,9 @@ TEST_F(Render, GpuShadingModelsAgreeWithTheSoftwarePipeline)
       frame.Image, gpu[o.Shading], SoftwareImageComparison::objectIds(frame), 16, 1);
     EXPECT_LT(cmp.Fraction, 0.01) << o.Shading << ": " << cmp.Differing << " of " << cmp.Compared
                                   << " pixels differ";
+    // Each model's GPU image against its OSMesa baseline.
+    const auto baseline = ImageComparison::compare(gpu[o.Shading], "shading_demo_" + o.Shading);
+    EXPECT_TRUE(baseline.Passed) << baseline.Message;
   }
   // Phong is VTK's own path: the same image as without a shading option.
   const auto plain = R.render(demo, size(320, 180));
@@ -215,6 +218,9 @@ TEST_F(Render, GpuShadingModelsAgreeWithTheSoftwarePipeline)
   {
     b.Shading = model;
     shiny[model] = R.render(ball, b);
+    const auto baseline =
+      ImageComparison::compare(shiny[model], std::string("shading_coarse_sphere_") + model);
+    EXPECT_TRUE(baseline.Passed) << baseline.Message;
   }
   const double gouraud = meanAbsolute(shiny["gouraud"], shiny["phong"]);
   const double hybrid = meanAbsolute(shiny["hybrid"], shiny["phong"]);

@@ -128,6 +128,7 @@ CollisionSimulation::CollisionSimulation(const SimulationOptions& options)
   , Random(options.Seed)
   , Steps(std::max(1, options.DetectionSteps))
 {
+  this->Fast.State = (0x9E3779B97F4A7C15ULL * (std::uint64_t(options.Seed) + 1ULL)) | 1ULL;
   if (options.Objects < 0)
   {
     throw Error("--objects", "must not be negative");
@@ -176,6 +177,7 @@ CollisionSimulation::CollisionSimulation(std::vector<RigidBody> bodies,
   , Random(options.Seed)
   , Steps(std::max(1, options.DetectionSteps))
 {
+  this->Fast.State = (0x9E3779B97F4A7C15ULL * (std::uint64_t(options.Seed) + 1ULL)) | 1ULL;
   for (const RigidBody& body : this->Bodies)
   {
     if (!body.Mesh)
@@ -194,7 +196,12 @@ SpaceTimeBound CollisionSimulation::boundOf(std::size_t i, double now) const
   bound.Center = b.center();
   bound.Radius = b.radius();
   const bool moves = b.InverseMass > 0.0;
-  bound.Speed = moves ? std::sqrt(dot(b.Velocity, b.Velocity)) : 0.0;
+  // The direction of motion is known: the ball's centre moves with the velocity, and only
+  // the acceleration bound widens it (Hubbard's horn), no speed term.
+  if (moves)
+  {
+    bound.Velocity = b.Velocity;
+  }
   bound.Acceleration = moves ? b.MaxAcceleration : 0.0;
   bound.Time = now;
   return bound;
@@ -220,8 +227,11 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
   const double t0 = this->Time;
   const double t1 = t0 + dt;
   const bool queued = this->Options.Schedule == Scheduling::Queue;
-  std::vector<Pose> before(n);
-  std::vector<RigidMotion> motion(n);
+  // Per-step state in buffers kept between steps (no allocation per step).
+  std::vector<Pose>& before = this->Before;
+  std::vector<RigidMotion>& motion = this->Motion;
+  before.resize(n);
+  motion.resize(n);
   for (std::size_t i = 0; i < n; ++i)
   {
     before[i] = this->Bodies[i].Where;
@@ -269,7 +279,8 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
 
   // 2. Motion: constant acceleration |a| <= A over the step, constant spin about the centre,
   // reflecting walls.
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<int>& reflected = this->Reflected;
+  reflected.clear();
   for (std::size_t i = 0; i < n; ++i)
   {
     RigidBody& b = this->Bodies[i];
@@ -278,9 +289,16 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     {
       continue;
     }
-    const auto dir = randomUnit(this->Random);
-    const double a = b.MaxAcceleration * unit(this->Random);
-    const std::array<double, 3> acc{ a * dir[0], a * dir[1], a * dir[2] };
+    // A random acceleration, uniform in the ball of radius A (rejection from the cube).
+    std::array<double, 3> acc;
+    do
+    {
+      acc = { this->Fast.symmetric(), this->Fast.symmetric(), this->Fast.symmetric() };
+    } while (dot(acc, acc) > 1.0);
+    for (double& x : acc)
+    {
+      x *= b.MaxAcceleration;
+    }
     const double w = std::sqrt(dot(b.AngularVelocity, b.AngularVelocity));
     if (w > 0.0)
     {
@@ -300,13 +318,28 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     // Walls reflect the velocity (the position stays on its bounded path).
     const auto c = b.center();
     const double r = b.radius();
+    bool reflects = false;
     for (int k = 0; k < 3; ++k)
     {
       if ((c[k] - r < this->World.Min[k] && b.Velocity[k] < 0) ||
           (c[k] + r > this->World.Max[k] && b.Velocity[k] > 0))
       {
         b.Velocity[k] = -b.Velocity[k];
+        reflects = true;
       }
+    }
+    if (reflects)
+    {
+      reflected.push_back(static_cast<int>(i));
+    }
+  }
+  if (queued)
+  {
+    // A reflection turns the velocity: the body's bound (along its old direction) ends at t1.
+    for (int i : reflected)
+    {
+      this->Queue.update(i, this->boundOf(static_cast<std::size_t>(i), t1), t1, true);
+      ++stats.BoundUpdates;
     }
   }
 
@@ -314,15 +347,19 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     std::chrono::duration<double, std::milli>(Clock::now() - stepStart).count();
 
   // 3. Narrow phase: conservative advancement for fast pairs, the exact test at t1 (or
-  // interruptible, level by level) for the others. The refinement deadline leaves 15 % of the
-  // budget to the response.
+  // interruptible, level by level) for the others.
+  // The deadline leaves the response and the queue's renewals the time they took lately
+  // (TailMs: the longest recent tail, decaying) plus 5 % of the budget.
   const bool budgeted = this->Options.BudgetMs > 0.0;
   const Clock::time_point deadline =
-    budgeted ? this->FrameStart + std::chrono::duration_cast<Clock::duration>(
-                                    std::chrono::duration<double, std::milli>(
-                                      0.85 * this->Options.BudgetMs * deadlineFraction))
-             : Clock::time_point::max();
-  auto fast = [&](int i, int j)
+    budgeted
+      ? this->FrameStart +
+          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(
+            this->Options.BudgetMs * (deadlineFraction - 0.05) - 1.25 * this->TailMs))
+      : Clock::time_point::max();
+  // The largest reach of an examined pair relative to the swept-test threshold (adaptive dt_d).
+  double mostReach = 0.0;
+  auto reachOf = [&](int i, int j)
   {
     const RigidBody& a = this->Bodies[static_cast<std::size_t>(i)];
     const RigidBody& b = this->Bodies[static_cast<std::size_t>(j)];
@@ -332,8 +369,9 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       ma.Displacement[1] - mb.Displacement[1],
       ma.Displacement[2] - mb.Displacement[2] };
     const double reach = std::sqrt(dot(rel, rel)) + ma.Angle * a.radius() + mb.Angle * b.radius();
-    return reach > 0.5 * std::min(a.radius(), b.radius());
+    return reach / (0.5 * std::min(a.radius(), b.radius()));
   };
+  auto fast = [&](int i, int j) { return reachOf(i, j) > 1.0; };
   auto sweep = [&](int i, int j)
   {
     return timeOfImpact(*this->Bodies[static_cast<std::size_t>(i)].Mesh,
@@ -360,10 +398,18 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
   std::vector<Hit> hits;
   std::vector<std::pair<int, int>> pending;
   std::size_t swept = 0;
+  std::vector<std::pair<int, int>> unswept; // fast pairs left untested at the deadline
   for (const auto& [i, j] : candidates)
   {
-    if (fast(i, j))
+    const double reach = reachOf(i, j);
+    mostReach = std::max(mostReach, reach);
+    if (reach > 1.0)
     {
+      if (budgeted && Clock::now() >= deadline)
+      {
+        unswept.emplace_back(i, j); // a "maybe": counts as a collision
+        continue;
+      }
       ++swept;
       ++stats.Swept;
       ++stats.PairsTested;
@@ -425,6 +471,8 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     }
   }
   // A "maybe" left when time is up counts as a collision.
+  pending.insert(pending.end(), unswept.begin(), unswept.end());
+  const Clock::time_point refined = Clock::now();
   const std::size_t maybe = pending.size();
   for (const auto& [i, j] : pending)
   {
@@ -718,6 +766,13 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       this->Queue.schedule(i, j, t1);
     }
   }
+  if (budgeted)
+  {
+    // Wall clock (what the budget is about), at most half the budget, so the refinement
+    // always keeps some time after a preempted tail.
+    const double tail = std::chrono::duration<double, std::milli>(Clock::now() - refined).count();
+    this->TailMs = std::min(0.5 * this->Options.BudgetMs, std::max(tail, 0.8 * this->TailMs));
+  }
   if (this->Options.Adaptive)
   {
     int most = this->Options.MaxDetectionSteps;
@@ -737,13 +792,15 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     else if (queued)
     {
       // The queue examines each pair when it may collide, so the step only follows the
-      // fraction of examined pairs that collided or moved fast: shorter above a tenth, longer
-      // below 2 %.
-      if (likelihood > 0.1)
+      // fraction of examined pairs that collided or moved fast: shorter above a tenth or when
+      // a pair needed the swept test (which costs many distance queries: shorter steps turn
+      // it into cheap tests at the step's end), longer below 2 % while no examined pair would
+      // need the swept test over a step twice as long.
+      if (likelihood > 0.1 || swept > 0)
       {
         this->Steps = std::min(most, this->Steps * 2);
       }
-      else if (likelihood < 0.02 || this->Steps > most)
+      else if ((likelihood < 0.02 && mostReach < 0.5) || this->Steps > most)
       {
         this->Steps = std::max(1, std::min(most, this->Steps / 2));
       }

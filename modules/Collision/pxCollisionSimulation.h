@@ -6,10 +6,12 @@
 #include "pxAabb.h"
 #include "pxBroadPhase.h"
 #include "pxRigidBody.h"
+#include "pxRigidMotion.h"
 #include "pxSpaceTimeQueue.h"
 
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
@@ -122,7 +124,8 @@ struct SimulationSummary
  *     moved, until no collision remains (after eight rounds, or after the deadline without
  *     tests, conservatively: bodies go back to their collision-free state at t);
  *  5. (Queue) renews the bounds of the examined pairs' bodies and schedules the pairs again;
- *     a body with an impulse gets a new bound and all its pairs new times.
+ *     a body with an impulse or a reflection at a wall gets a new bound and all its pairs new
+ *     times.
  * Adaptive dt_d: with the queue, a step ends at the earliest possible collision time of any
  * pair, but not before dt_r / m, and m follows the collision likelihood of the examined pairs
  * (doubles when more than a tenth of them collided or needed the swept test, halves below
@@ -168,6 +171,27 @@ private:
   SpaceTimeQueue Queue;
   bool QueueBuilt = false;
   double HorizonSeconds = 0.0;
+  /** The random accelerations' generator (xorshift64*: a few ns a draw). */
+  struct FastRandom
+  {
+    std::uint64_t State = 0x9E3779B97F4A7C15ULL;
+    /** Uniform in [-1, 1). */
+    double symmetric()
+    {
+      this->State ^= this->State >> 12;
+      this->State ^= this->State << 25;
+      this->State ^= this->State >> 27;
+      const std::uint64_t x = this->State * 0x2545F4914F6CDD1DULL;
+      return double(x >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+    }
+  };
+  FastRandom Fast;
+  /** The time from the refinement deadline to the end of a step (decaying maximum), in ms. */
+  double TailMs = 0.0;
+  // Per-step buffers, kept between steps.
+  std::vector<Pose> Before;
+  std::vector<RigidMotion> Motion;
+  std::vector<int> Reflected;
 };
 } // namespace parallax
 

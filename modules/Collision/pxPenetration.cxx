@@ -34,6 +34,19 @@ Vec triangleNormal(const CollisionMesh& mesh, const Pose& pose, int t)
     e1[2] * e2[0] - e1[0] * e2[2],
     e1[0] * e2[1] - e1[1] * e2[0] });
 }
+/** The three edge vectors of triangle t of mesh, from its world points. */
+std::array<Vec, 3> triangleEdges(const TriangleMesh& mesh, const std::vector<Vec>& world, int t)
+{
+  const auto& tri = mesh.Triangles[static_cast<std::size_t>(t)];
+  std::array<Vec, 3> edges;
+  for (std::size_t e = 0; e < 3; ++e)
+  {
+    const Vec& p = world[static_cast<std::size_t>(tri[e])];
+    const Vec& q = world[static_cast<std::size_t>(tri[(e + 1) % 3])];
+    edges[e] = { q[0] - p[0], q[1] - p[1], q[2] - p[2] };
+  }
+  return edges;
+}
 } // namespace
 
 Penetration penetration(const CollisionMesh& a,
@@ -78,6 +91,33 @@ Penetration penetration(const CollisionMesh& a,
     candidates.push_back(triangleNormal(a, poseA, contact.TrianglePairs[k].first));
     candidates.push_back(triangleNormal(b, poseB, contact.TrianglePairs[k].second));
   }
+  // Edge-edge directions (the separating-axis theorem's third family): the cross products of
+  // the edges of A's and B's intersecting triangles (at most 16 pairs, evenly spread).
+  const std::size_t edgeStride = std::max<std::size_t>(1, pairs / 16);
+  for (std::size_t k = 0; k < pairs; k += edgeStride)
+  {
+    const auto ea = triangleEdges(a.mesh(), worldA, contact.TrianglePairs[k].first);
+    const auto eb = triangleEdges(b.mesh(), worldB, contact.TrianglePairs[k].second);
+    for (const Vec& u : ea)
+    {
+      for (const Vec& v : eb)
+      {
+        const Vec c{
+          u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]
+        };
+        // Parallel edges span no axis; tiny cross products are dominated by rounding.
+        const double lu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+        const double lv = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        if (std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) > 1e-9 * lu * lv)
+        {
+          candidates.push_back(unit(c));
+        }
+      }
+    }
+  }
+  // Identical directions (shared edges of neighbouring triangles) are projected once.
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   if (candidates.empty())
   {
     candidates.push_back({ 0, 0, 1 });

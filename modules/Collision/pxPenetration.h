@@ -26,11 +26,14 @@ struct Penetration
 /**
  * Contact normal and depth from the exact narrow phase: collide() gives the intersecting
  * triangle pairs and contact segments; the candidate directions are the normals of those
- * triangles (both signs) and the line of centres; for each, the depth is the overlap of the
- * two meshes' projections, max over A of x.n - min over B of x.n, and the direction with the
- * smallest depth wins. Moving the meshes apart by more than Depth along Normal separates them
- * by a plane (so collide() says no afterwards). For convex meshes the depth is the separation
- * along that normal, exactly (up to rounding); for non-convex ones it can be more than needed.
+ * triangles, the cross products of their edges (A's edge x B's edge: the separating-axis
+ * theorem's edge-edge axes, so two boxes in edge-edge contact get the depth along the common
+ * perpendicular of the edges) and the line of centres, each with both signs; for each, the depth is
+ * the overlap of the two meshes' projections, max over A of x.n - min over B of x.n, and the
+ * direction with the smallest depth wins. Moving the meshes apart by more than Depth along Normal
+ * separates them by a plane (so collide() says no afterwards). For convex meshes the depth is the
+ * separation along that normal, exactly (up to rounding); for non-convex ones it can be more than
+ * needed.
  */
 PARALLAXCOLLISION_EXPORT Penetration penetration(const CollisionMesh& a,
   const Pose& poseA,

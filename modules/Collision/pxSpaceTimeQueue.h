@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <queue>
 #include <unordered_map>
 #include <utility>
@@ -17,16 +18,21 @@
 namespace parallax
 {
 /**
- * Hubbard's space-time bound of a body: from time Time on, with its centre at Center moving
- * at most at Speed + Acceleration (t - Time) (|a| <= Acceleration), every point of the body
- * stays in the ball of radius Radius + Speed (t - Time) + Acceleration (t - Time)^2 / 2 around
- * Center. The bound holds until the body's speed changes by anything but a bounded
- * acceleration (an impulse, a drag): then the body needs a new bound. Rotation about the centre
- * does not move the ball; reflection at a wall does not change the speed.
+ * Hubbard's space-time bound of a body: from time Time on, its centre is within
+ * Speed (t - Time) + Acceleration (t - Time)^2 / 2 of the point Center + Velocity (t - Time)
+ * (the motion at Velocity, |a| <= Acceleration, and Speed for an unknown direction of motion),
+ * so every point of the body stays in the ball of radius
+ * Radius + Speed (t - Time) + Acceleration (t - Time)^2 / 2 around that moving point: a
+ * parabolic horn along the direction of motion (Hubbard 1995). Speed is 0 where the velocity
+ * is known (the simulation); Velocity 0 and Speed |v| give the direction-free ball. The bound
+ * holds until the body's velocity changes by anything but a bounded acceleration (an impulse,
+ * a reflection at a wall, a drag): then the body needs a new bound. Rotation about the centre
+ * does not move the ball.
  */
 struct SpaceTimeBound
 {
   std::array<double, 3> Center{ 0, 0, 0 };
+  std::array<double, 3> Velocity{ 0, 0, 0 };
   double Radius = 0.0;
   double Speed = 0.0;
   double Acceleration = 0.0;
@@ -37,20 +43,37 @@ struct SpaceTimeBound
     const double u = t > this->Time ? t - this->Time : 0.0;
     return this->Radius + this->Speed * u + 0.5 * this->Acceleration * u * u;
   }
-  /** The box of the ball at time t (it contains the body over [Time, t]). */
+  /** The centre of the ball at time t (>= Time). */
+  std::array<double, 3> centerAt(double t) const
+  {
+    const double u = t > this->Time ? t - this->Time : 0.0;
+    return { this->Center[0] + this->Velocity[0] * u,
+      this->Center[1] + this->Velocity[1] * u,
+      this->Center[2] + this->Velocity[2] * u };
+  }
+  /** The box of the balls over [Time, t] (it contains the body over that time). */
   Aabb boxAt(double t) const
   {
     Aabb box;
     box.add(this->Center);
-    box.inflate(this->radiusAt(t) * (1.0 + 1e-12));
+    box.add(this->centerAt(t));
+    box.inflate(this->radiusAt(t) * (1.0 + 1e-12) + 1e-300);
     return box;
   }
   /**
-   * The earliest time >= now at which the balls of a and b can touch (now itself when they
-   * already do; infinity when they never can): the smallest root of
-   * |ca - cb| = Ra(t) + Rb(t), rounded down.
+   * A time >= now before which the bounds of a and b cannot touch (now itself when they
+   * already do; infinity when they never can), at most the smallest root of
+   * |c_b(t) - c_a(t)| = R_a(t) + R_b(t). Without velocities that is the closed form of the
+   * direction-free balls; with them, conservative advancement on the bound equation: at u
+   * the gap g closes at most at |v_b - v_a| + R_a'(u) + R_b'(u) (growing linearly), so the
+   * root of that quadratic is a safe advance; a few advances (each >= the direction-free
+   * answer from that point) give a much later time for bodies that pass or move apart.
+   * The advances stop once the time reaches until (where the caller needs no precision).
    */
-  static double earliestContact(const SpaceTimeBound& a, const SpaceTimeBound& b, double now);
+  static double earliestContact(const SpaceTimeBound& a,
+    const SpaceTimeBound& b,
+    double now,
+    double until = std::numeric_limits<double>::infinity());
 };
 
 /**
@@ -63,9 +86,11 @@ struct SpaceTimeBound
  * do not overlap cannot collide before horizonEnd() (when the caller rebuilds again). A body
  * whose motion changes by an impulse gets a new bound by update(..., true): its pairs are
  * rescheduled from it, and if its new ball leaves its horizon box, the box grows to hold it;
- * settle() then adds the pairs of every grown box with every box it now overlaps (one pass
- * over the boxes per grown box, or one broad phase when many grew), so after settle() the
- * list of possible partners is complete until horizonEnd().
+ * settle() then adds the pairs of every grown box with every box it now overlaps (found by an
+ * incremental sweep and prune over a persistent list of the horizon boxes sorted by lower x:
+ * the grown box moves to its new place by insertion, and only the boxes starting within four
+ * median box widths of it, and the few wider boxes, are tested; no broad phase from scratch),
+ * so after settle() the list of possible partners is complete until horizonEnd().
  *
  * popDue(t) removes the pairs whose time is <= t; the caller examines them and schedules each
  * again (schedule()) once it has renewed their bounds. Stale heap entries (a pair rescheduled
@@ -128,15 +153,28 @@ private:
     bool Out; // handed out by popDue, not scheduled again yet
   };
   int pairIndex(int i, int j) const;
+  void scheduleIndex(int p, double now);
   void addPair(int i, int j, double now);
 
   std::vector<SpaceTimeBound> Bounds;
   std::vector<Aabb> HorizonBoxes;
   std::vector<std::vector<int>> Partners;
-  std::vector<int> Grown; // bodies whose horizon box grew since the last settle()
+  std::vector<std::vector<int>> PartnerPairs; // the pair index of each entry of Partners
+  // The persistent sweep-and-prune list of the horizon boxes: (lower x, body) sorted, each
+  // body's place in it, and the widest box's x extent (settle()).
+  std::vector<std::pair<double, int>> Sorted;
+  std::vector<int> Position;
+  double MaxExtent = 0.0;
+  double Width = 0.0;       // the query width: 4 x the median x extent at rebuild()
+  std::vector<int> Wide;    // boxes wider than Width (tested by every grown box)
+  std::vector<char> IsWide; // per body: in Wide
+  std::vector<int> Grown;   // bodies whose horizon box grew since the last settle()
   std::vector<PairState> Pairs;
   std::unordered_map<std::uint64_t, int> Index;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> Heap;
+  // A binary min-heap on Time (std::push_heap / pop_heap with greater), built in one
+  // make_heap by rebuild().
+  std::vector<Entry> Heap;
+  bool Batch = false; // rebuild(): scheduleIndex appends without sifting
   double HorizonEnd = 0.0;
   Statistics Stats;
 };

@@ -28,6 +28,7 @@
 
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
+#include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkMapper.h>
@@ -46,6 +47,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <set>
 
@@ -60,9 +62,60 @@ bool sceneHasCollisionSection(const Scene& scene)
   const auto it = scene.Extensions.find("extensions");
   return it != scene.Extensions.end() && it->second.find("\"collision\"") != std::string::npos;
 }
+/** The matrix as a rigid pose when its 3x3 part is a rotation (orthonormal, det +1). */
+bool rigidPose(vtkMatrix4x4* m, Pose& pose)
+{
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      pose.R[static_cast<std::size_t>(3 * r + c)] = m->GetElement(r, c);
+    }
+    pose.T[static_cast<std::size_t>(r)] = m->GetElement(r, 3);
+  }
+  if (m->GetElement(3, 0) != 0.0 || m->GetElement(3, 1) != 0.0 || m->GetElement(3, 2) != 0.0 ||
+      m->GetElement(3, 3) != 1.0)
+  {
+    return false;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int b = 0; b < 3; ++b)
+    {
+      double d = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        d += m->GetElement(a, k) * m->GetElement(b, k);
+      }
+      if (std::abs(d - (a == b ? 1.0 : 0.0)) > 1e-12)
+      {
+        return false;
+      }
+    }
+  }
+  return m->Determinant() > 0.0;
+}
+
+/** The world box of a mesh under a pose (its local box's corners, transformed). */
+Aabb worldBounds(const CollisionMesh& mesh, const Pose& pose)
+{
+  const Aabb local = mesh.mesh().bounds();
+  Aabb world;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    world.add(pose.apply(std::array<double, 3>{ corner & 1 ? local.Max[0] : local.Min[0],
+      corner & 2 ? local.Max[1] : local.Min[1],
+      corner & 4 ? local.Max[2] : local.Min[2] }));
+  }
+  return world;
+}
 } // namespace
 
-/** An object's surface in world coordinates, rebuilt when its surface or placement changes. */
+/**
+ * An object's surface for detection: in its own coordinates (a rigid placement is its pose),
+ * or baked in world coordinates when the placement is not rigid; rebuilt when the surface
+ * changes (or such a placement does).
+ */
 struct CollisionPanel::Cached
 {
   vtkPolyData* Data = nullptr;
@@ -214,7 +267,8 @@ void CollisionPanel::nodeChanged(NodeId id)
 }
 
 void CollisionPanel::surfaces(std::vector<vtkActor*>& actors,
-  std::vector<std::shared_ptr<CollisionMesh>>& meshes)
+  std::vector<std::shared_ptr<CollisionMesh>>& meshes,
+  std::vector<Pose>& poses)
 {
   vtkActorCollection* all = this->Window.view().renderer()->GetActors();
   all->InitTraversal();
@@ -232,9 +286,15 @@ void CollisionPanel::surfaces(std::vector<vtkActor*>& actors,
       continue;
     }
     seen.insert(actor);
-    std::array<double, 16> matrix{};
     vtkMatrix4x4* m = actor->GetMatrix();
-    std::copy(m->GetData(), m->GetData() + 16, matrix.begin());
+    Pose pose;
+    const bool rigid = rigidPose(m, pose);
+    // A rigid placement is the mesh's pose (a move changes only that); anything else is baked.
+    std::array<double, 16> matrix{};
+    if (!rigid)
+    {
+      std::copy(m->GetData(), m->GetData() + 16, matrix.begin());
+    }
     auto& cached = this->Cache[actor];
     if (!cached || cached->Data != surface || cached->DataTime != surface->GetMTime() ||
         cached->Matrix != matrix)
@@ -251,14 +311,18 @@ void CollisionPanel::surfaces(std::vector<vtkActor*>& actors,
         triangles->PassLinesOff();
         triangles->Update();
         TriangleMesh mesh = meshFromPolyData(triangles->GetOutput());
-        for (auto& p : mesh.Points)
+        if (!rigid)
         {
-          const double x[4] = { p[0], p[1], p[2], 1.0 };
-          double y[4];
-          m->MultiplyPoint(x, y);
-          p = { y[0], y[1], y[2] };
+          for (auto& p : mesh.Points)
+          {
+            const double x[4] = { p[0], p[1], p[2], 1.0 };
+            double y[4];
+            m->MultiplyPoint(x, y);
+            p = { y[0], y[1], y[2] };
+          }
         }
         cached->Mesh = std::make_shared<CollisionMesh>(std::move(mesh), "object");
+        ++this->MeshesBuilt;
       }
       catch (const std::exception&)
       {
@@ -269,6 +333,7 @@ void CollisionPanel::surfaces(std::vector<vtkActor*>& actors,
     {
       actors.push_back(actor);
       meshes.push_back(cached->Mesh);
+      poses.push_back(rigid ? pose : Pose::identity());
     }
   }
   for (auto it = this->Cache.begin(); it != this->Cache.end();)
@@ -303,6 +368,35 @@ bool CollisionPanel::worldPointAt(const QPoint& position,
   return true;
 }
 
+double CollisionPanel::firstContact(vtkActor* moving, const RigidMotion& motion, const Aabb& swept)
+{
+  std::vector<vtkActor*> actors;
+  std::vector<std::shared_ptr<CollisionMesh>> meshes;
+  std::vector<Pose> poses;
+  this->surfaces(actors, meshes, poses);
+  const auto self = std::find(actors.begin(), actors.end(), moving);
+  if (self == actors.end())
+  {
+    return 1.0;
+  }
+  const CollisionMesh& a = *meshes[static_cast<std::size_t>(self - actors.begin())];
+  double fraction = 1.0;
+  for (std::size_t k = 0; k < actors.size(); ++k)
+  {
+    if (actors[k] == moving || !swept.overlaps(worldBounds(*meshes[k], poses[k])))
+    {
+      continue;
+    }
+    const TimeOfImpact toi =
+      timeOfImpact(a, motion, *meshes[k], RigidMotion::still(poses[k], meshes[k]->sphere().Center));
+    if (toi.Hit && !(toi.S == 0.0 && toi.Distance == 0.0)) // an overlap may be left
+    {
+      fraction = std::min(fraction, toi.S);
+    }
+  }
+  return fraction;
+}
+
 double CollisionPanel::dragBy(NodeId id, const std::array<double, 3>& d)
 {
   const Node* node = this->Window.document().scene().find(id);
@@ -316,14 +410,15 @@ double CollisionPanel::dragBy(NodeId id, const std::array<double, 3>& d)
   {
     std::vector<vtkActor*> actors;
     std::vector<std::shared_ptr<CollisionMesh>> meshes;
-    this->surfaces(actors, meshes);
+    std::vector<Pose> poses;
+    this->surfaces(actors, meshes, poses);
     const auto self = std::find(actors.begin(), actors.end(), moving);
     if (self != actors.end())
     {
-      const CollisionMesh& a = *meshes[static_cast<std::size_t>(self - actors.begin())];
-      RigidMotion motion = RigidMotion::still(Pose::identity(), a.sphere().Center);
+      const std::size_t i = static_cast<std::size_t>(self - actors.begin());
+      RigidMotion motion = RigidMotion::still(poses[i], meshes[i]->sphere().Center);
       motion.Displacement = d;
-      Aabb swept = a.mesh().bounds();
+      Aabb swept = worldBounds(*meshes[i], poses[i]);
       Aabb end = swept;
       for (int k = 0; k < 3; ++k)
       {
@@ -331,19 +426,7 @@ double CollisionPanel::dragBy(NodeId id, const std::array<double, 3>& d)
         end.Max[k] += d[k];
       }
       swept.add(end);
-      for (std::size_t k = 0; k < actors.size(); ++k)
-      {
-        if (actors[k] == moving || !swept.overlaps(meshes[k]->mesh().bounds()))
-        {
-          continue;
-        }
-        const TimeOfImpact toi = timeOfImpact(
-          a, motion, *meshes[k], RigidMotion::still(Pose::identity(), meshes[k]->sphere().Center));
-        if (toi.Hit && !(toi.S == 0.0 && toi.Distance == 0.0)) // an overlap may be left
-        {
-          fraction = std::min(fraction, toi.S);
-        }
-      }
+      fraction = this->firstContact(moving, motion, swept);
     }
   }
   // The world displacement in the parent's frame (the node's translation lives there).
@@ -354,9 +437,16 @@ double CollisionPanel::dragBy(NodeId id, const std::array<double, 3>& d)
     local = scene.worldTransform(node->Parent).inverse().applyDirection(local);
   }
   TransformSpec spec = node->Xform;
-  for (int k = 0; k < 3; ++k)
+  if (spec.Matrix)
   {
-    spec.Translate[static_cast<std::size_t>(k)] += local[static_cast<std::size_t>(k)];
+    spec.Matrix = Transform::translation({ local[0], local[1], local[2] }) * *spec.Matrix;
+  }
+  else
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      spec.Translate[static_cast<std::size_t>(k)] += local[static_cast<std::size_t>(k)];
+    }
   }
   if (fraction > 0.0)
   {
@@ -367,6 +457,69 @@ double CollisionPanel::dragBy(NodeId id, const std::array<double, 3>& d)
   if (fraction < 1.0)
   {
     this->Window.reporter().info("collision: '" + node->Name + "' stopped at contact");
+  }
+  this->Window.requestRender();
+  return fraction;
+}
+
+double CollisionPanel::rotateBy(NodeId id, const std::array<double, 3>& axis, double angle)
+{
+  const Node* node = this->Window.document().scene().find(id);
+  vtkActor* moving = this->Window.sceneRenderer().actor(id);
+  if (!node || !moving || angle == 0.0)
+  {
+    return 0.0;
+  }
+  std::vector<vtkActor*> actors;
+  std::vector<std::shared_ptr<CollisionMesh>> meshes;
+  std::vector<Pose> poses;
+  this->surfaces(actors, meshes, poses);
+  const auto self = std::find(actors.begin(), actors.end(), moving);
+  if (self == actors.end())
+  {
+    return 0.0; // no surface to turn about
+  }
+  const std::size_t i = static_cast<std::size_t>(self - actors.begin());
+  const BoundingSphere& sphere = meshes[i]->sphere();
+  const auto centre = poses[i].apply(sphere.Center);
+  double fraction = 1.0;
+  if (this->Enabled->isChecked())
+  {
+    RigidMotion motion = RigidMotion::still(poses[i], sphere.Center);
+    motion.Axis = axis;
+    motion.Angle = std::abs(angle);
+    if (angle < 0.0)
+    {
+      motion.Axis = { -axis[0], -axis[1], -axis[2] };
+    }
+    Aabb swept; // every turn about the centre stays in the bounding ball
+    swept.add(centre);
+    swept.inflate(sphere.Radius * (1.0 + 1e-9));
+    fraction = this->firstContact(moving, motion, swept);
+  }
+  if (fraction > 0.0)
+  {
+    // world' = T(c) R T(-c) world; the node's local transform = parent^-1 world'.
+    const Scene& scene = this->Window.document().scene();
+    const Vec3 c{ centre[0], centre[1], centre[2] };
+    const Transform turn = Transform::translation(c) *
+                           Transform::rotation(fraction * angle * 180.0 / 3.14159265358979323846,
+                             { axis[0], axis[1], axis[2] }) *
+                           Transform::translation({ -c[0], -c[1], -c[2] });
+    Transform world = turn * scene.worldTransform(id);
+    if (node->Parent != NoNode)
+    {
+      world = scene.worldTransform(node->Parent).inverse() * world;
+    }
+    TransformSpec spec;
+    spec.Matrix = world;
+    this->Reverting = true;
+    this->Window.document().setTransform(id, spec);
+    this->Reverting = false;
+  }
+  if (fraction < 1.0)
+  {
+    this->Window.reporter().info("collision: '" + node->Name + "' stopped turning at contact");
   }
   this->Window.requestRender();
   return fraction;
@@ -386,7 +539,11 @@ bool CollisionPanel::eventFilter(QObject* watched, QEvent* event)
   {
     return QDockWidget::eventFilter(watched, event);
   }
-  if (event->type() == QEvent::MouseButtonPress && mouse->button() == Qt::LeftButton)
+  const bool turnButton =
+    mouse->button() == Qt::RightButton ||
+    (mouse->button() == Qt::LeftButton && (mouse->modifiers() & Qt::ShiftModifier));
+  if (event->type() == QEvent::MouseButtonPress &&
+      (mouse->button() == Qt::LeftButton || turnButton))
   {
     vtkRenderer* renderer = this->Window.view().renderer();
     const double ratio = this->Window.view().widget()->devicePixelRatioF();
@@ -406,11 +563,24 @@ bool CollisionPanel::eventFilter(QObject* watched, QEvent* event)
     this->Dragging.Node = id;
     this->Dragging.Start = { p[0], p[1], p[2] };
     this->Dragging.Applied = { 0, 0, 0 };
+    this->Dragging.Rotate = turnButton;
+    this->Dragging.Button = mouse->button();
+    this->Dragging.Last = mouse->pos();
     return true; // the camera does not turn
   }
   if (this->Dragging.Node == NoNode)
   {
     return QDockWidget::eventFilter(watched, event);
+  }
+  if (event->type() == QEvent::MouseMove && this->Dragging.Rotate)
+  {
+    // About the view direction through the object's centre, 0.01 rad per pixel.
+    const int dx = mouse->pos().x() - this->Dragging.Last.x();
+    this->Dragging.Last = mouse->pos();
+    double direction[3];
+    this->Window.view().renderer()->GetActiveCamera()->GetDirectionOfProjection(direction);
+    this->rotateBy(this->Dragging.Node, { direction[0], direction[1], direction[2] }, 0.01 * dx);
+    return true;
   }
   if (event->type() == QEvent::MouseMove)
   {
@@ -430,7 +600,7 @@ bool CollisionPanel::eventFilter(QObject* watched, QEvent* event)
     }
     return true;
   }
-  if (event->type() == QEvent::MouseButtonRelease && mouse->button() == Qt::LeftButton)
+  if (event->type() == QEvent::MouseButtonRelease && mouse->button() == this->Dragging.Button)
   {
     this->Dragging = DragState{};
     return true;
@@ -585,12 +755,13 @@ int CollisionPanel::detect()
   this->clear();
   std::vector<vtkActor*> actors;
   std::vector<std::shared_ptr<CollisionMesh>> meshes;
-  this->surfaces(actors, meshes);
+  std::vector<Pose> poses;
+  this->surfaces(actors, meshes, poses);
   // Broad phase over the world boxes, then the narrow phase per candidate pair.
   std::vector<Aabb> boxes;
-  for (const auto& mesh : meshes)
+  for (std::size_t k = 0; k < meshes.size(); ++k)
   {
-    boxes.push_back(mesh->mesh().bounds());
+    boxes.push_back(worldBounds(*meshes[k], poses[k]));
   }
   const BroadPhase method = parseBroadPhase(this->Method->currentText().toStdString());
   const auto candidates = findOverlappingPairs(boxes, method);
@@ -610,7 +781,8 @@ int CollisionPanel::detect()
     {
       RefinementBudget limit;
       limit.Deadline = deadline;
-      const InterruptibleResult r = collideInterruptible(a, Pose(), b, Pose(), limit);
+      const InterruptibleResult r = collideInterruptible(
+        a, poses[static_cast<std::size_t>(i)], b, poses[static_cast<std::size_t>(j)], limit);
       if (r.Result == Answer::No)
       {
         continue;
@@ -624,7 +796,8 @@ int CollisionPanel::detect()
         continue;
       }
     }
-    const MeshContact c = collide(a, Pose(), b, Pose());
+    const MeshContact c =
+      collide(a, poses[static_cast<std::size_t>(i)], b, poses[static_cast<std::size_t>(j)]);
     if (!c.Collide)
     {
       continue;
@@ -660,7 +833,7 @@ int CollisionPanel::detect()
     points->SetDataTypeToDouble();
     for (const auto& p : mesh.Points)
     {
-      points->InsertNextPoint(p.data());
+      points->InsertNextPoint(poses[index].apply(p).data());
     }
     vtkNew<vtkCellArray> cells;
     auto add = [&cells, &mesh](int t)

@@ -3,14 +3,19 @@
 #define pxCollisionPanel_h
 
 #include <QDockWidget>
+#include <QPoint>
 #include <QPointer>
 #include <QWidget>
 
+#include "pxAabb.h"
+#include "pxPose.h"
+#include "pxRigidMotion.h"
 #include "pxScene.h"
 
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <cstddef>
 #include <map>
 #include <memory>
 #include <set>
@@ -20,7 +25,6 @@ class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QEvent;
-class QPoint;
 class QLabel;
 class QPushButton;
 class QSpinBox;
@@ -91,7 +95,11 @@ public:
    * the camera). While detection is on, each mouse move goes only as far as the first
    * contact: conservative advancement (timeOfImpact) of the object's surface along the move
    * against every other visible surface, so it stops at the exact contact (within 1e-6 of
-   * the object's size), not at the last placement that happened to be free.
+   * the object's size), not at the last placement that happened to be free. A right-button
+   * drag (or Shift + left) turns the object about its centre around the view direction
+   * (0.01 rad per pixel of horizontal motion), stopped at the first contact the same way
+   * (conservative advancement with rotation). Both move the node by its transform: the
+   * collision meshes stay in the objects' own coordinates and only their poses change.
    */
   QCheckBox* dragBox() const { return this->Drag; }
   /**
@@ -99,6 +107,13 @@ public:
    * is on; returns the fraction of d that was applied (1 without contact).
    */
   double dragBy(NodeId id, const std::array<double, 3>& d);
+  /**
+   * Turn the node about its surface's centre by angle radians around the world axis (unit),
+   * stopped at the first contact while detection is on; returns the fraction applied.
+   */
+  double rotateBy(NodeId id, const std::array<double, 3>& axis, double angle);
+  /** How many collision meshes were built from the scene's surfaces so far (not per move). */
+  std::size_t meshesBuilt() const { return this->MeshesBuilt; }
 
   bool eventFilter(QObject* watched, QEvent* event) override;
 
@@ -106,9 +121,16 @@ private:
   struct Cached;
   void nodeChanged(NodeId id);
   void showDemo(std::unique_ptr<CollisionSimulation> simulation, bool resetCamera);
-  /** The visible scene surfaces in world coordinates (cached per actor and placement). */
+  /**
+   * The visible scene surfaces: each mesh in its actor's own coordinates (cached per actor and
+   * data) with its pose (the actor's rigid matrix); a matrix with scale or shear is baked into
+   * the mesh instead (identity pose, cached per matrix).
+   */
   void surfaces(std::vector<vtkActor*>& actors,
-    std::vector<std::shared_ptr<CollisionMesh>>& meshes);
+    std::vector<std::shared_ptr<CollisionMesh>>& meshes,
+    std::vector<Pose>& poses);
+  /** The first contact fraction of a's motion against every other surface (1: none). */
+  double firstContact(vtkActor* moving, const RigidMotion& motion, const Aabb& swept);
   bool worldPointAt(const QPoint& widgetPosition,
     const std::array<double, 3>& depthOf,
     std::array<double, 3>& world) const;
@@ -129,6 +151,7 @@ private:
   std::vector<vtkSmartPointer<vtkActor>> Highlights;
   std::map<vtkActor*, std::shared_ptr<Cached>> Cache;
   bool Busy = false;
+  std::size_t MeshesBuilt = 0;
   QCheckBox* Drag;
   QPointer<QWidget> ViewWidget;  // the 3D view's widget, whose mouse events drag objects
   std::vector<vtkActor*> Hidden; // scene actors hidden by a scene demo
@@ -137,6 +160,9 @@ private:
     NodeId Node = NoNode;
     std::array<double, 3> Start{};   // the picked world point
     std::array<double, 3> Applied{}; // world displacement applied so far
+    bool Rotate = false;             // turning (right button or Shift) instead of moving
+    Qt::MouseButton Button = Qt::NoButton;
+    QPoint Last; // the last mouse position while turning
   } Dragging;
 };
 } // namespace gui

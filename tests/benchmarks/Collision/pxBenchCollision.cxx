@@ -3,6 +3,8 @@
 // peers interleaved round by round; prints Markdown tables (docs/benchmarks/Collision.md).
 //
 //   px-bench-collision [--quick] [--rounds R] [--time-critical | --queue]
+//                      [--objects N] [--frames F] [--budget B] (the time-critical table for N
+//                      objects, F frames, budget B ms only)
 #include "pxBroadPhase.h"
 #include "pxCollisionMesh.h"
 #include "pxCollisionSimulation.h"
@@ -453,7 +455,7 @@ void benchQueue(const std::vector<int>& objects, int frames, int rounds)
   std::printf("\n(load average after: %s)\n", loadAverage().c_str());
 }
 
-void benchTimeCritical(const std::vector<int>& objects, int frames)
+void benchTimeCritical(const std::vector<int>& objects, int frames, double onlyBudget)
 {
   std::printf("\n## Time-critical mode: generated scene, %d frames, grid broad phase, queue "
               "scheduling, wall-clock and CPU frame times (load average before: %s)\n\n",
@@ -466,6 +468,10 @@ void benchTimeCritical(const std::vector<int>& objects, int frames)
   {
     for (double budget : { 1.0, 16.0 })
     {
+      if (onlyBudget > 0.0 && budget != onlyBudget)
+      {
+        continue;
+      }
       SimulationOptions options;
       options.Objects = n;
       options.Method = BroadPhase::Grid;
@@ -500,6 +506,9 @@ int main(int argc, char** argv)
   bool onlyTimeCritical = false;
   bool onlyQueue = false;
   int rounds = 5;
+  int objects = 0;     // --objects N: the time-critical table for N objects only
+  int frames = 0;      // --frames F: its number of frames
+  double budget = 0.0; // --budget B: only that budget (1 or 16)
   for (int i = 1; i < argc; ++i)
   {
     if (!std::strcmp(argv[i], "--quick"))
@@ -517,6 +526,19 @@ int main(int argc, char** argv)
     else if (!std::strcmp(argv[i], "--rounds") && i + 1 < argc)
     {
       rounds = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (!std::strcmp(argv[i], "--objects") && i + 1 < argc)
+    {
+      objects = std::max(1, std::atoi(argv[++i]));
+      onlyTimeCritical = true;
+    }
+    else if (!std::strcmp(argv[i], "--budget") && i + 1 < argc)
+    {
+      budget = std::atof(argv[++i]);
+    }
+    else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc)
+    {
+      frames = std::max(1, std::atoi(argv[++i]));
     }
   }
   std::printf(
@@ -541,7 +563,12 @@ int main(int argc, char** argv)
       quick ? 30 : 60,
       quick ? 1 : rounds);
   }
-  benchTimeCritical(
-    quick ? std::vector<int>{ 1000 } : std::vector<int>{ 1000, 10000 }, quick ? 60 : 200);
+  benchTimeCritical(objects > 0 ? std::vector<int>{ objects }
+                    : quick     ? std::vector<int>{ 1000 }
+                                : std::vector<int>{ 1000, 10000 },
+    frames > 0 ? frames
+    : quick    ? 60
+               : 200,
+    budget);
   return 0;
 }

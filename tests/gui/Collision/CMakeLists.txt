@@ -2,4 +2,4 @@
 target_sources(ParallaxGuiTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/TestCollisionGui.cxx)
 parallax_gui_cases(CollisionGui.OverlappingSpheresAreHighlighted CollisionGui.TimeCriticalDemoRuns
   CollisionGui.MovingIntoContactIsTakenBack CollisionGui.MouseDragStopsAtTheExactContact
-  CollisionGui.DemoSceneFileRuns)
+  CollisionGui.DemoSceneFileRuns CollisionGui.RightDragTurnsAndStopsAtContact)

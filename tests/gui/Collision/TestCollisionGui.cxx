@@ -11,6 +11,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QTest>
 #include <QWindow>
@@ -23,6 +24,7 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -97,12 +99,24 @@ TEST(CollisionGui, OverlappingSpheresAreHighlighted)
   EXPECT_EQ(window->view().renderer()->GetActors()->GetNumberOfItems(), actors + 2);
   EXPECT_TRUE(panel->statisticsLabel()->text().contains("1 colliding"))
     << panel->statisticsLabel()->text().toStdString();
-  // The same with every broad phase.
+  // The same with every broad phase; the dock names it, the pairs tested, the time per frame
+  // and the budget.
   for (const char* method : { "all", "octree", "bsp", "sap", "grid" })
   {
     panel->broadPhaseBox()->setCurrentText(method);
     EXPECT_EQ(panel->detect(), 1) << method;
+    const std::string text = panel->statisticsLabel()->text().toStdString();
+    EXPECT_NE(text.find(std::string("Broad phase ") + method), std::string::npos) << text;
+    EXPECT_NE(text.find("1 pairs tested"), std::string::npos) << text;
+    EXPECT_NE(text.find("ms per frame"), std::string::npos) << text;
   }
+  auto* budget = panel->findChild<QDoubleSpinBox*>();
+  ASSERT_NE(budget, nullptr);
+  budget->setValue(16.0);
+  EXPECT_EQ(panel->detect(), 1);
+  EXPECT_NE(panel->statisticsLabel()->text().toStdString().find("budget 16 ms"), std::string::npos)
+    << panel->statisticsLabel()->text().toStdString();
+  budget->setValue(0.0);
   // Off: the highlights go.
   action->trigger();
   EXPECT_FALSE(panel->enabledBox()->isChecked());
@@ -196,6 +210,68 @@ TEST(CollisionGui, MouseDragStopsAtTheExactContact)
   EXPECT_LT(d.Distance, 1e-3) << "x = " << x;
   EXPECT_EQ(panel->detect(), 0);
   // The camera did not turn while dragging.
+  EXPECT_DOUBLE_EQ(renderer->GetActiveCamera()->GetPosition()[2], 12.0);
+}
+
+TEST(CollisionGui, RightDragTurnsAndStopsAtContact)
+{
+  // Two unit cubes, B at x = 1.1 (a gap of 0.1). Turning B about the view axis (z) swings its
+  // corner edges out to 0.5 sqrt 2 from its centre: they touch A's face x = 0.5 when
+  // 0.5 sqrt 2 cos(pi / 4 - theta) = 0.6, i.e. at theta = pi / 4 - acos(0.6 / (0.5 sqrt 2)).
+  auto window = parallax::gui::test::makeWindow();
+  auto* panel = window->findChild<CollisionPanel*>("CollisionPanel");
+  ASSERT_NE(panel, nullptr);
+  const parallax::NodeId a = window->addSource("cube");
+  const parallax::NodeId b = window->addSource("cube");
+  ASSERT_TRUE(window->waitUntilIdle());
+  parallax::TransformSpec beside;
+  beside.Translate = { 1.1, 0.0, 0.0 };
+  window->document().setTransform(b, beside);
+  ASSERT_TRUE(window->waitUntilIdle());
+  vtkRenderer* renderer = window->view().renderer();
+  renderer->GetActiveCamera()->SetPosition(0.5, 0.0, 12.0);
+  renderer->GetActiveCamera()->SetFocalPoint(0.5, 0.0, 0.0);
+  renderer->GetActiveCamera()->SetViewUp(0.0, 1.0, 0.0);
+  renderer->ResetCameraClippingRange();
+  window->view().render();
+  panel->enabledBox()->setChecked(true);
+  panel->dragBox()->setChecked(true);
+  EXPECT_EQ(panel->detect(), 0);
+  const std::size_t built = panel->meshesBuilt();
+  // A real right-button drag: 60 pixels to the right in six moves (0.6 rad asked for).
+  QWidget* view = window->view().widget();
+  QWindow* top = view->window()->windowHandle();
+  ASSERT_NE(top, nullptr);
+  const QPoint from = view->mapTo(view->window(), widgetPosition(*window, { 1.1, 0.0, 0.5 }));
+  QTest::mousePress(top, Qt::RightButton, Qt::NoModifier, from);
+  for (int k = 1; k <= 6; ++k)
+  {
+    QTest::mouseMove(top, from + QPoint(10 * k, 0));
+    QApplication::processEvents();
+  }
+  QTest::mouseRelease(top, Qt::RightButton, Qt::NoModifier, from + QPoint(60, 0));
+  ASSERT_TRUE(window->waitUntilIdle());
+  const parallax::Node* node = window->document().scene().find(b);
+  ASSERT_TRUE(node->Xform.Matrix.has_value()) << "the drag did not turn the cube";
+  const parallax::Transform& m = *node->Xform.Matrix;
+  const double theta = std::abs(std::atan2(m(1, 0), m(0, 0)));
+  const double pi = 3.14159265358979323846;
+  const double expected = pi / 4 - std::acos(0.6 / (0.5 * std::sqrt(2.0)));
+  EXPECT_NEAR(theta, expected, 1e-4);
+  // Turned about its centre: the centre stayed at (1.1, 0, 0).
+  EXPECT_NEAR(m.applyPoint({ 0, 0, 0 })[0], 1.1, 1e-9);
+  EXPECT_NEAR(m.applyPoint({ 0, 0, 0 })[1], 0.0, 1e-9);
+  // Apart, within 1e-3 of touching, and no collision.
+  auto ma = worldMesh(window->sceneRenderer().actor(a));
+  auto mb = worldMesh(window->sceneRenderer().actor(b));
+  const auto d =
+    parallax::meshDistance(*ma, parallax::Pose::identity(), *mb, parallax::Pose::identity());
+  EXPECT_GT(d.Distance, 0.0);
+  EXPECT_LT(d.Distance, 1e-3);
+  EXPECT_EQ(panel->detect(), 0);
+  // Moved by its transform: no collision mesh was rebuilt for the moves.
+  EXPECT_EQ(panel->meshesBuilt(), built);
+  // The camera did not turn.
   EXPECT_DOUBLE_EQ(renderer->GetActiveCamera()->GetPosition()[2], 12.0);
 }
 

@@ -7,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 using namespace parallax;
 
@@ -51,6 +53,79 @@ TEST(Penetration, OverlappingBoxesAnalytic)
   EXPECT_NEAR(r.Depth, 0.25 * std::sqrt(2.0) - 0.3, 1e-12);
   // Apart: no contact.
   EXPECT_FALSE(penetration(unit, Pose::identity(), small, Pose::translation(2, 0, 0)).Collide);
+}
+
+TEST(Penetration, EdgeEdgeBoxesAnalytic)
+{
+  // Two cubes of half size h: A turned 45 degrees about y (its top is an edge along y at
+  // z = h sqrt 2), B turned 45 degrees about x (its bottom is an edge along x), B's centre
+  // off the z axis by (0.2, 0.15) so the edges cross at (0, 0.15): edge-edge contact with
+  // depth d along z, their common perpendicular. Neither a face normal nor the line of
+  // centres gives d (0.25 and 0.13 here); only the cross product of the two edges does.
+  const double pi = 3.14159265358979323846;
+  const double h = 0.5;
+  const double d = 0.05;
+  const double cz = 2.0 * h * std::sqrt(2.0) - d;
+  const CollisionMesh cube(TriangleMesh::box({ -h, -h, -h }, { h, h, h }), "cube");
+  const Pose poseA = Pose::axisAngle(0, 1, 0, pi / 4, { 0, 0, 0 });
+  const Pose poseB = Pose::axisAngle(1, 0, 0, pi / 4, { 0.2, 0.15, cz });
+  // Independent reference: the separating-axis theorem over the 15 axes of two boxes (3 + 3
+  // face normals, 9 edge cross products), overlap r_A(n) + r_B(n) - |(c_B - c_A).n|.
+  auto column = [](const Pose& p, int k)
+  {
+    return std::array<double, 3>{ p.R[static_cast<std::size_t>(k)],
+      p.R[static_cast<std::size_t>(3 + k)],
+      p.R[static_cast<std::size_t>(6 + k)] };
+  };
+  std::vector<std::array<double, 3>> axes;
+  for (int k = 0; k < 3; ++k)
+  {
+    axes.push_back(column(poseA, k));
+    axes.push_back(column(poseB, k));
+    for (int l = 0; l < 3; ++l)
+    {
+      const auto u = column(poseA, k);
+      const auto v = column(poseB, l);
+      axes.push_back(
+        { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] });
+    }
+  }
+  double reference = 1e300;
+  for (auto n : axes)
+  {
+    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (l < 1e-12)
+    {
+      continue;
+    }
+    n = { n[0] / l, n[1] / l, n[2] / l };
+    double r = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      for (const Pose* p : { &poseA, &poseB })
+      {
+        const auto a = column(*p, k);
+        r += h * std::abs(a[0] * n[0] + a[1] * n[1] + a[2] * n[2]);
+      }
+    }
+    const double centre = std::abs(0.2 * n[0] + 0.15 * n[1] + cz * n[2]);
+    reference = std::min(reference, r - centre);
+  }
+  ASSERT_NEAR(reference, d, 1e-12); // the set-up is the edge-edge case it claims to be
+  const Penetration p = penetration(cube, poseA, cube, poseB);
+  ASSERT_TRUE(p.Collide);
+  EXPECT_NEAR(p.Depth, d, 1e-9);
+  EXPECT_NEAR(p.Normal[2], 1.0, 1e-9);
+  // Moving B by a little more than the depth along the normal separates them; by less not.
+  Pose out = poseB;
+  Pose in = poseB;
+  for (std::size_t k = 0; k < 3; ++k)
+  {
+    out.T[k] += p.Depth * (1.0 + 1e-6) * p.Normal[k];
+    in.T[k] += p.Depth * 0.9 * p.Normal[k];
+  }
+  EXPECT_FALSE(collide(cube, poseA, cube, out).Collide);
+  EXPECT_TRUE(collide(cube, poseA, cube, in).Collide);
 }
 
 TEST(CollisionSimulation, HeadOnImpulseWithRestitution)

@@ -63,6 +63,69 @@ TEST(SpaceTimeQueue, EarliestContactSolvesTheBoundEquation)
     std::numeric_limits<double>::infinity());
 }
 
+TEST(SpaceTimeQueue, DirectionOfMotionDelaysPassingPairs)
+{
+  auto moving = [](std::array<double, 3> c, std::array<double, 3> v, double acc)
+  {
+    SpaceTimeBound b;
+    b.Center = c;
+    b.Velocity = v;
+    b.Radius = 1.0;
+    b.Acceleration = acc;
+    return b;
+  };
+  // Head on at 1 + 1: the gap 8 closes in 4 s (rounded down).
+  const double head = SpaceTimeBound::earliestContact(
+    moving({ 0, 0, 0 }, { 1, 0, 0 }, 0), moving({ 10, 0, 0 }, { -1, 0, 0 }, 0), 0.0);
+  EXPECT_NEAR(head, 4.0, 1e-8);
+  EXPECT_LE(head, 4.0);
+  // Side by side at the same velocity: never (a direction-free ball of speed 1 says 1.5 s).
+  EXPECT_EQ(SpaceTimeBound::earliestContact(
+              moving({ 0, 0, 0 }, { 1, 0, 0 }, 0), moving({ 0, 5, 0 }, { 1, 0, 0 }, 0), 0.0),
+    std::numeric_limits<double>::infinity());
+  // Passing 3 apart (radii 1 + 1): they never touch; the direction-free balls would meet at
+  // (sqrt(109) - 2) / 2 = 4.22 s. The horns' time is past the closest approach (5 s).
+  const double pass = SpaceTimeBound::earliestContact(
+    moving({ 0, 0, 0 }, { 1, 0, 0 }, 0), moving({ 10, 3, 0 }, { -1, 0, 0 }, 0), 0.0);
+  EXPECT_GT(pass, 5.0);
+  // Never later than the first touch of the bound equation, on random pairs with
+  // accelerations (a dense scan of |c_b(t) - c_a(t)| - R_a(t) - R_b(t) finds the first root).
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> u(-5.0, 5.0);
+  int touching = 0;
+  for (int trial = 0; trial < 300; ++trial)
+  {
+    const SpaceTimeBound a = moving({ u(random), u(random), u(random) },
+      { u(random), u(random), u(random) },
+      0.4 * std::abs(u(random)));
+    const SpaceTimeBound b = moving({ u(random) + 12, u(random), u(random) },
+      { u(random), u(random), u(random) },
+      0.4 * std::abs(u(random)));
+    const double t = SpaceTimeBound::earliestContact(a, b, 0.0);
+    double first = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 20000; ++k)
+    {
+      const double tk = k * 5e-4;
+      const auto ca = a.centerAt(tk);
+      const auto cb = b.centerAt(tk);
+      const double d =
+        std::sqrt((cb[0] - ca[0]) * (cb[0] - ca[0]) + (cb[1] - ca[1]) * (cb[1] - ca[1]) +
+                  (cb[2] - ca[2]) * (cb[2] - ca[2]));
+      if (d <= a.radiusAt(tk) + b.radiusAt(tk))
+      {
+        first = tk;
+        break;
+      }
+    }
+    if (std::isfinite(first))
+    {
+      ++touching;
+      ASSERT_LE(t, first) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(touching, 50); // the check saw enough pairs that do touch
+}
+
 TEST(SpaceTimeQueue, BoundContainsEveryMotionWithBoundedAcceleration)
 {
   std::mt19937 random(7);

@@ -508,6 +508,58 @@ CsgTree CsgTree::fromJson(const std::string& jsonText,
   return tree;
 }
 
+namespace
+{
+void rebaseNode(json& j, const std::filesystem::path& from, const std::filesystem::path& to)
+{
+  namespace fs = std::filesystem;
+  if (j.is_array())
+  {
+    for (json& e : j)
+    {
+      rebaseNode(e, from, to);
+    }
+    return;
+  }
+  if (!j.is_object())
+  {
+    return;
+  }
+  if (j.contains("file") && j["file"].is_string())
+  {
+    const fs::path file = j["file"].get<std::string>();
+    if (!file.empty() && file.is_relative())
+    {
+      const fs::path target = (from / file).lexically_normal();
+      const fs::path rel = target.lexically_relative(to);
+      j["file"] = (rel.empty() ? target : rel).generic_string();
+    }
+  }
+  for (const char* key : { "root", "children" })
+  {
+    if (j.contains(key))
+    {
+      rebaseNode(j[key], from, to);
+    }
+  }
+}
+} // namespace
+
+std::string CsgTree::rebaseFiles(const std::string& jsonText,
+  const std::string& fromDirectory,
+  const std::string& toDirectory)
+{
+  json root = json::parse(jsonText, nullptr, false);
+  if (root.is_discarded())
+  {
+    return jsonText;
+  }
+  rebaseNode(root,
+    std::filesystem::path(fromDirectory).lexically_normal(),
+    std::filesystem::path(toDirectory).lexically_normal());
+  return root.dump();
+}
+
 CsgTree CsgTree::load(const std::string& path)
 {
   std::ifstream in(path);

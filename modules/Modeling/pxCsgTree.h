@@ -44,6 +44,14 @@ public:
   static CsgTree fromJson(const std::string& jsonText,
     const std::string& subject,
     const std::string& baseDirectory);
+  /**
+   * The tree's JSON text with every relative "file" leaf rewritten from fromDirectory to
+   * toDirectory (so a scene saved elsewhere still names the same files); absolute names and
+   * everything else are kept. Text that is not JSON is returned unchanged.
+   */
+  static std::string rebaseFiles(const std::string& jsonText,
+    const std::string& fromDirectory,
+    const std::string& toDirectory);
   /** Read and parse a .json file (files relative to its folder). */
   static CsgTree load(const std::string& path);
 

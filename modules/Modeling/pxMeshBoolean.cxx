@@ -253,6 +253,20 @@ size_t repairDegenerate(FastMesh& mesh, const std::string& name)
   return degenerate;
 }
 
+/** "" or "mesh self-intersects: N pairs of intersecting triangles" (whole-mesh test). */
+template<class Mesh>
+std::string selfIntersectionProblem(const Mesh& mesh)
+{
+  if (!PMP::does_self_intersect(mesh))
+  {
+    return std::string();
+  }
+  std::vector<std::pair<typename Mesh::Face_index, typename Mesh::Face_index>> pairs;
+  PMP::self_intersections(mesh, std::back_inserter(pairs));
+  return "mesh self-intersects: " +
+         plural(pairs.size(), "pair of intersecting triangles", "pairs of intersecting triangles");
+}
+
 template<class Mesh>
 bool validateSolid(Mesh& mesh,
   const std::string& name,
@@ -271,13 +285,13 @@ bool validateSolid(Mesh& mesh,
   {
     throw Error(name, "mesh is not closed after removing its degenerate triangles");
   }
-  if (checkSelfIntersections && PMP::does_self_intersect(mesh))
+  if (checkSelfIntersections)
   {
-    std::vector<std::pair<typename Mesh::Face_index, typename Mesh::Face_index>> pairs;
-    PMP::self_intersections(mesh, std::back_inserter(pairs));
-    throw Error(name,
-      "mesh self-intersects: " +
-        plural(pairs.size(), "pair of intersecting triangles", "pairs of intersecting triangles"));
+    const std::string problem = selfIntersectionProblem(mesh);
+    if (!problem.empty())
+    {
+      throw Error(name, problem);
+    }
   }
   if (!PMP::is_outward_oriented(mesh))
   {
@@ -447,54 +461,76 @@ std::vector<unsigned char> contentKey(vtkPolyData* mesh)
   return key;
 }
 
-/** The converted, validated, outward-oriented mesh, from the cache when it was seen before. */
-FastMesh preparedSolid(vtkPolyData* polyData,
-  const std::string& name,
-  const BooleanOptions& options,
-  size_t& repaired,
-  bool& hit)
+void rememberSolid(std::vector<unsigned char> key,
+  const FastMesh& mesh,
+  size_t repaired,
+  bool selfIntersectionsChecked)
 {
-  std::vector<unsigned char> key;
-  hit = false;
+  if (key.empty() || mesh.number_of_faces() > kCacheFaces)
+  {
+    return;
+  }
+  std::lock_guard<std::mutex> lock(cacheMutex);
+  auto& cache = solidCache();
+  cache.push_front({ std::move(key), mesh, repaired, selfIntersectionsChecked });
+  size_t faces = 0;
+  size_t kept = 0;
+  for (auto it = cache.begin(); it != cache.end();)
+  {
+    faces += it->Mesh.number_of_faces();
+    if (++kept > kCacheEntries || faces > kCacheFaces)
+    {
+      it = cache.erase(it);
+    }
+    else
+    {
+      ++it;
+    }
+  }
+}
+
+/** One input, converted, checked closed and free of degenerate triangles, oriented outward. */
+struct PreparedSolid
+{
+  FastMesh Mesh;
+  std::vector<unsigned char> Key; ///< content key for the cache (empty: not cached)
+  size_t Repaired = 0;
+  bool Hit = false;
+  /** The whole-mesh self-intersection test is still to do (it runs beside the corefinement). */
+  bool NeedsSelfIntersectionTest = false;
+};
+
+/** The converted, validated, outward-oriented mesh, from the cache when it was seen before. */
+PreparedSolid preparedSolid(vtkPolyData* polyData,
+  const std::string& name,
+  const BooleanOptions& options)
+{
+  PreparedSolid solid;
   if (options.CacheInputs)
   {
-    key = contentKey(polyData);
+    solid.Key = contentKey(polyData);
     std::lock_guard<std::mutex> lock(cacheMutex);
     auto& cache = solidCache();
     for (auto it = cache.begin(); it != cache.end(); ++it)
     {
-      if ((it->SelfIntersectionsChecked || !options.CheckSelfIntersections) && it->Key == key)
+      if ((it->SelfIntersectionsChecked || !options.CheckSelfIntersections) && it->Key == solid.Key)
       {
         cache.splice(cache.begin(), cache, it); // most recently used first
-        repaired = cache.front().Repaired;
-        hit = true;
-        return cache.front().Mesh;
+        solid.Repaired = cache.front().Repaired;
+        solid.Hit = true;
+        solid.Mesh = cache.front().Mesh;
+        return solid;
       }
     }
   }
-  FastMesh mesh = toSurfaceMesh<FastMesh>(polyData, name);
-  validateSolid(mesh, name, options.CheckSelfIntersections, repaired);
-  if (options.CacheInputs && !key.empty() && mesh.number_of_faces() <= kCacheFaces)
+  solid.Mesh = toSurfaceMesh<FastMesh>(polyData, name);
+  validateSolid(solid.Mesh, name, false, solid.Repaired);
+  solid.NeedsSelfIntersectionTest = options.CheckSelfIntersections;
+  if (!solid.NeedsSelfIntersectionTest && options.CacheInputs)
   {
-    std::lock_guard<std::mutex> lock(cacheMutex);
-    auto& cache = solidCache();
-    cache.push_front({ std::move(key), mesh, repaired, options.CheckSelfIntersections });
-    size_t faces = 0;
-    size_t kept = 0;
-    for (auto it = cache.begin(); it != cache.end();)
-    {
-      faces += it->Mesh.number_of_faces();
-      if (++kept > kCacheEntries || faces > kCacheFaces)
-      {
-        it = cache.erase(it);
-      }
-      else
-      {
-        ++it;
-      }
-    }
+    rememberSolid(solid.Key, solid.Mesh, solid.Repaired, false);
   }
-  return mesh;
+  return solid;
 }
 
 template<class Mesh>
@@ -510,48 +546,102 @@ BooleanResult run(vtkPolyData* first,
   // The second input is converted and checked on a second thread while the first is done
   // here (independent meshes; CGAL's filtered predicates keep their rounding mode per thread).
   // The checks use exact predicates on the input doubles: the same answers in both kernels.
-  size_t repairedB = 0;
-  bool hitB = false;
-  auto secondJob = std::async(std::launch::async,
-    [&] { return preparedSolid(secondMesh, nameSecond, options, repairedB, hitB); });
-  size_t repaired = 0;
-  bool hitA = false;
-  FastMesh fa;
+  auto secondJob =
+    std::async(std::launch::async, [&] { return preparedSolid(secondMesh, nameSecond, options); });
+  PreparedSolid pa;
   try
   {
-    fa = preparedSolid(first, nameFirst, options, repaired, hitA);
+    pa = preparedSolid(first, nameFirst, options);
   }
   catch (...)
   {
     secondJob.wait(); // never leave the thread running on our stack's references
     throw;
   }
-  FastMesh fb = secondJob.get(); // rethrows the second input's error
-  repaired += repairedB;
-  result.CachedInputs = (hitA ? 1 : 0) + (hitB ? 1 : 0);
-  result.RepairedInputTriangles = static_cast<vtkIdType>(repaired);
+  PreparedSolid pb = secondJob.get(); // rethrows the second input's error
+  result.CachedInputs = (pa.Hit ? 1 : 0) + (pb.Hit ? 1 : 0);
+  result.RepairedInputTriangles = static_cast<vtkIdType>(pa.Repaired + pb.Repaired);
   result.CheckSeconds = secondsSince(start);
+
+  // The whole-mesh self-intersection tests (CGAL's does_self_intersect, about as long as a
+  // third of the corefinement) run on a second thread beside the conversion and the
+  // corefinement, on meshes the corefinement does not touch; their verdict is waited for
+  // before anything is returned, so a self-intersecting input is still an error.
+  const bool testA = pa.NeedsSelfIntersectionTest;
+  const bool testB = pb.NeedsSelfIntersectionTest;
+  FastMesh copyA, copyB; // the corefinement of FastMesh modifies its inputs in place
+  if constexpr (std::is_same_v<Mesh, FastMesh>)
+  {
+    if (testA)
+    {
+      copyA = pa.Mesh;
+    }
+    if (testB)
+    {
+      copyB = pb.Mesh;
+    }
+  }
+  const FastMesh& checkA = std::is_same_v<Mesh, FastMesh> ? copyA : pa.Mesh;
+  const FastMesh& checkB = std::is_same_v<Mesh, FastMesh> ? copyB : pb.Mesh;
+  auto selfTest = std::async(testA || testB ? std::launch::async : std::launch::deferred,
+    [&]
+    {
+      std::pair<std::string, std::string> problems;
+      if (testA)
+      {
+        problems.first = selfIntersectionProblem(checkA);
+      }
+      if (testB && problems.first.empty())
+      {
+        problems.second = selfIntersectionProblem(checkB);
+      }
+      return problems;
+    });
+  // Throws the self-intersection error if there is one (after the test has finished).
+  auto finishSelfTest = [&]
+  {
+    const auto problems = selfTest.get();
+    if (!problems.first.empty())
+    {
+      throw Error(nameFirst, problems.first);
+    }
+    if (!problems.second.empty())
+    {
+      throw Error(nameSecond, problems.second);
+    }
+    if (options.CacheInputs)
+    {
+      if (testA)
+      {
+        rememberSolid(std::move(pa.Key), checkA, pa.Repaired, true);
+      }
+      if (testB)
+      {
+        rememberSolid(std::move(pb.Key), checkB, pb.Repaired, true);
+      }
+    }
+  };
 
   start = Clock::now();
   Mesh a, b;
-  if constexpr (std::is_same_v<Mesh, FastMesh>)
-  {
-    a = std::move(fa);
-    b = std::move(fb);
-  }
-  else
-  {
-    a = toExact(fa);
-    b = toExact(fb);
-  }
-  result.ConvertSeconds += secondsSince(start);
-
-  start = Clock::now();
   Mesh out;
   bool ok = false;
-  const auto np = CGAL::parameters::throw_on_self_intersection(true);
   try
   {
+    if constexpr (std::is_same_v<Mesh, FastMesh>)
+    {
+      a = std::move(pa.Mesh);
+      b = std::move(pb.Mesh);
+    }
+    else
+    {
+      a = toExact(pa.Mesh);
+      b = toExact(pb.Mesh);
+    }
+    result.ConvertSeconds += secondsSince(start);
+
+    start = Clock::now();
+    const auto np = CGAL::parameters::throw_on_self_intersection(true);
     switch (operation)
     {
       case BooleanOperation::Union:
@@ -564,13 +654,25 @@ BooleanResult run(vtkPolyData* first,
         ok = PMP::corefine_and_compute_difference(a, b, out, np, np);
         break;
     }
+    result.CorefineSeconds = secondsSince(start);
   }
   catch (const PMP::Corefinement::Self_intersection_exception&)
   {
+    finishSelfTest(); // the whole-mesh message names the input and counts the pairs
     throw Error(nameFirst + " " + booleanOperationName(operation) + " " + nameSecond,
       "an input mesh self-intersects where the two meshes meet");
   }
-  result.CorefineSeconds = secondsSince(start);
+  catch (...)
+  {
+    if (selfTest.valid())
+    {
+      selfTest.wait();
+    }
+    throw;
+  }
+  start = Clock::now();
+  finishSelfTest();
+  result.CheckSeconds += secondsSince(start); // only the wait beyond the corefinement
   if (!ok)
   {
     throw Error(nameFirst + " " + booleanOperationName(operation) + " " + nameSecond,

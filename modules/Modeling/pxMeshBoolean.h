@@ -82,8 +82,10 @@ struct PARALLAXMODELING_EXPORT BooleanResult
   /**
    * Seconds spent in conversion of the inputs to CGAL meshes and their checks (CheckSeconds;
    * the second input is converted and checked on a second thread meanwhile; nearly nothing
-   * for cached inputs), conversion to the exact kernel (ConvertSeconds), corefinement,
-   * conversion back.
+   * for cached inputs; the whole-mesh self-intersection tests run on a second thread beside
+   * the conversion to the exact kernel and the corefinement, and only the wait for them after
+   * the corefinement is counted here), conversion to the exact kernel (ConvertSeconds),
+   * corefinement, conversion back.
    */
   double ConvertSeconds = 0.0;
   double CheckSeconds = 0.0;

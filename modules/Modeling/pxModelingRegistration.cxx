@@ -262,7 +262,9 @@ void addSources()
     [](const std::string& description, const std::string& subject, const std::string& baseDir)
     { CsgTree::fromJson(description, subject, baseDir); },
     [](const std::string& description, const std::string& subject, const std::string& baseDir)
-    { return CsgTree::fromJson(description, subject, baseDir).evaluate(); } });
+    { return CsgTree::fromJson(description, subject, baseDir).evaluate(); },
+    [](const std::string& description, const std::string& fromDir, const std::string& toDir)
+    { return CsgTree::rebaseFiles(description, fromDir, toDir); } });
 }
 } // namespace
 

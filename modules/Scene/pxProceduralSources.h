@@ -58,6 +58,15 @@ public:
       const std::string& subject,
       const std::string& baseDir)>
       Create;
+    /**
+     * Optional: the description with its relative file names rewritten for a scene saved from
+     * fromDir into toDir (both absolute folders), so they name the same files (empty: the
+     * description is saved as written).
+     */
+    std::function<std::string(const std::string& description,
+      const std::string& fromDir,
+      const std::string& toDir)>
+      Rebase;
   };
 
   static const std::vector<SourceInfo>& all();

@@ -487,7 +487,22 @@ json writeObject(const Scene& scene, const ObjectSpec& o, const std::string& tar
   }
   else if (o.Type == ObjectSpec::Kind::Source && !o.Description.empty())
   {
-    j[o.Source] = json::parse(o.Description);
+    // Relative file names inside the description are rewritten for the new location.
+    const ProceduralSources::DescribedSource* described =
+      ProceduralSources::findDescribed(o.Source);
+    std::string description = o.Description;
+    if (described && described->Rebase && !targetDir.empty())
+    {
+      std::error_code ec;
+      const fs::path from = fs::absolute(scene.BaseDir.empty() ? "." : scene.BaseDir, ec);
+      const fs::path to = fs::absolute(targetDir, ec);
+      if (!ec)
+      {
+        description = described->Rebase(
+          description, from.lexically_normal().string(), to.lexically_normal().string());
+      }
+    }
+    j[o.Source] = json::parse(description);
   }
   else if (o.Type == ObjectSpec::Kind::Source)
   {

@@ -47,7 +47,7 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
   this->Depth = 0;
   this->InputPolygons = static_cast<std::int64_t>(mesh.numberOfTriangles());
   if (options.Candidates < 1 || options.ScoreSample < 1 || !(options.SplitWeight >= 0) ||
-      !(options.Tolerance >= 0))
+      !(options.Tolerance >= 0) || options.ExhaustiveBelow < 0)
   {
     throw Error("BSP tree", "candidates and score sample must be >= 1, weight and tolerance >= 0");
   }
@@ -194,7 +194,9 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       candidates += options.CandidateGrowth *
                     std::log2(static_cast<double>(m) / std::max(1, options.ScoreSample));
     }
-    const std::size_t tries = std::min<std::size_t>(m, static_cast<std::size_t>(candidates));
+    const std::size_t tries = m <= static_cast<std::size_t>(std::max(0, options.ExhaustiveBelow))
+                                ? m
+                                : std::min<std::size_t>(m, static_cast<std::size_t>(candidates));
     std::uniform_int_distribution<std::size_t> pickCandidate(0, m - 1);
     for (std::size_t c = 0; c < tries; ++c)
     {

@@ -45,6 +45,11 @@ public:
     double SampleGrowth = 0.0;
     /** Extra polygon-plane candidates per doubling of m above ScoreSample (0: Candidates). */
     double CandidateGrowth = 0.0;
+    /**
+     * Nodes with at most this many polygons try every polygon's plane (scored on all of
+     * them) instead of Candidates random ones (0: never).
+     */
+    int ExhaustiveBelow = 0;
     bool FreePlanes = true;
     double Tolerance = 1e-6;
     unsigned Seed = 1;

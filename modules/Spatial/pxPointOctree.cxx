@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <type_traits>
 #include <utility>
 
 namespace parallax
@@ -48,11 +49,12 @@ double maxDistance2(const PointOctree::Node& n, const double q[3])
   return d2;
 }
 
-double pointDistance2(const double* p, const double q[3])
+template<typename T>
+double pointDistance2(const T* p, const double q[3])
 {
-  const double dx = p[0] - q[0];
-  const double dy = p[1] - q[1];
-  const double dz = p[2] - q[2];
+  const double dx = static_cast<double>(p[0]) - q[0];
+  const double dy = static_cast<double>(p[1]) - q[1];
+  const double dz = static_cast<double>(p[2]) - q[2];
   return dx * dx + dy * dy + dz * dz;
 }
 } // namespace
@@ -80,7 +82,21 @@ void PointOctree::buildFrom(const T* xyz, std::size_t n, int leafSize)
   }
   this->Nodes.clear();
   this->Depth = 0;
-  this->Sorted.resize(3 * n);
+  // The points in Morton order keep the input's precision (float input: half the traffic).
+  this->FloatPoints = std::is_same<T, float>::value;
+  this->Sorted.clear();
+  this->SortedFloat.clear();
+  T* sorted = nullptr;
+  if constexpr (std::is_same<T, float>::value)
+  {
+    this->SortedFloat.resize(3 * n);
+    sorted = this->SortedFloat.data();
+  }
+  else
+  {
+    this->Sorted.resize(3 * n);
+    sorted = this->Sorted.data();
+  }
   this->Order.resize(n);
   this->Codes.resize(n);
   if (n == 0)
@@ -111,176 +127,295 @@ void PointOctree::buildFrom(const T* xyz, std::size_t n, int leafSize)
   }
   const double scale = static_cast<double>(1u << kBits) / extent;
   const std::uint64_t maxCell = (1u << kBits) - 1;
-
-  // Morton codes, then an LSD radix sort of (code, index).
-  detail::Buffer<std::uint64_t> codes(n);
-  detail::Buffer<std::uint32_t> order(n);
-  for (std::size_t i = 0; i < n; ++i)
+  const auto fullCode = [&](const double* p)
   {
     std::uint64_t cell[3];
     for (std::size_t a = 0; a < 3; ++a)
     {
-      const double t = (static_cast<double>(xyz[3 * i + a]) - lo[a]) * scale;
+      const double t = (p[a] - lo[a]) * scale;
       cell[a] = std::min<std::uint64_t>(maxCell, static_cast<std::uint64_t>(std::max(0.0, t)));
     }
-    codes[i] = spread(cell[0]) | spread(cell[1]) << 1 | spread(cell[2]) << 2;
-    order[i] = static_cast<std::uint32_t>(i);
-  }
-  // LSD radix sort on the top 30 bits of the codes (ten levels: three passes of 10 bits,
-  // all histograms in one read); runs that share those bits and are larger than a leaf are
-  // then sorted on the full code.
-  constexpr int kDigit = 10;
-  constexpr int kPasses = 3;
-  constexpr int kLow = 3 * kBits - kPasses * kDigit; // bits below the radix-sorted ones
-  constexpr std::size_t kBuckets = std::size_t(1) << kDigit;
-  std::vector<std::size_t> histograms(kPasses * kBuckets, 0);
-  for (std::size_t i = 0; i < n; ++i)
+    return spread(cell[0]) | spread(cell[1]) << 1 | spread(cell[2]) << 2;
+  };
+
+  // One counting sort on the Morton cell of a coarse grid level L, chosen so that a uniform
+  // cloud has at most leafSize / 2 points per cell on average (8^L >= 2 n / leafSize, L <= 7:
+  // 2^21 counters at most). The counts double as the node ranges of the levels 0..L (prefix
+  // sums), so no node is partitioned; only cells of level L still holding more than leafSize
+  // points get their full codes and a local sort.
+  int coarse = 0;
+  while (
+    coarse < 7 && (std::size_t(1) << (3 * coarse)) * static_cast<std::size_t>(leafSize) < 2 * n)
   {
-    const std::uint64_t c = codes[i] >> kLow;
-    for (int pass = 0; pass < kPasses; ++pass)
-    {
-      ++histograms[static_cast<std::size_t>(pass) * kBuckets +
-                   ((c >> (pass * kDigit)) & (kBuckets - 1))];
-    }
+    ++coarse;
   }
-  detail::Buffer<std::uint64_t> codes2(n);
-  detail::Buffer<std::uint32_t> order2(n);
-  for (int pass = 0; pass < kPasses; ++pass)
+  const int coarseShift = 3 * (kBits - coarse);
+  const std::size_t cells = std::size_t(1) << (3 * coarse);
+  detail::Buffer<std::uint32_t> keys(n);
+  std::vector<std::uint32_t> start(cells + 1, 0);
+  const auto keyOf = [&](std::size_t i)
   {
-    std::size_t* count = &histograms[static_cast<std::size_t>(pass) * kBuckets];
-    if (*std::max_element(count, count + kBuckets) == n)
-    {
-      continue; // every code has this digit: nothing to reorder
-    }
-    std::size_t sum = 0;
-    for (std::size_t b = 0; b < kBuckets; ++b)
-    {
-      const std::size_t c = count[b];
-      count[b] = sum;
-      sum += c;
-    }
-    const int shift = kLow + pass * kDigit;
+    const double p[3] = { static_cast<double>(xyz[3 * i]),
+      static_cast<double>(xyz[3 * i + 1]),
+      static_cast<double>(xyz[3 * i + 2]) };
+    return static_cast<std::uint32_t>(fullCode(p) >> coarseShift);
+  };
+  // Above 2^18 cells (large clouds) the counters and the scattered writes no longer fit the
+  // caches: the sort goes in two cache-sized steps instead, first on the top three levels
+  // (512 buckets, points, indices and keys copied out in sequential streams), then within
+  // each bucket on the rest.
+  constexpr int kTopLevels = 3;
+  if (coarse <= 6)
+  {
     for (std::size_t i = 0; i < n; ++i)
     {
-      const std::size_t dst = count[(codes[i] >> shift) & (kBuckets - 1)]++;
-      codes2[dst] = codes[i];
-      order2[dst] = order[i];
+      const std::uint32_t key = keyOf(i);
+      keys[i] = key;
+      ++start[key + 1];
     }
-    codes.swap(codes2);
-    order.swap(order2);
-  }
-  {
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> run;
-    for (std::size_t begin = 0; begin < n;)
+    for (std::size_t c = 0; c < cells; ++c)
     {
-      std::size_t end = begin + 1;
-      while (end < n && (codes[end] >> kLow) == (codes[begin] >> kLow))
-      {
-        ++end;
-      }
-      if (end - begin > static_cast<std::size_t>(leafSize))
-      {
-        run.clear();
-        for (std::size_t i = begin; i < end; ++i)
-        {
-          run.emplace_back(codes[i], order[i]);
-        }
-        std::sort(run.begin(), run.end());
-        for (std::size_t i = begin; i < end; ++i)
-        {
-          codes[i] = run[i - begin].first;
-          order[i] = run[i - begin].second;
-        }
-      }
-      begin = end;
+      start[c + 1] += start[c];
     }
-  }
-  detail::Buffer<std::uint64_t>().swap(codes2);
-  detail::Buffer<std::uint32_t>().swap(order2);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    if (i + 16 < n)
+    // Scatter with start[key] as the cursor: afterwards start[c] holds the old start[c + 1].
+    for (std::size_t i = 0; i < n; ++i)
     {
-      __builtin_prefetch(xyz + 3 * static_cast<std::size_t>(order[i + 16]));
+      this->Order[start[keys[i]]++] = static_cast<std::uint32_t>(i);
     }
-    const std::size_t src = order[i];
-    this->Sorted[3 * i] = static_cast<double>(xyz[3 * src]);
-    this->Sorted[3 * i + 1] = static_cast<double>(xyz[3 * src + 1]);
-    this->Sorted[3 * i + 2] = static_cast<double>(xyz[3 * src + 2]);
+    std::copy_backward(start.begin(), start.end() - 1, start.end());
+    start[0] = 0;
+    detail::Buffer<std::uint32_t>().swap(keys);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (i + 16 < n)
+      {
+        __builtin_prefetch(xyz + 3 * static_cast<std::size_t>(this->Order[i + 16]));
+      }
+      const std::size_t src = this->Order[i];
+      sorted[3 * i] = xyz[3 * src];
+      sorted[3 * i + 1] = xyz[3 * src + 1];
+      sorted[3 * i + 2] = xyz[3 * src + 2];
+    }
   }
-  this->Order.swap(order);
-  this->Codes.swap(codes);
+  else
+  {
+    const int lowBits = 3 * (coarse - kTopLevels);
+    const std::uint32_t lowMask = (std::uint32_t(1) << lowBits) - 1;
+    constexpr std::size_t kBuckets = std::size_t(1) << (3 * kTopLevels);
+    std::vector<std::uint32_t> top(kBuckets + 1, 0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const std::uint32_t key = keyOf(i);
+      keys[i] = key;
+      ++top[(key >> lowBits) + 1];
+    }
+    for (std::size_t b = 0; b < kBuckets; ++b)
+    {
+      top[b + 1] += top[b];
+    }
+    detail::Buffer<std::uint32_t> bucketKeys(n);
+    detail::Buffer<std::uint32_t> bucketOrder(n);
+    detail::Buffer<T> bucketPoints(3 * n);
+    {
+      std::vector<std::uint32_t> cursor(top.begin(), top.end() - 1);
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        const std::uint32_t key = keys[i];
+        const std::size_t dst = cursor[key >> lowBits]++;
+        bucketKeys[dst] = key;
+        bucketOrder[dst] = static_cast<std::uint32_t>(i);
+        bucketPoints[3 * dst] = xyz[3 * i];
+        bucketPoints[3 * dst + 1] = xyz[3 * i + 1];
+        bucketPoints[3 * dst + 2] = xyz[3 * i + 2];
+      }
+    }
+    detail::Buffer<std::uint32_t>().swap(keys);
+    std::vector<std::uint32_t> cursor(std::size_t(lowMask) + 1);
+    for (std::size_t b = 0; b < kBuckets; ++b)
+    {
+      std::fill(cursor.begin(), cursor.end(), 0);
+      for (std::uint32_t j = top[b]; j < top[b + 1]; ++j)
+      {
+        ++cursor[bucketKeys[j] & lowMask];
+      }
+      std::uint32_t sum = top[b];
+      for (std::size_t f = 0; f <= lowMask; ++f)
+      {
+        const std::uint32_t c = cursor[f];
+        cursor[f] = sum;
+        start[(b << lowBits) + f] = sum;
+        sum += c;
+      }
+      for (std::uint32_t j = top[b]; j < top[b + 1]; ++j)
+      {
+        const std::size_t dst = cursor[bucketKeys[j] & lowMask]++;
+        this->Order[dst] = bucketOrder[j];
+        sorted[3 * dst] = bucketPoints[3 * static_cast<std::size_t>(j)];
+        sorted[3 * dst + 1] = bucketPoints[3 * static_cast<std::size_t>(j) + 1];
+        sorted[3 * dst + 2] = bucketPoints[3 * static_cast<std::size_t>(j) + 2];
+      }
+    }
+    start[cells] = static_cast<std::uint32_t>(n);
+  }
 
-  // Nodes, breadth first: children of a node are contiguous.
+  // Nodes: children of a node are contiguous. Down to level L a node's range
+  // is read from the prefix sums of its cell; below, from the full codes of its run (filled
+  // and sorted when the run's cell at level L is split; the buffer's other entries stay
+  // untouched).
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> run;
+  std::vector<std::uint32_t> cellOf; // the cell index of node i at its level (level <= L)
   Node root;
   root.Begin = 0;
   root.End = static_cast<std::uint32_t>(n);
-  this->Nodes.reserve(2 * n / static_cast<std::size_t>(leafSize) + 16);
+  this->Nodes.reserve(8 * n / static_cast<std::size_t>(leafSize) + 16);
+  cellOf.reserve(this->Nodes.capacity());
   this->Nodes.push_back(root);
-  for (std::size_t i = 0; i < this->Nodes.size(); ++i)
+  cellOf.push_back(0);
+  // Depth first in digit order, so leaves come in the order of their points: their tight
+  // boxes are computed on the spot, reading the points sequentially.
+  std::vector<std::size_t> pending{ 0 };
+  while (!pending.empty())
   {
+    const std::size_t i = pending.back();
+    pending.pop_back();
     const Node node = this->Nodes[i];
     if (node.End - node.Begin <= static_cast<std::uint32_t>(leafSize) || node.Level >= kBits)
     {
+      const T* q = sorted + 3 * static_cast<std::size_t>(node.Begin);
+      T x0 = q[0], x1 = q[0], y0 = q[1], y1 = q[1], z0 = q[2], z1 = q[2];
+      for (std::uint32_t p = node.Begin + 1; p < node.End; ++p)
+      {
+        q += 3;
+        x0 = std::min(x0, q[0]);
+        x1 = std::max(x1, q[0]);
+        y0 = std::min(y0, q[1]);
+        y1 = std::max(y1, q[1]);
+        z0 = std::min(z0, q[2]);
+        z1 = std::max(z1, q[2]);
+      }
+      this->Nodes[i].Min = {
+        static_cast<double>(x0), static_cast<double>(y0), static_cast<double>(z0)
+      };
+      this->Nodes[i].Max = {
+        static_cast<double>(x1), static_cast<double>(y1), static_cast<double>(z1)
+      };
       continue;
     }
-    const int shift = 3 * (kBits - 1 - node.Level);
-    const auto first = this->Codes.begin() + node.Begin;
-    const auto last = this->Codes.begin() + node.End;
-    auto begin = first;
     const auto firstChild = static_cast<std::int32_t>(this->Nodes.size());
     std::uint8_t childCount = 0;
-    for (std::uint64_t digit = 0; digit < 8 && begin != last; ++digit)
+    if (node.Level < coarse)
     {
-      auto end = std::partition_point(
-        begin, last, [&](std::uint64_t c) { return ((c >> shift) & 7) <= digit; });
-      if (end != begin)
+      const std::size_t span = std::size_t(1) << (3 * (coarse - node.Level - 1));
+      for (std::uint32_t digit = 0; digit < 8; ++digit)
       {
-        Node child;
-        child.Begin = static_cast<std::uint32_t>(begin - this->Codes.begin());
-        child.End = static_cast<std::uint32_t>(end - this->Codes.begin());
-        child.Level = static_cast<std::uint8_t>(node.Level + 1);
-        this->Nodes.push_back(child);
-        ++childCount;
-      }
-      begin = end;
-    }
-    this->Nodes[i].FirstChild = firstChild;
-    this->Nodes[i].ChildCount = childCount;
-  }
-  // Tight boxes, leaves from their points, inner nodes from their children (which follow).
-  for (std::size_t i = this->Nodes.size(); i-- > 0;)
-  {
-    Node& node = this->Nodes[i];
-    this->Depth = std::max<int>(this->Depth, node.Level);
-    node.Min = { std::numeric_limits<double>::max(),
-      std::numeric_limits<double>::max(),
-      std::numeric_limits<double>::max() };
-    node.Max = { -node.Min[0], -node.Min[1], -node.Min[2] };
-    if (node.FirstChild < 0)
-    {
-      for (std::uint32_t p = node.Begin; p < node.End; ++p)
-      {
-        for (std::size_t a = 0; a < 3; ++a)
+        const std::uint32_t cell = cellOf[i] * 8 + digit;
+        const std::uint32_t b = start[cell * span];
+        const std::uint32_t e = start[(cell + 1) * span];
+        if (e != b)
         {
-          node.Min[a] = std::min(node.Min[a], this->Sorted[3 * p + a]);
-          node.Max[a] = std::max(node.Max[a], this->Sorted[3 * p + a]);
+          Node child;
+          child.Begin = b;
+          child.End = e;
+          child.Level = static_cast<std::uint8_t>(node.Level + 1);
+          this->Nodes.push_back(child);
+          cellOf.push_back(cell);
+          ++childCount;
         }
       }
     }
     else
     {
-      for (int c = 0; c < node.ChildCount; ++c)
+      if (node.Level == coarse)
       {
-        const Node& child = this->Nodes[static_cast<std::size_t>(node.FirstChild + c)];
-        for (std::size_t a = 0; a < 3; ++a)
+        // Sort this cell's run on the full codes (the points are in input order within it).
+        run.clear();
+        for (std::uint32_t p = node.Begin; p < node.End; ++p)
         {
-          node.Min[a] = std::min(node.Min[a], child.Min[a]);
-          node.Max[a] = std::max(node.Max[a], child.Max[a]);
+          const T* q = sorted + 3 * static_cast<std::size_t>(p);
+          const double d[3] = {
+            static_cast<double>(q[0]), static_cast<double>(q[1]), static_cast<double>(q[2])
+          };
+          run.emplace_back(fullCode(d), this->Order[p]);
         }
+        std::sort(run.begin(), run.end());
+        for (std::uint32_t p = node.Begin; p < node.End; ++p)
+        {
+          const std::uint32_t src = run[p - node.Begin].second;
+          this->Codes[p] = run[p - node.Begin].first;
+          this->Order[p] = src;
+          for (std::size_t a = 0; a < 3; ++a)
+          {
+            sorted[3 * static_cast<std::size_t>(p) + a] = xyz[3 * src + a];
+          }
+        }
+      }
+      const int shift = 3 * (kBits - 1 - node.Level);
+      const auto first = this->Codes.begin() + node.Begin;
+      const auto last = this->Codes.begin() + node.End;
+      auto begin = first;
+      for (std::uint64_t digit = 0; digit < 8 && begin != last; ++digit)
+      {
+        auto end = std::partition_point(
+          begin, last, [&](std::uint64_t c) { return ((c >> shift) & 7) <= digit; });
+        if (end != begin)
+        {
+          Node child;
+          child.Begin = static_cast<std::uint32_t>(begin - this->Codes.begin());
+          child.End = static_cast<std::uint32_t>(end - this->Codes.begin());
+          child.Level = static_cast<std::uint8_t>(node.Level + 1);
+          this->Nodes.push_back(child);
+          cellOf.push_back(0);
+          ++childCount;
+        }
+        begin = end;
+      }
+    }
+    this->Nodes[i].FirstChild = firstChild;
+    this->Nodes[i].ChildCount = childCount;
+    for (int c = childCount; c-- > 0;)
+    {
+      pending.push_back(static_cast<std::size_t>(firstChild + c));
+    }
+  }
+  // Tight boxes of the inner nodes from their children (which follow them).
+  for (std::size_t i = this->Nodes.size(); i-- > 0;)
+  {
+    Node& node = this->Nodes[i];
+    this->Depth = std::max<int>(this->Depth, node.Level);
+    if (node.FirstChild < 0)
+    {
+      continue;
+    }
+    node.Min = this->Nodes[static_cast<std::size_t>(node.FirstChild)].Min;
+    node.Max = this->Nodes[static_cast<std::size_t>(node.FirstChild)].Max;
+    for (int c = 1; c < node.ChildCount; ++c)
+    {
+      const Node& child = this->Nodes[static_cast<std::size_t>(node.FirstChild + c)];
+      for (std::size_t a = 0; a < 3; ++a)
+      {
+        node.Min[a] = std::min(node.Min[a], child.Min[a]);
+        node.Max[a] = std::max(node.Max[a], child.Max[a]);
       }
     }
   }
+}
+
+std::array<double, 3> PointOctree::sortedPoint(std::size_t i) const
+{
+  if (this->FloatPoints)
+  {
+    return { static_cast<double>(this->SortedFloat[3 * i]),
+      static_cast<double>(this->SortedFloat[3 * i + 1]),
+      static_cast<double>(this->SortedFloat[3 * i + 2]) };
+  }
+  return { this->Sorted[3 * i], this->Sorted[3 * i + 1], this->Sorted[3 * i + 2] };
+}
+
+double PointOctree::distance2(std::uint32_t i, const double q[3]) const
+{
+  const std::size_t at = 3 * static_cast<std::size_t>(i);
+  return this->FloatPoints ? pointDistance2(&this->SortedFloat[at], q)
+                           : pointDistance2(&this->Sorted[at], q);
 }
 
 void PointOctree::radiusSearch(const double q[3],
@@ -314,7 +449,7 @@ void PointOctree::radiusSearch(const double q[3],
     {
       for (std::uint32_t p = node.Begin; p < node.End; ++p)
       {
-        if (pointDistance2(&this->Sorted[3 * static_cast<std::size_t>(p)], q) <= r2)
+        if (this->distance2(p, q) <= r2)
         {
           out.push_back(this->Order[p]);
         }
@@ -360,7 +495,7 @@ void PointOctree::nearest(const double q[3],
     {
       for (std::uint32_t p = node.Begin; p < node.End; ++p)
       {
-        const double d2 = pointDistance2(&this->Sorted[3 * static_cast<std::size_t>(p)], q);
+        const double d2 = this->distance2(p, q);
         if (best.size() < k)
         {
           best.emplace(d2, p);

@@ -45,10 +45,13 @@ using Buffer = std::vector<T, DefaultInitAllocator<T>>;
 
 /**
  * An octree over a point cloud, used as a spatial index (radius and k-nearest searches) and
- * for level-of-detail display. Build: Morton codes on a 2^21 grid over the cloud's bounding
- * cube, an LSD radix sort, then nodes split along the code's octal digits until a node holds
- * at most LeafSize points (or the grid's resolution is reached). The points are kept in
- * Morton order, so every node is one contiguous range; each node carries the tight bounding
+ * for level-of-detail display. Build: one counting sort of the points by their Morton cell on
+ * a coarse level L (about leafSize / 2 points per cell), whose prefix sums give the node
+ * ranges of the levels 0..L without partitioning; nodes split along the octal digits of the
+ * Morton code on a 2^21 grid over the cloud's bounding cube until a node holds at most
+ * LeafSize points (or the grid's resolution is reached), cells of level L that still hold
+ * more being sorted locally on their full codes. The points are kept in (coarse) Morton order,
+ * so every node is one contiguous range; each node carries the tight bounding
  * box of its points, so searches are exact: radiusSearch returns exactly the points with
  * squared distance <= r^2 (computed as (x-qx)^2 + (y-qy)^2 + (z-qz)^2 in double), as a brute
  * force loop does.
@@ -75,7 +78,7 @@ public:
   const std::vector<Node>& nodes() const { return this->Nodes; }
   int depth() const { return this->Depth; }
   /** Point i in Morton order and its index in the input. */
-  const double* sortedPoint(std::size_t i) const { return &this->Sorted[3 * i]; }
+  std::array<double, 3> sortedPoint(std::size_t i) const;
   std::uint32_t originalIndex(std::size_t i) const { return this->Order[i]; }
 
   /** Input indices of all points within radius of q (unordered); out is cleared first. */
@@ -125,7 +128,12 @@ private:
   template<typename T>
   void buildFrom(const T* xyz, std::size_t n, int leafSize);
 
-  detail::Buffer<double> Sorted;
+  /** Squared distance of point i in Morton order to q, in double. */
+  double distance2(std::uint32_t i, const double q[3]) const;
+
+  detail::Buffer<double> Sorted;     ///< double input
+  detail::Buffer<float> SortedFloat; ///< float input
+  bool FloatPoints = false;
   detail::Buffer<std::uint32_t> Order;
   detail::Buffer<std::uint64_t> Codes;
   std::vector<Node> Nodes;

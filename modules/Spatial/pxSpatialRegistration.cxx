@@ -2,6 +2,7 @@
 #include "pxSpatialRegistration.h"
 
 #include "pxFilterRegistry.h"
+#include "pxReaderRegistry.h"
 #include "vtkPxBSPDepthSortFilter.h"
 #include "vtkPxBSPTree.h"
 #include "vtkPxOctreeFilter.h"
@@ -11,6 +12,7 @@
 #include <vtkCamera.h>
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
+#include <vtkXMLHyperTreeGridReader.h>
 
 #include <limits>
 #include <string>
@@ -187,11 +189,26 @@ void addFilters()
 }
 } // namespace
 
+void registerSpatialReaders(ReaderRegistry& registry)
+{
+  ReaderEntry htg;
+  htg.Name = "VTK XML HyperTreeGrid (octree)";
+  htg.Extensions = { ".htg" };
+  htg.Create = [](const std::string& path) -> vtkSmartPointer<vtkAlgorithm>
+  {
+    auto reader = vtkSmartPointer<vtkXMLHyperTreeGridReader>::New();
+    reader->SetFileName(path.c_str());
+    return reader;
+  };
+  registry.add(std::move(htg));
+}
+
 void registerSpatialFilters()
 {
   static const bool done = []
   {
     addFilters();
+    registerSpatialReaders(ReaderRegistry::instance());
     return true;
   }();
   (void)done;

@@ -27,6 +27,7 @@
 #include <QVBoxLayout>
 
 #include <vtkActor.h>
+#include <vtkActorCollection.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -760,6 +761,15 @@ void OctreePanel::followCamera()
   }
   if (this->Sorter && this->BspActor)
   {
+    // The sorted surface is drawn in the opaque pass with blending: it must come after every
+    // other opaque actor, also those added after it was switched on, or its depth hides them.
+    vtkActorCollection* actors = renderer->GetActors();
+    if (actors->GetLastActor() != this->BspActor.Get())
+    {
+      vtkSmartPointer<vtkActor> keep = this->BspActor;
+      renderer->RemoveActor(keep);
+      renderer->AddActor(keep);
+    }
     double position[3], eye[3];
     camera->GetPosition(position);
     toLocal(this->BspActor, position, eye, 1.0);

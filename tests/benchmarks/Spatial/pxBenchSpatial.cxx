@@ -313,6 +313,14 @@ void BSPBuild(benchmark::State& state)
   {
     options.CandidateGrowth = std::atof(s);
   }
+  if (const char* s = std::getenv("PX_BSP_FREE_PLANES"))
+  {
+    options.FreePlanes = std::atoi(s) != 0;
+  }
+  if (const char* s = std::getenv("PX_BSP_EXHAUSTIVE"))
+  {
+    options.ExhaustiveBelow = std::atoi(s);
+  }
   if (const char* s = std::getenv("PX_BSP_TOLERANCE"))
   {
     options.Tolerance = std::atof(s);

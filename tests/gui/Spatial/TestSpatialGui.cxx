@@ -175,6 +175,14 @@ TEST(SpatialGui, BspPlanesAndTranslucentDrawing)
   EXPECT_NEAR(eye[1], -2.0, 1e-9);
   EXPECT_NEAR(eye[2], 1.5, 1e-9);
   EXPECT_GT(panel->bspFilter()->GetOutput()->GetNumberOfCells(), 0);
+  // An object added afterwards is drawn before the blended surface (else its depth hid it).
+  const parallax::NodeId cube = window->addSource("cube");
+  ASSERT_TRUE(window->waitUntilIdle());
+  window->view().render();
+  vtkActor* cubeActor = window->sceneRenderer().actor(cube);
+  ASSERT_NE(cubeActor, nullptr);
+  EXPECT_TRUE(cubeActor->GetVisibility());
+  EXPECT_EQ(window->view().renderer()->GetActors()->GetLastActor(), panel->bspActor());
   ASSERT_TRUE(panel->setBspTranslucency(false));
   EXPECT_TRUE(window->sceneRenderer().actor(sphere)->GetVisibility());
 }

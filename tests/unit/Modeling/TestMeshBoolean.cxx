@@ -265,6 +265,47 @@ TEST(MeshBoolean, SelfIntersectingInputIsRejected)
   EXPECT_TRUE(c.SelfIntersecting);
 }
 
+TEST(MeshBoolean, SelfIntersectionFarFromTheCutIsRejectedInBothKernels)
+{
+  // The whole-mesh test runs beside the corefinement: a self-intersection the corefinement
+  // never sees (the twins lie far from the box they are cut with, here the first operand so
+  // its test runs while the second input is still on its thread) is still an error, in both
+  // kernels, every time (a rejected mesh is never cached as checked).
+  vtkNew<vtkAppendPolyData> twins;
+  twins->AddInputData(sphere(10, 0, 0, 1.0, 16));
+  twins->AddInputData(sphere(10.5, 0, 0, 1.0, 16));
+  vtkNew<vtkAppendPolyData> withBall;
+  withBall->AddInputConnection(twins->GetOutputPort());
+  withBall->AddInputData(sphere(0.4, 0, 0, 0.5, 16)); // this part meets the box
+  withBall->Update();
+  for (const bool exact : { true, false, true })
+  {
+    BooleanOptions options;
+    options.ExactConstructions = exact;
+    try
+    {
+      booleanOperation(withBall->GetOutput(),
+        box(0, 0, 0, 1),
+        BooleanOperation::Union,
+        options,
+        "twins.vtp",
+        "cube");
+      FAIL() << "a self-intersecting mesh must be rejected (exact " << exact << ")";
+    }
+    catch (const Error& e)
+    {
+      EXPECT_EQ(e.subject(), "twins.vtp");
+      EXPECT_NE(e.reason().find("mesh self-intersects: "), std::string::npos) << e.what();
+    }
+  }
+  // Without the whole-mesh test the far self-intersection goes unnoticed: the result exists.
+  BooleanOptions local;
+  local.CheckSelfIntersections = false;
+  const BooleanResult r = booleanOperation(
+    withBall->GetOutput(), box(0, 0, 0, 1), BooleanOperation::Union, local, "twins.vtp", "cube");
+  EXPECT_GT(r.Triangles, 0);
+}
+
 TEST(MeshBoolean, NonManifoldAndEmptyInputsAreRejected)
 {
   vtkNew<vtkPolyData> empty;

@@ -28,6 +28,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 using namespace parallax;
 
@@ -208,6 +209,62 @@ TEST_F(ModelingRegistry, CsgSceneObjectIsEvaluatedSavedAndReloaded)
   EXPECT_EQ(again.at(again.roots()[0]).Object, part.Object);
   EXPECT_EQ(again.at(again.roots()[1]).Object, scene.at(scene.roots()[1]).Object);
   EXPECT_NEAR(volumeOf(GeometryCache::data(again.at(again.roots()[0]).Object, again)), 1.75, 1e-12);
+}
+
+TEST_F(ModelingRegistry, CsgFileLeavesAreRewrittenWhenTheSceneIsSavedElsewhere)
+{
+  namespace fs = std::filesystem;
+  const std::string text = R"({
+    "format": "parallax-scene", "version": 1,
+    "nodes": [{"name": "part", "object": {"csg": {"op": "union", "children": [
+      {"file": "cube_a.off"},
+      {"op": "intersection", "children": [
+        {"file": "cube_a.off", "transform": {"translate": [0.5, 0, 0]}},
+        {"file": "/nonexistent/abs.off"}]}]}}}]})";
+  const fs::path data = fs::path(PARALLAX_TEST_DATA_DIR) / "Modeling";
+  Scene scene = SceneFile::parse(text, "csg.parallax.json", data.string());
+  const fs::path out = fs::path(PARALLAX_TEST_OUTPUT_DIR) / "modeling-rebase" / "deeper";
+  fs::create_directories(out);
+  const fs::path saved = out / "moved.parallax.json";
+  SceneFile::save(scene, saved.string());
+
+  // Every relative leaf now names cube_a.off relative to the new folder; the absolute one is
+  // kept as written.
+  std::ifstream in(saved);
+  std::stringstream written;
+  written << in.rdbuf();
+  const std::string expected =
+    (data / "cube_a.off").lexically_normal().lexically_relative(fs::absolute(out)).generic_string();
+  ASSERT_FALSE(expected.empty());
+  std::size_t hits = 0;
+  for (std::size_t at = written.str().find("\"" + expected + "\""); at != std::string::npos;
+       at = written.str().find("\"" + expected + "\"", at + 1))
+  {
+    ++hits;
+  }
+  EXPECT_EQ(hits, 2u) << written.str();
+  EXPECT_NE(written.str().find("\"/nonexistent/abs.off\""), std::string::npos) << written.str();
+  EXPECT_EQ(written.str().find("\"cube_a.off\""), std::string::npos) << written.str();
+
+  // Loaded from the new place, the tree names the same files as before.
+  Scene again = SceneFile::load(saved.string());
+  const auto before =
+    CsgTree::fromJson(scene.at(scene.roots()[0]).Object.Description, "before", data.string())
+      .files();
+  const auto after =
+    CsgTree::fromJson(again.at(again.roots()[0]).Object.Description, "after", again.BaseDir)
+      .files();
+  ASSERT_EQ(after.size(), before.size());
+  for (std::size_t i = 0; i < before.size(); ++i)
+  {
+    EXPECT_EQ(fs::weakly_canonical(after[i]), fs::weakly_canonical(before[i]));
+  }
+
+  // Rebasing is the identity for the same folder and leaves non-JSON text alone.
+  EXPECT_EQ(CsgTree::rebaseFiles(R"({"file":"a/b.stl"})", "/x/y", "/x/y"), R"({"file":"a/b.stl"})");
+  EXPECT_EQ(
+    CsgTree::rebaseFiles(R"({"file":"b.stl"})", "/x/y", "/x/z/w"), R"({"file":"../../y/b.stl"})");
+  EXPECT_EQ(CsgTree::rebaseFiles("not json", "/x", "/y"), "not json");
 }
 
 TEST_F(ModelingRegistry, CsgSceneErrorsNameTheFileAndThePath)

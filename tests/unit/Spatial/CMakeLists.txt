@@ -39,6 +39,16 @@ spatial_cli_test(octree_output_readable 0
   CHECKS "-DSTDOUT_REGEX=\"cells\": [1-9]")
 set_tests_properties(cli.spatial.octree_writes_vtu PROPERTIES FIXTURES_SETUP spatial_vtu)
 set_tests_properties(cli.spatial.octree_output_readable PROPERTIES FIXTURES_REQUIRED spatial_vtu)
+# `parallax info` of a written quadtree shows its real node and leaf counts (13 nodes,
+# 10 leaves, 4 levels, worked out by hand in tests/data/Spatial/README.md).
+spatial_cli_test(octree_quadtree_htg 0
+  ARGS octree;${spatial_data}/Spatial/quadtree8x8.vti;--threshold;100;--depth;8;--output;${spatial_out}/quad.htg
+  CHECKS "-DSTDOUT_REGEX=Wrote .*quad.htg")
+spatial_cli_test(info_htg_counts 0
+  ARGS info;--json;${spatial_out}/quad.htg
+  CHECKS "-DSTDOUT_REGEX=\"cells\": 13,.*\"hyper_tree_grid\": {[^}]*\"leaves\": 10,[^}]*\"levels\": 4,[^}]*\"trees\": 1")
+set_tests_properties(cli.spatial.octree_quadtree_htg PROPERTIES FIXTURES_SETUP spatial_htg)
+set_tests_properties(cli.spatial.info_htg_counts PROPERTIES FIXTURES_REQUIRED spatial_htg)
 spatial_cli_test(octree_point_cloud_json 0
   ARGS octree;${spatial_data}/cloud_bin_0.pcd;--json
   CHECKS "-DSTDOUT_REGEX=\"kind\": \"point octree\".*\"points\": 3903")
@@ -104,3 +114,12 @@ spatial_cli_test(apply_octree_tree 0
   ARGS apply;${spatial_data}/cube1.off;-f;octree;--set;depth=3;--set;output=tree;-o;${spatial_out}/apply-octree.htg;--json
   CHECKS "-DSTDOUT_REGEX=\"data_type\": \"vtkHyperTreeGrid\""
     "-DEXPECT_FILE=${spatial_out}/apply-octree.htg" "-DEXPECT_FILE_PREFIX=<?xml")
+
+# The Spatial and Modeling registry filters from Debian's python3 (import parallax,
+# vtkPxRegistryFilter), checked against analytic values; label python like tests/python.
+if(PARALLAX_WRAP_PYTHON AND TARGET Parallax::Modeling)
+  add_test(NAME python.geometry_filters
+    COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/test_geometry_python.py")
+  set_tests_properties(python.geometry_filters PROPERTIES LABELS python TIMEOUT 120
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PARALLAX_PYTHON_SITE};DISPLAY=")
+endif()

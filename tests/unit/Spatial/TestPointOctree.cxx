@@ -137,6 +137,101 @@ TEST(PointOctree, NearestEqualsBruteForce)
   EXPECT_EQ(dist[0], 0.0);
 }
 
+namespace
+{
+template<typename T>
+void checkTreeAndSearches(std::size_t n, int leafSize)
+{
+  const auto cloud = makeCloud(n, 7);
+  std::vector<T> xyz(cloud.begin(), cloud.end());
+  PointOctree tree;
+  tree.build(xyz.data(), n, leafSize);
+  ASSERT_EQ(tree.size(), n);
+  const auto& nodes = tree.nodes();
+  std::vector<int> seen(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    ++seen[tree.originalIndex(i)];
+  }
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), static_cast<std::ptrdiff_t>(n));
+  for (const auto& node : nodes)
+  {
+    if (node.FirstChild < 0)
+    {
+      EXPECT_TRUE(node.End - node.Begin <= static_cast<std::uint32_t>(leafSize) || node.Level == 21)
+        << node.End - node.Begin << " points at level " << int(node.Level);
+      for (std::uint32_t p = node.Begin; p < node.End; ++p)
+      {
+        const auto q = tree.sortedPoint(p);
+        const std::uint32_t src = tree.originalIndex(p);
+        for (std::size_t a = 0; a < 3; ++a)
+        {
+          EXPECT_EQ(q[a], static_cast<double>(xyz[3 * src + a]));
+          EXPECT_GE(q[a], node.Min[a]);
+          EXPECT_LE(q[a], node.Max[a]);
+        }
+      }
+      continue;
+    }
+    // Children: contiguous, one level down, covering the parent's range in order.
+    std::uint32_t at = node.Begin;
+    for (int c = 0; c < node.ChildCount; ++c)
+    {
+      const auto& child = nodes[static_cast<std::size_t>(node.FirstChild + c)];
+      EXPECT_EQ(child.Begin, at);
+      EXPECT_GT(child.End, child.Begin);
+      EXPECT_EQ(child.Level, node.Level + 1);
+      at = child.End;
+    }
+    EXPECT_EQ(at, node.End);
+  }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.1, 1.1);
+  std::vector<std::uint32_t> found;
+  std::vector<std::uint32_t> nearest;
+  std::vector<double> distances;
+  for (int k = 0; k < 40; ++k)
+  {
+    const double q[3] = { u(rng), u(rng), 0.5 * u(rng) };
+    const double r = 0.02 + 0.002 * k;
+    tree.radiusSearch(q, r, found);
+    std::sort(found.begin(), found.end());
+    std::vector<std::uint32_t> brute;
+    std::vector<std::pair<double, std::uint32_t>> all;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double p[3] = { static_cast<double>(xyz[3 * i]),
+        static_cast<double>(xyz[3 * i + 1]),
+        static_cast<double>(xyz[3 * i + 2]) };
+      const double d = d2(p, q);
+      if (d <= r * r)
+      {
+        brute.push_back(static_cast<std::uint32_t>(i));
+      }
+      all.emplace_back(d, static_cast<std::uint32_t>(i));
+    }
+    ASSERT_EQ(found, brute) << "query " << k;
+    tree.nearest(q, 10, nearest, distances);
+    std::partial_sort(all.begin(), all.begin() + 10, all.end());
+    ASSERT_EQ(distances.size(), 10u);
+    for (std::size_t j = 0; j < 10; ++j)
+    {
+      EXPECT_EQ(distances[j], all[j].first) << "query " << k << " rank " << j;
+    }
+  }
+}
+} // namespace
+
+TEST(PointOctree, FloatCloudSearchesAndTreeInvariants)
+{
+  // Float input keeps its points as float; searches still equal a brute force in double, and
+  // the nodes from the coarse counting sort (one step; two steps above 2^18 coarse cells,
+  // here 150,000 points in leaves of 1) and the local sorts below it form a proper octree.
+  checkTreeAndSearches<float>(50000, 4);
+  checkTreeAndSearches<float>(150000, 1);
+  checkTreeAndSearches<double>(150000, 1);
+}
+
 TEST(PointOctree, FloatInputAndDegenerateClouds)
 {
   std::vector<float> xyz(3 * 1000, 0.25f); // all points equal: one leaf at the finest level

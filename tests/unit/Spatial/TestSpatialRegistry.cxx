@@ -3,9 +3,11 @@
 // hyper tree grid), "bsp_sort" and "point_lod", against the filters used directly and
 // analytic values; scene files with these filters saved and loaded again.
 #include "pxDataWriter.h"
+#include "pxDatasetInfo.h"
 #include "pxError.h"
 #include "pxFilterRegistry.h"
 #include "pxGeometryCache.h"
+#include "pxReaderRegistry.h"
 #include "pxScene.h"
 #include "pxSceneFile.h"
 #include "pxSpatialRegistration.h"
@@ -168,6 +170,46 @@ TEST_F(SpatialRegistry, OctreeTreeOutputIsAHyperTreeGridWrittenAsHtg)
   ASSERT_NE(read, nullptr);
   EXPECT_EQ(read->GetNumberOfVertices(), htg->GetNumberOfVertices());
   EXPECT_THROW(DataWriter::write(sphere(8), path), Error); // a surface is no .htg
+}
+
+TEST_F(SpatialRegistry, HyperTreeGridInfoShowsNodesLeavesAndLevels)
+{
+  // The hand-worked quadtree of tests/data/Spatial/quadtree8x8.vti (README): 13 nodes,
+  // 10 leaves (2 black, 8 white), 4 levels, one tree; read back through the reader registry.
+  vtkNew<vtkXMLImageDataReader> image;
+  image->SetFileName((std::string(PARALLAX_TEST_DATA_DIR) + "/Spatial/quadtree8x8.vti").c_str());
+  image->Update();
+  vtkNew<vtkPxOctreeFilter> filter;
+  filter->SetInputData(image->GetOutput());
+  filter->SetThreshold(100);
+  filter->SetMaxDepth(8);
+  filter->Update();
+  const DatasetInfo info = DatasetInfo::describe(filter->GetHyperTreeGridOutput());
+  EXPECT_EQ(info.DataType, "vtkHyperTreeGrid");
+  EXPECT_EQ(info.Cells, 13);
+  EXPECT_EQ(info.Leaves, 10);
+  EXPECT_EQ(info.Levels, 4);
+  EXPECT_EQ(info.Trees, 1);
+  // The pixels' squares: centres 10 .. 13.5 (spacing 0.5), so x from 9.75 to 13.75.
+  EXPECT_DOUBLE_EQ(info.Bounds[0], 9.75);
+  EXPECT_DOUBLE_EQ(info.Bounds[1], 13.75);
+  bool state = false;
+  for (const auto& a : info.Arrays)
+  {
+    state = state || (a.Name == "state" && a.Association == "cell" && a.Tuples == 13);
+  }
+  EXPECT_TRUE(state);
+  EXPECT_NE(info.toText().find("Trees:      1 (10 leaves, 4 levels)"), std::string::npos)
+    << info.toText();
+  EXPECT_NE(info.toJson().find("\"leaves\": 10"), std::string::npos) << info.toJson();
+
+  const std::string path = std::string(PARALLAX_TEST_OUTPUT_DIR) + "/quadtree-info.htg";
+  DataWriter::write(filter->GetHyperTreeGridOutput(), path);
+  ASSERT_NE(ReaderRegistry::instance().find(path), nullptr);
+  auto read = ReaderRegistry::instance().read(path);
+  const DatasetInfo again = DatasetInfo::describe(read);
+  EXPECT_EQ(again.Cells, 13);
+  EXPECT_EQ(again.Leaves, 10);
 }
 
 TEST_F(SpatialRegistry, BspSortWithRelativeEyeEqualsTheFilterWithTheAbsoluteEye)

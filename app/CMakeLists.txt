@@ -4,7 +4,7 @@
 # Not linked on purpose: the OSMesa interposer objects of modules/Offscreen. They take over
 # GLX for the whole process; this process renders through real GLX (X11 or Xvfb).
 
-find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL Concurrent)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL Concurrent Charts)
 find_package(X11 REQUIRED)
 
 set(parallax_gui_classes
@@ -101,6 +101,7 @@ target_link_libraries(ParallaxGui
     VTK::CommonCore
     Qt5::Widgets
     Qt5::OpenGL
+    Qt5::Charts
   PRIVATE
     nlohmann_json::nlohmann_json
     VTK::RenderingFreeType

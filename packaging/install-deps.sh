@@ -10,7 +10,7 @@ PACKAGES=(
   # VTK 9.1, its Qt integration and Python wrapping
   libvtk9-dev libvtk9-qt-dev python3-vtk9 python3-dev
   # Qt 5 desktop shell
-  qtbase5-dev libqt5opengl5-dev qttools5-dev-tools
+  qtbase5-dev libqt5opengl5-dev qttools5-dev-tools libqt5charts5-dev
   # offscreen rendering and GUI tests
   libosmesa6-dev xvfb xauth x11-utils
   # geometry, point clouds, vision, geodesy, linear algebra

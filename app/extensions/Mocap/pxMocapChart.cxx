@@ -1,11 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxMocapChart.h"
 
-#include <QFontMetrics>
+#include <QGraphicsLayout>
 #include <QMouseEvent>
-#include <QPainter>
-#include <QPainterPath>
+#include <QPen>
+#include <QResizeEvent>
+#include <QVector>
 #include <QWheelEvent>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLegend>
+#include <QtCharts/QLegendMarker>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QValueAxis>
 
 #include <algorithm>
 #include <cmath>
@@ -35,40 +42,220 @@ MocapChart::MocapChart(QWidget* parent)
   : QWidget(parent)
   , Cursor(std::numeric_limits<double>::quiet_NaN())
 {
-  this->setAttribute(Qt::WA_OpaquePaintEvent);
   this->setMinimumHeight(110);
+  this->Chart = new QtCharts::QChart();
+  // A dark palette gets the dark theme (set before any series: a theme recolours them).
+  if (this->palette().base().color().lightness() < 128)
+  {
+    this->Chart->setTheme(QtCharts::QChart::ChartThemeDark);
+  }
+  this->Chart->setAnimationOptions(QtCharts::QChart::NoAnimation);
+  this->Chart->setBackgroundRoundness(0.0);
+  this->Chart->setMargins(QMargins(2, 2, 2, 2));
+  this->Chart->legend()->setAlignment(Qt::AlignTop);
+  this->AxisX = new QtCharts::QValueAxis(this->Chart);
+  this->AxisY = new QtCharts::QValueAxis(this->Chart);
+  for (QtCharts::QValueAxis* axis : { this->AxisX, this->AxisY })
+  {
+    axis->setLabelFormat(QStringLiteral("%g"));
+    axis->setTickType(QtCharts::QValueAxis::TicksDynamic);
+    axis->setTickAnchor(0.0);
+    axis->setRange(0.0, 1.0);
+    axis->setTickInterval(0.2); // not 0: as many labels as doubles
+  }
+  this->AxisX->setTitleText(tr("time (s)"));
+  this->Chart->addAxis(this->AxisX, Qt::AlignBottom);
+  this->Chart->addAxis(this->AxisY, Qt::AlignLeft);
+  this->CursorLine = new QtCharts::QLineSeries(this->Chart);
+  this->CursorLine->setPen(QPen(QColor(220, 40, 40), 1.5));
+  this->Chart->addSeries(this->CursorLine);
+  this->CursorLine->attachAxis(this->AxisX);
+  this->CursorLine->attachAxis(this->AxisY);
+
+  this->View = new QtCharts::QChartView(this->Chart, this);
+  this->View->setFrameShape(QFrame::NoFrame);
+  this->View->setRenderHint(QPainter::Antialiasing, true);
+  this->View->setDragMode(QGraphicsView::NoDrag);
+  this->View->setRubberBand(QtCharts::QChartView::NoRubberBand);
+  // Mouse and wheel on the view are this widget's (zoom, pan, reset).
+  this->View->viewport()->installEventFilter(this);
+  this->View->setGeometry(this->rect());
+  // A new plot width: new columns for long series.
+  QObject::connect(this->Chart,
+    &QtCharts::QChart::plotAreaChanged,
+    this,
+    [this](const QRectF& area)
+    {
+      if (std::max(100, static_cast<int>(area.width())) != this->Columns)
+      {
+        this->Dirty = true;
+        this->View->viewport()->update();
+      }
+    });
+  this->updateRanges();
+  this->applyView();
+  this->updateLegend();
 }
 
 void MocapChart::setTitle(const QString& title)
 {
   this->Title = title;
-  this->update();
+  this->Chart->setTitle(title);
 }
 
 void MocapChart::setValueLabel(const QString& label)
 {
   this->ValueLabel = label;
-  this->update();
+  this->AxisY->setTitleText(label);
 }
 
 void MocapChart::clear()
 {
+  for (const std::vector<QtCharts::QLineSeries*>& lines : this->Lines)
+  {
+    for (QtCharts::QLineSeries* line : lines)
+    {
+      this->Chart->removeSeries(line);
+      delete line;
+    }
+  }
+  this->Lines.clear();
+  this->LegendSeries.clear();
   this->Data.clear();
   this->updateRanges();
-  this->update();
+  this->applyView();
 }
 
 void MocapChart::addSeries(Series series)
 {
   this->Data.push_back(std::move(series));
+  this->Lines.emplace_back();
+  this->LegendSeries.push_back(nullptr);
   this->updateRanges();
-  this->update();
+  this->applyView();
+}
+
+void MocapChart::updateLines()
+{
+  const QRectF plot = this->plotArea();
+  const int columns = std::max(100, static_cast<int>(plot.width()));
+  this->Columns = columns;
+  bool added = false;
+  QVector<QPointF> run;
+  for (std::size_t i = 0; i < this->Data.size(); ++i)
+  {
+    const Series& s = this->Data[i];
+    std::vector<QtCharts::QLineSeries*>& lines = this->Lines[i];
+    std::size_t used = 0;
+    // The next QLineSeries of this series (reused from the last view, or a new one).
+    auto line = [&]() -> QtCharts::QLineSeries*
+    {
+      if (used == lines.size())
+      {
+        auto* created = new QtCharts::QLineSeries();
+        created->setPen(QPen(s.Color, 1.5));
+        created->setName(s.Name);
+        this->Chart->addSeries(created);
+        created->attachAxis(this->AxisX);
+        created->attachAxis(this->AxisY);
+        lines.push_back(created);
+        added = true;
+      }
+      return lines[used++];
+    };
+    auto flush = [&]()
+    {
+      if (!run.isEmpty())
+      {
+        QtCharts::QLineSeries* l = line();
+        l->setPointsVisible(run.size() == 1); // a single sample stays visible
+        l->replace(run);
+        run.clear();
+      }
+    };
+    const std::size_t n = std::min(s.X.size(), s.Y.size());
+    // The visible samples (X increases) and one beyond each side.
+    const auto first = static_cast<std::size_t>(
+      std::lower_bound(s.X.begin(), s.X.begin() + static_cast<std::ptrdiff_t>(n), this->X0) -
+      s.X.begin());
+    const auto last = static_cast<std::size_t>(
+      std::upper_bound(s.X.begin(), s.X.begin() + static_cast<std::ptrdiff_t>(n), this->X1) -
+      s.X.begin());
+    const std::size_t begin = first > 0 ? first - 1 : 0;
+    const std::size_t end = std::min(n, last + 1);
+    // Long views: per pixel column its first, lowest, highest and last valid samples (in
+    // time order), so that peaks stay; a gap (NaN) breaks the line wherever it is.
+    const bool decimate = end - begin > 4 * static_cast<std::size_t>(columns);
+    const double scale = columns / (this->X1 - this->X0);
+    long column = std::numeric_limits<long>::min();
+    std::size_t c0 = 0, cmin = 0, cmax = 0, c1 = 0;
+    bool open = false;
+    auto emitColumn = [&]()
+    {
+      if (!open)
+      {
+        return;
+      }
+      std::size_t k[4] = { c0, cmin, cmax, c1 };
+      std::sort(k, k + 4);
+      for (int j = 0; j < 4; ++j)
+      {
+        if (j == 0 || k[j] != k[j - 1])
+        {
+          run.append(QPointF(s.X[k[j]], s.Y[k[j]]));
+        }
+      }
+      open = false;
+    };
+    for (std::size_t k = begin; k < end; ++k)
+    {
+      if (!std::isfinite(s.Y[k]) || !std::isfinite(s.X[k]))
+      {
+        emitColumn();
+        flush();
+        continue;
+      }
+      if (!decimate)
+      {
+        run.append(QPointF(s.X[k], s.Y[k]));
+        continue;
+      }
+      const auto c = static_cast<long>(std::floor((s.X[k] - this->X0) * scale));
+      if (!open || c != column)
+      {
+        emitColumn();
+        column = c;
+        c0 = cmin = cmax = c1 = k;
+        open = true;
+        continue;
+      }
+      c1 = k;
+      cmin = s.Y[k] < s.Y[cmin] ? k : cmin;
+      cmax = s.Y[k] > s.Y[cmax] ? k : cmax;
+    }
+    emitColumn();
+    flush();
+    if (used == 0)
+    {
+      line(); // the legend's entry of a series without valid samples here
+    }
+    for (std::size_t k = used; k < lines.size(); ++k)
+    {
+      lines[k]->clear();
+      lines[k]->setPointsVisible(false);
+    }
+    this->LegendSeries[i] = lines.front();
+  }
+  if (added)
+  {
+    this->updateLegend();
+  }
 }
 
 void MocapChart::setCursorTime(double t)
 {
   this->Cursor = t;
-  this->update();
+  this->updateCursor();
 }
 
 double MocapChart::valueAtCursor(int i) const
@@ -127,7 +314,7 @@ void MocapChart::zoom(double factor, double centre, bool yAxis)
   a = centre - t * span;
   b = a + span;
   this->Zoomed = true;
-  this->update();
+  this->applyView();
 }
 
 void MocapChart::pan(double dx, double dy)
@@ -141,7 +328,7 @@ void MocapChart::pan(double dx, double dy)
   this->Y0 += dy;
   this->Y1 += dy;
   this->Zoomed = true;
-  this->update();
+  this->applyView();
 }
 
 void MocapChart::resetView()
@@ -151,18 +338,86 @@ void MocapChart::resetView()
   this->Y0 = this->DY0;
   this->Y1 = this->DY1;
   this->Zoomed = false;
-  this->update();
+  this->applyView();
 }
 
 QRectF MocapChart::plotArea() const
 {
-  const QFontMetrics metrics(this->font());
-  const int line = metrics.height();
-  const double left = metrics.horizontalAdvance(QStringLiteral("-00000.0")) + line + 6.0;
-  return QRectF(left,
-    line + 6.0,
-    std::max(10.0, this->width() - left - 10.0),
-    std::max(10.0, this->height() - 3.0 * line - 12.0));
+  // The chart's plot area (scene) in this widget's pixels.
+  const QRectF scene = this->Chart->plotArea();
+  const QRectF view = this->View->mapFromScene(scene).boundingRect();
+  const QPoint offset = this->View->viewport()->mapTo(this, QPoint(0, 0));
+  QRectF area = view.translated(offset);
+  area.setWidth(std::max(10.0, area.width()));
+  area.setHeight(std::max(10.0, area.height()));
+  return area;
+}
+
+bool MocapChart::eventFilter(QObject* watched, QEvent* event)
+{
+  if (watched != this->View->viewport())
+  {
+    return QWidget::eventFilter(watched, event);
+  }
+  const QPointF offset = this->View->viewport()->mapTo(this, QPoint(0, 0));
+  switch (event->type())
+  {
+    case QEvent::Paint:
+      this->refresh();
+      return false;
+    case QEvent::Wheel:
+    {
+      auto* wheel = static_cast<QWheelEvent*>(event);
+      QWheelEvent mapped(wheel->position() + offset,
+        wheel->globalPosition(),
+        wheel->pixelDelta(),
+        wheel->angleDelta(),
+        wheel->buttons(),
+        wheel->modifiers(),
+        wheel->phase(),
+        wheel->inverted());
+      this->wheelEvent(&mapped);
+      return true;
+    }
+    case QEvent::MouseButtonPress:
+    case QEvent::MouseMove:
+    case QEvent::MouseButtonRelease:
+    case QEvent::MouseButtonDblClick:
+    {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      QMouseEvent mapped(event->type(),
+        mouse->localPos() + offset,
+        mouse->windowPos(),
+        mouse->screenPos(),
+        mouse->button(),
+        mouse->buttons(),
+        mouse->modifiers());
+      switch (event->type())
+      {
+        case QEvent::MouseButtonPress:
+          this->mousePressEvent(&mapped);
+          break;
+        case QEvent::MouseMove:
+          this->mouseMoveEvent(&mapped);
+          break;
+        case QEvent::MouseButtonRelease:
+          this->mouseReleaseEvent(&mapped);
+          break;
+        default:
+          this->mouseDoubleClickEvent(&mapped);
+          break;
+      }
+      return true;
+    }
+    default:
+      return QWidget::eventFilter(watched, event);
+  }
+}
+
+void MocapChart::resizeEvent(QResizeEvent* event)
+{
+  QWidget::resizeEvent(event);
+  this->View->setGeometry(this->rect());
 }
 
 void MocapChart::wheelEvent(QWheelEvent* event)
@@ -290,120 +545,79 @@ void MocapChart::updateRanges()
   }
 }
 
-void MocapChart::paintEvent(QPaintEvent*)
+void MocapChart::applyView()
 {
-  QPainter painter(this);
-  painter.fillRect(this->rect(), this->palette().base());
-  painter.setRenderHint(QPainter::Antialiasing, true);
-  const QFontMetrics metrics(this->font());
-  const int line = metrics.height();
-  const QRectF plot = this->plotArea();
-  const QColor text = this->palette().text().color();
-  painter.setPen(text);
-  painter.drawText(QRectF(0, 2, this->width(), line), Qt::AlignHCenter, this->Title);
+  // The axes and lines follow at the next paint: filling or zooming several times costs one
+  // update of the chart.
+  this->Dirty = true;
+  this->View->viewport()->update();
+  this->updateCursor();
+}
 
-  auto px = [&](double x)
-  { return plot.left() + (x - this->X0) / (this->X1 - this->X0) * plot.width(); };
-  auto py = [&](double y)
-  { return plot.bottom() - (y - this->Y0) / (this->Y1 - this->Y0) * plot.height(); };
-
-  // Grid, ticks and numbers.
-  QColor grid = text;
-  grid.setAlpha(40);
-  const double xs = tickStep(this->X1 - this->X0, 6);
-  for (double x = std::ceil(this->X0 / xs) * xs; x <= this->X1 + 1e-9 * xs; x += xs)
+void MocapChart::refresh()
+{
+  if (!this->Dirty)
   {
-    painter.setPen(grid);
-    painter.drawLine(QPointF(px(x), plot.top()), QPointF(px(x), plot.bottom()));
-    painter.setPen(text);
-    painter.drawText(QRectF(px(x) - 40, plot.bottom() + 2, 80, line),
-      Qt::AlignHCenter,
-      QString::number(x, 'g', 6));
+    return;
   }
-  const double ys = tickStep(this->Y1 - this->Y0, 4);
-  for (double y = std::ceil(this->Y0 / ys) * ys; y <= this->Y1 + 1e-9 * ys; y += ys)
+  this->Dirty = false;
+  // The larger interval first: never the new range with the old, small interval (tens of
+  // thousands of tick items) nor the other way round.
+  const auto setAxis = [](QtCharts::QValueAxis* axis, double a, double b, int ticks)
   {
-    painter.setPen(grid);
-    painter.drawLine(QPointF(plot.left(), py(y)), QPointF(plot.right(), py(y)));
-    painter.setPen(text);
-    painter.drawText(QRectF(0, py(y) - line / 2.0, plot.left() - 4, line),
-      Qt::AlignRight | Qt::AlignVCenter,
-      QString::number(std::abs(y) < 1e-12 * ys ? 0.0 : y, 'g', 5));
-  }
-  painter.drawRect(plot);
-  painter.drawText(QRectF(plot.left(), plot.bottom() + line + 2, plot.width(), line),
-    Qt::AlignHCenter,
-    tr("time (s)"));
-  painter.save();
-  painter.translate(2, plot.center().y());
-  painter.rotate(-90);
-  painter.drawText(
-    QRectF(-plot.height() / 2, 0, plot.height(), line), Qt::AlignHCenter, this->ValueLabel);
-  painter.restore();
-
-  // Series, broken at NaN.
-  painter.setClipRect(plot.adjusted(-1, -1, 1, 1));
-  for (const Series& s : this->Data)
+    const double step = tickStep(b - a, ticks);
+    axis->setTickInterval(std::max(step, axis->tickInterval()));
+    axis->setRange(a, b);
+    axis->setTickInterval(step);
+  };
+  setAxis(this->AxisX, this->X0, this->X1, 6);
+  setAxis(this->AxisY, this->Y0, this->Y1, 4);
+  this->updateLines();
+  this->updateCursor();
+  // The layout now (axis label widths, legend entries), not at the next event loop turn: a
+  // grab() shows the final chart.
+  for (QGraphicsWidget* item : { static_cast<QGraphicsWidget*>(this->Chart->legend()),
+         static_cast<QGraphicsWidget*>(this->Chart) })
   {
-    QPainterPath path;
-    bool open = false;
-    const std::size_t n = std::min(s.X.size(), s.Y.size());
-    // The visible samples (X increases) and one beyond each side; long series: at most about
-    // two samples per pixel column.
-    const auto first = static_cast<std::size_t>(
-      std::lower_bound(s.X.begin(), s.X.begin() + static_cast<std::ptrdiff_t>(n), this->X0) -
-      s.X.begin());
-    const auto last = static_cast<std::size_t>(
-      std::upper_bound(s.X.begin(), s.X.begin() + static_cast<std::ptrdiff_t>(n), this->X1) -
-      s.X.begin());
-    const std::size_t begin = first > 0 ? first - 1 : 0;
-    const std::size_t end = std::min(n, last + 1);
-    const std::size_t stride = std::max<std::size_t>(
-      1, (end - begin) / static_cast<std::size_t>(std::max(1, 2 * static_cast<int>(plot.width()))));
-    for (std::size_t k = begin; k < end; k += stride)
+    if (QGraphicsLayout* layout = item->layout())
     {
-      if (!std::isfinite(s.Y[k]))
-      {
-        open = false;
-        continue;
-      }
-      const QPointF p(px(s.X[k]), py(s.Y[k]));
-      if (open)
-      {
-        path.lineTo(p);
-      }
-      else
-      {
-        path.moveTo(p);
-        path.lineTo(p + QPointF(0.01, 0.0)); // single samples stay visible
-        open = true;
-      }
+      layout->activate();
     }
-    painter.setPen(QPen(s.Color, 1.5));
-    painter.drawPath(path);
   }
+}
+
+void MocapChart::updateCursor()
+{
   if (std::isfinite(this->Cursor) && this->Cursor >= this->X0 && this->Cursor <= this->X1)
   {
-    painter.setPen(QPen(QColor(220, 40, 40), 1.5));
-    painter.drawLine(
-      QPointF(px(this->Cursor), plot.top()), QPointF(px(this->Cursor), plot.bottom()));
+    this->CursorLine->replace(
+      QVector<QPointF>{ QPointF(this->Cursor, this->Y0), QPointF(this->Cursor, this->Y1) });
   }
-  painter.setClipping(false);
-
-  // Legend with the values at the cursor.
-  double x = plot.left() + 6;
+  else
+  {
+    this->CursorLine->clear();
+  }
   for (int i = 0; i < this->seriesCount(); ++i)
   {
-    const Series& s = this->Data[static_cast<std::size_t>(i)];
+    QtCharts::QLineSeries* line = this->LegendSeries[static_cast<std::size_t>(i)];
+    if (line == nullptr)
+    {
+      continue; // not drawn yet (refresh() names it)
+    }
+    const QString& name = this->Data[static_cast<std::size_t>(i)].Name;
     const double v = this->valueAtCursor(i);
-    const QString label =
-      std::isfinite(v) ? QStringLiteral("%1 = %2").arg(s.Name).arg(v, 0, 'g', 6) : s.Name;
-    painter.setPen(QPen(s.Color, 3));
-    painter.drawLine(
-      QPointF(x, plot.top() + line / 2.0 + 2), QPointF(x + 14, plot.top() + line / 2.0 + 2));
-    painter.setPen(text);
-    painter.drawText(QPointF(x + 18, plot.top() + line), label);
-    x += 30 + metrics.horizontalAdvance(label);
+    line->setName(std::isfinite(v) ? QStringLiteral("%1 = %2").arg(name).arg(v, 0, 'g', 6) : name);
+  }
+}
+
+void MocapChart::updateLegend()
+{
+  for (QtCharts::QLegendMarker* marker : this->Chart->legend()->markers())
+  {
+    const auto* line = qobject_cast<const QtCharts::QLineSeries*>(marker->series());
+    marker->setVisible(
+      line != nullptr && std::find(this->LegendSeries.begin(), this->LegendSeries.end(), line) !=
+                           this->LegendSeries.end());
   }
 }
 } // namespace gui

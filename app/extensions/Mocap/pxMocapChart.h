@@ -10,14 +10,23 @@
 
 #include <vector>
 
+namespace QtCharts
+{
+class QChart;
+class QChartView;
+class QLineSeries;
+class QValueAxis;
+} // namespace QtCharts
+
 namespace parallax
 {
 namespace gui
 {
 /**
- * A line chart of time series (QPainter): axes with ticks and numbers, any number of series
- * (one polyline each, broken at NaN samples, which are gaps, not zeros), a legend with the
- * values at the cursor and a vertical cursor at the current time. Zoom with the mouse wheel
+ * A line chart of time series on Qt Charts (a QChartView with two QValueAxis): any number of
+ * series (one QLineSeries per run of valid samples: NaN samples are gaps, never zeros), a
+ * legend with the values at the cursor and a vertical cursor (a two-point series) at the
+ * current time. Zoom with the mouse wheel
  * (time axis around the mouse; with Ctrl the value axis), pan by dragging, reset with a
  * double click (or resetView()). Used for marker coordinates, residuals and analog channels of
  * the Motion capture dock and for the segment residuals of the Segments dock.
@@ -72,7 +81,8 @@ public:
   QSize sizeHint() const override { return { 480, 180 }; }
 
 protected:
-  void paintEvent(QPaintEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
@@ -81,6 +91,16 @@ protected:
 
 private:
   void updateRanges();
+  /** A new view: the axes and lines at the next paint (refresh()); the cursor now. */
+  void applyView();
+  /** If the view changed: the ranges to the axes (ticks at 1, 2, 5 x 10^k), the lines. */
+  void refresh();
+  /** The series' points in the view (per pixel column at most four for long series). */
+  void updateLines();
+  /** The cursor line and the legend's values at the cursor. */
+  void updateCursor();
+  /** Only the first run of every series (not the cursor) in the legend. */
+  void updateLegend();
 
   QString Title;
   QString ValueLabel;
@@ -91,6 +111,17 @@ private:
   bool Zoomed = false;
   bool Dragging = false;
   QPointF DragStart;
+  QtCharts::QChart* Chart = nullptr;
+  QtCharts::QChartView* View = nullptr;
+  QtCharts::QValueAxis* AxisX = nullptr;
+  QtCharts::QValueAxis* AxisY = nullptr;
+  QtCharts::QLineSeries* CursorLine = nullptr;
+  /** Per series: its QLineSeries, one per run of valid samples in the view (reused). */
+  std::vector<std::vector<QtCharts::QLineSeries*>> Lines;
+  int Columns = 0;
+  bool Dirty = true;
+  /** Per series: its first run (named, in the legend; empty when the series has none). */
+  std::vector<QtCharts::QLineSeries*> LegendSeries;
 };
 } // namespace gui
 } // namespace parallax

@@ -4,4 +4,4 @@ target_compile_definitions(ParallaxGuiTests PRIVATE
   PARALLAX_MOCAP_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
 parallax_gui_cases(MocapGui.LoadPlayAndStep MocapGui.ChartsAndTrailsShowTheTrialsValues
   MocapGui.BvhShowsTheSkeleton MocapGui.BadTrialIsReported MocapGui.SeveralSeriesZoomAndPan
-  MocapGui.RotationsAreDrawnAsAxes)
+  MocapGui.RotationsAreDrawnAsAxes MocapGui.LongSeriesFillQuickly)

@@ -9,6 +9,7 @@
 
 #include <QApplication>
 #include <QColor>
+#include <QElapsedTimer>
 #include <QImage>
 #include <QLabel>
 #include <QMouseEvent>
@@ -16,6 +17,10 @@
 #include <QTableWidget>
 #include <QTest>
 #include <QWheelEvent>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QValueAxis>
 
 #include <gtest/gtest.h>
 
@@ -26,7 +31,9 @@
 #include <vtkMapper.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 
@@ -158,6 +165,39 @@ TEST(MocapGui, ChartsAndTrailsShowTheTrialsValues)
     QString::fromStdString(points.Labels[static_cast<std::size_t>(withGaps)])));
   sameAsFile(withGaps);
   EXPECT_GT(gaps, 0);
+  {
+    // Drawn (Qt Charts): one QLineSeries per run of valid samples, no point at an invalid
+    // sample's time (a gap, not a zero). The chart's first series is the cursor line.
+    xyz->resize(480, 200);
+    (void)xyz->grab(); // the lines follow the data at the next paint
+    auto* view = xyz->findChild<QtCharts::QChartView*>();
+    ASSERT_NE(view, nullptr);
+    std::vector<double> invalid;
+    for (std::size_t f = 0; f < points.Frames; ++f)
+    {
+      if (!points.valid(f, static_cast<std::size_t>(withGaps)))
+      {
+        invalid.push_back(xyz->series(0).X[f]);
+      }
+    }
+    const auto all = view->chart()->series();
+    int runs = 0;
+    std::size_t drawn = 0;
+    for (int i = 1; i < all.size(); ++i)
+    {
+      const auto* line = qobject_cast<QtCharts::QLineSeries*>(all[i]);
+      ASSERT_NE(line, nullptr);
+      runs += line->count() > 0 ? 1 : 0;
+      for (const QPointF& p : line->pointsVector())
+      {
+        ++drawn;
+        ASSERT_TRUE(std::isfinite(p.y()));
+        ASSERT_FALSE(std::binary_search(invalid.begin(), invalid.end(), p.x())) << p.x();
+      }
+    }
+    EXPECT_GE(runs, 3);
+    EXPECT_EQ(drawn, 3 * (points.Frames - invalid.size())) << "a short trial: every sample";
+  }
 
   // Analog: 16 channels x 1800 samples at 200 Hz.
   ASSERT_EQ(panel->analogChannelCount(), 16);
@@ -340,6 +380,18 @@ TEST(MocapGui, SeveralSeriesZoomAndPan)
   xyz->zoom(2.0, 4.0);
   xyz->ranges(x0, x1, y0, y1);
   EXPECT_NEAR(x1 - x0, 0.5 * (d1 - d0), 1e-9);
+  {
+    // The chart's time axis shows the zoomed view once drawn.
+    (void)xyz->grab();
+    auto* view = xyz->findChild<QtCharts::QChartView*>();
+    ASSERT_NE(view, nullptr);
+    const auto axes = view->chart()->axes(Qt::Horizontal);
+    ASSERT_EQ(axes.size(), 1);
+    const auto* time = qobject_cast<QtCharts::QValueAxis*>(axes.front());
+    ASSERT_NE(time, nullptr);
+    EXPECT_DOUBLE_EQ(time->min(), x0);
+    EXPECT_DOUBLE_EQ(time->max(), x1);
+  }
   EXPECT_NEAR((4.0 - x0) / (x1 - x0), (4.0 - d0) / (d1 - d0), 1e-9); // 4 s stays in place
   xyz->pan(1.0, 0.0);
   double p0, p1;
@@ -382,6 +434,61 @@ TEST(MocapGui, SeveralSeriesZoomAndPan)
   panel->selectMarker(1);
   EXPECT_TRUE(xyz->isZoomed());
   EXPECT_EQ(xyz->seriesCount(), 3);
+}
+
+// Long series (a 100 MB trial): 10 series x 50000 samples with gaps fill and draw quickly;
+// the QLineSeries hold at most four samples per pixel column, the gaps stay gaps. Prints the
+// times (docs/benchmarks/Mocap.md).
+TEST(MocapGui, LongSeriesFillQuickly)
+{
+  parallax::gui::MocapChart chart;
+  chart.resize(800, 300);
+  chart.show();
+  std::vector<parallax::gui::MocapChart::Series> data;
+  for (int s = 0; s < 10; ++s)
+  {
+    parallax::gui::MocapChart::Series series{
+      QStringLiteral("s%1").arg(s), QColor::fromHsv(36 * s, 200, 200), {}, {}
+    };
+    for (int k = 0; k < 50000; ++k)
+    {
+      series.X.push_back(k / 200.0);
+      series.Y.push_back(k % 5000 < 20 && k > 0 ? std::nan("") : std::sin(k * 0.001 + s) * 100.0);
+    }
+    data.push_back(std::move(series));
+  }
+  QElapsedTimer timer;
+  timer.start();
+  for (auto& s : data)
+  {
+    chart.addSeries(s);
+  }
+  const qint64 fill = timer.elapsed();
+  (void)chart.grab();
+  const qint64 paint = timer.elapsed() - fill;
+  std::printf("[ timing   ] fill %lld ms, first paint %lld ms\n",
+    static_cast<long long>(fill),
+    static_cast<long long>(paint));
+  EXPECT_LT(fill + paint, 5000) << "the chart is slow to fill";
+  auto* view = chart.findChild<QtCharts::QChartView*>();
+  ASSERT_NE(view, nullptr);
+  const auto all = view->chart()->series();
+  std::size_t points = 0;
+  int runs = 0;
+  for (int i = 1; i < all.size(); ++i)
+  {
+    const auto* line = qobject_cast<QtCharts::QLineSeries*>(all[i]);
+    ASSERT_NE(line, nullptr);
+    points += static_cast<std::size_t>(line->count());
+    runs += line->count() > 0 ? 1 : 0;
+    for (const QPointF& p : line->pointsVector())
+    {
+      ASSERT_TRUE(std::isfinite(p.y()));
+    }
+  }
+  EXPECT_EQ(runs, 10 * 11) << "10 gaps: 11 runs per series";
+  EXPECT_LE(points, 10u * 4u * 800u) << "at most 4 samples per pixel column";
+  EXPECT_GT(points, 10u * 800u);
 }
 
 // The C3D ROTATION group in the 3-D view: three axis lines per valid pose at the frame; the

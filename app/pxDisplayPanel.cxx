@@ -4,6 +4,7 @@
 #include "pxError.h"
 #include "pxExtensionEditCommand.h"
 #include "pxReporter.h"
+#include "pxSceneChoices.h" // plugins/#9
 #include "pxSceneDocument.h"
 #include "pxTrackerDriverRegistry.h" // plugins/#9
 #include "pxUserPrompts.h"
@@ -279,8 +280,7 @@ void DisplayPanel::buildUi()
         this->disconnectTracker();
         return;
       }
-      this->connectTracker(
-        this->TrackerCombo->currentData().toString() + ":" + this->TrackerEdit->text().trimmed());
+      this->connectTracker(this->trackerSource());
     });
   this->TrackerLabel = new QLabel(tr("Not connected"), tracking);
   this->TrackerLabel->setObjectName("TrackerStatus");
@@ -685,6 +685,22 @@ void DisplayPanel::sceneChanged(const SceneChange& change)
     return;
   }
   const Scene& scene = this->Document.scene();
+  if (change.What == SceneChange::Kind::Reset && !this->Tracker)
+  {
+    // Plugins/#9: the scene's remembered tracker fills the source (connecting is the user's).
+    try
+    {
+      const std::string spec = SceneChoices::tracker(scene);
+      if (!spec.empty())
+      {
+        this->setTrackerSource(QString::fromStdString(spec));
+      }
+    }
+    catch (const std::exception& e)
+    {
+      emit this->errorOccurred(tr("Head tracker"), QString::fromUtf8(e.what()));
+    }
+  }
   const auto display = scene.Extensions.find("display");
   const auto head = scene.Extensions.find("head_pose");
   const bool hasDisplay = display != scene.Extensions.end();
@@ -848,7 +864,41 @@ bool DisplayPanel::connectTracker(const QString& spec)
     this->Target->info("head tracker " + spec.toStdString() + " connected");
   }
   this->TrackerTimer.start();
+  // Remembered in the scene (extensions.tracker, an undoable edit) and, by the main window,
+  // in the settings.
+  const Scene& scene = this->Document.scene();
+  if (SceneChoices::tracker(scene) != spec.toStdString())
+  {
+    this->Document.execute(std::make_unique<ExtensionEditCommand>(
+      ExtensionEditCommand::Sections{ { "extensions",
+        SceneChoices::withEntry(scene, SceneChoices::TrackerKey, spec.toStdString()) } },
+      "Head tracker " + spec.toStdString(),
+      ++this->Gesture));
+  }
+  emit this->trackerConnected(spec);
   return true;
+}
+
+QString DisplayPanel::trackerSource() const
+{
+  return this->TrackerCombo->currentData().toString() + ":" + this->TrackerEdit->text().trimmed();
+}
+
+void DisplayPanel::setTrackerSource(const QString& spec)
+{
+  this->refreshTrackerDrivers();
+  const int colon = spec.indexOf(QLatin1Char(':'));
+  const QString driver = colon < 0 ? spec : spec.left(colon);
+  const int index = this->TrackerCombo->findData(driver);
+  if (index >= 0)
+  {
+    this->TrackerCombo->setCurrentIndex(index);
+    this->TrackerEdit->setText(colon < 0 ? QString() : spec.mid(colon + 1));
+  }
+  else
+  {
+    this->TrackerEdit->setText(spec);
+  }
 }
 
 void DisplayPanel::refreshTrackerDrivers()

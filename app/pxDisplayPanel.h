@@ -91,6 +91,14 @@ public:
    * done when the panel is shown and when the list is opened).
    */
   void refreshTrackerDrivers();
+  /**
+   * Show spec ("DRIVER:ARGUMENT") in the driver list and source field without connecting:
+   * the remembered tracker (the scene's extensions.tracker, else the settings'). Unknown
+   * drivers keep the list as it is and only fill the source field.
+   */
+  void setTrackerSource(const QString& spec);
+  /** The spec the driver list and source field make. */
+  QString trackerSource() const;
 
 protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -121,6 +129,8 @@ signals:
   void viewerCentredChanged(bool on);
   void errorOccurred(const QString& title, const QString& text);
   void trajectoryFinished();
+  /** Plugins/#9: a tracker was connected (the main window remembers spec in settings). */
+  void trackerConnected(const QString& spec);
 
 private:
   void buildUi();

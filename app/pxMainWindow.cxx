@@ -5,6 +5,7 @@
 #include "pxAtomicFile.h"
 #include "pxDisplayPanel.h"
 #include "pxError.h"
+#include "pxExtensionEditCommand.h" // plugins/#9
 #include "pxFilterForm.h"
 #include "pxFilterRegistry.h"
 #include "pxLogPanel.h"
@@ -18,6 +19,7 @@
 #include "pxRenderPassRegistry.h" // plugins/#9: View > Render pass
 #include "pxResources.h"
 #include "pxRoomView.h"
+#include "pxSceneChoices.h" // plugins/#9: the scene's render pass
 #include "pxSceneFile.h"
 #include "pxSceneLoader.h"
 #include "pxSceneTreeModel.h"
@@ -267,6 +269,17 @@ void MainWindow::createDocks()
     this->Display, &DisplayPanel::settingsChanged, this, &MainWindow::onViewerSettingsChanged);
   connect(
     this->Display, &DisplayPanel::viewerCentredChanged, this, &MainWindow::onViewerCentredChanged);
+  // Plugins/#9 hook: the last connected head tracker is remembered in the settings.
+  connect(this->Display,
+    &DisplayPanel::trackerConnected,
+    this,
+    [this](const QString& spec)
+    {
+      if (this->Settings.UseSettings)
+      {
+        QSettings("Parallax", "Parallax").setValue("tracker/spec", spec);
+      }
+    });
   this->DisplayDock = new QDockWidget(tr("Display"), this);
   this->DisplayDock->setObjectName("DisplayDock");
   auto* displayScroll = new QScrollArea(this);
@@ -766,7 +779,7 @@ void MainWindow::createMenus()
     this,
     [this, passes, passGroup]()
     {
-      const QString current = passes->property("pxRenderPass").toString();
+      const QString current = this->RenderPassName;
       passes->clear();
       const auto& entries = RenderPassRegistry::instance().entries();
       QStringList names{ QString() };
@@ -786,37 +799,7 @@ void MainWindow::createMenus()
         {
           a->setStatusTip(QString::fromStdString(e->Help + " [" + e->Provider + "]"));
         }
-        connect(a,
-          &QAction::triggered,
-          this,
-          [this, passes, name]()
-          {
-            vtkRenderer* renderer = this->View->renderer();
-            if (this->ViewerCentredAction->isChecked())
-            {
-              this->Reporter.warning("render passes apply to the plain view; switch off "
-                                     "viewer-centred rendering first");
-              return;
-            }
-            try
-            {
-              vtkSmartPointer<vtkRenderPass> pass =
-                name.isEmpty()
-                  ? nullptr
-                  : RenderPassRegistry::instance().create(name.toStdString(), renderer);
-              if (vtkRenderPass* old = renderer->GetPass())
-              {
-                old->ReleaseGraphicsResources(renderer->GetRenderWindow());
-              }
-              renderer->SetPass(pass);
-              passes->setProperty("pxRenderPass", name);
-              this->requestRender();
-            }
-            catch (const std::exception& failure)
-            {
-              this->Reporter.error(failure.what());
-            }
-          });
+        connect(a, &QAction::triggered, this, [this, name]() { this->setRenderPass(name); });
       }
     });
   view->addSeparator();
@@ -916,6 +899,17 @@ void MainWindow::readSettings()
   }
   this->setNavigationMode(ViewNavigation::parseMode(settings.value("navigation/mode").toString()));
   this->LastDirectory = settings.value("files/lastDirectory").toString();
+  // Plugins/#9 hook: the remembered render pass (plugins are loaded by now) and tracker.
+  const QString pass = settings.value("view/renderPass").toString();
+  if (!pass.isEmpty())
+  {
+    this->setRenderPass(pass, false);
+  }
+  const QString tracker = settings.value("tracker/spec").toString();
+  if (!tracker.isEmpty())
+  {
+    this->Display->setTrackerSource(tracker);
+  }
 }
 
 void MainWindow::writeSettings()
@@ -1106,6 +1100,7 @@ void MainWindow::onLoadFinished(const LoadOutcome& outcome)
       }
       const QString path = QFileInfo(outcome.Request.Paths.first()).absoluteFilePath();
       this->Document.reset(*outcome.Loaded, path.toStdString());
+      this->applySceneChoices(); // plugins/#9
       this->reportRendererErrors(0, tr("Some objects could not be loaded"));
       if (this->Settings.UseSettings)
       {
@@ -1593,6 +1588,18 @@ void MainWindow::onSceneChanged(const SceneChange& change)
   {
     case SceneChange::Kind::Reset:
       this->Viewer->disable(); // the new scene decides (its display section)
+      if (this->PassOnEyes)
+      {
+        this->applyRenderPass(); // plugins/#9: back on the plain view
+      }
+      try
+      {
+        this->ScenePassSeen = SceneChoices::renderPass(scene);
+      }
+      catch (const std::exception&)
+      {
+        this->ScenePassSeen.clear();
+      }
       this->Renderer->build(scene);
       this->Renderer->applySettings(scene);
       this->AppliedCamera = scene.Camera;
@@ -1608,6 +1615,21 @@ void MainWindow::onSceneChanged(const SceneChange& change)
       break;
     case SceneChange::Kind::Settings:
     {
+      // Plugins/#9: the scene's render pass changed (undo, redo of View > Render pass).
+      std::string stored;
+      try
+      {
+        stored = SceneChoices::renderPass(scene);
+      }
+      catch (const std::exception&)
+      {
+        stored = this->ScenePassSeen;
+      }
+      if (stored != this->ScenePassSeen)
+      {
+        this->ScenePassSeen = stored;
+        this->setRenderPass(QString::fromStdString(stored), false);
+      }
       // Only when the camera or background really changed: other settings (the display
       // sections, the name) must not move the view.
       const bool sameCameraSpec =
@@ -1904,11 +1926,127 @@ bool MainWindow::setStereoView(bool on)
   {
     this->Viewer->enable(this->Display->settings());
   }
+  this->PlainPass = nullptr; // plugins/#9: it belonged to the old view's context
+  this->applyRenderPass();
   this->updateHighlight();
   this->Reporter.info(on ? "3D view: QVTKOpenGLStereoWidget (quad-buffer capable)"
                          : "3D view: QVTKOpenGLNativeWidget");
   this->requestRender();
   return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Render pass (plugins/#9 hook)
+
+bool MainWindow::setRenderPass(const QString& name, bool remember)
+{
+  if (!name.isEmpty() && !RenderPassRegistry::instance().find(name.toStdString()))
+  {
+    this->Reporter.error("unknown render pass '" + name.toStdString() +
+                         "' (known: " + RenderPassRegistry::instance().names() + ")");
+    return false;
+  }
+  const QString previous = this->RenderPassName;
+  this->RenderPassName = name;
+  if (!this->applyRenderPass())
+  {
+    this->RenderPassName = previous;
+    this->applyRenderPass();
+    return false;
+  }
+  if (remember)
+  {
+    if (this->Settings.UseSettings)
+    {
+      QSettings("Parallax", "Parallax").setValue("view/renderPass", name);
+    }
+    const Scene& scene = this->Document.scene();
+    std::string stored;
+    try
+    {
+      stored = SceneChoices::renderPass(scene);
+    }
+    catch (const std::exception&)
+    {
+      stored = "\n"; // not a string: replaced
+    }
+    if (stored != name.toStdString())
+    {
+      this->ScenePassSeen = name.toStdString();
+      this->Document.execute(std::make_unique<ExtensionEditCommand>(
+        ExtensionEditCommand::Sections{ { "extensions",
+          SceneChoices::withEntry(scene, SceneChoices::RenderPassKey, name.toStdString()) } },
+        name.isEmpty() ? std::string("Render pass: none") : "Render pass: " + name.toStdString(),
+        ++this->PassGesture)); // one undo step per choice
+    }
+  }
+  this->requestRender();
+  return true;
+}
+
+bool MainWindow::applyRenderPass()
+{
+  vtkRenderer* renderer = this->View->renderer();
+  vtkRenderWindow* window = renderer->GetRenderWindow();
+  const std::string name = this->RenderPassName.toStdString();
+  try
+  {
+    if (this->Viewer->isEnabled())
+    {
+      // Viewer-centred: the pass draws each eye around the stereo pass's eye scene pass.
+      vtkPxStereoPass* stereo = this->Viewer->pass();
+      vtkSmartPointer<vtkRenderPass> eyes =
+        name.empty()
+          ? nullptr
+          : RenderPassRegistry::instance().create(name, renderer, stereo->GetEyeScenePass());
+      if (vtkRenderPass* old = stereo->GetEyePass())
+      {
+        old->ReleaseGraphicsResources(window);
+      }
+      stereo->SetEyePass(eyes);
+      if (this->PlainPass)
+      {
+        this->PlainPass->ReleaseGraphicsResources(window);
+        this->PlainPass = nullptr;
+      }
+      this->PassOnEyes = true;
+    }
+    else
+    {
+      vtkSmartPointer<vtkRenderPass> pass =
+        name.empty() ? nullptr : RenderPassRegistry::instance().create(name, renderer);
+      if (this->PlainPass)
+      {
+        this->PlainPass->ReleaseGraphicsResources(window);
+      }
+      renderer->SetPass(pass);
+      this->PlainPass = pass;
+      this->PassOnEyes = false;
+    }
+  }
+  catch (const std::exception& failure)
+  {
+    this->Reporter.error(failure.what());
+    return false;
+  }
+  this->requestRender();
+  return true;
+}
+
+void MainWindow::applySceneChoices()
+{
+  try
+  {
+    const std::string pass = SceneChoices::renderPass(this->Document.scene());
+    if (!pass.empty() && QString::fromStdString(pass) != this->RenderPassName)
+    {
+      this->setRenderPass(QString::fromStdString(pass), false);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    this->reportError(tr("Render pass"), QString::fromUtf8(e.what()));
+  }
 }
 
 void MainWindow::setViewerCentred(bool on)
@@ -1977,6 +2115,10 @@ void MainWindow::onViewerSettingsChanged()
   {
     const QSignalBlocker block(this->ViewerCentredAction);
     this->ViewerCentredAction->setChecked(on);
+  }
+  if (this->Viewer->isEnabled() != this->PassOnEyes)
+  {
+    this->applyRenderPass(); // plugins/#9: the pass moves between the view and the eyes
   }
 
   // Quad-buffer without a stereo view: say so once per request, and what is shown instead.

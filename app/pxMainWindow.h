@@ -13,6 +13,8 @@
 #include <QMainWindow>
 #include <QStringList>
 
+#include <vtkSmartPointer.h> // plugins/#9: the render pass
+
 #include <array>
 #include <map>
 #include <memory>
@@ -29,6 +31,7 @@ class QToolButton;
 class vtkCallbackCommand;
 class vtkObject;
 class vtkProp;
+class vtkRenderPass; // plugins/#9
 
 namespace parallax
 {
@@ -177,6 +180,14 @@ public:
   void showPluginManager();
   /** Add a folder to the plugin search path (remembered), rescan and load new plugins. */
   void addPluginFolder(const QString& folder);
+  /**
+   * Plugins/#9 hook: View > Render pass. The named pass of RenderPassRegistry ("" = none)
+   * draws the view, in viewer-centred mode each eye (vtkPxStereoPass::SetEyePass). With
+   * remember, the choice goes to the settings (view/renderPass) and, as an undoable edit, to
+   * the scene (extensions.render_pass). False with the reason reported (unknown pass).
+   */
+  bool setRenderPass(const QString& name, bool remember = true);
+  QString renderPass() const { return this->RenderPassName; }
 
   // --- Feature areas (app/extensions/, see pxGuiExtension.h) ---
   /** Add a dock panel (object name required) with its toggle in View > Panels. */
@@ -224,6 +235,9 @@ private:
   void requestRoomUpdate();
   void attachView();
   void detachView();
+
+  bool applyRenderPass();   // plugins/#9: put RenderPassName on the view (or the eyes)
+  void applySceneChoices(); // plugins/#9: the opened scene's render pass
 
   void enqueue(LoadRequest request);
   void addDataNodes(const QStringList& files);
@@ -301,6 +315,11 @@ private:
   QAction* TrackballAction = nullptr;
   QAction* FlyAction = nullptr;
   QAction* ViewerCentredAction = nullptr;
+  QString RenderPassName;                   // plugins/#9
+  vtkSmartPointer<vtkRenderPass> PlainPass; // plugins/#9: on the renderer outside viewer mode
+  bool PassOnEyes = false;                  // plugins/#9: RenderPassName is on the stereo pass
+  std::string ScenePassSeen;                // plugins/#9: the scene's extensions.render_pass
+  int PassGesture = 1 << 24;                // plugins/#9: undo steps of View > Render pass
 
   QStringList Errors;
   QString LastDirectory;

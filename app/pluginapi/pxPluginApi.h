@@ -38,8 +38,15 @@
 class QWidget;
 
 #define PARALLAX_PLUGIN_API_VERSION 1
-/** Revision within version 1: 2 added render passes, tracker drivers, sound sources. */
-#define PARALLAX_PLUGIN_API_REVISION 2
+/**
+ * Revision within version 1. 2 added render passes, tracker drivers, sound sources (and
+ * ReaderEntry::Folders); 3 added ReaderEntry::Sniff. A plugin's metadata names the revision it
+ * was built with ("api_revision", written by parallax_add_plugin; without it: 2 when
+ * "provides" lists render_passes, else 1) and the host reads the entries the plugin passes in
+ * that revision's layout, so plugins built against an older revision of version 1 keep
+ * loading (tests/plugins/api_r1 builds one against frozen revision-1 headers).
+ */
+#define PARALLAX_PLUGIN_API_REVISION 3
 #define ParallaxPlugin_iid "org.parallax.Plugin/1"
 
 namespace parallax

@@ -2,7 +2,7 @@
 # A static library on Qt Core only; app/pluginapi/ holds the headers a plugin includes.
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core)
 add_library(ParallaxPluginHost STATIC pxPluginManager.h pxPluginManager.cxx
-  ../pluginapi/pxPluginApi.h)
+  pxSceneChoices.h pxSceneChoices.cxx ../pluginapi/pxPluginApi.h)
 set_target_properties(ParallaxPluginHost PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ParallaxPluginHost PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/../pluginapi")

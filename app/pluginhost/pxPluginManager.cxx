@@ -16,6 +16,8 @@
 #include <QJsonObject>
 #include <QPluginLoader>
 
+#include <vtkAlgorithm.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -43,15 +45,53 @@ std::vector<std::string> strings(const QJsonValue& value)
   return out;
 }
 
+// ReaderEntry as plugins of earlier API revisions lay it out (frozen: never change these).
+// Later revisions only append members, so an older plugin's object is a prefix of today's.
+/** Revision 1 (tests/plugins/api_r1/pxReaderRegistry.h). */
+struct ReaderEntryRevision1
+{
+  std::string Name;
+  std::vector<std::string> Extensions;
+  std::function<vtkSmartPointer<vtkAlgorithm>(const std::string& path)> Create;
+  std::function<std::string(const std::string& path)> Check;
+};
+/** Revision 2: + Folders. */
+struct ReaderEntryRevision2 : ReaderEntryRevision1
+{
+  bool Folders = false;
+};
+
 /** Collects a plugin's registrations; nothing reaches the registries unless all is well. */
 class StagingRegistrar : public PluginRegistrar
 {
 public:
-  explicit StagingRegistrar(std::vector<std::string> paths)
+  StagingRegistrar(std::vector<std::string> paths, int revision)
     : Paths(std::move(paths))
+    , Revision(revision)
   {
   }
-  void addReader(ReaderEntry entry) override { this->Readers.push_back(std::move(entry)); }
+  void addReader(ReaderEntry entry) override
+  {
+    if (this->Revision >= 3)
+    {
+      this->Readers.push_back(std::move(entry));
+      return;
+    }
+    // The plugin built the object with an older, shorter layout (passed by reference under
+    // the Itanium C++ ABI; the plugin destroys it): read only the members that revision had.
+    const void* raw = &entry;
+    const auto* old = static_cast<const ReaderEntryRevision1*>(raw);
+    ReaderEntry e;
+    e.Name = old->Name;
+    e.Extensions = old->Extensions;
+    e.Create = old->Create;
+    e.Check = old->Check;
+    if (this->Revision == 2)
+    {
+      e.Folders = static_cast<const ReaderEntryRevision2*>(raw)->Folders;
+    }
+    this->Readers.push_back(std::move(e));
+  }
   void addFilter(FilterEntry entry) override { this->Filters.push_back(std::move(entry)); }
   void addPanel(PanelEntry entry) override { this->Panels.push_back(std::move(entry)); }
   int apiVersion() const override { return PARALLAX_PLUGIN_API_VERSION; }
@@ -83,6 +123,7 @@ public:
 #endif
   std::vector<std::string> Problems;
   std::vector<std::string> Paths;
+  int Revision;
 };
 
 /**
@@ -248,6 +289,9 @@ void PluginManager::scan()
       r.Description = data.value(QStringLiteral("description")).toString().toStdString();
       r.ApiVersion = data.value(QStringLiteral("sdk_version")).toInt(0);
       const QJsonObject provides = data.value(QStringLiteral("provides")).toObject();
+      r.ApiRevision = data.contains(QStringLiteral("api_revision"))
+                        ? data.value(QStringLiteral("api_revision")).toInt(1)
+                        : (provides.contains(QStringLiteral("render_passes")) ? 2 : 1);
       r.Readers = strings(provides.value(QStringLiteral("readers")));
       r.Filters = strings(provides.value(QStringLiteral("filters")));
       r.Panels = strings(provides.value(QStringLiteral("panels")));
@@ -275,6 +319,14 @@ void PluginManager::scan()
       {
         r.Status = PluginRecord::State::Failed;
         r.Error = "the plugin metadata has no name";
+      }
+      else if (r.ApiRevision < 1 || r.ApiRevision > PARALLAX_PLUGIN_API_REVISION)
+      {
+        r.Status = PluginRecord::State::Failed;
+        r.Error = "built for plugin API revision " + std::to_string(r.ApiRevision) +
+                  " of version " + std::to_string(PARALLAX_PLUGIN_API_VERSION) +
+                  "; this Parallax provides revisions 1 to " +
+                  std::to_string(PARALLAX_PLUGIN_API_REVISION) + " (update Parallax)";
       }
       else
       {
@@ -346,7 +398,7 @@ void PluginManager::load(PluginRecord& r)
     loader->unload();
     return;
   }
-  StagingRegistrar staged(this->searchPaths());
+  StagingRegistrar staged(this->searchPaths(), r.ApiRevision);
   try
   {
     plugin->registerComponents(staged);

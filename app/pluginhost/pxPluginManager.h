@@ -30,6 +30,11 @@ struct PluginRecord
   std::string Description;
   std::string Iid;
   int ApiVersion = 0;
+  /**
+   * PARALLAX_PLUGIN_API_REVISION the plugin was built with (metadata "api_revision"; without
+   * it 2 when "provides" lists render_passes, else 1). Its entries are read in that layout.
+   */
+  int ApiRevision = 1;
   /** What the metadata says the plugin provides (listed without loading it). */
   std::vector<std::string> Readers;
   std::vector<std::string> Filters;

@@ -145,7 +145,8 @@ vtkSmartPointer<vtkImageData> HeadlessRenderer::render(const Scene& scene,
     actors->InitTraversal();
     while (vtkActor* actor = actors->GetNextActor())
     {
-      if (!options.Shading.empty())
+      // With a shading section applySceneShading set the model with its highlight term.
+      if (!options.Shading.empty() && shadingSection.empty())
       {
         applyShadingModel(actor, shading);
       }
@@ -268,6 +269,20 @@ std::vector<ScreenImage> HeadlessRenderer::renderViewerCentred(const Scene& scen
     pass->SetClippingDistances(options.Display.Near, options.Display.Far);
     pass->SetStereoMode(options.Mode);
     pass->SetNavigation(navigation);
+    if (!options.Pass.empty())
+    {
+      // Plugins/#9 hook: the named pass draws each eye around the eye's scene steps.
+      try
+      {
+        pass->SetEyePass(
+          RenderPassRegistry::instance().create(options.Pass, renderer, pass->GetEyeScenePass()));
+      }
+      catch (...)
+      {
+        window->RemoveRenderer(renderer);
+        throw;
+      }
+    }
     renderer->SetPass(pass);
 
     const auto start = std::chrono::steady_clock::now();

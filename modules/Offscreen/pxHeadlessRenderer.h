@@ -97,6 +97,8 @@ struct ViewerOptions
    */
   bool FitToDisplay = true;
   bool Strict = true;
+  /** Plugins/#9 hook: a named render pass of RenderPassRegistry for each eye ("" = none). */
+  std::string Pass;
 };
 
 /** One screen's image, or why the screen was skipped. */

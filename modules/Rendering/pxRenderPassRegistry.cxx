@@ -165,7 +165,8 @@ std::string RenderPassRegistry::names() const
 }
 
 vtkSmartPointer<vtkRenderPass> RenderPassRegistry::create(const std::string& name,
-  vtkRenderer* renderer) const
+  vtkRenderer* renderer,
+  vtkRenderPass* delegate) const
 {
   const RenderPassEntry* entry = this->find(name);
   if (!entry)
@@ -178,7 +179,7 @@ vtkSmartPointer<vtkRenderPass> RenderPassRegistry::create(const std::string& nam
   }
   vtkNew<vtkRenderStepsPass> steps;
   RenderPassContext context;
-  context.Delegate = steps;
+  context.Delegate = delegate ? delegate : steps.Get();
   context.Renderer = renderer;
   vtkSmartPointer<vtkRenderPass> pass;
   try

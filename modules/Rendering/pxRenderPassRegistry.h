@@ -64,10 +64,14 @@ public:
   std::string names() const;
 
   /**
-   * The named pass around a new vtkRenderStepsPass, for renderer. Throws parallax::Error
-   * naming the pass: unknown (with the known names), or its factory failed.
+   * The named pass around delegate (nullptr: a new vtkRenderStepsPass), for renderer. For
+   * viewer-centred stereo, delegate is vtkPxStereoPass::GetEyeScenePass() and the result goes
+   * to vtkPxStereoPass::SetEyePass. Throws parallax::Error naming the pass: unknown (with the
+   * known names), or its factory failed.
    */
-  vtkSmartPointer<vtkRenderPass> create(const std::string& name, vtkRenderer* renderer) const;
+  vtkSmartPointer<vtkRenderPass> create(const std::string& name,
+    vtkRenderer* renderer,
+    vtkRenderPass* delegate = nullptr) const;
 
 private:
   std::vector<RenderPassEntry> Entries;

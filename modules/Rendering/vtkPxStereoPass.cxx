@@ -122,6 +122,103 @@ const char* compositeShader = R"(
   }
   gl_FragData[0] = vec4(result.rgb, 1.0);
 )";
+
+/**
+ * Plugins/#9: the scene's steps (vtkRenderStepsPass) drawn from the current eye. It puts the
+ * eye's camera (position, off-axis projection, navigation) on whatever camera is active when
+ * it runs, so an eye pass that renders through a copy of the camera still draws the eye's
+ * view, and widens the projection when the framebuffer it draws into is larger than the eye's
+ * viewport (vtkGaussianBlurPass and vtkSobelGradientMagnitudePass add a border), so the
+ * eye's view is the centre of it, as VTK does with the view angle for its own cameras.
+ */
+class vtkPxEyeScenePass : public vtkRenderPass
+{
+public:
+  static vtkPxEyeScenePass* New()
+  {
+    auto* pass = new vtkPxEyeScenePass;
+    pass->InitializeObjectBase();
+    return pass;
+  }
+  vtkTypeMacro(vtkPxEyeScenePass, vtkRenderPass);
+
+  /** The eye the stereo pass is drawing and the size of its viewport. */
+  void setEye(vtkCamera* eyeCamera, int width, int height)
+  {
+    eyeCamera->GetPosition(this->Position);
+    eyeCamera->GetFocalPoint(this->Focal);
+    eyeCamera->GetViewUp(this->Up);
+    this->Projection->DeepCopy(eyeCamera->GetExplicitProjectionTransformMatrix());
+    if (eyeCamera->GetModelTransformMatrix())
+    {
+      this->Model->DeepCopy(eyeCamera->GetModelTransformMatrix());
+    }
+    this->Width = width;
+    this->Height = height;
+  }
+
+  void Render(const vtkRenderState* s) override
+  {
+    this->NumberOfRenderedProps = 0;
+    vtkRenderer* r = s->GetRenderer();
+    vtkCamera* camera = r->GetActiveCamera();
+    // The size vtkCameraPass will draw at: the framebuffer's, else the renderer's viewport.
+    int w = 0, h = 0;
+    if (auto* fbo = vtkOpenGLFramebufferObject::SafeDownCast(s->GetFrameBuffer()))
+    {
+      fbo->GetLastSize(w, h);
+    }
+    else
+    {
+      int x = 0, y = 0;
+      r->GetTiledSizeAndOrigin(&w, &h, &x, &y);
+    }
+    if (camera && this->Width > 0 && this->Height > 0)
+    {
+      camera->SetModelTransformMatrix(this->Model);
+      camera->SetFocalPoint(this->Focal);
+      camera->SetViewUp(this->Up);
+      // A camera copy (vtkCamera::DeepCopy in 9.1) keeps a stale model-view matrix, and
+      // SetPosition with the same position does nothing: moving it away and back recomputes
+      // the view and model-view transforms.
+      camera->SetPosition(this->Position[0] + 1.0, this->Position[1], this->Position[2]);
+      camera->SetPosition(this->Position);
+      vtkNew<vtkMatrix4x4> projection;
+      projection->DeepCopy(this->Projection);
+      if (w > 0 && h > 0 && (w != this->Width || h != this->Height))
+      {
+        const double sx = static_cast<double>(this->Width) / w;
+        const double sy = static_cast<double>(this->Height) / h;
+        for (int j = 0; j < 4; ++j)
+        {
+          projection->SetElement(0, j, sx * projection->GetElement(0, j));
+          projection->SetElement(1, j, sy * projection->GetElement(1, j));
+        }
+      }
+      camera->SetExplicitProjectionTransformMatrix(projection);
+      camera->UseExplicitProjectionTransformMatrixOn();
+    }
+    this->Steps->Render(s);
+    this->NumberOfRenderedProps = this->Steps->GetNumberOfRenderedProps();
+  }
+
+  void ReleaseGraphicsResources(vtkWindow* w) override { this->Steps->ReleaseGraphicsResources(w); }
+
+private:
+  vtkPxEyeScenePass() = default;
+  ~vtkPxEyeScenePass() override = default;
+  vtkPxEyeScenePass(const vtkPxEyeScenePass&) = delete;
+  void operator=(const vtkPxEyeScenePass&) = delete;
+
+  vtkNew<vtkRenderStepsPass> Steps;
+  vtkNew<vtkMatrix4x4> Projection;
+  vtkNew<vtkMatrix4x4> Model;
+  double Position[3] = { 0, 0, 0 };
+  double Focal[3] = { 0, 0, -1 };
+  double Up[3] = { 0, 1, 0 };
+  int Width = 0;
+  int Height = 0;
+};
 } // namespace
 
 struct vtkPxStereoPass::Internals
@@ -136,6 +233,9 @@ struct vtkPxStereoPass::Internals
   bool Valid = true;
   bool WarnedQuadBuffer = false;
   vtkSmartPointer<vtkMatrix4x4> Navigation;
+  /** Plugins/#9: the scene's steps from the eye, and the pass drawn around them (or null). */
+  vtkSmartPointer<vtkPxEyeScenePass> ScenePass = vtkSmartPointer<vtkPxEyeScenePass>::New();
+  vtkSmartPointer<vtkRenderPass> EyePass;
   /** An eye's offscreen target: framebuffer, colour texture and depth, made once per size. */
   struct Target
   {
@@ -183,6 +283,7 @@ struct vtkPxStereoPass::Internals
     {
       return false;
     }
+    this->ScenePass->setEye(camera, w, h);
     // As vtkImageProcessingPass::RenderDelegate does, but with our camera: its camera copy
     // drops the explicit projection matrix in 9.1.
     ostate->PushFramebufferBindings();
@@ -237,8 +338,7 @@ vtkStandardNewMacro(vtkPxStereoPass);
 vtkPxStereoPass::vtkPxStereoPass()
   : P(std::make_unique<Internals>())
 {
-  vtkNew<vtkRenderStepsPass> steps;
-  this->SetDelegatePass(steps);
+  this->SetDelegatePass(this->P->ScenePass);
 }
 
 vtkPxStereoPass::~vtkPxStereoPass() = default;
@@ -306,6 +406,26 @@ void vtkPxStereoPass::SetNavigation(vtkMatrix4x4* worldToRoom)
 bool vtkPxStereoPass::GetLastRenderValid() const
 {
   return this->P->Valid;
+}
+
+void vtkPxStereoPass::SetEyePass(vtkRenderPass* pass)
+{
+  if (pass == this->P->EyePass)
+  {
+    return;
+  }
+  this->P->EyePass = pass;
+  this->SetDelegatePass(pass ? pass : this->P->ScenePass.Get());
+}
+
+vtkRenderPass* vtkPxStereoPass::GetEyePass() const
+{
+  return this->P->EyePass;
+}
+
+vtkRenderPass* vtkPxStereoPass::GetEyeScenePass() const
+{
+  return this->P->ScenePass;
 }
 
 bool vtkPxStereoPass::GetPickRay(double u, double v, double origin[3], double direction[3]) const
@@ -422,6 +542,9 @@ void vtkPxStereoPass::Render(const vtkRenderState* s)
     }
     r->SetViewport(
       viewport[0] + x0 * w, viewport[1] + y0 * h, viewport[0] + x1 * w, viewport[1] + y1 * h);
+    int eyeW = 0, eyeH = 0, eyeX = 0, eyeY = 0;
+    r->GetTiledSizeAndOrigin(&eyeW, &eyeH, &eyeX, &eyeY);
+    p.ScenePass->setEye(camera, eyeW, eyeH);
     this->DelegatePass->Render(s);
     this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
     r->SetViewport(viewport);

@@ -32,6 +32,7 @@
 #include <memory> // for std::unique_ptr
 
 class vtkMatrix4x4;
+class vtkRenderPass;
 namespace parallax
 {
 struct Screen;
@@ -67,6 +68,21 @@ public:
   void SetNavigation(vtkMatrix4x4* worldToRoom);
   /** False when the eye was on or behind the screen plane in the last Render (nothing drawn). */
   bool GetLastRenderValid() const;
+
+  ///@{
+  /**
+   * Plugins/#9: a pass drawn for each eye instead of the scene's plain steps, such as a named
+   * pass of parallax::RenderPassRegistry (a post-processing effect). Build it around
+   * GetEyeScenePass(): that pass draws the scene's steps from the eye with its off-axis
+   * frustum even where the effect renders through a copy of the camera
+   * (vtkImageProcessingPass::RenderDelegate, which drops the explicit projection in VTK 9.1)
+   * or into a larger framebuffer (the frustum is widened to match). nullptr (default): the
+   * scene's steps alone.
+   */
+  void SetEyePass(vtkRenderPass* pass);
+  vtkRenderPass* GetEyePass() const;
+  vtkRenderPass* GetEyeScenePass() const;
+  ///@}
 
   /**
    * The line of sight through a point of the image, in world (scene) coordinates: from the

@@ -607,7 +607,20 @@ vtkSmartPointer<vtkDataObject> FilterRegistry::apply(const std::string& name,
     throw Error("filter " + name, "no input data");
   }
   const FilterEntry* entry = this->find(name);
-  vtkSmartPointer<vtkAlgorithm> algorithm = entry->Create(this->complete(name, parameters));
+  vtkSmartPointer<vtkAlgorithm> algorithm;
+  try
+  {
+    algorithm = entry->Create(this->complete(name, parameters));
+  }
+  catch (const Error&)
+  {
+    throw;
+  }
+  catch (const std::exception& e)
+  {
+    // A plugin's factory (a Python script that fails on first use names itself and the line).
+    throw Error("filter " + name, e.what());
+  }
   if (!algorithm)
   {
     throw Error("filter " + name, "the filter's factory returned nothing");

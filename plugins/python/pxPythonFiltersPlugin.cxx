@@ -3,7 +3,14 @@
 // a declared property schema) found as *.py on the plugin search path, registered in the
 // FilterRegistry like C++ filters. Python runs embedded through VTK's own
 // vtkPythonInterpreter (the ParaView way); the app stays free of libpython unless this plugin
-// is loaded, and Python starts only when a script is on the search path.
+// is loaded.
+//
+// A script that starts with a metadata block (comment lines "# parallax-filter: {JSON}", see
+// docs/plugins/authoring.md) is listed from that block alone: Python starts, and the script
+// runs, only when one of its filters is first used. Scripts without the block are run when
+// the plugin loads and declare their filters with a parallax_filter dict on the class.
+// Exceptions inside the filter's methods (RequestData, ...) become the filter's error,
+// "SCRIPT:LINE: Type: message", instead of VTK's generic failure.
 // Python.h first (through vtkPython.h), as Python requires, and before Qt's "slots" macro.
 #include <vtkPython.h>
 
@@ -17,12 +24,18 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QJsonParseError>
 
 #include <dlfcn.h>
 
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -168,47 +181,40 @@ parallax::FilterProperty::Type propertyType(const std::string& name)
     "unknown type '" + name + "' (number, integer, boolean, vector3, choice, text)");
 }
 
-std::string stringItem(PyObject* dict, const char* key, const std::string& fallback = "")
+std::string stringItem(const QJsonObject& o, const char* key, const std::string& fallback = "")
 {
-  PyObject* v = PyDict_GetItemString(dict, key); // borrowed
-  if (!v)
+  const QJsonValue v = o.value(QLatin1String(key));
+  if (v.isUndefined() || v.isNull())
   {
     return fallback;
   }
-  if (!PyUnicode_Check(v))
+  if (!v.isString())
   {
     throw std::runtime_error(std::string("'") + key + "' must be a string");
   }
-  return PyUnicode_AsUTF8(v);
+  return v.toString().toStdString();
 }
 
-bool numberItem(PyObject* dict, const char* key, double& out)
+void numberItem(const QJsonObject& o, const char* key, double& out)
 {
-  PyObject* v = PyDict_GetItemString(dict, key);
-  if (!v)
+  const QJsonValue v = o.value(QLatin1String(key));
+  if (v.isUndefined() || v.isNull())
   {
-    return false;
+    return;
   }
-  if (!PyNumber_Check(v) || PyUnicode_Check(v))
+  if (!v.isDouble())
   {
     throw std::runtime_error(std::string("'") + key + "' must be a number");
   }
-  out = PyFloat_AsDouble(v);
-  if (PyErr_Occurred())
-  {
-    PyErr_Clear();
-    throw std::runtime_error(std::string("'") + key + "' must be a number");
-  }
-  return true;
+  out = v.toDouble();
 }
 
-/** parallax_filter = {...} of a class, as a FilterEntry (without the factory). */
-parallax::FilterEntry declaration(PyObject* decl)
+/**
+ * A filter declaration (the metadata block's JSON, or a class's parallax_filter dict turned
+ * into JSON) as a FilterEntry without the factory.
+ */
+parallax::FilterEntry declaration(const QJsonObject& decl)
 {
-  if (!PyDict_Check(decl))
-  {
-    throw std::runtime_error("parallax_filter must be a dict");
-  }
   parallax::FilterEntry entry;
   entry.Name = stringItem(decl, "name");
   if (entry.Name.empty())
@@ -216,19 +222,20 @@ parallax::FilterEntry declaration(PyObject* decl)
     throw std::runtime_error("parallax_filter needs a 'name'");
   }
   entry.Label = stringItem(decl, "label", entry.Name);
-  entry.Help = stringItem(decl, "help");
-  PyObject* props = PyDict_GetItemString(decl, "properties");
-  if (props && !PyList_Check(props))
+  entry.Help = stringItem(decl, "help", stringItem(decl, "description"));
+  const QJsonValue props = decl.value(QLatin1String("properties"));
+  if (!props.isUndefined() && !props.isArray())
   {
     throw std::runtime_error("'properties' must be a list of dicts");
   }
-  for (Py_ssize_t i = 0; props && i < PyList_Size(props); ++i)
+  const QJsonArray list = props.toArray();
+  for (int i = 0; i < list.size(); ++i)
   {
-    PyObject* p = PyList_GetItem(props, i);
-    if (!PyDict_Check(p))
+    if (!list[i].isObject())
     {
       throw std::runtime_error("property " + std::to_string(i) + " must be a dict");
     }
+    const QJsonObject p = list[i].toObject();
     parallax::FilterProperty fp;
     fp.Name = stringItem(p, "name");
     if (fp.Name.empty())
@@ -243,14 +250,14 @@ parallax::FilterEntry declaration(PyObject* decl)
       numberItem(p, "min", fp.Minimum);
       numberItem(p, "max", fp.Maximum);
       using T = parallax::FilterProperty::Type;
-      PyObject* def = PyDict_GetItemString(p, "default");
+      const QJsonValue def = p.value(QLatin1String("default"));
       if (fp.Kind == T::Choice || fp.Kind == T::Text)
       {
         fp.DefaultText = stringItem(p, "default");
-        PyObject* choices = PyDict_GetItemString(p, "choices");
-        for (Py_ssize_t k = 0; choices && PyList_Check(choices) && k < PyList_Size(choices); ++k)
+        for (const QJsonValue c : p.value(QLatin1String("choices")).toArray())
         {
-          fp.Choices.push_back(text(PyList_GetItem(choices, k)));
+          fp.Choices.push_back(c.isString() ? c.toString().toStdString()
+                                            : QString::number(c.toDouble()).toStdString());
         }
         if (fp.Kind == T::Choice && fp.Choices.empty())
         {
@@ -259,33 +266,29 @@ parallax::FilterEntry declaration(PyObject* decl)
       }
       else if (fp.Kind == T::Vector3)
       {
-        if (!def || !PySequence_Check(def) || PySequence_Size(def) != 3)
+        const QJsonArray v = def.toArray();
+        if (!def.isArray() || v.size() != 3 || !v[0].isDouble() || !v[1].isDouble() ||
+            !v[2].isDouble())
         {
           throw std::runtime_error("a vector3 needs a 'default' of three numbers");
         }
-        for (Py_ssize_t k = 0; k < 3; ++k)
-        {
-          Ref item(PySequence_GetItem(def, k));
-          fp.Default.push_back(PyFloat_AsDouble(item.P));
-        }
+        fp.Default = { v[0].toDouble(), v[1].toDouble(), v[2].toDouble() };
       }
-      else
+      else if (fp.Kind == T::Boolean)
       {
-        double d = 0.0;
-        if (def && (fp.Kind == T::Boolean ? PyBool_Check(def) : true))
-        {
-          d = PyFloat_AsDouble(def);
-        }
-        else if (def)
+        if (!def.isUndefined() && !def.isBool())
         {
           throw std::runtime_error("a boolean's 'default' must be True or False");
         }
-        fp.Default = { d };
+        fp.Default = { def.toBool() ? 1.0 : 0.0 };
       }
-      if (PyErr_Occurred())
+      else
       {
-        PyErr_Clear();
-        throw std::runtime_error("'default' has the wrong type");
+        if (!def.isUndefined() && !def.isDouble())
+        {
+          throw std::runtime_error("'default' has the wrong type");
+        }
+        fp.Default = { def.toDouble() };
       }
     }
     catch (const std::exception& e)
@@ -295,6 +298,146 @@ parallax::FilterEntry declaration(PyObject* decl)
     entry.Properties.push_back(fp);
   }
   return entry;
+}
+
+/** A class's parallax_filter (a dict) as JSON, through Python's json module. */
+QJsonObject declarationJson(PyObject* decl)
+{
+  if (!PyDict_Check(decl))
+  {
+    throw std::runtime_error("parallax_filter must be a dict");
+  }
+  Ref json(PyImport_ImportModule("json"));
+  Ref dumped(json ? PyObject_CallMethod(json.P, "dumps", "O", decl) : nullptr);
+  const char* text = dumped ? PyUnicode_AsUTF8(dumped.P) : nullptr;
+  if (!text)
+  {
+    PyErr_Clear();
+    throw std::runtime_error("parallax_filter must hold only strings, numbers, lists and dicts");
+  }
+  return QJsonDocument::fromJson(QByteArray(text)).object();
+}
+
+/**
+ * The metadata block at the top of a script: after an optional shebang, SPDX or other
+ * comment lines, a comment line "# parallax-filter: " followed by a JSON object (or a list of
+ * them) that may go on over the following comment lines; it ends where its brackets close
+ * (later comment lines are prose), at the latest at the first line that is not a comment or
+ * is blank. No block: false. A block that is not valid JSON throws
+ * "SCRIPT:LINE: metadata block: reason".
+ */
+bool readMetadataBlock(const std::string& path, std::vector<QJsonObject>& filters, int& blockLine)
+{
+  std::ifstream in(path);
+  std::string line, json;
+  int number = 0;
+  blockLine = 0;
+  // Brackets open outside JSON strings: the block ends where they close again.
+  int depth = 0;
+  bool inString = false, escaped = false, opened = false;
+  auto scan = [&](const std::string& text)
+  {
+    for (char c : text)
+    {
+      if (opened && depth == 0)
+      {
+        return;
+      }
+      json += c;
+      if (inString)
+      {
+        if (escaped)
+        {
+          escaped = false;
+        }
+        else if (c == '\\')
+        {
+          escaped = true;
+        }
+        else if (c == '"')
+        {
+          inString = false;
+        }
+        continue;
+      }
+      if (c == '"')
+      {
+        inString = true;
+      }
+      else if (c == '{' || c == '[')
+      {
+        ++depth;
+        opened = true;
+      }
+      else if (c == '}' || c == ']')
+      {
+        --depth;
+      }
+    }
+    json += '\n';
+  };
+  while (std::getline(in, line) && !(opened && depth <= 0))
+  {
+    ++number;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos)
+    {
+      if (blockLine)
+      {
+        break;
+      }
+      continue;
+    }
+    if (line[first] != '#')
+    {
+      break;
+    }
+    std::string comment = line.substr(first + 1);
+    if (!blockLine)
+    {
+      const std::string marker = "parallax-filter:";
+      const auto at = comment.find_first_not_of(' ');
+      if (at != std::string::npos && comment.compare(at, marker.size(), marker) == 0)
+      {
+        blockLine = number;
+        scan(comment.substr(at + marker.size()));
+      }
+      continue;
+    }
+    scan(comment);
+  }
+  if (!blockLine)
+  {
+    return false;
+  }
+  QJsonParseError error{};
+  const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(json), &error);
+  const std::string where = path + ":" + std::to_string(blockLine) + ": metadata block: ";
+  if (error.error != QJsonParseError::NoError)
+  {
+    throw std::runtime_error(where + error.errorString().toStdString() + " (at character " +
+                             std::to_string(error.offset) + " of the JSON)");
+  }
+  if (doc.isObject())
+  {
+    filters.push_back(doc.object());
+  }
+  else
+  {
+    for (const QJsonValue v : doc.array())
+    {
+      if (!v.isObject())
+      {
+        throw std::runtime_error(where + "must be a JSON object or a list of objects");
+      }
+      filters.push_back(v.toObject());
+    }
+  }
+  if (filters.empty())
+  {
+    throw std::runtime_error(where + "declares no filter");
+  }
+  return true;
 }
 
 /** The Python value of one parameter, a new reference. */
@@ -321,122 +464,57 @@ PyObject* parameterValue(const parallax::FilterProperty& p, const parallax::Filt
   return PyFloat_FromDouble(v.number(p.Name));
 }
 
-/** Run one script; its filter classes into registrar, its problems reported. */
-void loadScript(const std::string& path, PyObject* baseClass, parallax::PluginRegistrar& registrar)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream source;
-  source << in.rdbuf();
-  const std::string moduleName =
-    "parallax_plugin_" + QFileInfo(QString::fromStdString(path)).completeBaseName().toStdString();
-  Ref module(PyModule_New(moduleName.c_str()));
-  PyObject* globals = PyModule_GetDict(module.P); // borrowed
-  PyDict_SetItemString(globals, "__builtins__", PyEval_GetBuiltins());
-  Ref file(PyUnicode_FromString(path.c_str()));
-  PyDict_SetItemString(globals, "__file__", file.P);
-  Ref code(Py_CompileString(source.str().c_str(), path.c_str(), Py_file_input));
-  if (!code)
-  {
-    registrar.reportProblem(pythonError(path));
-    return;
-  }
-  Ref result(PyEval_EvalCode(code.P, globals, globals));
-  if (!result)
-  {
-    registrar.reportProblem(pythonError(path));
-    return;
-  }
-  int found = 0;
-  PyObject *key = nullptr, *value = nullptr;
-  Py_ssize_t pos = 0;
-  while (PyDict_Next(globals, &pos, &key, &value))
-  {
-    if (!PyType_Check(value) || value == baseClass ||
-        !PyObject_HasAttrString(value, "parallax_filter"))
-    {
-      continue;
-    }
-    const std::string className = text(key);
-    if (PyObject_IsSubclass(value, baseClass) != 1)
-    {
-      PyErr_Clear();
-      registrar.reportProblem(
-        path + ": class " + className +
-        " declares parallax_filter but is no VTKPythonAlgorithmBase subclass");
-      continue;
-    }
-    Ref decl(PyObject_GetAttrString(value, "parallax_filter"));
-    parallax::FilterEntry entry;
-    try
-    {
-      entry = declaration(decl.P);
-    }
-    catch (const std::exception& e)
-    {
-      PyErr_Clear();
-      registrar.reportProblem(path + ": class " + className + ": " + e.what());
-      continue;
-    }
-    Py_INCREF(value); // the class lives as long as the registry (the process)
-    PyObject* cls = value;
-    const std::vector<parallax::FilterProperty> properties = entry.Properties;
-    const std::string where = path + ": " + className;
-    entry.Create = [cls, properties, where, path](const parallax::FilterParameters& parameters)
-    {
-      Gil gil;
-      Ref object(PyObject_CallObject(cls, nullptr));
-      if (!object)
-      {
-        throw std::runtime_error(pythonError(path));
-      }
-      for (const auto& p : properties)
-      {
-        Ref v(parameterValue(p, parameters));
-        if (!v || PyObject_SetAttrString(object.P, p.Name.c_str(), v.P) != 0)
-        {
-          throw std::runtime_error(pythonError(path));
-        }
-      }
-      vtkObjectBase* base = vtkPythonUtil::GetPointerFromObject(object.P, "vtkAlgorithm");
-      if (!base)
-      {
-        PyErr_Clear();
-        throw std::runtime_error(where + " did not make a vtkAlgorithm");
-      }
-      // VTKPythonAlgorithmBase keeps its Python object alive while the algorithm lives.
-      return vtkSmartPointer<vtkAlgorithm>(vtkAlgorithm::SafeDownCast(base));
-    };
-    registrar.addFilter(entry);
-    ++found;
-  }
-  if (found == 0)
-  {
-    registrar.reportProblem(
-      path + ": no filter found (a VTKPythonAlgorithmBase subclass with a parallax_filter dict)");
-  }
-}
-} // namespace
+/**
+ * Wraps a filter class's pipeline methods once (RequestDataObject, RequestInformation,
+ * RequestUpdateExtent, RequestData): an exception becomes the algorithm's ErrorEvent,
+ * "SCRIPT:LINE: Type: message (in RequestData)" at the innermost line of the script, and the
+ * method returns 0, so the filter fails with that text instead of VTK's generic error.
+ */
+const char* guardSource = R"py(
+import functools
+import traceback
+from vtkmodules.vtkCommonCore import vtkCommand
 
-void parallaxRegisterPlugin_python_filters(parallax::PluginRegistrar& registrar)
+
+def guard(cls, path):
+    if cls.__dict__.get("_parallax_guarded"):
+        return
+    for name in ("RequestDataObject", "RequestInformation", "RequestUpdateExtent",
+                 "RequestData"):
+        method = getattr(cls, name, None)
+        if method is None:
+            continue
+
+        def make(method, name):
+            @functools.wraps(method)
+            def guarded(self, *args):
+                try:
+                    return method(self, *args)
+                except Exception as e:
+                    frames = traceback.extract_tb(e.__traceback__)
+                    mine = [f for f in frames if f.filename == path] or frames
+                    where = "%s:%d" % (mine[-1].filename, mine[-1].lineno) if mine else path
+                    self.InvokeEvent(vtkCommand.ErrorEvent, "%s: %s: %s (in %s)" % (
+                        where, type(e).__name__, e, name))
+                    return 0
+            return guarded
+        setattr(cls, name, make(method, name))
+    cls._parallax_guarded = True
+)py";
+
+/** What every filter needs from Python, made once (Python started on first use). */
+struct PythonRuntime
 {
-  std::vector<std::string> scripts;
-  std::set<std::string> seen;
-  for (const std::string& folder : registrar.searchPaths())
+  PyObject* Base = nullptr;  // VTKPythonAlgorithmBase
+  PyObject* Guard = nullptr; // guard(cls, path)
+};
+
+PythonRuntime& runtime()
+{
+  static PythonRuntime rt;
+  if (rt.Base)
   {
-    const QDir dir(QString::fromStdString(folder));
-    for (const QFileInfo& f :
-      dir.entryInfoList({ QStringLiteral("*.py") }, QDir::Files | QDir::Readable, QDir::Name))
-    {
-      const std::string path = f.canonicalFilePath().toStdString();
-      if (seen.insert(path).second)
-      {
-        scripts.push_back(path);
-      }
-    }
-  }
-  if (scripts.empty())
-  {
-    return; // nothing to do: Python is not started
+    return rt;
   }
   if (!startPython())
   {
@@ -451,8 +529,322 @@ void parallaxRegisterPlugin_python_filters(parallax::PluginRegistrar& registrar)
       "Python cannot import VTKPythonAlgorithmBase (is python3-vtk9 installed?): " +
       pythonError("vtkmodules.util.vtkAlgorithm"));
   }
-  for (const std::string& path : scripts)
+  Ref module(PyModule_New("parallax_python_filters_guard"));
+  PyObject* globals = PyModule_GetDict(module.P);
+  PyDict_SetItemString(globals, "__builtins__", PyEval_GetBuiltins());
+  Ref ran(PyRun_String(guardSource, Py_file_input, globals, globals));
+  PyObject* guard = ran ? PyDict_GetItemString(globals, "guard") : nullptr;
+  if (!guard)
   {
-    loadScript(path, base.P, registrar);
+    throw std::runtime_error("the exception guard does not compile: " + pythonError("guard"));
+  }
+  // Both live as long as the process.
+  Py_INCREF(guard);
+  rt.Guard = guard;
+  rt.Base = base.P;
+  base.P = nullptr;
+  Py_INCREF(module.P);
+  return rt;
+}
+
+/** One script file, run at most once (its module kept for the process). */
+struct Script
+{
+  std::string Path;
+  std::string ModuleName;
+  bool Ran = false;
+  std::string Failure;         // why running it failed, rethrown at each use
+  PyObject* Globals = nullptr; // borrowed from Module
+  PyObject* Module = nullptr;
+};
+
+std::shared_ptr<Script> script(const std::string& path)
+{
+  static std::map<std::string, std::shared_ptr<Script>> scripts;
+  auto& s = scripts[path];
+  if (!s)
+  {
+    s = std::make_shared<Script>();
+    s->Path = path;
+    s->ModuleName =
+      "parallax_plugin_" + QFileInfo(QString::fromStdString(path)).completeBaseName().toStdString();
+  }
+  return s;
+}
+
+/** Run the script once (Python started, GIL held); false with s.Failure set. */
+bool run(Script& s)
+{
+  if (s.Ran)
+  {
+    return s.Failure.empty();
+  }
+  s.Ran = true;
+  std::ifstream in(s.Path, std::ios::binary);
+  if (!in)
+  {
+    s.Failure = s.Path + ": cannot read the script";
+    return false;
+  }
+  std::stringstream source;
+  source << in.rdbuf();
+  s.Module = PyModule_New(s.ModuleName.c_str()); // kept: its classes make the filters
+  s.Globals = PyModule_GetDict(s.Module);
+  PyDict_SetItemString(s.Globals, "__builtins__", PyEval_GetBuiltins());
+  Ref file(PyUnicode_FromString(s.Path.c_str()));
+  PyDict_SetItemString(s.Globals, "__file__", file.P);
+  Ref code(Py_CompileString(source.str().c_str(), s.Path.c_str(), Py_file_input));
+  if (!code)
+  {
+    s.Failure = pythonError(s.Path);
+    return false;
+  }
+  Ref result(PyEval_EvalCode(code.P, s.Globals, s.Globals));
+  if (!result)
+  {
+    s.Failure = pythonError(s.Path);
+    return false;
+  }
+  return true;
+}
+
+/** The filter classes the script defines itself (not imported ones), by name. */
+std::vector<std::pair<std::string, PyObject*>> filterClasses(const Script& s, PyObject* base)
+{
+  std::vector<std::pair<std::string, PyObject*>> classes;
+  PyObject *key = nullptr, *value = nullptr;
+  Py_ssize_t pos = 0;
+  while (PyDict_Next(s.Globals, &pos, &key, &value))
+  {
+    if (!PyType_Check(value) || value == base || PyObject_IsSubclass(value, base) != 1)
+    {
+      PyErr_Clear();
+      continue;
+    }
+    Ref module(PyObject_GetAttrString(value, "__module__"));
+    PyErr_Clear();
+    if (text(module.P) == s.ModuleName)
+    {
+      classes.emplace_back(text(key), value);
+    }
+  }
+  return classes;
+}
+
+/**
+ * The class of filter `name`: `className` when given (a metadata block's "class"), else the
+ * one whose parallax_filter names it, else the script's only filter class. Throws naming the
+ * script.
+ */
+PyObject* filterClass(const Script& s,
+  PyObject* base,
+  const std::string& className,
+  const std::string& name)
+{
+  if (!className.empty())
+  {
+    PyObject* cls = PyDict_GetItemString(s.Globals, className.c_str()); // borrowed
+    if (!cls)
+    {
+      throw std::runtime_error(s.Path + ": class '" + className +
+                               "' (named by the metadata block of filter '" + name +
+                               "') is not defined");
+    }
+    if (!PyType_Check(cls) || PyObject_IsSubclass(cls, base) != 1)
+    {
+      PyErr_Clear();
+      throw std::runtime_error(
+        s.Path + ": " + className + " is no VTKPythonAlgorithmBase subclass");
+    }
+    return cls;
+  }
+  const auto classes = filterClasses(s, base);
+  for (const auto& [n, cls] : classes)
+  {
+    Ref decl(PyObject_GetAttrString(cls, "parallax_filter"));
+    PyErr_Clear();
+    if (decl && PyDict_Check(decl.P))
+    {
+      PyObject* declared = PyDict_GetItemString(decl.P, "name");
+      if (declared && text(declared) == name)
+      {
+        return cls;
+      }
+    }
+  }
+  if (classes.size() == 1)
+  {
+    return classes.front().second;
+  }
+  throw std::runtime_error(s.Path + ": the metadata block of filter '" + name +
+                           "' names no \"class\" and the script defines " +
+                           std::to_string(classes.size()) + " VTKPythonAlgorithmBase subclasses");
+}
+
+/** The factory of a Python filter: runs the script on first use (starting Python). */
+std::function<vtkSmartPointer<vtkAlgorithm>(const parallax::FilterParameters&)> factory(
+  std::shared_ptr<Script> s,
+  std::string className,
+  const parallax::FilterEntry& entry)
+{
+  const std::vector<parallax::FilterProperty> properties = entry.Properties;
+  const std::string name = entry.Name;
+  return [s, className, properties, name](const parallax::FilterParameters& parameters)
+  {
+    PythonRuntime& rt = runtime();
+    Gil gil;
+    if (!run(*s))
+    {
+      throw std::runtime_error(s->Failure);
+    }
+    PyObject* cls = filterClass(*s, rt.Base, className, name);
+    Ref guarded(PyObject_CallFunction(rt.Guard, "Os", cls, s->Path.c_str()));
+    if (!guarded)
+    {
+      throw std::runtime_error(pythonError(s->Path));
+    }
+    Ref object(PyObject_CallObject(cls, nullptr));
+    if (!object)
+    {
+      throw std::runtime_error(pythonError(s->Path));
+    }
+    for (const auto& p : properties)
+    {
+      Ref v(parameterValue(p, parameters));
+      if (!v || PyObject_SetAttrString(object.P, p.Name.c_str(), v.P) != 0)
+      {
+        throw std::runtime_error(pythonError(s->Path));
+      }
+    }
+    vtkObjectBase* base = vtkPythonUtil::GetPointerFromObject(object.P, "vtkAlgorithm");
+    if (!base)
+    {
+      PyErr_Clear();
+      throw std::runtime_error(s->Path + ": " + name + " did not make a vtkAlgorithm");
+    }
+    // VTKPythonAlgorithmBase keeps its Python object alive while the algorithm lives.
+    return vtkSmartPointer<vtkAlgorithm>(vtkAlgorithm::SafeDownCast(base));
+  };
+}
+
+/** A script with a metadata block: its filters registered without running Python. */
+void listScript(const std::string& path,
+  const std::vector<QJsonObject>& filters,
+  int blockLine,
+  parallax::PluginRegistrar& registrar)
+{
+  const auto s = script(path);
+  for (const QJsonObject& decl : filters)
+  {
+    parallax::FilterEntry entry;
+    std::string className;
+    try
+    {
+      entry = declaration(decl);
+      className = stringItem(decl, "class");
+    }
+    catch (const std::exception& e)
+    {
+      registrar.reportProblem(
+        path + ":" + std::to_string(blockLine) + ": metadata block: " + e.what());
+      continue;
+    }
+    entry.Create = factory(s, className, entry);
+    registrar.addFilter(entry);
+  }
+}
+
+/** A script without a metadata block: run now; its classes' parallax_filter dicts. */
+void loadScript(const std::string& path, parallax::PluginRegistrar& registrar)
+{
+  PythonRuntime& rt = runtime();
+  Gil gil;
+  const auto s = script(path);
+  if (!run(*s))
+  {
+    registrar.reportProblem(s->Failure);
+    return;
+  }
+  int found = 0;
+  for (const auto& [className, cls] : filterClasses(*s, rt.Base))
+  {
+    if (!PyObject_HasAttrString(cls, "parallax_filter"))
+    {
+      continue;
+    }
+    Ref decl(PyObject_GetAttrString(cls, "parallax_filter"));
+    parallax::FilterEntry entry;
+    try
+    {
+      entry = declaration(declarationJson(decl.P));
+    }
+    catch (const std::exception& e)
+    {
+      PyErr_Clear();
+      registrar.reportProblem(path + ": class " + className + ": " + e.what());
+      continue;
+    }
+    entry.Create = factory(s, className, entry);
+    registrar.addFilter(entry);
+    ++found;
+  }
+  // A class that declares a filter but is no VTKPythonAlgorithmBase subclass.
+  PyObject *key = nullptr, *value = nullptr;
+  Py_ssize_t pos = 0;
+  while (PyDict_Next(s->Globals, &pos, &key, &value))
+  {
+    if (PyType_Check(value) && PyObject_HasAttrString(value, "parallax_filter") &&
+        PyObject_IsSubclass(value, rt.Base) != 1)
+    {
+      registrar.reportProblem(
+        path + ": class " + text(key) +
+        " declares parallax_filter but is no VTKPythonAlgorithmBase subclass");
+    }
+    PyErr_Clear();
+  }
+  if (found == 0)
+  {
+    registrar.reportProblem(
+      path + ": no filter found (a metadata block, or a VTKPythonAlgorithmBase subclass with a "
+             "parallax_filter dict)");
+  }
+}
+} // namespace
+
+void parallaxRegisterPlugin_python_filters(parallax::PluginRegistrar& registrar)
+{
+  std::set<std::string> seen;
+  for (const std::string& folder : registrar.searchPaths())
+  {
+    const QDir dir(QString::fromStdString(folder));
+    for (const QFileInfo& f :
+      dir.entryInfoList({ QStringLiteral("*.py") }, QDir::Files | QDir::Readable, QDir::Name))
+    {
+      const std::string path = f.canonicalFilePath().toStdString();
+      if (!seen.insert(path).second)
+      {
+        continue;
+      }
+      std::vector<QJsonObject> filters;
+      int blockLine = 0;
+      bool described = false;
+      try
+      {
+        described = readMetadataBlock(path, filters, blockLine);
+      }
+      catch (const std::exception& e)
+      {
+        registrar.reportProblem(e.what());
+        continue;
+      }
+      if (described)
+      {
+        listScript(path, filters, blockLine, registrar); // Python is not started
+      }
+      else
+      {
+        loadScript(path, registrar); // starts Python (throws when it cannot)
+      }
+    }
   }
 }

@@ -9,7 +9,10 @@
 #include "pxPluginManager.h"
 #include "pxPropertiesPanel.h"
 #include "pxRenderView.h"
+#include "pxSceneChoices.h"
 #include "pxShadingComparison.h"
+#include "pxViewerCentredMode.h"
+#include "vtkPxStereoPass.h"
 
 #include <QAction>
 #include <QApplication>
@@ -23,6 +26,7 @@
 #include <vtkRenderer.h>
 
 #include <algorithm>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -58,6 +62,19 @@ TEST(Plugins, ExamplePluginReaderFilterAndPanel)
   auto* summary = dock->findChild<QLabel*>("exampleSummary");
   ASSERT_NE(summary, nullptr);
   EXPECT_TRUE(summary->text().startsWith("0 nodes")) << summary->text().toStdString();
+
+  // A scene file remembers the render pass and the head tracker (extensions.render_pass,
+  // extensions.tracker): opening it applies the pass and fills the tracker's source.
+  window->openFiles(
+    { QStringLiteral(PARALLAX_TEST_DATA_DIR "/../plugins/data/scene-pass.parallax.json") });
+  ASSERT_TRUE(window->waitUntilIdle());
+  EXPECT_TRUE(window->errors().isEmpty()) << window->errors().join("\n").toStdString();
+  EXPECT_EQ(window->renderPass().toStdString(), "example_posterize");
+  EXPECT_NE(window->view().renderer()->GetPass(), nullptr);
+  EXPECT_EQ(window->displayPanel()->trackerSource().toStdString(), "csv:head.csv?mode=samples");
+  EXPECT_FALSE(window->displayPanel()->isTracking()) << "remembered, not connected";
+  ASSERT_TRUE(window->setRenderPass(QString(), false));
+  window->document().reset(px::Scene());
 
   // Its reader opens a file through the GUI.
   window->openFiles({ QStringLiteral(PARALLAX_EXAMPLE_PLUGIN_DATA "/triangle.pxpts") });
@@ -136,6 +153,47 @@ TEST(Plugins, ExamplePluginReaderFilterAndPanel)
   EXPECT_EQ(display->settings().Head.Position, before) << "disconnecting restores the head";
   EXPECT_FALSE(display->connectTracker(QStringLiteral("csv:/no/such/head.csv")));
   EXPECT_FALSE(display->isTracking());
+  // The connected tracker went into the scene (the failed one did not).
+  EXPECT_EQ(px::SceneChoices::tracker(scene), "example_circle:?radius=0.5&rate=1");
+  window->clearErrors(); // the missing head.csv above was reported, as it should be
+
+  // The pass in viewer-centred mode: each eye is drawn through it (four levels per channel
+  // in the frame), the stereo pass stays the renderer's pass; off again, the pass is back on
+  // the plain view. The choice is an undoable edit of the scene.
+  ASSERT_TRUE(window->setRenderPass(QStringLiteral("example_posterize")));
+  EXPECT_EQ(px::SceneChoices::renderPass(scene), "example_posterize");
+  window->setViewerCentred(true);
+  ASSERT_TRUE(window->isViewerCentred());
+  vtkPxStereoPass* stereo = window->viewerCentred().pass();
+  EXPECT_EQ(window->view().renderer()->GetPass(), stereo);
+  EXPECT_NE(stereo->GetEyePass(), nullptr);
+  const QImage eyes = frame(*window);
+  std::set<int> levels;
+  for (int y = 0; y < eyes.height(); y += 3)
+  {
+    for (int x = 0; x < eyes.width(); x += 3)
+    {
+      const QRgb c = eyes.pixel(x, y);
+      levels.insert({ qRed(c), qGreen(c), qBlue(c) });
+    }
+  }
+  EXPECT_GT(levels.size(), 1u);
+  for (int v : levels)
+  {
+    EXPECT_TRUE(v == 0 || v == 85 || v == 170 || v == 255) << "channel value " << v;
+  }
+  window->setViewerCentred(false);
+  ASSERT_FALSE(window->isViewerCentred());
+  EXPECT_NE(window->view().renderer()->GetPass(), nullptr);
+  EXPECT_NE(window->view().renderer()->GetPass(), stereo);
+  for (int i = 0; i < 6 && !px::SceneChoices::renderPass(scene).empty(); ++i)
+  {
+    window->document().undo();
+  }
+  EXPECT_EQ(px::SceneChoices::renderPass(scene), "");
+  EXPECT_TRUE(window->renderPass().isEmpty()) << "undo takes the pass back";
+  EXPECT_EQ(window->view().renderer()->GetPass(), nullptr);
+  EXPECT_TRUE(window->errors().isEmpty()) << window->errors().join("\n").toStdString();
 }
 
 TEST(Plugins, BuiltinFilterEditsRebuildGeometry)

@@ -46,6 +46,23 @@ parallax_add_plugin(NAME bad_duplicate_pass VERSION 1.0 OUTPUT_DIRECTORY "${bad_
   RENDER_PASSES duplicate_pass)
 add_dependencies(parallax_bad_plugins bad_duplicate_pass)
 
+# Compatibility: a plugin built against the frozen headers of plugin API revision 1 (api_r1/,
+# see its README.md) with that revision's metadata, loaded by today's host. It builds into its
+# own folder, like the bad plugins.
+set(r1_dir "${CMAKE_CURRENT_BINARY_DIR}/api_r1")
+add_library(api_r1_plugin MODULE pxApiRevision1Plugin.cxx)
+set_target_properties(api_r1_plugin PROPERTIES PREFIX "" OUTPUT_NAME "api_r1" AUTOMOC ON
+  CXX_VISIBILITY_PRESET hidden LIBRARY_OUTPUT_DIRECTORY "${r1_dir}")
+target_include_directories(api_r1_plugin BEFORE PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/api_r1")
+target_link_libraries(api_r1_plugin PRIVATE Parallax::Scene Parallax::IO Qt5::Core
+  VTK::IOLegacy VTK::FiltersGeneral VTK::CommonTransforms)
+add_dependencies(parallax_bad_plugins api_r1_plugin)
+add_test(NAME plugins.api_revision1_plugin_loads
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/check_api_r1.py"
+    "$<TARGET_FILE:parallax>" "${r1_dir}" "${CMAKE_CURRENT_SOURCE_DIR}/data/three.r1xyz")
+set_tests_properties(plugins.api_revision1_plugin_loads PROPERTIES LABELS "cli;plugins"
+  ENVIRONMENT "DISPLAY=" TIMEOUT 120)
+
 # Render passes, tracker drivers and sound sources: registries, built-ins, the example
 # plugin's entries (loaded from the build tree's plugin folder), real UDP packets on localhost.
 # Baselines of this folder: tests/plugins/baselines.
@@ -57,7 +74,8 @@ parallax_add_gtest(PluginContributionTests LABEL plugins OFFSCREEN
     VTK::RenderingOpenGL2)
 target_include_directories(PluginContributionTests PRIVATE "${CMAKE_SOURCE_DIR}/tests/render")
 target_compile_definitions(PluginContributionTests PRIVATE
-  PARALLAX_PLUGIN_BUILD_DIR="${PARALLAX_PLUGIN_BUILD_DIR}")
+  PARALLAX_PLUGIN_BUILD_DIR="${PARALLAX_PLUGIN_BUILD_DIR}"
+  PARALLAX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(PluginContributionTests example)
 # The sound-source cases need Parallax::Acoustics (ParallaxPluginHost links it when built and
 # defines PARALLAX_HAVE_ACOUSTICS).
@@ -88,6 +106,16 @@ plugins_cli_test(render_pass_builtin 0
 plugins_cli_test(render_pass_unknown 2
   ARGS render;${CMAKE_SOURCE_DIR}/data/demo/demo.parallax.json;--pass;nope;-o;${contrib_out}/never.png
   CHECKS "-DSTDERR_REGEX=unknown render pass 'nope' \\(known: default, sobel, .*example_posterize" -DSTDERR_ONE_LINE=ON)
+# A pass in viewer-centred stereo (each eye through the pass) and the scene's remembered pass.
+plugins_cli_test(render_pass_stereo 0
+  ARGS render;${CMAKE_SOURCE_DIR}/data/demo/demo.parallax.json;--display;monitor;--stereo;side-by-side;--pass;example_posterize;-s;160x90;--tile;-o;${contrib_out}/posterize-stereo.png
+  CHECKS "-DEXPECT_FILE=${contrib_out}/posterize-stereo.png")
+plugins_cli_test(render_scene_pass 0
+  ARGS render;${contrib_data}/scene-pass.parallax.json;-s;160x120;-o;${contrib_out}/scene-pass.png
+  CHECKS "-DEXPECT_FILE=${contrib_out}/scene-pass.png")
+plugins_cli_test(render_scene_pass_unknown 2
+  ARGS render;${contrib_data}/scene-bad-pass.parallax.json;-o;${contrib_out}/never.png
+  CHECKS "-DSTDERR_REGEX=unknown render pass 'nope' \\(known: default" -DSTDERR_ONE_LINE=ON)
 plugins_cli_test(tracker_list 0 ARGS tracker;list
   CHECKS "-DSTDOUT_REGEX=csv .*opentrack .*example_circle .*\\[example\\]")
 plugins_cli_test(tracker_echo_csv 0
@@ -136,6 +164,13 @@ if(TARGET python_filters)
     CHECKS "-DSTDERR_REGEX=factor.*must lie in" -DSTDERR_ONE_LINE=ON)
   plugins_cli_test(python_bad_scripts_reported 0 ARGS --plugin-path;${py_bad};plugins
     CHECKS "-DSTDOUT_REGEX=python_filters .*\\[loaded\\].*warning: [^ ]*/bad_raises\\.py:6: ZeroDivisionError: division by zero.*warning: [^ ]*/bad_schema\\.py: class Wrong: property 'colour': unknown type 'rainbow'.*warning: [^ ]*/bad_syntax\\.py:4: SyntaxError")
+  # Metadata blocks: listed without running the scripts; errors on first use and inside
+  # RequestData name the script and line.
+  add_test(NAME plugins.python_lazy_listing_and_errors
+    COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/check_python_lazy.py"
+      "$<TARGET_FILE:parallax>" "${CMAKE_CURRENT_SOURCE_DIR}/python_lazy" "${points}")
+  set_tests_properties(plugins.python_lazy_listing_and_errors PROPERTIES LABELS "cli;plugins"
+    ENVIRONMENT "DISPLAY=" TIMEOUT 120)
   plugins_cli_test(python_bad_scripts_app_survives 0
     ARGS --plugin-path;${py_bad};apply;${points};--filter;python_identity;-o;${contrib_out}/identity.vtp;--json
     CHECKS "-DSTDOUT_REGEX=\"points\": 4")

@@ -9,6 +9,9 @@
 #include "pxReaderRegistry.h"
 #include "pxRenderPassRegistry.h"
 #include "pxScene.h"
+#include "pxSceneChoices.h"
+#include "pxSceneFile.h"
+#include "pxStereoMode.h"
 #ifdef PARALLAX_HAVE_ACOUSTICS
 #include "pxSoundScene.h"
 #include "pxSoundSourceRegistry.h"
@@ -272,6 +275,217 @@ TEST(RenderPasses, ExamplePluginPosterizesToFourLevels)
   }
   const auto cmp = ImageComparison::compare(image, "example_posterize_160x120");
   EXPECT_TRUE(cmp.Passed) << cmp.Message;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Render passes in viewer-centred stereo: the named pass draws each eye (vtkPxStereoPass's eye
+// pass around its eye scene pass).
+
+namespace
+{
+/** One 0.52 x 0.32 m monitor seen from an off-centre head: both eyes' frusta are asymmetric. */
+ViewerOptions stereoOptions(StereoMode mode, const std::string& pass)
+{
+  ViewerOptions o;
+  o.Display.Name = "test monitor";
+  Screen screen;
+  screen.Name = "front";
+  screen.PixelsX = 160;
+  screen.PixelsY = 100;
+  o.Display.Screens = { screen };
+  o.Head.Position = { 0.05, 0.02, 0.6 };
+  o.Mode = mode;
+  o.EyeWidth = 160;
+  o.EyeHeight = 100;
+  o.Pass = pass;
+  return o;
+}
+
+vtkSmartPointer<vtkImageData> renderStereo(HeadlessRenderer& renderer,
+  StereoMode mode,
+  const std::string& pass)
+{
+  const auto images = renderer.renderViewerCentred(sphereScene(), stereoOptions(mode, pass));
+  EXPECT_EQ(images.size(), 1u);
+  EXPECT_TRUE(images.front().Skipped.empty()) << images.front().Skipped;
+  return images.front().Image;
+}
+
+/**
+ * Pixels of `image` (in the columns [x0, x1)) whose channels are not `plain`'s rounded to
+ * four levels (k * 85), leaving out values within 2 % of a rounding boundary.
+ */
+int notPosterisedOf(vtkImageData* plain, vtkImageData* image, int x0, int x1)
+{
+  int dims[3];
+  plain->GetDimensions(dims);
+  int wrong = 0;
+  for (int y = 0; y < dims[1]; ++y)
+  {
+    for (int x = x0; x < x1; ++x)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const double level = pixel(plain, x, y)[c] / 255.0 * 3.0;
+        if (std::fabs(level - std::floor(level) - 0.5) <= 0.02)
+        {
+          continue;
+        }
+        const int expected = static_cast<int>(std::floor(level + 0.5)) * 85;
+        if (pixel(image, x, y)[c] != expected)
+        {
+          ++wrong;
+        }
+      }
+    }
+  }
+  return wrong;
+}
+
+/** Pixels that differ between the columns [x0, x0 + w) of a and [x1, x1 + w) of b. */
+int differingColumns(vtkImageData* a, int x0, vtkImageData* b, int x1, int w)
+{
+  int dims[3];
+  a->GetDimensions(dims);
+  int differ = 0;
+  for (int y = 0; y < dims[1]; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      if (std::memcmp(pixel(a, x0 + x, y), pixel(b, x1 + x, y), 3) != 0)
+      {
+        ++differ;
+      }
+    }
+  }
+  return differ;
+}
+} // namespace
+
+TEST(RenderPasses, StereoPosterisesEachEyeSideBySide)
+{
+  loadExamplePlugin();
+  HeadlessRenderer renderer;
+  auto plain = renderStereo(renderer, StereoMode::SideBySide, "");
+  auto posterised = renderStereo(renderer, StereoMode::SideBySide, "example_posterize");
+  int dims[3];
+  posterised->GetDimensions(dims);
+  ASSERT_EQ(dims[0], 320);
+  ASSERT_EQ(dims[1], 100);
+  // The two eyes see different images (parallax), so each half is checked on its own.
+  EXPECT_GT(differingColumns(plain, 0, plain, 160, 160), 50);
+  EXPECT_GT(channelValues(plain).size(), 20u);
+  for (int v : channelValues(posterised))
+  {
+    EXPECT_TRUE(v == 0 || v == 85 || v == 170 || v == 255) << "channel value " << v;
+  }
+  // Per eye, the pass applied to that eye's plain image: the same frustum, only rounded. (The
+  // pass renders the eye through a copy of the camera; without the eye scene pass the copy
+  // loses the off-axis projection and the image is another view.)
+  EXPECT_EQ(notPosterisedOf(plain, posterised, 0, 160), 0) << "left eye";
+  EXPECT_EQ(notPosterisedOf(plain, posterised, 160, 320), 0) << "right eye";
+  // And the left half is the left eye alone, posterised.
+  auto left = renderStereo(renderer, StereoMode::Left, "example_posterize");
+  EXPECT_EQ(differingColumns(left, 0, posterised, 0, 160), 0);
+}
+
+TEST(RenderPasses, StereoPosterisesBothEyesOfTheAnaglyph)
+{
+  // The anaglyph renders the left eye into a texture and composites: the pass runs there too.
+  loadExamplePlugin();
+  HeadlessRenderer renderer;
+  auto plain = renderStereo(renderer, StereoMode::AnaglyphRedCyan, "");
+  auto posterised = renderStereo(renderer, StereoMode::AnaglyphRedCyan, "example_posterize");
+  for (int v : channelValues(posterised))
+  {
+    EXPECT_TRUE(v == 0 || v == 85 || v == 170 || v == 255) << "channel value " << v;
+  }
+  EXPECT_EQ(notPosterisedOf(plain, posterised, 0, 160), 0);
+}
+
+TEST(RenderPasses, StereoDefaultPassIsThePlainStereoAndSobelOutlines)
+{
+  HeadlessRenderer renderer;
+  auto plain = renderStereo(renderer, StereoMode::TopBottom, "");
+  auto steps = renderStereo(renderer, StereoMode::TopBottom, "default");
+  EXPECT_EQ(ImageComparison::difference(plain, steps), 0.0);
+  auto edges = renderStereo(renderer, StereoMode::Mono, "sobel");
+  auto mono = renderStereo(renderer, StereoMode::Mono, "");
+  EXPECT_EQ(pixel(mono, 2, 2)[0], 255) << "white background";
+  EXPECT_LT(pixel(edges, 2, 2)[0], 8) << "flat background must have no gradient";
+  // Along the middle row the brightest edge pixel is where the plain image leaves the white
+  // background (Sobel renders into a framebuffer one pixel larger on each side: the eye's
+  // frustum is widened to match, so the outline stays in place).
+  int brightest = 0, at = -1, firstSphere = -1;
+  for (int x = 0; x < 80; ++x)
+  {
+    const unsigned char* p = pixel(edges, x, 50);
+    if (p[0] + p[1] + p[2] > brightest)
+    {
+      brightest = p[0] + p[1] + p[2];
+      at = x;
+    }
+    if (firstSphere < 0 && pixel(mono, x, 50)[2] < 200)
+    {
+      firstSphere = x;
+    }
+  }
+  ASSERT_GE(firstSphere, 0) << "the sphere is not on the middle row";
+  EXPECT_GT(brightest, 200);
+  EXPECT_LE(std::abs(at - firstSphere), 1) << "edge at " << at << ", sphere from " << firstSphere;
+}
+
+TEST(RenderPasses, StereoUnknownPassIsAnError)
+{
+  HeadlessRenderer renderer;
+  try
+  {
+    renderer.renderViewerCentred(sphereScene(), stereoOptions(StereoMode::SideBySide, "nope"));
+    FAIL() << "no error";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("unknown render pass 'nope'"), std::string::npos)
+      << e.what();
+  }
+}
+
+TEST(SceneChoices, TheSceneRemembersPassAndTracker)
+{
+  const std::string dir = std::string(PARALLAX_SOURCE_DIR) + "/tests/plugins/data/";
+  Scene scene = SceneFile::load(dir + "scene-pass.parallax.json");
+  EXPECT_EQ(SceneChoices::renderPass(scene), "example_posterize");
+  EXPECT_EQ(SceneChoices::tracker(scene), "csv:head.csv?mode=samples");
+  // Changed and saved: read back the same, the section's other keys kept.
+  scene.Extensions["extensions"] =
+    R"({"render_pass": "sobel", "shading": {"ka": 0.25, "lights": [{"x": 1}]}})";
+  SceneChoices::set(scene, SceneChoices::TrackerKey, "opentrack:4242?invert=yaw");
+  const std::string path = writeFile("choices.parallax.json", SceneFile::serialize(scene, ""));
+  const Scene again = SceneFile::load(path);
+  EXPECT_EQ(SceneChoices::renderPass(again), "sobel");
+  EXPECT_EQ(SceneChoices::tracker(again), "opentrack:4242?invert=yaw");
+  EXPECT_NE(again.Extensions.at("extensions").find("\"ka\":0.25"), std::string::npos)
+    << again.Extensions.at("extensions");
+  // Cleared: the entries go; an empty section goes too.
+  Scene plain = again;
+  SceneChoices::set(plain, SceneChoices::RenderPassKey, "");
+  EXPECT_EQ(SceneChoices::renderPass(plain), "");
+  plain.Extensions["extensions"] = R"({"tracker": "csv:x.csv"})";
+  SceneChoices::set(plain, SceneChoices::TrackerKey, "");
+  EXPECT_EQ(plain.Extensions.count("extensions"), 0u);
+  // Not a string: the JSON path and what is expected.
+  plain.Extensions["extensions"] = R"({"render_pass": 3})";
+  try
+  {
+    SceneChoices::renderPass(plain);
+    FAIL() << "no error";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_NE(
+      std::string(e.what()).find("/extensions/render_pass: must be a string"), std::string::npos)
+      << e.what();
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

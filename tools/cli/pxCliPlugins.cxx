@@ -63,6 +63,7 @@ nlohmann::json recordJson(const PluginRecord& r)
     { "version", r.Version },
     { "description", r.Description },
     { "sdk_version", r.ApiVersion },
+    { "api_revision", r.ApiRevision },
     { "status", pluginStateName(r.Status) },
     { "error", r.Error },
     { "readers", r.Readers },

@@ -18,6 +18,7 @@
 #include "pxReporter.h"
 #include "pxResources.h"
 #include "pxScene.h"
+#include "pxSceneChoices.h" // plugins/#9: the scene's render pass
 #include "pxSceneFile.h"
 #include "pxShadingOverrides.h"
 #include "pxShadingSettings.h"
@@ -507,6 +508,8 @@ int compareShadings(const Scene& scene,
     SoftwareOptions options;
     options.Shading = m;
     options.Threads = threads;
+    // The scene's shading section (materials, lights, planes) as in `render --software`.
+    ShadingSettings::fromScene(scene, "compare").applyTo(options);
     const SoftwareFrame frame = SoftwareRenderer::render(meshes, camera, options);
     images.push_back(frame.Image);
     ms.push_back(frame.Stats.RasterSeconds * 1000);
@@ -619,7 +622,8 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
   render->add_option("--pass",
     renderPass,
     "Render pass: sobel, blur, ssao, edl, fxaa, tone-mapping, depth-of-field, ssaa or one a "
-    "plugin adds (list them with 'parallax passes')");
+    "plugin adds (list them with 'parallax passes'); with --display it draws each eye. "
+    "Default: the scene's extensions.render_pass ('default' renders without one)");
   render->add_flag("--timing", timing, "Print load and frame times on stderr");
   std::string renderDisplay, renderHead, renderStereo;
   bool renderTile = false, noFit = false;
@@ -1047,12 +1051,6 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
         err << "parallax: error: --head, --stereo and --tile need --display\n";
         return ExitUsage;
       }
-      if (!renderDisplay.empty() && !renderPass.empty())
-      {
-        err << "parallax: error: --pass renders a plain view; it does not combine with a "
-               "display configuration (add --display none)\n";
-        return ExitUsage;
-      }
       if (!renderDisplay.empty())
       {
         ViewerOptions viewer;
@@ -1088,7 +1086,12 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
         }
         viewer.FitToDisplay = !noFit;
         viewer.Strict = !keepGoing;
+        viewer.Pass = renderPass; // plugins/#9 hook: the pass draws each eye
         const Scene scene = preloaded ? *preloaded : loadInput(renderInput);
+        if (viewer.Pass.empty())
+        {
+          viewer.Pass = SceneChoices::renderPass(scene); // plugins/#9: the scene's pass
+        }
         HeadlessRenderer renderer(&reporter);
         const auto images = renderer.renderViewerCentred(scene, viewer);
         if (renderTile)
@@ -1148,6 +1151,10 @@ int CommandLine::run(int argc, char** argv, std::ostream& out, std::ostream& err
       }
       const auto start = std::chrono::steady_clock::now();
       Scene scene = preloaded ? *preloaded : loadInput(renderInput);
+      if (options.Pass.empty() && !software)
+      {
+        options.Pass = SceneChoices::renderPass(scene); // plugins/#9: the scene's pass
+      }
       {
         ShadingOverrides overrides;
         if (!specular.empty())

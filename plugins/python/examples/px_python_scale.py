@@ -1,28 +1,29 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+# parallax-filter: {
+#   "name": "python_scale", "class": "ScaleFilter",
+#   "label": "Scale (Python)",
+#   "help": "Scale the points by factor about the centre of their bounds",
+#   "properties": [
+#     {"name": "factor", "type": "number", "default": 2.0, "min": 0.0,
+#      "help": "Scale factor (1 keeps the size)"},
+#     {"name": "axes", "type": "choice", "default": "xyz", "choices": ["xyz", "xy", "z"],
+#      "help": "Which coordinates to scale"}
+#   ]
+# }
 """A Parallax filter written in Python: scale a dataset's points about their centre.
 
 Put this file in a folder on the plugin path (--plugin-path DIR, PARALLAX_PLUGIN_PATH or
-Tools > Plugins); the python_filters plugin registers every VTKPythonAlgorithmBase subclass
-that has a ``parallax_filter`` declaration. Each declared property is set as an attribute of
-the instance (``self.factor``) before the filter runs.
+Tools > Plugins). The python_filters plugin reads the metadata block above without starting
+Python, so `parallax filters` and the Filters menu list the filter at no cost; the script runs
+the first time the filter is used. Each declared property is set as an attribute of the
+instance (``self.factor``) before the filter runs. (A script without the block declares each
+filter with a ``parallax_filter`` dict of the same keys on its class, and runs at start-up.)
 """
 from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
 from vtkmodules.vtkCommonDataModel import vtkPointSet
 
 
 class ScaleFilter(VTKPythonAlgorithmBase):
-    parallax_filter = {
-        "name": "python_scale",
-        "label": "Scale (Python)",
-        "help": "Scale the points by factor about the centre of their bounds",
-        "properties": [
-            {"name": "factor", "type": "number", "default": 2.0, "min": 0.0,
-             "help": "Scale factor (1 keeps the size)"},
-            {"name": "axes", "type": "choice", "default": "xyz", "choices": ["xyz", "xy", "z"],
-             "help": "Which coordinates to scale"},
-        ],
-    }
-
     def __init__(self):
         VTKPythonAlgorithmBase.__init__(self, nInputPorts=1, inputType="vtkPointSet",
                                         nOutputPorts=1, outputType="vtkPointSet")

@@ -3,6 +3,7 @@
 
 #include "pxReaderRegistry.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace parallax
@@ -49,17 +50,33 @@ bool registerCliInfoProvider(CliInfoProvider provider)
 const CliInfoProvider* findCliInfoProvider(const std::string& path)
 {
   const std::string ext = ReaderRegistry::extensionOf(path);
+  const CliInfoProvider* plain = nullptr;
   for (const auto& p : infoProviders())
   {
-    for (const auto& e : p.Extensions)
+    if (std::find(p.Extensions.begin(), p.Extensions.end(), ext) == p.Extensions.end())
     {
-      if (e == ext)
-      {
-        return &p;
-      }
+      continue;
+    }
+    if (!p.Sniff)
+    {
+      plain = plain ? plain : &p;
+      continue;
+    }
+    bool accepted = false;
+    try
+    {
+      accepted = p.Sniff(path);
+    }
+    catch (...)
+    {
+      accepted = false; // the generic path reports why the file cannot be read
+    }
+    if (accepted)
+    {
+      return &p;
     }
   }
-  return nullptr;
+  return plain;
 }
 
 bool registerCliStartup(std::function<void()> action)

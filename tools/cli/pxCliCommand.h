@@ -59,10 +59,18 @@ struct CliInfoProvider
   std::vector<std::string> Extensions;
   std::function<nlohmann::json(const std::string& path, Reporter& reporter)> Describe;
   std::function<std::string(const nlohmann::json& facts)> Text;
+  /**
+   * Optional content test for shared extensions (".csv"): when set, the provider describes
+   * only files it accepts; others go to the next provider or to the generic dataset facts.
+   */
+  std::function<bool(const std::string& path)> Sniff = nullptr;
 };
 
 bool registerCliInfoProvider(CliInfoProvider provider);
-/** The provider for path's extension, or nullptr. */
+/**
+ * The provider for path's extension whose Sniff (if any) accepts the file; providers with a
+ * Sniff are asked first. nullptr when none takes it.
+ */
 const CliInfoProvider* findCliInfoProvider(const std::string& path);
 
 /**

@@ -306,33 +306,6 @@ json describeMarkerCsv(const std::string& path)
   return facts;
 }
 
-/** Texts of the generic (non-marker) CSV files `info` described, by path. */
-std::map<std::string, std::string>& genericCsvTexts()
-{
-  static std::map<std::string, std::string> texts;
-  return texts;
-}
-
-/**
- * A `.csv` that is not a marker CSV: the generic dataset facts `parallax info` prints for
- * any registry format (the info provider is chosen by extension, so it must cover them too).
- */
-json describeOtherCsv(const std::string& path, parallax::Reporter& reporter)
-{
-  auto& registry = parallax::ReaderRegistry::instance();
-  vtkSmartPointer<vtkDataObject> data = registry.read(path, &reporter);
-  parallax::DatasetInfo facts = parallax::DatasetInfo::describe(data);
-  facts.File = path;
-  facts.Format = registry.find(path)->Name;
-  std::error_code ec;
-  if (std::filesystem::is_regular_file(path, ec))
-  {
-    facts.FileSize = static_cast<long long>(std::filesystem::file_size(path, ec));
-  }
-  genericCsvTexts()[path] = facts.toText();
-  return json::parse(facts.toJson());
-}
-
 json describeBvh(const std::string& path)
 {
   const parallax::BvhFile b = parallax::readBvh(path);
@@ -565,13 +538,10 @@ const bool infoRegistered = parallax::registerCliInfoProvider({ { ".c3d", ".trc"
   },
   textOf });
 
+// Other CSV files go to the next provider or to the generic dataset facts.
 const bool csvInfoRegistered = parallax::registerCliInfoProvider({ { ".csv" },
   [](const std::string& path, parallax::Reporter& reporter) -> json
   {
-    if (!parallax::isMarkerCsv(path))
-    {
-      return describeOtherCsv(path, reporter);
-    }
     json facts = sanitized(describeMarkerCsv(path));
     for (const auto& w : facts["warnings"])
     {
@@ -579,15 +549,8 @@ const bool csvInfoRegistered = parallax::registerCliInfoProvider({ { ".csv" },
     }
     return facts;
   },
-  [](const json& facts) -> std::string
-  {
-    if (facts.value("format", "") == "marker-csv")
-    {
-      return textOf(facts);
-    }
-    const auto it = genericCsvTexts().find(facts.value("file", ""));
-    return it != genericCsvTexts().end() ? it->second : facts.dump(2) + "\n";
-  } });
+  textOf,
+  [](const std::string& path) { return parallax::isMarkerCsv(path); } });
 
 const bool readersRegistered = parallax::registerCliStartup(
   [] { parallax::registerMocapReaders(parallax::ReaderRegistry::instance()); });

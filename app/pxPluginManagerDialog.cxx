@@ -150,6 +150,10 @@ void PluginManagerDialog::refresh()
     {
       provides << tr("readers: %1").arg(joined(r.Readers));
     }
+    if (!r.MimeTypes.empty())
+    {
+      provides << tr("MIME types: %1").arg(joined(r.MimeTypes));
+    }
     if (!r.Filters.empty())
     {
       provides << tr("filters: %1").arg(joined(r.Filters));

@@ -298,6 +298,16 @@ void PluginManager::scan()
       r.RenderPasses = strings(provides.value(QStringLiteral("render_passes")));
       r.TrackerDrivers = strings(provides.value(QStringLiteral("tracker_drivers")));
       r.SoundSources = strings(provides.value(QStringLiteral("sound_sources")));
+      for (const QJsonValue& mime : provides.value(QStringLiteral("mime_types")).toArray())
+      {
+        const QJsonObject m = mime.toObject();
+        std::string text = m.value(QStringLiteral("type")).toString().toStdString() + ":";
+        for (const std::string& pattern : strings(m.value(QStringLiteral("patterns"))))
+        {
+          text += " " + pattern;
+        }
+        r.MimeTypes.push_back(text);
+      }
       const std::string prefix = "org.parallax.Plugin/";
       if (r.Iid != ParallaxPlugin_iid)
       {

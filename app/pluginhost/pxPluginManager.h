@@ -42,6 +42,8 @@ struct PluginRecord
   std::vector<std::string> RenderPasses;
   std::vector<std::string> TrackerDrivers;
   std::vector<std::string> SoundSources;
+  /** The readers' MIME types with their globs ("text/x-points: *.pts *.xyz"), from the metadata. */
+  std::vector<std::string> MimeTypes;
   State Status = State::Available;
   std::string Error;
   /** Problems that did not reject the plugin (PluginRegistrar::reportProblem). */

@@ -22,6 +22,7 @@ parallax_add_plugin(NAME example
   VERSION 1.0.0
   DESCRIPTION "Example: point-list reader (.pxpts), wave filter, scene panel, posterise pass, circling head tracker, chirp sound"
   GUI
+  MIME_TYPES "text/x-parallax-point-list:*.pxpts"
   SOURCES
     vtkExamplePointListReader.h vtkExamplePointListReader.cxx
     vtkExampleWaveFilter.h vtkExampleWaveFilter.cxx

@@ -33,7 +33,8 @@ for lib in libvtk9.1 libqt5widgets5 libc6; do
   [[ "$depends" == *"$lib"* ]] || { echo "parallax Depends lacks $lib: $depends" >&2; exit 1; }
 done
 dpkg-deb -c "$app" > "$work/contents.txt"
-for f in usr/share/mime/packages/parallax.xml usr/share/metainfo/org.parallax.Parallax.metainfo.xml \
+for f in usr/share/mime/packages/parallax.xml usr/share/mime/packages/parallax-plugin-example.xml \
+  usr/share/metainfo/org.parallax.Parallax.metainfo.xml \
   usr/share/applications/parallax.desktop parallax/plugins/example.so; do
   grep -q "$f" "$work/contents.txt" || { echo "parallax lacks $f" >&2; exit 1; }
 done

@@ -62,6 +62,13 @@ add_test(NAME plugins.api_revision1_plugin_loads
     "$<TARGET_FILE:parallax>" "${r1_dir}" "${CMAKE_CURRENT_SOURCE_DIR}/data/three.r1xyz")
 set_tests_properties(plugins.api_revision1_plugin_loads PROPERTIES LABELS "cli;plugins"
   ENVIRONMENT "DISPLAY=" TIMEOUT 120)
+# PARALLAX_PLUGIN_PATH (colon-separated; a missing folder is skipped) adds to the search path.
+add_test(NAME cli.plugins.environment_search_path
+  COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:parallax>|plugins" -DEXPECT_RC=0
+    "-DSTDOUT_REGEX=Search path:.*/no/such/folder.*api_r1.*api_r1 1\\.0\\.0  \\[loaded\\]"
+    -P "${CMAKE_SOURCE_DIR}/tests/cli/RunAndCheck.cmake")
+set_tests_properties(cli.plugins.environment_search_path PROPERTIES LABELS "cli;plugins"
+  ENVIRONMENT "DISPLAY=;PARALLAX_PLUGIN_PATH=/no/such/folder:${r1_dir}" TIMEOUT 120)
 
 # Render passes, tracker drivers and sound sources: registries, built-ins, the example
 # plugin's entries (loaded from the build tree's plugin folder), real UDP packets on localhost.
@@ -97,6 +104,9 @@ plugins_cli_test(passes_listed 0 ARGS passes
   CHECKS "-DSTDOUT_REGEX=sobel .*example_posterize +Posterise, 4 levels \\(example plugin\\)  \\[example\\]")
 plugins_cli_test(plugins_list_kinds 0 ARGS plugins
   CHECKS "-DSTDOUT_REGEX=render passes: example_posterize.*tracker drivers: example_circle")
+# The readers' MIME types from the metadata (parallax_add_plugin MIME_TYPES).
+plugins_cli_test(plugins_mime_types 0 ARGS plugins;--json
+  CHECKS "-DSTDOUT_REGEX=\"mime_types\": \\[[^]]*\"text/x-parallax-point-list: \\*\\.pxpts\"")
 plugins_cli_test(render_pass 0
   ARGS render;${CMAKE_SOURCE_DIR}/data/demo/demo.parallax.json;--pass;example_posterize;-s;200x120;-o;${contrib_out}/posterize.png
   CHECKS "-DEXPECT_FILE=${contrib_out}/posterize.png")

@@ -72,6 +72,7 @@ nlohmann::json recordJson(const PluginRecord& r)
     { "render_passes", r.RenderPasses },
     { "tracker_drivers", r.TrackerDrivers },
     { "sound_sources", r.SoundSources },
+    { "mime_types", r.MimeTypes },
     { "warnings", r.Warnings } };
 }
 
@@ -131,7 +132,8 @@ public:
              { "panels", &r.Panels },
              { "render passes", &r.RenderPasses },
              { "tracker drivers", &r.TrackerDrivers },
-             { "sound sources", &r.SoundSources } })
+             { "sound sources", &r.SoundSources },
+             { "MIME types", &r.MimeTypes } })
       {
         if (!names->empty())
         {

@@ -29,6 +29,8 @@ struct Node;
  *        source, such as a .pvd collection; see TimeRange),
  *     "volume": true, "volume_preset": "mr",
  *     "transfer_function": { "colors": [[v, r, g, b], ...], "opacities": [[v, a], ...] },
+ *       (with color_by and no volume, transfer_function is the surface's custom colour map:
+ *        colours and per-value alpha from its points, values absolute, sampled over the range),
  *     "slices": [ { "axis": "z", "position": 40.5 },
  *                 { "origin": [x, y, z], "normal": [nx, ny, nz] } ],
  *     "window": 400, "level": 40 }

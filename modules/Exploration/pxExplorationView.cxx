@@ -8,6 +8,7 @@
 #include "pxVolumePresets.h"
 
 #include <vtkActor.h>
+#include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkImageSlice.h>
@@ -15,6 +16,7 @@
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkOutlineFilter.h>
+#include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -23,8 +25,48 @@
 #include <vtkScalarBarActor.h>
 #include <vtkVolume.h>
 
+#include <cmath>
+
 namespace parallax
 {
+namespace
+{
+/**
+ * Refill table (its range and scale kept) with 256 entries sampled from an edited transfer
+ * function: colours from its colour points, alpha from its opacity points (absolute values).
+ */
+void fillFromTransfer(vtkLookupTable* table, const TransferFunctionPreset& transfer)
+{
+  vtkNew<vtkColorTransferFunction> colour;
+  for (const auto& c : transfer.Colors)
+  {
+    colour->AddRGBPoint(c[0], c[1], c[2], c[3]);
+  }
+  vtkNew<vtkPiecewiseFunction> opacity;
+  for (const auto& o : transfer.Opacities)
+  {
+    opacity->AddPoint(o[0], o[1]);
+  }
+  double range[2];
+  table->GetTableRange(range);
+  const bool log = table->GetScale() == VTK_SCALE_LOG10;
+  const int n = 256;
+  table->IndexedLookupOff();
+  table->SetNumberOfTableValues(n);
+  for (int i = 0; i < n; ++i)
+  {
+    const double t = i / static_cast<double>(n - 1);
+    const double v =
+      log ? std::pow(10.0, std::log10(range[0]) + t * (std::log10(range[1]) - std::log10(range[0])))
+          : range[0] + t * (range[1] - range[0]);
+    double rgb[3];
+    colour->GetColor(v, rgb);
+    table->SetTableValue(i, rgb[0], rgb[1], rgb[2], opacity->GetValue(v));
+  }
+  table->Modified();
+}
+} // namespace
+
 ExplorationView::Outcome ExplorationView::apply(vtkRenderer* renderer,
   vtkActor* actor,
   vtkDataObject* data,
@@ -174,6 +216,11 @@ ExplorationView::Outcome ExplorationView::apply(vtkRenderer* renderer,
       return outcome;
     }
     used = ColorMapping::apply(mapper, surface, *spec);
+    if (this->Transfer)
+    {
+      // A custom colour map: the edited transfer function instead of the preset's colours.
+      fillFromTransfer(used->Table, *this->Transfer);
+    }
     outcome.Colored = true;
   }
   else if (spec && outcome.Slices > 0)

@@ -33,7 +33,11 @@ struct PARALLAXEXPLORATION_EXPORT ExplorationView
   bool ScalarBar = true;
   bool Volume = false;
   std::string VolumePreset; // "" or "auto": TransferFunctionPreset::guess
-  /** An edited transfer function (absolute values); replaces VolumePreset when set. */
+  /**
+   * An edited transfer function (absolute values); replaces VolumePreset when set. For a
+   * surface coloured by ColorBy (not volume-rendered) it is the custom colour map: its colour
+   * points give the colours, its opacity points the per-value alpha, over Range (256 entries).
+   */
   std::optional<TransferFunctionPreset> Transfer;
   std::vector<std::string> Slices; // "x|y|z:POSITION" or "oblique:OX,OY,OZ:NX,NY,NZ"
   /** Window and level of the slices (grey range level -/+ window/2); overrides Range there. */

@@ -13,6 +13,7 @@
 #include "pxSceneTreeView.h"
 #include "pxSectionEditCommand.h"
 #include "pxTimeRange.h"
+#include "pxTransferFunctionEditor.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -35,7 +36,9 @@
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 
+#include <algorithm>
 #include <cfloat>
+#include <cmath>
 
 namespace parallax
 {
@@ -59,6 +62,59 @@ vtkSmartPointer<vtkPolyData> surfaceOf(MainWindow& window, NodeId id)
   {
     return nullptr;
   }
+}
+
+/** Counts of the colour array's values (its component or magnitude) in 96 bins over range. */
+std::vector<long long> histogramOf(vtkDataArray* a,
+  int component,
+  const std::array<double, 2>& range)
+{
+  std::vector<long long> bins(96, 0);
+  const double span = range[1] - range[0];
+  if (!a || !(span > 0))
+  {
+    return bins;
+  }
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    double v = 0.0;
+    if (component >= 0 || a->GetNumberOfComponents() == 1)
+    {
+      v = a->GetComponent(i, std::max(component, 0));
+    }
+    else
+    {
+      for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+      {
+        v += a->GetComponent(i, c) * a->GetComponent(i, c);
+      }
+      v = std::sqrt(v);
+    }
+    if (std::isfinite(v))
+    {
+      const int b = std::clamp(static_cast<int>((v - range[0]) / span * 96.0), 0, 95);
+      ++bins[static_cast<std::size_t>(b)];
+    }
+  }
+  return bins;
+}
+
+/** The preset map over range as a transfer function: 5 colour points, opacity 1. */
+TransferFunctionPreset sampled(const ColorMap& map, const std::array<double, 2>& range, bool log)
+{
+  TransferFunctionPreset f;
+  f.Name = "custom";
+  const int n = 5;
+  for (int i = 0; i < n; ++i)
+  {
+    const double t = i / static_cast<double>(n - 1);
+    const double v = log && range[0] > 0.0 ? range[0] * std::pow(range[1] / range[0], t)
+                                           : range[0] + t * (range[1] - range[0]);
+    const std::array<double, 3> c = map.at(t);
+    f.Colors.push_back({ v, c[0], c[1], c[2] });
+  }
+  f.Opacities = { { range[0], 1.0 }, { range[1], 1.0 } };
+  return f;
 }
 } // namespace
 
@@ -104,6 +160,18 @@ ColorPanel::ColorPanel(MainWindow& window)
   this->Bar = new QCheckBox(QObject::tr("Scalar bar"), body);
   this->Bar->setChecked(true);
   form->addRow(this->Bar);
+  this->CustomMap = new QCheckBox(QObject::tr("Custom colour map"), body);
+  this->CustomMap->setObjectName("colorCustomMap");
+  this->CustomMap->setToolTip(
+    QObject::tr("Edit the colours and opacities over the array's histogram instead of the preset"));
+  form->addRow(this->CustomMap);
+  this->Editor = new TransferFunctionEditor(body);
+  this->Editor->setObjectName("colorMapEditor");
+  this->Editor->setToolTip(QObject::tr("Drag points; click to add (in the strip: a colour "
+                                       "point); double-click a colour point to pick its colour; "
+                                       "right-click to remove"));
+  this->Editor->setVisible(false);
+  form->addRow(this->Editor);
   auto* buttons = new QHBoxLayout;
   auto* applyButton = new QPushButton(QObject::tr("Apply"), body);
   applyButton->setObjectName("colorApply");
@@ -142,11 +210,61 @@ ColorPanel::ColorPanel(MainWindow& window)
         this->Custom->setChecked(false);
       }
     });
-  QObject::connect(applyButton, &QPushButton::clicked, this, [this] { this->apply(); });
+  QObject::connect(this->CustomMap,
+    &QCheckBox::toggled,
+    this,
+    [this](bool on)
+    {
+      if (this->Updating)
+      {
+        return;
+      }
+      if (on && !this->loadEditor(true))
+      {
+        const QSignalBlocker block(this->CustomMap);
+        this->CustomMap->setChecked(false);
+        return;
+      }
+      this->Editor->setVisible(on);
+      this->commit(
+        on ? "Custom colour map" : "Preset colour map", SectionEditCommand::nextGesture());
+    });
+  // Another array: the editor's histogram and range follow (its points stay until Apply).
+  QObject::connect(this->Array,
+    QOverload<int>::of(&QComboBox::currentIndexChanged),
+    this,
+    [this](int)
+    {
+      if (this->CustomMap->isChecked())
+      {
+        this->loadEditor(false);
+      }
+    });
+  this->Editor->onChanged = [this](bool dragging)
+  {
+    if (this->Updating)
+    {
+      return;
+    }
+    if (this->Gesture == 0)
+    {
+      this->Gesture = SectionEditCommand::nextGesture();
+    }
+    this->commit("Edit colour map", this->Gesture);
+    if (!dragging)
+    {
+      this->Gesture = 0;
+      this->Window.document().breakMerge();
+    }
+  };
+  QObject::connect(applyButton,
+    &QPushButton::clicked,
+    this,
+    [this] { this->commit("", SectionEditCommand::nextGesture()); });
   window.document().addListener(
     [this](const SceneChange& change)
     {
-      if (this->isVisible() &&
+      if (!this->Updating && this->isVisible() &&
           (change.What != SceneChange::Kind::Node || change.Id == this->Window.selectedNode()))
       {
         this->refresh();
@@ -246,11 +364,66 @@ void ColorPanel::refresh()
     this->Log->setChecked(section.LogScale);
     this->Bar->setChecked(section.ScalarBar);
   }
+  {
+    // A volume's transfer function is the Volume dock's; a surface's is the custom colour map.
+    this->Updating = true;
+    const bool custom = section.Transfer.has_value() && !section.Volume && !section.ColorBy.empty();
+    this->CustomMap->setEnabled(!section.Volume);
+    this->CustomMap->setChecked(custom);
+    if (custom)
+    {
+      this->Editor->setFunction(*section.Transfer, { 0.0, 1.0 }, {});
+      this->loadEditor(false);
+    }
+    this->Editor->setVisible(custom);
+    this->Updating = false;
+  }
   this->Status->setText(
     this->Array->count() > 0 ? QString() : QObject::tr("The object has no arrays."));
 }
 
+bool ColorPanel::loadEditor(bool reset)
+{
+  vtkSmartPointer<vtkPolyData> poly = surfaceOf(this->Window, this->Window.selectedNode());
+  if (!poly || this->Array->currentText().isEmpty())
+  {
+    this->Status->setText(QObject::tr("Select an object and one of its arrays."));
+    return false;
+  }
+  try
+  {
+    ColorBy spec = ColorBy::parse(this->Array->currentText().toStdString());
+    spec.Map = this->Map->currentText().toStdString();
+    spec.LogScale = this->Log->isChecked();
+    if (this->Custom->isChecked())
+    {
+      spec.Range = std::array<double, 2>{ this->Minimum->value(), this->Maximum->value() };
+    }
+    const ColorMapping m = ColorMapping::make(poly, spec);
+    const std::vector<long long> histogram =
+      histogramOf(ColorMapping::findArray(poly, spec), m.Component, m.Range);
+    const bool wasUpdating = this->Updating;
+    this->Updating = true;
+    this->Editor->setFunction(reset ? sampled(ColorMap::preset(spec.Map), m.Range, spec.LogScale)
+                                    : this->Editor->function(),
+      m.Range,
+      histogram);
+    this->Updating = wasUpdating;
+  }
+  catch (const Error& e)
+  {
+    this->Status->setText(QString::fromStdString(e.what()));
+    return false;
+  }
+  return true;
+}
+
 bool ColorPanel::apply()
+{
+  return this->commit("", SectionEditCommand::nextGesture());
+}
+
+bool ColorPanel::commit(const std::string& text, int gesture)
 {
   const NodeId id = this->Window.selectedNode();
   const Node* node = this->Window.document().scene().find(id);
@@ -277,6 +450,16 @@ bool ColorPanel::apply()
   if (this->Custom->isChecked() && !section.RangeOverTime)
   {
     section.Range = std::array<double, 2>{ this->Minimum->value(), this->Maximum->value() };
+  }
+  if (!section.Volume)
+  {
+    // The custom colour map (a volume's transfer function stays the Volume dock's).
+    section.Transfer.reset();
+    if (this->CustomMap->isChecked())
+    {
+      section.Transfer = this->Editor->function();
+      section.Transfer->Name = "custom";
+    }
   }
   try
   {
@@ -317,11 +500,13 @@ bool ColorPanel::apply()
     this->Status->setText(QString::fromStdString(e.what()));
     return false;
   }
+  this->Updating = true; // the controls are the edit's source: no refresh (mid-drag) from it
   this->Window.document().execute(std::make_unique<SectionEditCommand>(id,
     ExplorationSection::Key,
     section.toJson(),
-    "Colour by " + section.ColorBy,
-    SectionEditCommand::nextGesture()));
+    text.empty() ? "Colour by " + section.ColorBy : text,
+    gesture));
+  this->Updating = false;
   this->Status->setText(section.RangeOverTime
                           ? QObject::tr("Coloured by %1 (%2), range %3 .. %4 over %5 time step(s).")
                               .arg(this->Array->currentText(), this->Map->currentText())
@@ -356,6 +541,10 @@ void ColorPanel::clear()
   section.RangeOverTime = false;
   section.LogScale = false;
   section.ScalarBar = true;
+  if (!section.Volume)
+  {
+    section.Transfer.reset(); // the custom colour map
+  }
   this->Window.document().execute(std::make_unique<SectionEditCommand>(id,
     ExplorationSection::Key,
     section.empty() ? std::nullopt : std::optional<std::string>(section.toJson()),

@@ -15,6 +15,7 @@ namespace parallax
 namespace gui
 {
 class MainWindow;
+class TransferFunctionEditor;
 
 /**
  * The Colour dock (Tools > Colour by array): colour the selected object by one of its point or
@@ -22,6 +23,11 @@ class MainWindow;
  * scale and a scalar bar. The colouring is the node's "exploration" section
  * (ExplorationSection): an undoable edit, saved in the scene file and drawn by the scene
  * renderer, so `parallax render scene.parallax.json` shows it too.
+ *
+ * "Custom colour map" replaces the preset by an edited one (the section's transfer_function):
+ * a TransferFunctionEditor over the histogram of the colour array, started from the preset
+ * sampled at a few points (opacity 1). Checking the box, every edit (a drag: one) and unchecking
+ * it (which removes the transfer_function) are each one undoable section edit.
  */
 class ColorPanel : public QDockWidget
 {
@@ -46,11 +52,20 @@ public:
   QDoubleSpinBox* maximumBox() const { return this->Maximum; }
   QCheckBox* logBox() const { return this->Log; }
   QCheckBox* scalarBarBox() const { return this->Bar; }
+  /** "Custom colour map" (disabled while the object is volume-rendered: the Volume dock's). */
+  QCheckBox* customMapBox() const { return this->CustomMap; }
+  /** The custom colour map's editor (shown while customMapBox() is checked). */
+  TransferFunctionEditor* mapEditor() const { return this->Editor; }
   QLabel* statusLabel() const { return this->Status; }
   /** The selected object's scalar bar while one is shown, else null. */
   vtkProp* scalarBar() const;
 
 private:
+  /** apply() with an undo text and gesture (edits of one gesture merge). */
+  bool commit(const std::string& text, int gesture);
+  /** The editor's range and histogram from the colour array; with reset, its function too. */
+  bool loadEditor(bool reset);
+
   MainWindow& Window;
   QComboBox* Array = nullptr;
   QComboBox* Map = nullptr;
@@ -62,6 +77,10 @@ private:
   QCheckBox* Log = nullptr;
   QCheckBox* Bar = nullptr;
   QLabel* Status = nullptr;
+  QCheckBox* CustomMap = nullptr;
+  TransferFunctionEditor* Editor = nullptr;
+  int Gesture = 0;
+  bool Updating = false;
 };
 } // namespace gui
 } // namespace parallax

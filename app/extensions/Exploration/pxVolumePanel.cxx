@@ -43,6 +43,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <optional>
 
 namespace parallax
 {
@@ -432,6 +433,10 @@ ExplorationSection VolumePanel::currentSection() const
       section = ExplorationSection(); // a malformed section is replaced
     }
   }
+  // A transfer function stored while the volume was off is the Colour dock's custom surface
+  // colour map: it stays when the volume stays off.
+  const std::optional<TransferFunctionPreset> storedTransfer =
+    section.Volume ? std::nullopt : section.Transfer;
   section.Volume = this->VolumeOn->isChecked();
   section.VolumePreset = this->Preset->currentText().toStdString();
   section.Transfer = this->Editor->function();
@@ -468,7 +473,7 @@ ExplorationSection VolumePanel::currentSection() const
   }
   if (!section.Volume)
   {
-    section.Transfer.reset();
+    section.Transfer = storedTransfer;
     section.VolumePreset.clear();
   }
   return section;

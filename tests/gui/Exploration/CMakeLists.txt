@@ -6,6 +6,7 @@ parallax_gui_cases(ExplorationGui.ColorDockColoursSelectedObject
   ExplorationGui.GeoImportInLocalFrame
   ExplorationGui.MouseModesOnAtClose
   ExplorationGui.ColorRangeOverTime
+  ExplorationGui.ColorCustomColourMapEditUndo
   ExplorationGui.MeasureWidgetsShowDistanceAndAngle
   ExplorationGui.MouseModesFollowTheViewSwap)
 # The test reads the volume a second time with VTK's own MetaImage reader (the reference).

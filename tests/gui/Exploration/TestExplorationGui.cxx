@@ -662,3 +662,80 @@ TEST(ExplorationGui, MouseModesFollowTheViewSwap)
   EXPECT_EQ(panel->observedInteractor(), window->view().interactor());
   EXPECT_EQ(probe->measureWidgets().interactor(), window->view().interactor());
 }
+
+// Colour dock: "Custom colour map" edits the colours of a surface with the transfer-function
+// editor (the section's transfer_function); each edit is one undo step.
+TEST(ExplorationGui, ColorCustomColourMapEditUndo)
+{
+  auto window = test::makeWindow();
+  window->openFiles({ Data + "ramp.vtp" }); // point array "ramp" 0 .. 4
+  ASSERT_TRUE(window->waitUntilIdle());
+  ASSERT_TRUE(window->errors().isEmpty()) << window->errors().join("; ").toStdString();
+  const NodeId id = test::findNode(window->document().scene(), "ramp.vtp");
+  ASSERT_NE(id, NoNode);
+  window->selectNode(id);
+  window->action("actionExplorationColor")->trigger();
+  auto* panel = window->findChild<ColorPanel*>("ExplorationColorPanel");
+  ASSERT_NE(panel, nullptr);
+  const int ramp = panel->arrayBox()->findText("point:ramp");
+  ASSERT_GE(ramp, 0);
+  panel->arrayBox()->setCurrentIndex(ramp);
+  panel->mapBox()->setCurrentText("viridis");
+  ASSERT_FALSE(panel->customMapBox()->isChecked());
+  EXPECT_FALSE(panel->mapEditor()->isVisible());
+
+  // Checking the box: one edit, the preset sampled at a few points over the data's range.
+  std::size_t count = window->document().undoCount();
+  panel->customMapBox()->setChecked(true);
+  EXPECT_EQ(window->document().undoCount(), count + 1);
+  EXPECT_TRUE(panel->mapEditor()->isVisible());
+  ExplorationSection section = sectionOf(*window, id);
+  EXPECT_EQ(section.ColorBy, "point:ramp");
+  ASSERT_TRUE(section.Transfer);
+  const std::size_t sampledPoints = section.Transfer->Colors.size();
+  ASSERT_GE(sampledPoints, 2u);
+  EXPECT_DOUBLE_EQ(section.Transfer->Colors.front()[0], 0.0);
+  EXPECT_DOUBLE_EQ(section.Transfer->Colors.back()[0], 4.0);
+  EXPECT_NEAR(section.Transfer->Colors.front()[1], ColorMap::preset("viridis").at(0)[0], 1e-9);
+
+  // A colour point through the editor's API: in the document, and in the mapper's table.
+  count = window->document().undoCount();
+  panel->mapEditor()->addColorPoint(1.5, 1.0, 0.0, 0.0);
+  EXPECT_EQ(window->document().undoCount(), count + 1);
+  auto hasRed = [](const ExplorationSection& s)
+  {
+    return s.Transfer && std::any_of(s.Transfer->Colors.begin(),
+                           s.Transfer->Colors.end(),
+                           [](const std::array<double, 4>& c) {
+                             return c == std::array<double, 4>{ 1.5, 1.0, 0.0, 0.0 };
+                           });
+  };
+  section = sectionOf(*window, id);
+  EXPECT_TRUE(hasRed(section));
+  EXPECT_EQ(section.Transfer->Colors.size(), sampledPoints + 1);
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(window->sceneRenderer().actor(id)->GetMapper());
+  ASSERT_NE(mapper, nullptr);
+  double rgb[3];
+  mapper->GetLookupTable()->GetColor(1.5, rgb);
+  EXPECT_GT(rgb[0], 0.9);
+  EXPECT_LT(rgb[1], 0.1);
+
+  // Undo removes the point (the box stays checked: the map is still custom).
+  window->document().undo();
+  section = sectionOf(*window, id);
+  EXPECT_FALSE(hasRed(section));
+  ASSERT_TRUE(section.Transfer);
+  EXPECT_EQ(section.Transfer->Colors.size(), sampledPoints);
+  EXPECT_TRUE(panel->customMapBox()->isChecked());
+
+  // Unchecking removes the transfer_function (one edit); undo brings it back.
+  count = window->document().undoCount();
+  panel->customMapBox()->setChecked(false);
+  EXPECT_EQ(window->document().undoCount(), count + 1);
+  EXPECT_FALSE(sectionOf(*window, id).Transfer);
+  EXPECT_EQ(sectionOf(*window, id).ColorBy, "point:ramp");
+  EXPECT_FALSE(panel->mapEditor()->isVisible());
+  window->document().undo();
+  EXPECT_TRUE(sectionOf(*window, id).Transfer);
+  EXPECT_TRUE(panel->customMapBox()->isChecked());
+}

@@ -126,6 +126,10 @@ file(WRITE "${ex_out}/bad-section.parallax.json" "{\"format\": \"parallax-scene\
 exploration_cli_test(render_scene_section 0
   ARGS render;${ex_out}/section.parallax.json;-o;${ex_out}/section.png;-s;200x150
   CHECKS "-DEXPECT_FILE=${ex_out}/section.png")
+# A custom colour map (transfer_function on a surface coloured by an array) from a scene file.
+exploration_cli_test(render_custom_colormap 0
+  ARGS render;${ex_data}/custom_colormap.parallax.json;-o;${ex_out}/custom-colormap.png;-s;200x150
+  CHECKS "-DEXPECT_FILE=${ex_out}/custom-colormap.png")
 exploration_cli_test(render_slice_oblique 0
   ARGS render;${ex_data}/HeadMRVolume.mhd;--slice;oblique:94,122,82:1,0,1;-o;${ex_out}/oblique.png;-s;200x150
   CHECKS "-DEXPECT_FILE=${ex_out}/oblique.png")

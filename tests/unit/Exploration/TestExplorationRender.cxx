@@ -5,6 +5,7 @@
 #include "pxError.h"
 #include "pxExplorationCli.h"
 #include "pxExplorationSection.h"
+#include "pxExplorationView.h"
 #include "pxGeometryCache.h"
 #include "pxHeadlessRenderer.h"
 #include "pxImageComparison.h"
@@ -16,11 +17,14 @@
 #include <vtkActorCollection.h>
 #include <vtkImageData.h>
 #include <vtkImageSlice.h>
+#include <vtkLookupTable.h>
 #include <vtkMapper.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 #include <vtkVolumeCollection.h>
@@ -355,4 +359,140 @@ TEST_F(ExplorationRender, RangeOverTimeColoursWithTheRangeOfAllSteps)
   EXPECT_THROW(renderer.render(Scene::fromDataFile(series + "wave.pvd"), custom), Error);
   renderRangeOverTime() = false;
   EXPECT_TRUE(samePixels(fromFlag, fromRange));
+}
+
+namespace
+{
+/** The colours (r, g, b) a few pixels inside the left and right ends of the object on the middle
+ * row. */
+std::array<std::array<int, 3>, 2> rowEnds(vtkImageData* image, int inset)
+{
+  auto* px = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  int dims[3];
+  image->GetDimensions(dims);
+  const int y = dims[1] / 2;
+  auto at = [&](int x)
+  {
+    const vtkIdType i = static_cast<vtkIdType>(y) * dims[0] + x;
+    return std::array<int, 3>{
+      px->GetValue(3 * i), px->GetValue(3 * i + 1), px->GetValue(3 * i + 2)
+    };
+  };
+  const std::array<int, 3> background = at(0);
+  int first = -1, last = -1;
+  for (int x = 0; x < dims[0]; ++x)
+  {
+    if (at(x) != background)
+    {
+      first = first < 0 ? x : first;
+      last = x;
+    }
+  }
+  if (first < 0 || last - first < 4 * inset)
+  {
+    ADD_FAILURE() << "the object is not on the middle row";
+    return { background, background };
+  }
+  return { at(first + inset), at(last - inset) };
+}
+
+// Tolerance: at least 170 in the one channel (the headlight's diffuse shading darkens pure
+// red to about 205) and at most 30 in the others (the few pixels of inset blend towards the
+// other end's colour, and specular light adds a little grey).
+void expectPure(const std::array<int, 3>& rgb, int channel, const char* what)
+{
+  for (int c = 0; c < 3; ++c)
+  {
+    if (c == channel)
+    {
+      EXPECT_GE(rgb[c], 170) << what << ": " << rgb[0] << "," << rgb[1] << "," << rgb[2];
+    }
+    else
+    {
+      EXPECT_LE(rgb[c], 30) << what << ": " << rgb[0] << "," << rgb[1] << "," << rgb[2];
+    }
+  }
+}
+} // namespace
+
+// A custom colour map (the section's transfer_function on a surface coloured by an array):
+// ramp.vtp's point array "ramp" is 0 at the left edge and 4 at the right; the map is 0 -> red,
+// 4 -> blue, so the left end renders red and the right end blue (the preset would not).
+TEST_F(ExplorationRender, CustomColourMapColoursTheSurface)
+{
+  ExplorationSection section;
+  section.ColorBy = "point:ramp";
+  section.ScalarBar = false;
+  TransferFunctionPreset transfer;
+  transfer.Colors = { { 0, 1, 0, 0 }, { 4, 0, 0, 1 } };
+  transfer.Opacities = { { 0, 1 }, { 4, 1 } };
+  section.Transfer = transfer;
+  const ExplorationSection back = ExplorationSection::fromJson(section.toJson(), "test");
+  EXPECT_EQ(back, section);
+  ASSERT_TRUE(back.Transfer);
+  ASSERT_EQ(back.Transfer->Colors.size(), 2u);
+  EXPECT_EQ(back.Transfer->Colors[1], (std::array<double, 4>{ 4, 0, 0, 1 }));
+  ASSERT_EQ(back.Transfer->Opacities.size(), 2u);
+  EXPECT_EQ(back.Transfer->Opacities[0], (std::array<double, 2>{ 0, 1 }));
+
+  RenderOptions o = options();
+  o.Preset = CameraPreset::Front;
+  HeadlessRenderer renderer;
+  vtkSmartPointer<vtkImageData> custom = renderer.render(withSection(Data + "ramp.vtp", back), o);
+  const auto ends = rowEnds(custom, 3);
+  expectPure(ends[0], 0, "left (ramp 0)");
+  expectPure(ends[1], 2, "right (ramp 4)");
+
+  // The same from the scene file `parallax render` reads (cli.exploration.render_custom_colormap).
+  vtkSmartPointer<vtkImageData> fromFile =
+    renderer.render(SceneFile::load(Data + "custom_colormap.parallax.json"), o);
+  EXPECT_TRUE(samePixels(custom, fromFile));
+
+  // Without the transfer function the preset (viridis) colours it: not red at the left.
+  section.Transfer.reset();
+  vtkSmartPointer<vtkImageData> preset =
+    renderer.render(withSection(Data + "ramp.vtp", section), o);
+  EXPECT_FALSE(samePixels(custom, preset));
+  EXPECT_LT(rowEnds(preset, 3)[0][0], 150);
+}
+
+// The custom colour map's table: the opacity points are the per-value alpha, the colour points
+// the colours (linear in between), and the scalar bar shows the same table.
+TEST_F(ExplorationRender, CustomColourMapTableHasTheOpacities)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((Data + "ramp.vtp").c_str());
+  reader->Update();
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(reader->GetOutput());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  vtkNew<vtkRenderer> renderer;
+  ExplorationView view;
+  view.ColorBy = "ramp";
+  TransferFunctionPreset transfer;
+  transfer.Colors = { { 0, 1, 0, 0 }, { 4, 0, 0, 1 } };
+  transfer.Opacities = { { 0, 0.2 }, { 4, 1 } };
+  view.Transfer = transfer;
+  const ExplorationView::Outcome outcome = view.apply(renderer, actor, nullptr, true);
+  EXPECT_TRUE(outcome.Colored);
+  auto* table = vtkLookupTable::SafeDownCast(mapper->GetLookupTable());
+  ASSERT_NE(table, nullptr);
+  EXPECT_EQ(table->GetNumberOfTableValues(), 256);
+  EXPECT_NEAR(table->GetOpacity(0.0), 0.2, 0.01);
+  EXPECT_NEAR(table->GetOpacity(2.0), 0.6, 0.01);
+  EXPECT_NEAR(table->GetOpacity(4.0), 1.0, 0.01);
+  double rgb[3];
+  table->GetColor(2.0, rgb);
+  EXPECT_NEAR(rgb[0], 0.5, 0.01);
+  EXPECT_NEAR(rgb[2], 0.5, 0.01);
+  table->GetColor(4.0, rgb);
+  EXPECT_NEAR(rgb[2], 1.0, 1e-9);
+  vtkScalarBarActor* bar = nullptr;
+  for (vtkProp* p : outcome.Props)
+  {
+    bar = bar ? bar : vtkScalarBarActor::SafeDownCast(p);
+  }
+  ASSERT_NE(bar, nullptr);
+  EXPECT_EQ(bar->GetLookupTable(), table);
 }

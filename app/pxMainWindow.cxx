@@ -657,6 +657,28 @@ NodeId MainWindow::applyFilter(const std::string& filter,
   this->Document.setVisible(input, false);
   this->selectNode(id);
   this->reportRendererErrors(errorsBefore, tr("Apply filter"));
+  // The polygon count before and after (the seed's trade-off between polygons and speed).
+  const auto polygons = [this](NodeId n) -> long long
+  {
+    vtkActor* actor = this->Renderer->actor(n);
+    auto* poly = actor && actor->GetMapper()
+                   ? vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput())
+                   : nullptr;
+    return poly ? static_cast<long long>(poly->GetNumberOfPolys() + poly->GetNumberOfStrips()) : -1;
+  };
+  const long long before = polygons(input);
+  const long long after = polygons(id);
+  if (before > 0 && after >= 0)
+  {
+    const QString text =
+      tr("%1: %2 -> %3 polygons (%4 %)")
+        .arg(QString::fromStdString(node.Name))
+        .arg(before)
+        .arg(after)
+        .arg(100.0 * static_cast<double>(after) / static_cast<double>(before), 0, 'f', 1);
+    this->Reporter.info(text.toStdString());
+    this->statusBar()->showMessage(text, 10000);
+  }
   return id;
 }
 

@@ -21,6 +21,7 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QMenu>
+#include <QRegularExpression>
 
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
@@ -206,6 +207,15 @@ TEST(Plugins, BuiltinFilterEditsRebuildGeometry)
   const px::NodeId id = window->applyFilter("decimate", p, spot);
   ASSERT_NE(id, px::NoNode);
   QApplication::processEvents();
+  // The polygon counts before and after are reported (and shown in the status bar).
+  const QString log = window->reporter().history().join("\n");
+  const QRegularExpression counts("(\\d+) -> (\\d+) polygons");
+  const QRegularExpressionMatch m = counts.match(log);
+  ASSERT_TRUE(m.hasMatch()) << log.toStdString();
+  const long long before = m.captured(1).toLongLong();
+  const long long after = m.captured(2).toLongLong();
+  EXPECT_GT(before, 0);
+  EXPECT_NEAR(static_cast<double>(after), 0.5 * static_cast<double>(before), 0.1 * before);
   const QImage decimated = frame(*window);
   // Invalid parameters are refused with a message, nothing is added.
   const std::size_t nodes = window->document().scene().size();

@@ -11,7 +11,8 @@ parallax_add_gtest(SceneTests LABEL unit
   SOURCES TestScene.cxx TestSceneFile.cxx TestSceneDocument.cxx TestProceduralSources.cxx
     TestFilterRegistry.cxx
   LIBRARIES Parallax::Scene Parallax::IO Parallax::Core VTK::CommonDataModel VTK::IOXML
-    VTK::FiltersSources VTK::FiltersCore VTK::FiltersGeneral)
+    VTK::FiltersSources VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling
+    VTK::FiltersGeometry VTK::ImagingCore)
 parallax_add_gtest(DisplayTests LABEL unit
   SOURCES TestOffAxisProjection.cxx TestDisplayConfiguration.cxx
   LIBRARIES Parallax::Display Parallax::Core)

@@ -9,16 +9,31 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkAlgorithmOutput.h>
+#include <vtkAppendFilter.h>
+#include <vtkArrowSource.h>
+#include <vtkContourFilter.h>
 #include <vtkCutter.h>
 #include <vtkDataSet.h>
+#include <vtkDataSetSurfaceFilter.h>
+#include <vtkElevationFilter.h>
+#include <vtkGlyph3D.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkOutlineFilter.h>
 #include <vtkPlane.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkQuadricDecimation.h>
+#include <vtkRTAnalyticSource.h>
+#include <vtkShrinkFilter.h>
 #include <vtkSphereSource.h>
 #include <vtkTableBasedClipDataSet.h>
+#include <vtkThreshold.h>
+#include <vtkTriangleFilter.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkWindowedSincPolyDataFilter.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cmath>
@@ -122,6 +137,164 @@ TEST(FilterRegistry, ClipEqualsVtkDirectly)
   auto other = vtkDataSet::SafeDownCast(run("clip", p, input));
   other->GetBounds(b);
   EXPECT_LE(b[1], 0.1 + 1e-6);
+}
+
+namespace
+{
+/** The output of a VTK algorithm run directly on input (port 0 for data, port 1 optional). */
+vtkSmartPointer<vtkDataSet> direct(vtkAlgorithm* algorithm, vtkDataObject* input)
+{
+  algorithm->SetInputDataObject(0, input);
+  algorithm->Update();
+  results().push_back(algorithm->GetOutputDataObject(0));
+  return vtkDataSet::SafeDownCast(results().back());
+}
+
+/** Same points (in order, exactly) and the same number of cells. */
+void expectSameData(vtkDataSet* a, vtkDataSet* b, const std::string& what)
+{
+  ASSERT_NE(a, nullptr) << what;
+  ASSERT_NE(b, nullptr) << what;
+  EXPECT_GT(a->GetNumberOfPoints(), 0) << what;
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints()) << what;
+  EXPECT_EQ(a->GetNumberOfCells(), b->GetNumberOfCells()) << what;
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    for (int k = 0; k < 3; ++k)
+    {
+      worst = std::max(worst, std::abs(p[k] - q[k]));
+    }
+  }
+  EXPECT_EQ(worst, 0.0) << what;
+}
+} // namespace
+
+// The "filters equal VTK's direct use on the same input": each built-in filter with
+// non-default parameters against the VTK class it wraps, set up by hand.
+TEST(FilterRegistry, EveryBuiltinEqualsVtkDirectUse)
+{
+  auto ball = sphere(0.5, 32);
+  {
+    vtkNew<vtkTriangleFilter> triangles;
+    vtkNew<vtkQuadricDecimation> d;
+    triangles->SetInputData(ball);
+    d->SetInputConnection(triangles->GetOutputPort());
+    d->SetTargetReduction(0.6);
+    d->VolumePreservationOn();
+    d->Update();
+    expectSameData(
+      vtkDataSet::SafeDownCast(run("decimate", numbers({ { "reduction", { 0.6 } } }), ball)),
+      d->GetOutput(),
+      "decimate");
+  }
+  {
+    vtkNew<vtkWindowedSincPolyDataFilter> f;
+    f->SetNumberOfIterations(7);
+    f->SetPassBand(0.05);
+    f->NormalizeCoordinatesOn();
+    expectSameData(
+      vtkDataSet::SafeDownCast(
+        run("smooth", numbers({ { "iterations", { 7 } }, { "passband", { 0.05 } } }), ball)),
+      direct(f, ball),
+      "smooth");
+  }
+  {
+    vtkNew<vtkPolyDataNormals> f;
+    f->SetFeatureAngle(10);
+    f->SetSplitting(true);
+    vtkDataSet* ours = vtkDataSet::SafeDownCast(
+      run("normals", numbers({ { "feature_angle", { 10 } }, { "splitting", { 1 } } }), ball));
+    vtkDataSet* theirs = direct(f, ball);
+    expectSameData(ours, theirs, "normals");
+    ASSERT_NE(ours->GetPointData()->GetNormals(), nullptr);
+  }
+  {
+    vtkNew<vtkOutlineFilter> f;
+    expectSameData(vtkDataSet::SafeDownCast(run("outline", {}, ball)), direct(f, ball), "outline");
+  }
+  {
+    vtkNew<vtkShrinkFilter> f;
+    f->SetShrinkFactor(0.3);
+    expectSameData(
+      vtkDataSet::SafeDownCast(run("shrink", numbers({ { "factor", { 0.3 } } }), ball)),
+      direct(f, ball),
+      "shrink");
+  }
+  {
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(0, 0.1, 0);
+    plane->SetNormal(0, 1, 1);
+    vtkNew<vtkCutter> f;
+    f->SetCutFunction(plane);
+    expectSameData(
+      vtkDataSet::SafeDownCast(
+        run("slice", numbers({ { "origin", { 0, 0.1, 0 } }, { "normal", { 0, 1, 1 } } }), ball)),
+      direct(f, ball),
+      "slice");
+  }
+  vtkNew<vtkElevationFilter> elevation;
+  elevation->SetLowPoint(0, 0, -0.5);
+  elevation->SetHighPoint(0, 0, 0.5);
+  vtkSmartPointer<vtkDataSet> elevated = direct(elevation, ball);
+  {
+    vtkDataSet* ours = vtkDataSet::SafeDownCast(
+      run("elevation", numbers({ { "low", { 0, 0, -0.5 } }, { "high", { 0, 0, 0.5 } } }), ball));
+    expectSameData(ours, elevated, "elevation");
+  }
+  {
+    vtkNew<vtkThreshold> f;
+    f->SetLowerThreshold(0.2);
+    f->SetUpperThreshold(0.7);
+    f->SetThresholdFunction(vtkThreshold::THRESHOLD_BETWEEN);
+    f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Elevation");
+    FilterParameters t = numbers({ { "lower", { 0.2 } }, { "upper", { 0.7 } } });
+    t.Strings["method"] = "between";
+    t.Strings["array"] = "point:Elevation";
+    expectSameData(
+      vtkDataSet::SafeDownCast(run("threshold", t, elevated)), direct(f, elevated), "threshold");
+  }
+  {
+    vtkNew<vtkAppendFilter> grid; // an unstructured grid, so the surface filter has work to do
+    grid->SetInputData(ball);
+    grid->Update();
+    vtkNew<vtkDataSetSurfaceFilter> f;
+    expectSameData(vtkDataSet::SafeDownCast(run("extract_surface", {}, grid->GetOutput())),
+      direct(f, grid->GetOutput()),
+      "extract_surface");
+  }
+  {
+    vtkNew<vtkRTAnalyticSource> wavelet;
+    wavelet->SetWholeExtent(-8, 8, -8, 8, -8, 8);
+    wavelet->Update();
+    vtkNew<vtkContourFilter> f;
+    f->SetValue(0, 150.0);
+    f->SetComputeNormals(false);
+    FilterParameters c = numbers({ { "value", { 150.0 } }, { "normals", { 0 } } });
+    expectSameData(vtkDataSet::SafeDownCast(run("contour", c, wavelet->GetOutput())),
+      direct(f, wavelet->GetOutput()),
+      "contour");
+  }
+  {
+    vtkNew<vtkPolyDataNormals> withNormals; // point normals as the vectors to glyph
+    withNormals->SetSplitting(false);
+    vtkSmartPointer<vtkDataSet> oriented = direct(withNormals, ball);
+    vtkNew<vtkArrowSource> arrow;
+    vtkNew<vtkGlyph3D> f;
+    f->SetSourceConnection(arrow->GetOutputPort());
+    f->SetScaleFactor(0.25);
+    f->SetVectorModeToUseVector();
+    f->SetScaleModeToScaleByVector();
+    f->OrientOn();
+    f->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Normals");
+    FilterParameters g = numbers({ { "scale", { 0.25 } } });
+    g.Strings["array"] = "Normals";
+    expectSameData(
+      vtkDataSet::SafeDownCast(run("glyph", g, oriented)), direct(f, oriented), "glyph");
+  }
 }
 
 TEST(FilterRegistry, SliceOfSphereIsACircle)

@@ -1953,6 +1953,7 @@ bool MainWindow::setStereoView(bool on)
   this->updateHighlight();
   this->Reporter.info(on ? "3D view: QVTKOpenGLStereoWidget (quad-buffer capable)"
                          : "3D view: QVTKOpenGLNativeWidget");
+  emit this->viewChanged();
   this->requestRender();
   return true;
 }

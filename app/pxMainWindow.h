@@ -202,6 +202,11 @@ public:
 signals:
   /** The 3D view finished rendering a frame. */
   void frameRendered();
+  /**
+   * The centre view was replaced (quad-buffer stereo swaps the widget): view(), its renderer
+   * and its interactor are new; mouse modes and widgets must move to them.
+   */
+  void viewChanged();
   /** The load queue ran empty (every requested file is in the scene or reported). */
   void loadsFinished();
 

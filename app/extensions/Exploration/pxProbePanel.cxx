@@ -21,7 +21,6 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSpinBox>
-#include <QTimer>
 #include <QVBoxLayout>
 
 #include <vtkActor.h>
@@ -219,21 +218,16 @@ ProbePanel::ProbePanel(MainWindow& window)
   QObject::connect(
     this->PickOn, &QCheckBox::toggled, this, [this](bool on) { this->installMouse(on); });
   // The main window may put a new view (and interactor) in the centre (quad-buffer stereo
-  // swaps QVTKOpenGLNativeWidget for QVTKOpenGLStereoWidget): follow it at its first frame.
+  // swaps QVTKOpenGLNativeWidget for QVTKOpenGLStereoWidget): follow it.
   QObject::connect(&this->Main,
-    &MainWindow::frameRendered,
+    &MainWindow::viewChanged,
     this,
     [this]
     {
-      QTimer::singleShot(0,
-        this,
-        [this]
-        {
-          if (this->PickOn->isChecked() && this->Observed.Get() != this->Main.view().interactor())
-          {
-            this->installMouse(true);
-          }
-        });
+      if (this->PickOn->isChecked() && this->Observed.Get() != this->Main.view().interactor())
+      {
+        this->installMouse(true);
+      }
     });
   QObject::connect(clearButton, &QPushButton::clicked, this, [this] { this->clearPicks(); });
   QObject::connect(
@@ -255,30 +249,25 @@ ProbePanel::ProbePanel(MainWindow& window)
   // After a view swap the widgets move to the new view's interactor, at the same points (the
   // old view's interactor takes its widgets with it).
   QObject::connect(&this->Main,
-    &MainWindow::frameRendered,
+    &MainWindow::viewChanged,
     this,
     [this]
     {
-      QTimer::singleShot(0,
-        this,
-        [this]
-        {
-          vtkRenderWindowInteractor* now = this->Main.view().interactor();
-          if (!now || this->Widgets.interactor() == now)
-          {
-            return;
-          }
-          if (this->WantDistance)
-          {
-            const auto d = this->DistancePoints;
-            this->Widgets.showDistance(now, d[0], d[1]);
-          }
-          if (this->WantAngle)
-          {
-            const auto a = this->AnglePoints;
-            this->Widgets.showAngle(now, a[0], a[1], a[2]);
-          }
-        });
+      vtkRenderWindowInteractor* now = this->Main.view().interactor();
+      if (!now || this->Widgets.interactor() == now)
+      {
+        return;
+      }
+      if (this->WantDistance)
+      {
+        const auto d = this->DistancePoints;
+        this->Widgets.showDistance(now, d[0], d[1]);
+      }
+      if (this->WantAngle)
+      {
+        const auto a = this->AnglePoints;
+        this->Widgets.showAngle(now, a[0], a[1], a[2]);
+      }
     });
   QObject::connect(probeButton, &QPushButton::clicked, this, [this] { this->probeLine(); });
   QObject::connect(fromPicks,

@@ -19,7 +19,6 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSlider>
-#include <QTimer>
 #include <QVBoxLayout>
 
 #include <vtkActor.h>
@@ -263,22 +262,16 @@ VolumePanel::VolumePanel(MainWindow& window)
   QObject::connect(
     this->Mouse, &QCheckBox::toggled, this, [this](bool on) { this->installMouse(on); });
   // The main window may put a new view (and interactor) in the centre (quad-buffer stereo
-  // swaps QVTKOpenGLNativeWidget for QVTKOpenGLStereoWidget): follow it at its first frame.
+  // swaps QVTKOpenGLNativeWidget for QVTKOpenGLStereoWidget): follow it.
   QObject::connect(&this->Main,
-    &MainWindow::frameRendered,
+    &MainWindow::viewChanged,
     this,
     [this]
     {
-      // Not inside the frame (this is the render window's end event): just after it.
-      QTimer::singleShot(0,
-        this,
-        [this]
-        {
-          if (this->Mouse->isChecked() && this->Observed.Get() != this->Main.view().interactor())
-          {
-            this->installMouse(true);
-          }
-        });
+      if (this->Mouse->isChecked() && this->Observed.Get() != this->Main.view().interactor())
+      {
+        this->installMouse(true);
+      }
     });
   if (SceneTreeView* tree = window.sceneTree())
   {

@@ -30,6 +30,20 @@
 #include <cmath>
 #include <limits>
 
+namespace
+{
+/** A named array of n tuples with the given number of components (values unset). */
+template<typename Array>
+vtkSmartPointer<Array> namedArray(const char* name, std::size_t n, int components = 1)
+{
+  auto array = vtkSmartPointer<Array>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  return array;
+}
+} // namespace
+
 vtkStandardNewMacro(vtkPxMarkerTrialReader);
 
 struct vtkPxMarkerTrialReader::Internals
@@ -242,15 +256,9 @@ int vtkPxMarkerTrialReader::RequestData(vtkInformation*,
     points->SetDataTypeToFloat();
     points->SetNumberOfPoints(static_cast<vtkIdType>(markers));
     vtkNew<vtkCellArray> verts;
-    vtkNew<vtkStringArray> labels;
-    labels->SetName("Label");
-    labels->SetNumberOfValues(static_cast<vtkIdType>(markers));
-    vtkNew<vtkUnsignedCharArray> valid;
-    valid->SetName("Valid");
-    valid->SetNumberOfValues(static_cast<vtkIdType>(markers));
-    vtkNew<vtkFloatArray> residual;
-    residual->SetName("Residual");
-    residual->SetNumberOfValues(static_cast<vtkIdType>(markers));
+    auto labels = namedArray<vtkStringArray>("Label", markers);
+    auto valid = namedArray<vtkUnsignedCharArray>("Valid", markers);
+    auto residual = namedArray<vtkFloatArray>("Residual", markers);
     for (std::size_t m = 0; m < markers; ++m)
     {
       const auto id = static_cast<vtkIdType>(m);
@@ -301,28 +309,13 @@ int vtkPxMarkerTrialReader::RequestData(vtkInformation*,
     points->SetDataTypeToFloat();
     points->SetNumberOfPoints(static_cast<vtkIdType>(count));
     vtkNew<vtkCellArray> verts;
-    vtkNew<vtkStringArray> labels;
-    labels->SetName("Label");
-    labels->SetNumberOfValues(static_cast<vtkIdType>(count));
-    vtkNew<vtkUnsignedCharArray> valid;
-    valid->SetName("Valid");
-    valid->SetNumberOfValues(static_cast<vtkIdType>(count));
-    vtkNew<vtkFloatArray> reliability;
-    reliability->SetName("Reliability");
-    reliability->SetNumberOfValues(static_cast<vtkIdType>(count));
-    vtkNew<vtkFloatArray> orientation;
-    orientation->SetName("Orientation");
-    orientation->SetNumberOfComponents(9);
-    orientation->SetNumberOfTuples(static_cast<vtkIdType>(count));
-    vtkSmartPointer<vtkFloatArray> axes[3];
-    const char* axisNames[3] = { "AxisX", "AxisY", "AxisZ" };
-    for (int a = 0; a < 3; ++a)
-    {
-      axes[a] = vtkSmartPointer<vtkFloatArray>::New();
-      axes[a]->SetName(axisNames[a]);
-      axes[a]->SetNumberOfComponents(3);
-      axes[a]->SetNumberOfTuples(static_cast<vtkIdType>(count));
-    }
+    auto labels = namedArray<vtkStringArray>("Label", count);
+    auto valid = namedArray<vtkUnsignedCharArray>("Valid", count);
+    auto reliability = namedArray<vtkFloatArray>("Reliability", count);
+    auto orientation = namedArray<vtkFloatArray>("Orientation", count, 9);
+    const vtkSmartPointer<vtkFloatArray> axes[3] = { namedArray<vtkFloatArray>("AxisX", count, 3),
+      namedArray<vtkFloatArray>("AxisY", count, 3),
+      namedArray<vtkFloatArray>("AxisZ", count, 3) };
     const float nan = std::numeric_limits<float>::quiet_NaN();
     for (std::size_t r = 0; r < count; ++r)
     {

@@ -8,6 +8,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QSet>
 #include <QTest>
 
@@ -132,6 +133,31 @@ NodeId findNode(const Scene& scene, const std::string& name)
     }
   }
   return NoNode;
+}
+
+NodeId openAndSelect(MainWindow& window, const QString& path)
+{
+  window.openFiles({ path });
+  if (!window.waitUntilIdle())
+  {
+    ADD_FAILURE() << path.toStdString() << " did not finish loading";
+    return NoNode;
+  }
+  if (!window.errors().isEmpty())
+  {
+    ADD_FAILURE() << "errors opening " << path.toStdString() << ": "
+                  << window.errors().join("; ").toStdString();
+    return NoNode;
+  }
+  const std::string name = QFileInfo(path).fileName().toStdString();
+  const NodeId id = findNode(window.document().scene(), name);
+  if (id == NoNode)
+  {
+    ADD_FAILURE() << "no node named " << name << " after opening " << path.toStdString();
+    return NoNode;
+  }
+  window.selectNode(id);
+  return id;
 }
 
 void writeSphere(const QString& path, const Vec3& center, double radius)

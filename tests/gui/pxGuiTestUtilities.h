@@ -30,6 +30,9 @@ long long differingPixels(const QImage& a, const QImage& b, int tolerance = 12);
 int distinctColors(const QImage& image);
 /** The first node with this name (depth first), or NoNode. */
 NodeId findNode(const Scene& scene, const std::string& name);
+/** Open one file, wait for it, and select the node named after the file. Fails the test (and
+ * returns NoNode) when the file reports errors, does not finish loading or adds no such node. */
+NodeId openAndSelect(MainWindow& window, const QString& path);
 /** Write a sphere (vtkSphereSource) as XML PolyData. */
 void writeSphere(const QString& path, const Vec3& center, double radius);
 /** Write bytes to a file. */

@@ -115,6 +115,27 @@ vtkScalarsToColors* sliceTable(vtkProp3D* slice)
   return vtkActor::SafeDownCast(slice)->GetMapper()->GetLookupTable();
 }
 
+/** Open the Colour dock for the selected node and choose an array; fails the test (nullptr) when
+ * the dock or the array is missing. */
+ColorPanel* colorPanelWithArray(MainWindow& window, const QString& array)
+{
+  window.action("actionExplorationColor")->trigger();
+  auto* panel = window.findChild<ColorPanel*>("ExplorationColorPanel");
+  if (!panel)
+  {
+    ADD_FAILURE() << "no Colour dock";
+    return nullptr;
+  }
+  const int index = panel->arrayBox()->findText(array);
+  if (index < 0)
+  {
+    ADD_FAILURE() << "the Colour dock lists no array " << array.toStdString();
+    return nullptr;
+  }
+  panel->arrayBox()->setCurrentIndex(index);
+  return panel;
+}
+
 vtkSmartPointer<vtkImageData> readIndependently(const QString& path)
 {
   vtkNew<vtkMetaImageReader> reader;
@@ -129,12 +150,8 @@ vtkSmartPointer<vtkImageData> readIndependently(const QString& path)
 TEST(ExplorationGui, ColorDockColoursSelectedObject)
 {
   auto window = test::makeWindow();
-  window->openFiles({ Data + "simple.las" });
-  ASSERT_TRUE(window->waitUntilIdle());
-  ASSERT_TRUE(window->errors().isEmpty()) << window->errors().join("; ").toStdString();
-  const NodeId id = test::findNode(window->document().scene(), "simple.las");
+  const NodeId id = test::openAndSelect(*window, Data + "simple.las");
   ASSERT_NE(id, NoNode);
-  window->selectNode(id);
 
   QAction* open = window->action("actionExplorationColor");
   ASSERT_NE(open, nullptr);
@@ -234,12 +251,8 @@ TEST(ExplorationGui, VolumeSliceDragPickUndo)
 {
   auto window = test::makeWindow();
   const QString file = Data + "HeadMRVolume.mhd";
-  window->openFiles({ file });
-  ASSERT_TRUE(window->waitUntilIdle());
-  ASSERT_TRUE(window->errors().isEmpty()) << window->errors().join("; ").toStdString();
-  const NodeId id = test::findNode(window->document().scene(), "HeadMRVolume.mhd");
+  const NodeId id = test::openAndSelect(*window, file);
   ASSERT_NE(id, NoNode);
-  window->selectNode(id);
   window->action("actionExplorationVolume")->trigger();
   auto* panel = window->findChild<VolumePanel*>("ExplorationVolumePanel");
   ASSERT_NE(panel, nullptr);
@@ -410,10 +423,8 @@ TEST(ExplorationGui, LineProbeChartAndStatistics)
 {
   auto window = test::makeWindow();
   const QString file = Data + "HeadMRVolume.mhd";
-  window->openFiles({ file });
-  ASSERT_TRUE(window->waitUntilIdle());
-  const NodeId id = test::findNode(window->document().scene(), "HeadMRVolume.mhd");
-  window->selectNode(id);
+  const NodeId id = test::openAndSelect(*window, file);
+  ASSERT_NE(id, NoNode);
   window->action("actionExplorationProbe")->trigger();
   auto* probe = window->findChild<ProbePanel*>("ExplorationProbePanel");
   ASSERT_NE(probe, nullptr);
@@ -492,9 +503,7 @@ TEST(ExplorationGui, GeoImportInLocalFrame)
 TEST(ExplorationGui, MouseModesOnAtClose)
 {
   auto window = test::makeWindow();
-  window->openFiles({ Data + "HeadMRVolume.mhd" });
-  ASSERT_TRUE(window->waitUntilIdle());
-  window->selectNode(test::findNode(window->document().scene(), "HeadMRVolume.mhd"));
+  ASSERT_NE(test::openAndSelect(*window, Data + "HeadMRVolume.mhd"), NoNode);
   window->action("actionExplorationVolume")->trigger();
   window->action("actionExplorationProbe")->trigger();
   auto* panel = window->findChild<VolumePanel*>("ExplorationVolumePanel");
@@ -517,18 +526,10 @@ TEST(ExplorationGui, MouseModesOnAtClose)
 TEST(ExplorationGui, ColorRangeOverTime)
 {
   auto window = test::makeWindow();
-  window->openFiles({ Data + "timeseries/wave.pvd" });
-  ASSERT_TRUE(window->waitUntilIdle());
-  ASSERT_TRUE(window->errors().isEmpty()) << window->errors().join("; ").toStdString();
-  const NodeId id = test::findNode(window->document().scene(), "wave.pvd");
+  const NodeId id = test::openAndSelect(*window, Data + "timeseries/wave.pvd");
   ASSERT_NE(id, NoNode);
-  window->selectNode(id);
-  window->action("actionExplorationColor")->trigger();
-  auto* panel = window->findChild<ColorPanel*>("ExplorationColorPanel");
+  ColorPanel* panel = colorPanelWithArray(*window, "point:height");
   ASSERT_NE(panel, nullptr);
-  const int height = panel->arrayBox()->findText("point:height");
-  ASSERT_GE(height, 0);
-  panel->arrayBox()->setCurrentIndex(height);
   panel->customRangeBox()->setChecked(true);
   panel->overTimeBox()->setChecked(true);
   EXPECT_FALSE(panel->customRangeBox()->isChecked()); // one of data / custom / over time
@@ -629,10 +630,8 @@ TEST(ExplorationGui, MeasureWidgetsShowDistanceAndAngle)
 TEST(ExplorationGui, MouseModesFollowTheViewSwap)
 {
   auto window = test::makeWindow();
-  window->openFiles({ Data + "HeadMRVolume.mhd" });
-  ASSERT_TRUE(window->waitUntilIdle());
-  const NodeId id = test::findNode(window->document().scene(), "HeadMRVolume.mhd");
-  window->selectNode(id);
+  const NodeId id = test::openAndSelect(*window, Data + "HeadMRVolume.mhd");
+  ASSERT_NE(id, NoNode);
   window->action("actionExplorationProbe")->trigger();
   auto* probe = window->findChild<ProbePanel*>("ExplorationProbePanel");
   ASSERT_NE(probe, nullptr);
@@ -668,18 +667,10 @@ TEST(ExplorationGui, MouseModesFollowTheViewSwap)
 TEST(ExplorationGui, ColorCustomColourMapEditUndo)
 {
   auto window = test::makeWindow();
-  window->openFiles({ Data + "ramp.vtp" }); // point array "ramp" 0 .. 4
-  ASSERT_TRUE(window->waitUntilIdle());
-  ASSERT_TRUE(window->errors().isEmpty()) << window->errors().join("; ").toStdString();
-  const NodeId id = test::findNode(window->document().scene(), "ramp.vtp");
+  const NodeId id = test::openAndSelect(*window, Data + "ramp.vtp"); // point array "ramp" 0 .. 4
   ASSERT_NE(id, NoNode);
-  window->selectNode(id);
-  window->action("actionExplorationColor")->trigger();
-  auto* panel = window->findChild<ColorPanel*>("ExplorationColorPanel");
+  ColorPanel* panel = colorPanelWithArray(*window, "point:ramp");
   ASSERT_NE(panel, nullptr);
-  const int ramp = panel->arrayBox()->findText("point:ramp");
-  ASSERT_GE(ramp, 0);
-  panel->arrayBox()->setCurrentIndex(ramp);
   panel->mapBox()->setCurrentText("viridis");
   ASSERT_FALSE(panel->customMapBox()->isChecked());
   EXPECT_FALSE(panel->mapEditor()->isVisible());

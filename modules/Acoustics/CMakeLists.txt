@@ -19,6 +19,7 @@ vtk_module_add_module(Parallax::Acoustics
     pxSoundFile.cxx
     pxSoundScene.cxx
     pxSoundSourceRegistry.cxx
+    pxSpectralKernels.cxx
     pxStreamingRenderer.cxx
     pxTrackedCrosstalk.cxx
   # Plain C++ (namespace parallax): installed, not wrapped for Python.
@@ -41,6 +42,7 @@ vtk_module_add_module(Parallax::Acoustics
     pxSoundFile.h
     pxSoundScene.h
     pxSoundSourceRegistry.h
+    pxSpectralKernels.h
     pxStreamingRenderer.h
     pxTrackedCrosstalk.h
     pxTripleBuffer.h)
@@ -72,4 +74,4 @@ vtk_module_definitions(Parallax::Acoustics PRIVATE
 # The per-sample and per-bin loops of block processing: GCC's -O2 cost model leaves them
 # scalar; -O3 vectorises them (about 1.5x on the binaural benchmark).
 set_source_files_properties(pxBinauralRenderer.cxx pxPartitionedConvolver.cxx pxDelayLine.cxx
-  PROPERTIES COMPILE_OPTIONS "-O3")
+  pxSpectralKernels.cxx PROPERTIES COMPILE_OPTIONS "-O3")

@@ -5,64 +5,17 @@
 #include "pxError.h"
 #include "pxHrtfLookup.h"
 #include "pxPartitionedConvolver.h"
+#include "pxSpectralKernels.h"
 
 #include <algorithm>
 #include <cmath>
-
-// The spectral interpolation loop: also compiled for AVX2 + FMA, chosen at load time
-// (function multiversioning; see pxPartitionedConvolver.cxx).
-#if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__)
-#define PX_SIMD_CLONES __attribute__((target_clones("arch=haswell", "default")))
-#else
-#define PX_SIMD_CLONES
-#endif
+#include <limits>
 
 namespace parallax
 {
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
-
-/** o = sum of g[s] b[s] over count (1..3) arrays of n floats. */
-PX_SIMD_CLONES void weightedSum(float* __restrict o,
-  const float* __restrict b0,
-  const float* __restrict b1,
-  const float* __restrict b2,
-  float g0,
-  float g1,
-  float g2,
-  int count,
-  std::size_t n)
-{
-  if (count >= 3)
-  {
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      o[i] = g0 * b0[i] + g1 * b1[i] + g2 * b2[i];
-    }
-  }
-  else if (count == 2)
-  {
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      o[i] = g0 * b0[i] + g1 * b1[i];
-    }
-  }
-  else if (count == 1)
-  {
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      o[i] = g0 * b0[i];
-    }
-  }
-  else
-  {
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      o[i] = 0.0f;
-    }
-  }
-}
 
 enum
 {
@@ -125,7 +78,25 @@ BinauralRenderer::BinauralRenderer(const HrtfLookup& lookup, const Settings& set
   // Strictly above the threshold; with 0 every change of direction updates.
   this->UpdateCosine =
     settings.FilterUpdateDeg > 0 ? std::cos(settings.FilterUpdateDeg * Pi / 180) : 2.0;
-  this->Proto = std::make_unique<PartitionedConvolver>(settings.BlockSize, lookup.alignedTaps());
+  if (!(settings.MaximumTailDb <= 0))
+  {
+    throw Error("binaural renderer", "the dropped tail energy must be at most 0 dB");
+  }
+  this->FilterTaps = lookup.alignedTaps();
+  this->TailDb = -std::numeric_limits<double>::infinity();
+  // Drop whole partitions from the end while the worst response loses at most MaximumTailDb.
+  for (int taps = (lookup.alignedTaps() - 1) / settings.BlockSize * settings.BlockSize; taps > 0;
+       taps -= settings.BlockSize)
+  {
+    const double tail = BinauralRenderer::tailEnergyDb(lookup, taps);
+    if (!(tail <= settings.MaximumTailDb))
+    {
+      break;
+    }
+    this->FilterTaps = taps;
+    this->TailDb = tail;
+  }
+  this->Proto = std::make_unique<PartitionedConvolver>(settings.BlockSize, this->FilterTaps);
   const std::size_t spectrum = static_cast<std::size_t>(this->Proto->spectrumSize());
   this->Bank.resize(spectrum * 2 * static_cast<std::size_t>(lookup.size()));
   for (int i = 0; i < lookup.size(); ++i)
@@ -133,7 +104,7 @@ BinauralRenderer::BinauralRenderer(const HrtfLookup& lookup, const Settings& set
     for (int ear = 0; ear < 2; ++ear)
     {
       this->Proto->filterSpectrum(lookup.alignedIr(i, ear),
-        lookup.alignedTaps(),
+        this->FilterTaps,
         this->Bank.data() + (2 * static_cast<std::size_t>(i) + ear) * spectrum);
     }
   }
@@ -148,13 +119,30 @@ BinauralRenderer::BinauralRenderer(const HrtfLookup& lookup, const Settings& set
   {
     s.assign(static_cast<std::size_t>(settings.BlockSize), 0.0f);
   }
-  for (auto& s : this->EarIn)
-  {
-    s.assign(static_cast<std::size_t>(settings.BlockSize), 0.0f);
-  }
 }
 
 BinauralRenderer::~BinauralRenderer() = default;
+
+double BinauralRenderer::tailEnergyDb(const HrtfLookup& lookup, int taps)
+{
+  double worst = 0;
+  for (int i = 0; i < lookup.size(); ++i)
+  {
+    for (int ear = 0; ear < 2; ++ear)
+    {
+      const float* h = lookup.alignedIr(i, ear);
+      double all = 0, tail = 0;
+      for (int k = 0; k < lookup.alignedTaps(); ++k)
+      {
+        const double e = static_cast<double>(h[k]) * h[k];
+        all += e;
+        tail += k >= taps ? e : 0.0;
+      }
+      worst = std::max(worst, all > 0 ? tail / all : 0.0);
+    }
+  }
+  return worst > 0 ? 10 * std::log10(worst) : -std::numeric_limits<double>::infinity();
+}
 
 double BinauralRenderer::sampleRate() const
 {
@@ -172,7 +160,7 @@ int BinauralRenderer::addSource(const Vec3& position, double gain)
     this->Config.MaximumDistance / this->Config.SpeedOfSound * this->sampleRate() + maxHrirDelay +
     8;
   auto s = std::make_unique<Source>(
-    static_cast<int>(std::ceil(maxDelay)), this->Config.BlockSize, this->Lookup.alignedTaps());
+    static_cast<int>(std::ceil(maxDelay)), this->Config.BlockSize, this->FilterTaps);
   s->Position = position;
   s->Gain = gain;
   for (int ear = 0; ear < 2; ++ear)
@@ -248,7 +236,7 @@ void BinauralRenderer::spectraFor(const SourceDirection& d,
         this->Bank.data() + (2 * static_cast<std::size_t>(w.Index[s]) + ear) * size);
       g[s] = w.Weight[s];
     }
-    weightedSum(
+    spectral::weightedSum(
       reinterpret_cast<float*>(out[ear]), b[0], b[1], b[2], g[0], g[1], g[2], w.Count, 2 * size);
   }
 }
@@ -268,24 +256,45 @@ void BinauralRenderer::process(const float* const* inputs, float* left, float* r
   for (std::size_t si = 0; si < this->Sources.size(); ++si)
   {
     Source& s = *this->Sources[si];
-    const SourceDirection d = SourceDirection::of(s.Position, this->WorldToHead);
-    const double r = std::max(d.Distance, this->Config.MinimumDistance);
+    if (si + 1 < this->Sources.size())
+    {
+      // The next source's state is not in the cache: fetch it while this one is worked on.
+      const Source& next = *this->Sources[si + 1];
+      for (int ear = 0; ear < 2; ++ear)
+      {
+        next.Ear[ear].prefetch();
+        prefetchRange(
+          next.Spectrum[ear].data(), next.Spectrum[ear].size() * sizeof(std::complex<float>));
+      }
+    }
+    // The head-frame vector (SOFA axes: x front, y left, z up); azimuth and elevation are
+    // only needed when the filter is made again.
+    const Vec3 h = this->WorldToHead.applyPoint(s.Position);
+    const double front = -h[2], toLeft = -h[0], up = h[1];
+    const double distance = std::sqrt(front * front + toLeft * toLeft + up * up);
+    const double r = std::max(distance, this->Config.MinimumDistance);
     const double gain =
       s.Gain * (this->Config.DistanceAttenuation ? this->Config.ReferenceDistance / r : 1.0) *
       s.Pattern.gain(s.Position, this->HeadPosition);
     const double propagation =
-      this->Config.PropagationDelay ? d.Distance / this->Config.SpeedOfSound * fs : 0.0;
+      this->Config.PropagationDelay ? distance / this->Config.SpeedOfSound * fs : 0.0;
 
     std::array<int, 3> index = s.Index;
     std::array<float, 3> weight = s.Weight;
     double hrirDelay[2] = { s.HrirDelay[0], s.HrirDelay[1] };
-    const double ca = std::cos(d.Azimuth * Pi / 180), sa = std::sin(d.Azimuth * Pi / 180);
-    const double ce = std::cos(d.Elevation * Pi / 180), se = std::sin(d.Elevation * Pi / 180);
-    const Vec3 u{ ce * ca, ce * sa, se };
+    const Vec3 u = distance > 0 ? Vec3{ front / distance, toLeft / distance, up / distance }
+                                : Vec3{ 1.0, 0.0, 0.0 };
     const double moved =
       u[0] * s.FilterDirection[0] + u[1] * s.FilterDirection[1] + u[2] * s.FilterDirection[2];
     if (!s.Started || !(moved >= this->UpdateCosine))
     {
+      SourceDirection d;
+      d.Distance = distance;
+      if (distance > 0)
+      {
+        d.Azimuth = std::atan2(toLeft, front) * 180.0 / Pi;
+        d.Elevation = std::atan2(up, std::hypot(front, toLeft)) * 180.0 / Pi;
+      }
       this->spectraFor(d,
         s.NextSpectrum[0].data(),
         s.NextSpectrum[1].data(),
@@ -316,19 +325,24 @@ void BinauralRenderer::process(const float* const* inputs, float* left, float* r
     s.Delay.write(inputs[si], n);
     for (int ear = 0; ear < 2; ++ear)
     {
-      float* x = this->EarIn[ear].data();
+      // The delayed, gain-ramped block goes straight into the convolver's input window.
+      float* x = s.Ear[ear].prepareInput();
       s.Delay.read(x, n, s.EarDelay[ear], target[ear]);
-      const double g0 = s.AppliedGain;
+      // The gain ramp g0 + (g1 - g0)(i + 1) / n, in float (vectorised).
+      const float g0 = static_cast<float>(s.AppliedGain);
+      const float step = static_cast<float>((gain - s.AppliedGain) / n);
       for (int i = 0; i < n; ++i)
       {
-        x[i] *= static_cast<float>(g0 + (gain - g0) * (i + 1) / n);
+        x[i] *= g0 + step * static_cast<float>(i + 1);
       }
       s.EarDelay[ear] = target[ear];
-      s.Ear[ear].pushInput(x);
+      s.Ear[ear].transformInput();
       if (changed)
       {
-        s.Ear[ear].accumulate(s.Spectrum[ear].data(), this->Acc[Old][ear].data());
-        s.Ear[ear].accumulate(s.NextSpectrum[ear].data(), this->Acc[New][ear].data());
+        s.Ear[ear].accumulate2(s.Spectrum[ear].data(),
+          s.NextSpectrum[ear].data(),
+          this->Acc[Old][ear].data(),
+          this->Acc[New][ear].data());
         std::swap(s.Spectrum[ear], s.NextSpectrum[ear]);
       }
       else

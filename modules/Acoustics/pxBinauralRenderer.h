@@ -67,6 +67,15 @@ public:
      * direction (minimum audible angle) and a fifth of KEMAR's 5-degree grid.
      */
     double FilterUpdateDeg = 1.0;
+    /**
+     * Whole partitions (BlockSize taps) are dropped from the end of the minimum-phase
+     * responses while the energy they hold stays at or below this level relative to the
+     * response's total energy, for the worst direction and ear (dB, at most 0). The default
+     * keeps KEMAR at 48 kHz at 512 of its 528 taps (4 partitions of 128 instead of 5, the
+     * 16 dropped taps hold at most -42.4 dB of a response's energy): 20 % less work per
+     * source and block. -infinity keeps the full length.
+     */
+    double MaximumTailDb = -40.0;
   };
 
   /** lookup must stay alive; its rate is the output rate. */
@@ -94,6 +103,13 @@ public:
    * reached at the end of this block.
    */
   void process(const float* const* inputs, float* left, float* right);
+  /** Length of the (possibly truncated) responses the sources are convolved with. */
+  int filterTaps() const { return this->FilterTaps; }
+  /** Energy of the dropped tails, worst direction and ear, dB (-infinity: none dropped). */
+  double droppedTailDb() const { return this->TailDb; }
+  /** Worst-case (directions and ears) energy of lookup's responses beyond taps, in dB. */
+  static double tailEnergyDb(const HrtfLookup& lookup, int taps);
+
   /** Number of blocks whose filters changed (crossfaded) so far, for diagnostics. */
   long long crossfades() const { return this->Crossfades; }
 
@@ -118,9 +134,10 @@ private:
   Vec3 HeadPosition{ 0, 0, 0 };
   AlignedComplex Acc[3][2];
   AlignedFloats Scratch[3];
-  AlignedFloats EarIn[2];
   long long Crossfades = 0;
   double UpdateCosine = 2.0;
+  int FilterTaps = 0;
+  double TailDb = 0;
 };
 } // namespace parallax
 

@@ -2,9 +2,11 @@
 #include "pxDelayLine.h"
 
 #include "pxError.h"
+#include "pxSpectralKernels.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace parallax
 {
@@ -19,7 +21,9 @@ DelayLine::DelayLine(int maxDelaySamples)
   {
     size *= 2;
   }
-  this->Buffer.assign(static_cast<std::size_t>(size), 0.0f);
+  // The ring and a mirror of its first MirrorSize samples behind its end, so that every
+  // window of up to MirrorSize samples is contiguous (the vectorised read).
+  this->Buffer.assign(static_cast<std::size_t>(size + MirrorSize), 0.0f);
   this->Mask = size - 1;
   this->MaxDelay = maxDelaySamples;
 }
@@ -32,9 +36,23 @@ void DelayLine::clear()
 
 void DelayLine::write(const float* in, int n)
 {
-  for (int i = 0; i < n; ++i)
+  // At most two contiguous pieces (n is far below the ring's size when it matters).
+  int done = 0;
+  while (done < n)
   {
-    this->Buffer[static_cast<std::size_t>((this->Written + i) & this->Mask)] = in[i];
+    const long long start = (this->Written + done) & this->Mask;
+    const int piece = static_cast<int>(
+      std::min<long long>(n - done, static_cast<long long>(this->Mask) + 1 - start));
+    std::memcpy(
+      this->Buffer.data() + start, in + done, static_cast<std::size_t>(piece) * sizeof(float));
+    if (start < MirrorSize)
+    {
+      const long long mirrored = std::min<long long>(piece, MirrorSize - start);
+      std::memcpy(this->Buffer.data() + (this->Mask + 1) + start,
+        in + done,
+        static_cast<std::size_t>(mirrored) * sizeof(float));
+    }
+    done += piece;
   }
   this->Written += n;
 }
@@ -55,6 +73,37 @@ float DelayLine::tap(double position) const
   return static_cast<float>(c0 * xm1 + c1 * x0 + c2 * x1 + c3 * x2);
 }
 
+bool DelayLine::readSegment(float* out, int n, double d0, double d1) const
+{
+  const double lo = minimumDelay(), hi = this->MaxDelay;
+  if (!(d0 >= lo && d0 <= hi && d1 >= lo && d1 <= hi))
+  {
+    return false; // clamped somewhere in the block: the per-sample path
+  }
+  // The read positions first + i - d(i) are linear in i (the delay ramps linearly, and both
+  // ends are inside the limits, so no sample is clamped): i + offset + slope i.
+  const long long first = this->Written - n;
+  const double slope = -(d1 - d0) / n;
+  const double p0 = static_cast<double>(first) - d0 + slope;
+  const double pLast = p0 + (n - 1) * (1.0 + slope);
+  const double pMin = std::min(p0, pLast), pMax = std::max(p0, pLast);
+  if (pMin < 2.0)
+  {
+    return false; // the start of the stream (samples before it are 0)
+  }
+  // The samples the four-point windows touch (and a spare at each end), contiguous in the
+  // ring or running on into its mirror.
+  const long long low = static_cast<long long>(std::floor(pMin)) - 2;
+  const long long high = static_cast<long long>(std::floor(pMax)) + 3;
+  if (high - low + 1 > MirrorSize)
+  {
+    return false; // a delay jump longer than the mirror within the block
+  }
+  const float* samples = this->Buffer.data() + (low & this->Mask);
+  spectral::lagrangeRamp(samples, out, n, p0 - static_cast<double>(low), slope);
+  return true;
+}
+
 float DelayLine::at(double delay) const
 {
   const double d = std::clamp(delay, minimumDelay(), this->MaxDelay);
@@ -70,6 +119,10 @@ void DelayLine::read(float* out, int n, double d0, double d1) const
   const long long first = this->Written - n;
   const float* buffer = this->Buffer.data();
   const long long size = static_cast<long long>(this->Mask) + 1;
+  if (n > 0 && spectral::vectorised() && this->readSegment(out, n, d0, d1))
+  {
+    return;
+  }
   for (int i = 0; i < n; ++i)
   {
     const double d = std::clamp(d0 + (d1 - d0) * (i + 1) / n, minimumDelay(), this->MaxDelay);

@@ -33,7 +33,11 @@ public:
   void clear();
 
 private:
+  static constexpr int MirrorSize = 4096 + 256;
   float tap(double position) const;
+  // The vectorised read (spectral::lagrangeRamp on a contiguous copy); false where the
+  // per-sample read must run (clamped delays, the start of the stream, huge jumps).
+  bool readSegment(float* out, int n, double d0, double d1) const;
   std::vector<float> Buffer;
   int Mask = 0;
   long long Written = 0;

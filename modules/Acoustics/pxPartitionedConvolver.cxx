@@ -2,36 +2,20 @@
 #include "pxPartitionedConvolver.h"
 
 #include "pxError.h"
+#include "pxSpectralKernels.h"
 
 #include <algorithm>
 #include <cmath>
 
-// The complex multiply-accumulate is the inner loop of all block processing: also compiled for
-// AVX2 + FMA, chosen at load time on CPUs that have them (GCC/Clang function multiversioning).
-#if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__)
-#define PX_SIMD_CLONES __attribute__((target_clones("arch=haswell", "default")))
-#else
-#define PX_SIMD_CLONES
-#endif
-
 namespace parallax
 {
-namespace
+void prefetchRange(const void* data, std::size_t bytes)
 {
-// a[b] += x[b] h[b] over nb complex bins, written out on re/im so that it vectorises
-// (std::complex * does not by default); the arrays never alias.
-PX_SIMD_CLONES void multiplyAccumulate(const float* __restrict xf,
-  const float* __restrict hf,
-  float* __restrict af,
-  int nb)
-{
-  for (int b = 0; b < nb; ++b)
+  const char* p = static_cast<const char*>(data);
+  for (std::size_t i = 0; i < bytes; i += 64)
   {
-    const float xr = xf[2 * b], xi = xf[2 * b + 1], hr = hf[2 * b], hi = hf[2 * b + 1];
-    af[2 * b] += xr * hr - xi * hi;
-    af[2 * b + 1] += xr * hi + xi * hr;
+    __builtin_prefetch(p + i);
   }
-}
 }
 
 float crossfadeIn(int i, int n)
@@ -63,6 +47,16 @@ PartitionedConvolver::PartitionedConvolver(int blockSize, int maxFilterLength)
   this->Acc.assign(static_cast<std::size_t>(this->bins()), { 0.0f, 0.0f });
   this->Acc2.assign(this->Acc.size(), { 0.0f, 0.0f });
   this->Out2.assign(static_cast<std::size_t>(blockSize), 0.0f);
+  this->Slots.resize(static_cast<std::size_t>(this->P));
+}
+
+void PartitionedConvolver::updateSlots() const
+{
+  for (int k = 0; k < this->P; ++k)
+  {
+    this->Slots[static_cast<std::size_t>(k)] =
+      this->Fdl.data() + static_cast<std::size_t>((this->Head + k) % this->P) * this->Stride;
+  }
 }
 
 void PartitionedConvolver::filterSpectrum(const float* ir,
@@ -114,27 +108,55 @@ void PartitionedConvolver::reset()
 
 void PartitionedConvolver::pushInput(const float* in)
 {
+  std::copy(in, in + this->B, this->prepareInput());
+  this->transformInput();
+}
+
+float* PartitionedConvolver::prepareInput()
+{
   std::copy(this->Window.begin() + this->B, this->Window.end(), this->Window.begin());
-  std::copy(in, in + this->B, this->Window.begin() + this->B);
+  return this->Window.data() + this->B;
+}
+
+void PartitionedConvolver::transformInput()
+{
   this->Head = (this->Head + this->P - 1) % this->P;
   this->Fft->forward(
     this->Window.data(), this->Fdl.data() + static_cast<std::size_t>(this->Head) * this->Stride);
 }
 
+void PartitionedConvolver::prefetch() const
+{
+  prefetchRange(this->Fdl.data(), this->Fdl.size() * sizeof(std::complex<float>));
+  prefetchRange(this->Window.data(), this->Window.size() * sizeof(float));
+}
+
 void PartitionedConvolver::accumulate(const std::complex<float>* spectrum,
   std::complex<float>* acc) const
 {
-  const int nb = this->bins();
-  for (int k = 0; k < this->P; ++k)
-  {
-    const int slot = (this->Head + k) % this->P;
-    const std::complex<float>* x = this->Fdl.data() + static_cast<std::size_t>(slot) * this->Stride;
-    const std::complex<float>* h = spectrum + static_cast<std::size_t>(k) * this->Stride;
-    multiplyAccumulate(reinterpret_cast<const float*>(x),
-      reinterpret_cast<const float*>(h),
-      reinterpret_cast<float*>(acc),
-      nb);
-  }
+  this->updateSlots();
+  spectral::multiplyAccumulate(this->Slots.data(),
+    spectrum,
+    static_cast<std::size_t>(this->Stride),
+    this->P,
+    this->bins(),
+    acc);
+}
+
+void PartitionedConvolver::accumulate2(const std::complex<float>* spectrum1,
+  const std::complex<float>* spectrum2,
+  std::complex<float>* acc1,
+  std::complex<float>* acc2) const
+{
+  this->updateSlots();
+  spectral::multiplyAccumulate2(this->Slots.data(),
+    spectrum1,
+    spectrum2,
+    static_cast<std::size_t>(this->Stride),
+    this->P,
+    this->bins(),
+    acc1,
+    acc2);
 }
 
 void PartitionedConvolver::finish(std::complex<float>* acc, float* out) const

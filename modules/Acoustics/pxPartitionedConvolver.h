@@ -8,6 +8,7 @@
 #include "pxFft.h"
 
 #include <memory>
+#include <vector>
 
 namespace parallax
 {
@@ -48,12 +49,30 @@ public:
 
   /** Transform one input block into the FDL (drops the oldest partition). */
   void pushInput(const float* in);
+  /**
+   * pushInput() in two steps without a copy: prepareInput() returns where the next block's
+   * blockSize() samples go (write them there), transformInput() transforms it into the FDL.
+   */
+  float* prepareInput();
+  void transformInput();
   /** acc[b] += sum over partitions of FDL[k][b] * spectrum[k][b]; acc has bins() values. */
   void accumulate(const std::complex<float>* spectrum, std::complex<float>* acc) const;
+  /**
+   * Ask the CPU to fetch the FDL and the input window into the cache (a renderer calls it for
+   * the next source while it works on this one: the state of hundreds of sources does not fit
+   * the cache, and each is touched once per block).
+   */
+  void prefetch() const;
+  /** accumulate() of two filters over the same FDL in one pass (a crossfade's old and new). */
+  void accumulate2(const std::complex<float>* spectrum1,
+    const std::complex<float>* spectrum2,
+    std::complex<float>* acc1,
+    std::complex<float>* acc2) const;
   /** Inverse transform of an accumulated spectrum: blockSize() output samples (acc destroyed). */
   void finish(std::complex<float>* acc, float* out) const;
 
 private:
+  void updateSlots() const; // Slots from Head (copies of a convolver stay valid)
   int B;
   int P;
   int Stride;
@@ -68,7 +87,11 @@ private:
   mutable AlignedFloats Scratch;
   AlignedComplex Acc, Acc2;
   AlignedFloats Out2;
+  mutable std::vector<const std::complex<float>*> Slots; // FDL partitions, newest first
 };
+
+/** Prefetch hints (no effect on results) for bytes from data, one per 64-byte line. */
+PARALLAXACOUSTICS_EXPORT void prefetchRange(const void* data, std::size_t bytes);
 
 /** The cos^2 crossfade ramp of a block: fadeIn(i) = sin^2(pi/2 (i + 0.5) / n). */
 PARALLAXACOUSTICS_EXPORT float crossfadeIn(int i, int n);

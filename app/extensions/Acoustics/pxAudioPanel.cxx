@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxAudioPanel.h"
 
+#include "extensions/Mocap/pxMocapPanel.h"
 #include "pxAudioOutput.h"
 #include "pxDisplayPanel.h"
 #include "pxExtensionEditCommand.h"
@@ -17,8 +18,10 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -178,15 +181,32 @@ AudioPanel::AudioPanel(MainWindow& window)
   this->HeadTrialFile->setToolTip(QObject::tr(
     "The listener's head from a motion-capture trial: its head segment fitted in every frame"));
   auto* browseTrial = new QPushButton(QObject::tr("..."), body);
+  this->TrialFromMocap = new QPushButton(QObject::tr("From Mocap dock"), body);
+  this->TrialFromMocap->setObjectName("audioHeadTrialFromMocap");
+  this->TrialFromMocap->setToolTip(
+    QObject::tr("Use the trial open in the Motion capture dock as the head trajectory"));
   auto* trialRow = new QHBoxLayout;
   trialRow->addWidget(this->HeadTrialFile);
   trialRow->addWidget(browseTrial);
+  trialRow->addWidget(this->TrialFromMocap);
   form->addRow(QObject::tr("Head trial"), trialRow);
   this->HeadSegment = new QLineEdit(QStringLiteral("markers LFHD,RFHD,LBHD,RBHD"), body);
   this->HeadSegment->setObjectName("audioHeadSegment");
   this->HeadSegment->setToolTip(
     QObject::tr("\"markers A,B,C[,...]\" or a segment-definition file (FILE or FILE:SEGMENT)"));
   form->addRow(QObject::tr("Head segment"), this->HeadSegment);
+  QObject::connect(this->TrialFromMocap,
+    &QPushButton::clicked,
+    this,
+    [this]
+    {
+      QString why;
+      if (!this->useMocapTrial(&why))
+      {
+        this->Status->setText(why);
+        this->Window.reporter().error(why.toStdString());
+      }
+    });
   QObject::connect(browseTrial,
     &QPushButton::clicked,
     this,
@@ -475,6 +495,42 @@ std::shared_ptr<AudioPanel::Job> AudioPanel::prepare(const QString& path, QStrin
   job->Path = path.toStdString();
   job->Reporter = std::make_unique<BarReporter>(this->Progress);
   return job;
+}
+
+bool AudioPanel::useMocapTrial(QString* why)
+{
+  // The Motion capture dock, found by its object name and checked by its class name; only
+  // its inline accessor is called, so the Audio dock does not link against the Mocap
+  // extension (a build without it has no such dock and says so).
+  auto* dock = this->Window.findChild<QDockWidget*>(QStringLiteral("MocapPanel"));
+  QString reason;
+  QString file;
+  if (!dock ||
+      QLatin1String(dock->metaObject()->className()) != QLatin1String("parallax::gui::MocapPanel"))
+  {
+    reason = QObject::tr("Head trial: this build has no Motion capture dock");
+  }
+  else if ((file = static_cast<MocapPanel*>(dock)->filePath()).isEmpty())
+  {
+    reason = QObject::tr("Head trial: no trial is open in the Motion capture dock");
+  }
+  else if (QFileInfo(file).suffix().compare(QLatin1String("bvh"), Qt::CaseInsensitive) == 0)
+  {
+    reason = QObject::tr("Head trial: %1 is a BVH skeleton; the head is fitted from marker "
+                         "trials (C3D, TRC, marker CSV)")
+               .arg(file);
+  }
+  if (!reason.isEmpty())
+  {
+    if (why)
+    {
+      *why = reason;
+    }
+    return false;
+  }
+  this->HeadTrialFile->setText(file);
+  this->Status->setText(QObject::tr("Head trial from the Motion capture dock: %1").arg(file));
+  return true;
 }
 
 bool AudioPanel::renderToFile(const QString& path, QString* why)

@@ -84,6 +84,14 @@ public:
    * (when not following the head pose); empty: the sounds section's listener.
    */
   QLineEdit* headTrialEdit() const { return this->HeadTrialFile; }
+  /**
+   * Take the trial open in the Motion capture dock as the head trial (its file goes into
+   * headTrialEdit()); false, and why, when there is no such dock, no trial open in it, or the
+   * open file is a BVH skeleton (the head is fitted from marker trials).
+   */
+  bool useMocapTrial(QString* why = nullptr);
+  /** "From Mocap dock": useMocapTrial(), the reason in the status line if it fails. */
+  QPushButton* headTrialFromMocapButton() const { return this->TrialFromMocap; }
   /** The head segment: "markers A,B,C[,...]" or a segment-definition file. */
   QLineEdit* headSegmentEdit() const { return this->HeadSegment; }
   /** Output device for Play: a name, part of one, or an index; empty: the default device. */
@@ -115,6 +123,7 @@ private:
   QLabel* Status;
   QCheckBox* FollowHead;
   QLineEdit* HeadTrialFile;
+  QPushButton* TrialFromMocap;
   QLineEdit* HeadSegment;
   QLineEdit* Device;
   QPushButton* PlayButton;

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Acoustics timings (Google Benchmark), one core, 48 kHz, 128-sample blocks:
+// (The rate and block are those of the target: 128 / 48000 = 2.667 ms per block; the
+// KEMAR set is resampled from 44.1 to 48 kHz.)
 // - BM_Binaural/N: N sources all moving every block (new delays and gains every block, a new
 //   crossfaded HRTF when a source moved more than 1 degree), the real-time factor is the
 //   block's 2.667 ms over the time per block; BM_BinauralEveryBlock/N: a new HRTF every block;
@@ -20,12 +22,14 @@
 #include "pxHrtfLookup.h"
 #include "pxHrtfSet.h"
 #include "pxPartitionedConvolver.h"
+#include "pxSpectralKernels.h"
 #include "pxTrackedCrosstalk.h"
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 
@@ -78,13 +82,24 @@ void report(benchmark::State& state, int sources)
 
 // N sources circling the head (moving: every block new positions, so new delays and gains,
 // and a new crossfaded HRTF whenever a source moved by more than the 1-degree update angle;
-// updateDeg 0: every block) or standing still (the steady-state cost).
-void binaural(benchmark::State& state, bool moving, double updateDeg = 1.0)
+// updateDeg 0: every block) or standing still (the steady-state cost). portable: the portable
+// kernels (no AVX2) and the full-length responses, i.e. the code path before the 2026-12-12 20:30
+// change.
+void binaural(benchmark::State& state,
+  bool moving,
+  double updateDeg = 1.0,
+  bool portable = false,
+  bool fullLength = false)
 {
   const int n = static_cast<int>(state.range(0));
   parallax::BinauralRenderer::Settings s;
   s.BlockSize = Block;
   s.FilterUpdateDeg = updateDeg;
+  if (portable || fullLength)
+  {
+    s.MaximumTailDb = -std::numeric_limits<double>::infinity();
+  }
+  const bool previous = parallax::spectral::setVectorised(!portable);
   parallax::BinauralRenderer r(lookup(), s);
   for (int i = 0; i < n; ++i)
   {
@@ -108,6 +123,7 @@ void binaural(benchmark::State& state, bool moving, double updateDeg = 1.0)
     r.process(in.data(), l.data(), rr.data());
     benchmark::DoNotOptimize(l.data());
   }
+  parallax::spectral::setVectorised(previous);
   report(state, n);
   state.counters["crossfades_per_block"] =
     static_cast<double>(r.crossfades()) / std::max<long long>(block, 1);
@@ -117,7 +133,31 @@ void BM_Binaural(benchmark::State& state)
 {
   binaural(state, true);
 }
-BENCHMARK(BM_Binaural)->Arg(1)->Arg(32)->Arg(256)->Arg(1024)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Binaural)
+  ->Arg(1)
+  ->Arg(32)
+  ->Arg(256)
+  ->Arg(512)
+  ->Arg(576)
+  ->Arg(640)
+  ->Arg(768)
+  ->Arg(1024)
+  ->Unit(benchmark::kMicrosecond);
+
+// The same scene through the portable kernels and the full 528-tap responses: the renderer
+// as it was before the AVX2 kernels were dispatched by hand and the responses truncated.
+void BM_BinauralPortable(benchmark::State& state)
+{
+  binaural(state, true, 1.0, true, true);
+}
+BENCHMARK(BM_BinauralPortable)->Arg(32)->Arg(256)->Unit(benchmark::kMicrosecond);
+
+// AVX2 kernels, full-length responses: the truncation's share.
+void BM_BinauralFullLength(benchmark::State& state)
+{
+  binaural(state, true, 1.0, false, true);
+}
+BENCHMARK(BM_BinauralFullLength)->Arg(256)->Unit(benchmark::kMicrosecond);
 
 // Every block a new filter for every source (the update angle off): the worst case.
 void BM_BinauralEveryBlock(benchmark::State& state)

@@ -16,4 +16,4 @@ target_compile_definitions(ParallaxGuiTests PRIVATE
   PARALLAX_GUI_ALSA_RAW="${gui_alsa_dir}/parallax_test.raw")
 parallax_gui_cases(AcousticsGui.AttachRenderAndDirections AcousticsGui.ListenerFollowsTheHeadPose
   AcousticsGui.PlayWithoutADeviceSaysWhy AcousticsGui.PlayOnAnAlsaFileDeviceWithTheLiveHead
-  AcousticsGui.ListenerFromAMotionCaptureTrial)
+  AcousticsGui.ListenerFromAMotionCaptureTrial AcousticsGui.HeadTrialFromTheMocapDock)

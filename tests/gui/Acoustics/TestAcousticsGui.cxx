@@ -3,6 +3,7 @@
 // headphones and loudspeakers, and the HRTF's measurement directions in the 3-D view.
 #include "../pxGuiTestUtilities.h"
 #include "extensions/Acoustics/pxAudioPanel.h"
+#include "extensions/Mocap/pxMocapPanel.h"
 #include "pxDisplayPanel.h"
 #include "pxHeadTrial.h"
 #include "pxMainWindow.h"
@@ -210,6 +211,45 @@ TEST(AcousticsGui, ListenerFromAMotionCaptureTrial)
   panel->headSegmentEdit()->setText("markers LFHD,RFHD,NOSE");
   EXPECT_FALSE(panel->renderToFile(turned, &why));
   EXPECT_NE(why.toStdString().find("has no marker 'NOSE'"), std::string::npos) << why.toStdString();
+}
+
+TEST(AcousticsGui, HeadTrialFromTheMocapDock)
+{
+  if (!QFile::exists(PARALLAX_KEMAR_SOFA) || !parallax::HeadTrial::available())
+  {
+    GTEST_SKIP() << "needs " PARALLAX_KEMAR_SOFA " and the Kinematics module";
+  }
+  auto window = parallax::gui::test::makeWindow();
+  AudioPanel* panel = noiseOnTheLeft(*window);
+  ASSERT_NE(panel, nullptr);
+  auto* mocap = window->findChild<parallax::gui::MocapPanel*>(QStringLiteral("MocapPanel"));
+  if (!mocap)
+  {
+    GTEST_SKIP() << "this build has no Motion capture dock";
+  }
+  QString why;
+  EXPECT_FALSE(panel->useMocapTrial(&why));
+  EXPECT_TRUE(why.contains("no trial is open in the Motion capture dock")) << why.toStdString();
+  EXPECT_TRUE(panel->headTrialEdit()->text().isEmpty());
+
+  // The trial opened in the Mocap dock becomes the listener's head with one click.
+  ASSERT_TRUE(mocap->openTrial(PARALLAX_TEST_DATA_DIR "/Acoustics/head-turn.trc"));
+  panel->headTrialFromMocapButton()->click();
+  EXPECT_EQ(panel->headTrialEdit()->text().toStdString(), mocap->filePath().toStdString());
+  const parallax::Scene& scene = window->document().scene();
+  parallax::NodeId node = parallax::NoNode;
+  for (parallax::NodeId id : scene.depthFirst())
+  {
+    node = id; // the sphere the noise is attached to, added last
+  }
+  ASSERT_NE(node, parallax::NoNode);
+  parallax::TransformSpec ahead;
+  ahead.Translate = { 1.0, 1.6, -4.0 };
+  window->document().setTransform(node, ahead);
+  const QString turned = parallax::gui::test::outputDir() + "/audio-mocap-dock-trial.wav";
+  ASSERT_TRUE(panel->renderToFile(turned, &why)) << why.toStdString();
+  const Energies b = energies(turned);
+  EXPECT_GT(b.Right, 4 * b.Left) << "the listener did not turn with the Mocap dock's trial";
 }
 
 TEST(AcousticsGui, PlayWithoutADeviceSaysWhy)

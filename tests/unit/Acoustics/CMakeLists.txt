@@ -1,7 +1,7 @@
 set(acoustics_test_sources TestHrtfSet.cxx TestHrtfAnalysis.cxx TestHrtfLookup.cxx
   TestConvolution.cxx TestBinauralRenderer.cxx TestCrosstalk.cxx TestSoundFile.cxx
   TestSoundScene.cxx TestDirectivity.cxx TestStreaming.cxx TestTrackedCrosstalk.cxx
-  TestHeadTrackFile.cxx)
+  TestHeadTrackFile.cxx TestRenderPaths.cxx)
 set(acoustics_test_libraries Parallax::Acoustics Parallax::Core VTK::CommonCore
   VTK::CommonDataModel)
 # Head trajectories from motion-capture trials need the (optional) Kinematics module.

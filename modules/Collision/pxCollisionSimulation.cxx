@@ -166,6 +166,7 @@ CollisionSimulation::CollisionSimulation(const SimulationOptions& options)
   this->World.Min = { 0, 0, 0 };
   this->World.Max = { side * spacing, side * spacing, side * spacing };
   this->HorizonSeconds = horizonFor(this->Bodies, this->Options);
+  this->initializeMotion();
 }
 
 CollisionSimulation::CollisionSimulation(std::vector<RigidBody> bodies,
@@ -187,13 +188,14 @@ CollisionSimulation::CollisionSimulation(std::vector<RigidBody> bodies,
     body.Mesh->prepareContainment();
   }
   this->HorizonSeconds = horizonFor(this->Bodies, this->Options);
+  this->initializeMotion();
 }
 
 SpaceTimeBound CollisionSimulation::boundOf(std::size_t i, double now) const
 {
   const RigidBody& b = this->Bodies[i];
   SpaceTimeBound bound;
-  bound.Center = b.center();
+  bound.Center = this->Centre[i];
   bound.Radius = b.radius();
   const bool moves = b.InverseMass > 0.0;
   // The direction of motion is known: the ball's centre moves with the velocity, and only
@@ -207,6 +209,68 @@ SpaceTimeBound CollisionSimulation::boundOf(std::size_t i, double now) const
   return bound;
 }
 
+void CollisionSimulation::initializeMotion()
+{
+  const std::size_t n = this->Bodies.size();
+  this->Centre.resize(n);
+  this->CentreStart.resize(n);
+  this->AnchorR.resize(n);
+  this->Angle.assign(n, 0.0);
+  this->AngleStart.assign(n, 0.0);
+  this->Spin.assign(n, 0.0);
+  this->Stamp.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    this->anchor(i);
+  }
+}
+
+void CollisionSimulation::anchor(std::size_t i)
+{
+  const RigidBody& b = this->Bodies[i];
+  this->AnchorR[i] = b.Where.R;
+  this->Angle[i] = 0.0;
+  this->Centre[i] = b.center();
+  this->Spin[i] = std::sqrt(dot(b.AngularVelocity, b.AngularVelocity));
+  this->Stamp[i] = this->Version;
+}
+
+void CollisionSimulation::materialize(std::size_t i) const
+{
+  if (this->Stamp[i] == this->Version)
+  {
+    return;
+  }
+  this->Stamp[i] = this->Version;
+  RigidBody& b = this->Bodies[i];
+  const double angle = this->Angle[i];
+  if (angle == 0.0 || !(this->Spin[i] > 0.0))
+  {
+    b.Where.R = this->AnchorR[i];
+  }
+  else
+  {
+    const double w = this->Spin[i];
+    const Pose turn = Pose::axisAngle(
+      b.AngularVelocity[0] / w, b.AngularVelocity[1] / w, b.AngularVelocity[2] / w, angle, {});
+    b.Where.R = (turn * Pose{ this->AnchorR[i], { 0, 0, 0 } }).R;
+  }
+  const auto rc = b.Where.rotate(b.Mesh->sphere().Center);
+  for (std::size_t k = 0; k < 3; ++k)
+  {
+    b.Where.T[k] = this->Centre[i][k] - rc[k];
+  }
+}
+
+const std::vector<RigidBody>& CollisionSimulation::bodies() const
+{
+  for (std::size_t i = 0; i < this->Bodies.size(); ++i)
+  {
+    this->materialize(i);
+  }
+  return this->Bodies;
+}
+
 void CollisionSimulation::rebuildQueue(double now, double horizon, FrameStats& stats)
 {
   std::vector<SpaceTimeBound> bounds(this->Bodies.size());
@@ -214,37 +278,61 @@ void CollisionSimulation::rebuildQueue(double now, double horizon, FrameStats& s
   {
     bounds[i] = this->boundOf(i, now);
   }
-  this->Queue.rebuild(bounds, now, horizon, this->Options.Method);
+  this->Queue.rebuild(bounds, now, horizon, this->Options.Method, this->Options.Stagger);
   this->QueueBuilt = true;
   stats.BoundUpdates += bounds.size();
   ++stats.Rebuilds;
 }
 
+void CollisionSimulation::refreshQueue(double now, double until, FrameStats& stats)
+{
+  const double horizon = std::max(this->HorizonSeconds, until - now);
+  if (!this->QueueBuilt || (this->Options.Stagger <= 0.0 && this->Queue.horizonEnd() < until) ||
+      horizon > this->Queue.horizon() * (1.0 + 1e-9))
+  {
+    this->rebuildQueue(now, horizon, stats);
+    return;
+  }
+  // Staggered horizons: only the bodies whose boxes end within this step get new ones.
+  bool any = false;
+  for (int i = this->Queue.popExpiring(until); i >= 0; i = this->Queue.popExpiring(until))
+  {
+    // Its new horizon ends at now + h, and never before until (rounding), so each body is
+    // renewed at most once here.
+    this->Queue.refresh(i, this->boundOf(static_cast<std::size_t>(i), now), now, until);
+    ++stats.BoundUpdates;
+    ++stats.Refreshes;
+    any = true;
+  }
+  if (any)
+  {
+    this->Queue.settle(now, this->Options.Method);
+  }
+}
+
 void CollisionSimulation::detectionStep(double dt, double deadlineFraction, FrameStats& stats)
 {
   const Clock::time_point stepStart = Clock::now();
+  double phaseCpu = threadCpuMs();
+  auto phase = [&phaseCpu](double& into)
+  {
+    const double now = threadCpuMs();
+    into += now - phaseCpu;
+    phaseCpu = now;
+  };
   const std::size_t n = this->Bodies.size();
   const double t0 = this->Time;
   const double t1 = t0 + dt;
   const bool queued = this->Options.Schedule == Scheduling::Queue;
   // Per-step state in buffers kept between steps (no allocation per step).
-  std::vector<Pose>& before = this->Before;
   std::vector<RigidMotion>& motion = this->Motion;
-  before.resize(n);
   motion.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    before[i] = this->Bodies[i].Where;
-  }
 
   // 1. The pairs to examine, from the state at t0.
   std::vector<std::pair<int, int>> candidates;
   if (queued)
   {
-    if (!this->QueueBuilt || t1 > this->Queue.horizonEnd())
-    {
-      this->rebuildQueue(t0, std::max(this->HorizonSeconds, dt), stats);
-    }
+    this->refreshQueue(t0, t1, stats);
     candidates = this->Queue.popDue(t1);
   }
   else if (this->Options.Schedule == Scheduling::Recompute)
@@ -253,7 +341,7 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     for (std::size_t i = 0; i < n; ++i)
     {
       const RigidBody& b = this->Bodies[i];
-      const auto c = b.center();
+      const auto& c = this->Centre[i];
       const double grow = b.radius() + 0.5 * b.MaxAcceleration * dt * dt;
       Aabb box;
       box.add(c);
@@ -277,49 +365,64 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
   }
   stats.CandidatePairs += candidates.size();
 
+  // The bodies of the examined pairs need their poses (the others stay lazy).
+  std::vector<char>& involved = this->Involved;
+  involved.assign(n, this->Options.Verify ? 1 : 0);
+  for (const auto& [i, j] : candidates)
+  {
+    involved[static_cast<std::size_t>(i)] = involved[static_cast<std::size_t>(j)] = 1;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (involved[i])
+    {
+      this->materialize(i);
+      motion[i] = RigidMotion::still(this->Bodies[i].Where, this->Bodies[i].Mesh->sphere().Center);
+    }
+  }
+
   // 2. Motion: constant acceleration |a| <= A over the step, constant spin about the centre,
-  // reflecting walls.
+  // reflecting walls. Only the centres, velocities and spin angles (a few multiply-adds per
+  // body); orientations follow lazily from the spin angle.
+  phase(stats.ScheduleCpuMilliseconds);
+  const Clock::time_point motionStart = Clock::now();
+  const double motionCpuStart = threadCpuMs();
   std::vector<int>& reflected = this->Reflected;
   reflected.clear();
+  const double half = 0.5 * dt * dt;
   for (std::size_t i = 0; i < n; ++i)
   {
     RigidBody& b = this->Bodies[i];
-    motion[i] = RigidMotion::still(b.Where, b.Mesh->sphere().Center);
+    std::array<double, 3>& c = this->Centre[i];
+    this->CentreStart[i] = c;
+    this->AngleStart[i] = this->Angle[i];
     if (b.InverseMass <= 0.0)
     {
       continue;
     }
     // A random acceleration, uniform in the ball of radius A (rejection from the cube).
-    std::array<double, 3> acc;
+    double ax;
+    double ay;
+    double az;
     do
     {
-      acc = { this->Fast.symmetric(), this->Fast.symmetric(), this->Fast.symmetric() };
-    } while (dot(acc, acc) > 1.0);
-    for (double& x : acc)
-    {
-      x *= b.MaxAcceleration;
-    }
-    const double w = std::sqrt(dot(b.AngularVelocity, b.AngularVelocity));
-    if (w > 0.0)
-    {
-      motion[i].Axis = {
-        b.AngularVelocity[0] / w, b.AngularVelocity[1] / w, b.AngularVelocity[2] / w
-      };
-      motion[i].Angle = w * dt;
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      motion[i].Displacement[static_cast<std::size_t>(k)] =
-        b.Velocity[static_cast<std::size_t>(k)] * dt +
-        0.5 * acc[static_cast<std::size_t>(k)] * dt * dt;
-      b.Velocity[static_cast<std::size_t>(k)] += acc[static_cast<std::size_t>(k)] * dt;
-    }
-    b.Where = motion[i].at(1.0);
+      this->Fast.triple(ax, ay, az); // one generator step for the three
+    } while (ax * ax + ay * ay + az * az > 1.0);
+    const double A = b.MaxAcceleration;
+    ax *= A;
+    ay *= A;
+    az *= A;
+    c[0] += b.Velocity[0] * dt + ax * half;
+    c[1] += b.Velocity[1] * dt + ay * half;
+    c[2] += b.Velocity[2] * dt + az * half;
+    b.Velocity[0] += ax * dt;
+    b.Velocity[1] += ay * dt;
+    b.Velocity[2] += az * dt;
+    this->Angle[i] += this->Spin[i] * dt;
     // Walls reflect the velocity (the position stays on its bounded path).
-    const auto c = b.center();
     const double r = b.radius();
     bool reflects = false;
-    for (int k = 0; k < 3; ++k)
+    for (std::size_t k = 0; k < 3; ++k)
     {
       if ((c[k] - r < this->World.Min[k] && b.Velocity[k] < 0) ||
           (c[k] + r > this->World.Max[k] && b.Velocity[k] > 0))
@@ -332,6 +435,35 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     {
       reflected.push_back(static_cast<int>(i));
     }
+  }
+  ++this->Version;
+  {
+    const double motionMs =
+      std::chrono::duration<double, std::milli>(Clock::now() - motionStart).count();
+    this->FrameMotionMs += motionMs;
+    stats.MotionMilliseconds += motionMs;
+    phaseCpu = threadCpuMs();
+    stats.MotionCpuMilliseconds += phaseCpu - motionCpuStart;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (!involved[i])
+    {
+      continue;
+    }
+    const RigidBody& b = this->Bodies[i];
+    RigidMotion& m = motion[i];
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      m.Displacement[k] = this->Centre[i][k] - this->CentreStart[i][k];
+    }
+    if (b.InverseMass > 0.0 && this->Spin[i] > 0.0)
+    {
+      const double w = this->Spin[i];
+      m.Axis = { b.AngularVelocity[0] / w, b.AngularVelocity[1] / w, b.AngularVelocity[2] / w };
+      m.Angle = w * dt;
+    }
+    this->materialize(i);
   }
   if (queued)
   {
@@ -346,6 +478,7 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
   const double fixedMs =
     std::chrono::duration<double, std::milli>(Clock::now() - stepStart).count();
 
+  phase(stats.ScheduleCpuMilliseconds);
   // 3. Narrow phase: conservative advancement for fast pairs, the exact test at t1 (or
   // interruptible, level by level) for the others.
   // The deadline leaves the response and the queue's renewals the time they took lately
@@ -355,7 +488,8 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     budgeted
       ? this->FrameStart +
           std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(
-            this->Options.BudgetMs * (deadlineFraction - 0.05) - 1.25 * this->TailMs))
+            this->FrameMotionMs + this->Options.BudgetMs * (deadlineFraction - 0.05) -
+            1.25 * this->TailMs))
       : Clock::time_point::max();
   // The largest reach of an examined pair relative to the swept-test threshold (adaptive dt_d).
   double mostReach = 0.0;
@@ -372,12 +506,15 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     return reach / (0.5 * std::min(a.radius(), b.radius()));
   };
   auto fast = [&](int i, int j) { return reachOf(i, j) > 1.0; };
-  auto sweep = [&](int i, int j)
+  auto sweep = [&](int i, int j, Clock::time_point until = Clock::time_point::max())
   {
+    TimeOfImpactOptions options;
+    options.Deadline = until;
     return timeOfImpact(*this->Bodies[static_cast<std::size_t>(i)].Mesh,
       motion[static_cast<std::size_t>(i)],
       *this->Bodies[static_cast<std::size_t>(j)].Mesh,
-      motion[static_cast<std::size_t>(j)]);
+      motion[static_cast<std::size_t>(j)],
+      options);
   };
   auto atEnd = [&](int i, int j)
   {
@@ -399,10 +536,55 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
   std::vector<std::pair<int, int>> pending;
   std::size_t swept = 0;
   std::vector<std::pair<int, int>> unswept; // fast pairs left untested at the deadline
+  // The coarsest refinement level, for every examined pair even after the deadline (a few
+  // multiply-adds): the bounding spheres. Their centres move on straight lines over the step
+  // (the motion the swept test uses; the spin does not move them), so a fast pair whose
+  // spheres stay apart over the whole step, or another pair whose spheres are apart at t1, is
+  // a "no" of the exact test too (with a margin of 1e-3 of the radii, far above the swept
+  // test's contact tolerance).
+  auto spheresApart = [&](int i, int j, bool overStep)
+  {
+    const std::size_t a = static_cast<std::size_t>(i);
+    const std::size_t b = static_cast<std::size_t>(j);
+    double d1[3];
+    double e[3];
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      d1[k] = this->Centre[b][k] - this->Centre[a][k];
+      e[k] = d1[k] - (this->CentreStart[b][k] - this->CentreStart[a][k]);
+    }
+    double s = 1.0; // the closest approach on d(s) = d1 - (1 - s) e, s in [0, 1]
+    if (overStep)
+    {
+      const double ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+      if (ee > 0.0)
+      {
+        s = std::clamp(1.0 - (d1[0] * e[0] + d1[1] * e[1] + d1[2] * e[2]) / ee, 0.0, 1.0);
+      }
+    }
+    double m2 = 0.0;
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      const double d = d1[k] - (1.0 - s) * e[k];
+      m2 += d * d;
+    }
+    const double r = (this->Bodies[a].radius() + this->Bodies[b].radius()) * (1.0 + 1e-3) + 1e-9;
+    return m2 > r * r;
+  };
   for (const auto& [i, j] : candidates)
   {
     const double reach = reachOf(i, j);
     mostReach = std::max(mostReach, reach);
+    if (spheresApart(i, j, reach > 1.0))
+    {
+      ++stats.Culled;
+      if (this->Options.Verify)
+      {
+        // Self-check of the cull: the exact test must say "no" too.
+        stats.Missed += reach > 1.0 ? sweep(i, j).Hit : atEnd(i, j);
+      }
+      continue; // "no"
+    }
     if (reach > 1.0)
     {
       if (budgeted && Clock::now() >= deadline)
@@ -413,8 +595,15 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       ++swept;
       ++stats.Swept;
       ++stats.PairsTested;
-      TimeOfImpact impact = sweep(i, j);
-      if (impact.Hit)
+      // Interruptible: a sweep still running at the deadline stops there, contact-free up to
+      // its safe time S; the pair is then a "maybe" whose response keeps that progress.
+      TimeOfImpact impact = sweep(i, j, budgeted ? deadline : Clock::time_point::max());
+      if (impact.Interrupted)
+      {
+        ++stats.Interrupted;
+        hits.push_back({ i, j, true, true, impact });
+      }
+      else if (impact.Hit)
       {
         hits.push_back({ i, j, true, false, impact });
       }
@@ -473,7 +662,11 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
   // A "maybe" left when time is up counts as a collision.
   pending.insert(pending.end(), unswept.begin(), unswept.end());
   const Clock::time_point refined = Clock::now();
-  const std::size_t maybe = pending.size();
+  std::size_t maybe = pending.size();
+  for (const Hit& hit : hits)
+  {
+    maybe += hit.Maybe; // interrupted swept tests
+  }
   for (const auto& [i, j] : pending)
   {
     hits.push_back({ i, j, false, true, {} });
@@ -506,6 +699,7 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     }
   }
 
+  phase(stats.NarrowCpuMilliseconds);
   // 4. Response.
   std::vector<char> moved(n, 0);    // responded in this step (a new bound is due)
   std::vector<char> reverted(n, 0); // back at the state of t0
@@ -585,6 +779,7 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
   auto markMoved = [&](int k)
   {
     this->Bodies[static_cast<std::size_t>(k)].Colliding = true;
+    this->anchor(static_cast<std::size_t>(k)); // its pose was set: a new anchor
     if (!moved[static_cast<std::size_t>(k)])
     {
       moved[static_cast<std::size_t>(k)] = 1;
@@ -614,10 +809,19 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     RigidBody& b = this->Bodies[static_cast<std::size_t>(j)];
     if (hit.Maybe)
     {
-      // No exact contact: back to the collision-free state at t0, push along the centres.
-      a.Where = before[static_cast<std::size_t>(i)];
-      b.Where = before[static_cast<std::size_t>(j)];
-      reverted[static_cast<std::size_t>(i)] = reverted[static_cast<std::size_t>(j)] = 1;
+      // No exact contact: back to the collision-free state at t0 (or, for a swept test the
+      // deadline interrupted, to its safe time S: contact-free up to there), push along the
+      // centres.
+      const bool partial = hit.Swept && hit.Impact.S > 0.0 && !moved[static_cast<std::size_t>(i)] &&
+                           !moved[static_cast<std::size_t>(j)];
+      a.Where = partial ? motion[static_cast<std::size_t>(i)].at(hit.Impact.S)
+                        : motion[static_cast<std::size_t>(i)].Start;
+      b.Where = partial ? motion[static_cast<std::size_t>(j)].at(hit.Impact.S)
+                        : motion[static_cast<std::size_t>(j)].Start;
+      if (!partial)
+      {
+        reverted[static_cast<std::size_t>(i)] = reverted[static_cast<std::size_t>(j)] = 1;
+      }
       const auto [nrm, point] = centreLine(i, j);
       separateAndPush(i, j, nrm, point, 0.0);
     }
@@ -642,7 +846,7 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
   }
   // Detect again until no collision remains: only pairs with a body that moved in the last
   // round can collide now, and only where their bounding spheres overlap.
-  auto recheckPairs = [&](const std::vector<char>& changed)
+  auto recheckPairs = [&](const std::vector<char>& changed, const std::vector<int>& changedList)
   {
     std::vector<std::pair<int, int>> pairs;
     auto consider = [&](int i, int j)
@@ -653,8 +857,8 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       }
       const RigidBody& a = this->Bodies[static_cast<std::size_t>(i)];
       const RigidBody& b = this->Bodies[static_cast<std::size_t>(j)];
-      BoundingSphere sa{ a.center(), a.radius() };
-      BoundingSphere sb{ b.center(), b.radius() };
+      BoundingSphere sa{ this->Centre[static_cast<std::size_t>(i)], a.radius() };
+      BoundingSphere sb{ this->Centre[static_cast<std::size_t>(j)], b.radius() };
       if (sa.overlaps(sb))
       {
         pairs.emplace_back(i, j);
@@ -663,16 +867,13 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     if (queued)
     {
       this->Queue.settle(t1, this->Options.Method);
-      for (std::size_t k = 0; k < n; ++k)
+      for (int k : changedList) // only the bodies that moved (no pass over all n)
       {
-        if (changed[k])
+        for (int partner : this->Queue.partners(k))
         {
-          for (int partner : this->Queue.partners(static_cast<int>(k)))
+          if (!changed[static_cast<std::size_t>(partner)] || partner > k)
           {
-            if (!changed[static_cast<std::size_t>(partner)] || partner > static_cast<int>(k))
-            {
-              consider(static_cast<int>(k), partner);
-            }
+            consider(k, partner);
           }
         }
       }
@@ -683,7 +884,7 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       std::vector<Aabb> boxes(n);
       for (std::size_t i = 0; i < n; ++i)
       {
-        boxes[i].add(this->Bodies[i].center());
+        boxes[i].add(this->Centre[i]);
         boxes[i].inflate(this->Bodies[i].radius() * (1.0 + 1e-12));
       }
       for (const auto& [i, j] : findOverlappingPairs(boxes, this->Options.Method))
@@ -711,15 +912,39 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
     return pairs;
   };
+  // The bodies that moved in the last round, as flags and as a list (the rounds touch only
+  // those, not all n bodies).
   std::vector<char> changed = moved;
-  for (int round = 0; std::find(changed.begin(), changed.end(), 1) != changed.end(); ++round)
+  std::vector<int> changedList;
+  for (std::size_t k = 0; k < n; ++k)
   {
-    const auto pairs = recheckPairs(changed);
-    std::fill(moved.begin(), moved.end(), 0);
+    if (changed[k])
+    {
+      changedList.push_back(static_cast<int>(k));
+    }
+  }
+  std::vector<char> now(n, 0);
+  std::vector<int> nowList;
+  auto setNow = [&](int k)
+  {
+    if (!now[static_cast<std::size_t>(k)])
+    {
+      now[static_cast<std::size_t>(k)] = 1;
+      nowList.push_back(k);
+    }
+  };
+  for (int round = 0; !changedList.empty(); ++round)
+  {
+    const auto pairs = recheckPairs(changed, changedList);
+    for (int k : changedList)
+    {
+      moved[static_cast<std::size_t>(k)] = 0; // moved == changed at the start of a round
+    }
     const bool test = round < 8 && !(budgeted && Clock::now() >= deadline);
-    std::vector<char> now(n, 0);
     for (const auto& [i, j] : pairs)
     {
+      this->materialize(static_cast<std::size_t>(i));
+      this->materialize(static_cast<std::size_t>(j));
       if (test)
       {
         ++stats.PairsTested;
@@ -727,7 +952,8 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
         {
           markMoved(i);
           markMoved(j);
-          now[static_cast<std::size_t>(i)] = now[static_cast<std::size_t>(j)] = 1;
+          setNow(i);
+          setNow(j);
         }
         continue;
       }
@@ -736,17 +962,36 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       {
         if (!reverted[static_cast<std::size_t>(k)])
         {
-          this->Bodies[static_cast<std::size_t>(k)].Where = before[static_cast<std::size_t>(k)];
+          // The state at t0: the centre and spin angle from the step's start, that pose.
+          const std::size_t u = static_cast<std::size_t>(k);
+          if (involved[u])
+          {
+            this->Bodies[u].Where = motion[u].Start;
+          }
+          else
+          {
+            this->Centre[u] = this->CentreStart[u];
+            this->Angle[u] = this->AngleStart[u];
+            this->Stamp[u] = 0;
+            this->materialize(u);
+          }
           reverted[static_cast<std::size_t>(k)] = 1;
           markMoved(k);
-          now[static_cast<std::size_t>(k)] = 1;
+          setNow(k);
         }
       }
       ++stats.Conservative;
     }
-    changed.swap(now);
+    for (int k : changedList)
+    {
+      changed[static_cast<std::size_t>(k)] = 0;
+    }
+    changed.swap(now); // now is all zero again
+    changedList.swap(nowList);
+    nowList.clear();
   }
 
+  phase(stats.ResponseCpuMilliseconds);
   // 5. The queue: renew the examined pairs' bounds and schedule them again.
   if (queued)
   {
@@ -766,6 +1011,7 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       this->Queue.schedule(i, j, t1);
     }
   }
+  phase(stats.RenewCpuMilliseconds);
   if (budgeted)
   {
     // Wall clock (what the budget is about), at most half the budget, so the refinement
@@ -825,6 +1071,7 @@ FrameStats CollisionSimulation::frame()
   FrameStats stats;
   const double cpuStart = threadCpuMs();
   this->FrameStart = Clock::now();
+  this->FrameMotionMs = 0.0;
   for (auto& b : this->Bodies)
   {
     b.Colliding = false;
@@ -840,10 +1087,7 @@ FrameStats CollisionSimulation::frame()
     {
       // Hubbard's adaptive step: up to the earliest possible collision, but at least the step
       // the collision likelihood asks for (dt_r / m), at most the rest of the frame.
-      if (!this->QueueBuilt || this->Time + (total - done) > this->Queue.horizonEnd())
-      {
-        this->rebuildQueue(this->Time, std::max(this->HorizonSeconds, total - done), stats);
-      }
+      this->refreshQueue(this->Time, this->Time + (total - done), stats);
       const double next = this->Queue.nextTime() - this->Time;
       dt = std::min(total - done, std::max(total / std::min(most, this->Steps), next));
     }
@@ -889,12 +1133,23 @@ SimulationSummary CollisionSimulation::summarize(const std::vector<FrameStats>& 
       ++s.OverBudgetCpu;
     }
     s.PairsTested += f.PairsTested;
+    s.Culled += f.Culled;
+    s.Interrupted += f.Interrupted;
     s.CandidatePairs += f.CandidatePairs;
     s.Collisions += f.Collisions;
     s.Maybe += f.Maybe;
     s.Conservative += f.Conservative;
     s.BoundUpdates += f.BoundUpdates;
     s.Rebuilds += f.Rebuilds;
+    s.Refreshes += f.Refreshes;
+    if (budgetMs > 0.0 && f.detectionMilliseconds() > 1.1 * budgetMs)
+    {
+      ++s.OverBudgetDetection;
+    }
+    if (budgetMs > 0.0 && f.detectionCpuMilliseconds() > 1.1 * budgetMs)
+    {
+      ++s.OverBudgetDetectionCpu;
+    }
     s.Missed += f.Missed;
     steps += f.DetectionSteps;
     if (budgetMs > 0.0 && f.Milliseconds > 1.1 * budgetMs)
@@ -913,6 +1168,27 @@ SimulationSummary CollisionSimulation::summarize(const std::vector<FrameStats>& 
   s.MedianCpuMs =
     cpu.size() % 2 ? cpu[cpu.size() / 2] : 0.5 * (cpu[cpu.size() / 2 - 1] + cpu[cpu.size() / 2]);
   s.MaxCpuMs = cpu.back();
+  auto median = [](std::vector<double> v)
+  {
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  };
+  std::vector<double> detection;
+  std::vector<double> detectionCpu;
+  std::vector<double> motion;
+  std::vector<double> motionCpu;
+  for (const FrameStats& f : frames)
+  {
+    detection.push_back(f.detectionMilliseconds());
+    detectionCpu.push_back(f.detectionCpuMilliseconds());
+    motion.push_back(f.MotionMilliseconds);
+    motionCpu.push_back(f.MotionCpuMilliseconds);
+  }
+  s.MedianDetectionMs = median(detection);
+  s.MedianDetectionCpuMs = median(detectionCpu);
+  s.MaxDetectionCpuMs = *std::max_element(detectionCpu.begin(), detectionCpu.end());
+  s.MedianMotionMs = median(motion);
+  s.MedianMotionCpuMs = median(motionCpu);
   s.MeanDetectionSteps = steps / double(frames.size());
   return s;
 }

@@ -56,6 +56,12 @@ struct SimulationOptions
   /** The queue's horizon in seconds; <= 0: the median time a body takes to move its radius. */
   double Horizon = 0.0;
   /**
+   * Staggered horizons (queue): the first horizons end spread over [(1 - Stagger) H, H] and
+   * each body's horizon box is renewed alone when it ends, so no frame rebuilds them all;
+   * 0: the whole queue is rebuilt at once when the horizon ends (the earlier scheme).
+   */
+  double Stagger = 0.9;
+  /**
    * Self-check: every step also tests every pair that was not examined, with the same test;
    * FrameStats::Missed counts those that collide (0 when the scheduling is correct).
    */
@@ -68,15 +74,35 @@ struct FrameStats
 {
   double Milliseconds = 0.0;    // wall clock
   double CpuMilliseconds = 0.0; // CPU time of the calling thread (without preemption)
+  /**
+   * Of those, the motion integration (step 2: every body's centre, velocity and spin angle
+   * advanced, walls); the rest is the detection time, which the budget governs.
+   */
+  double MotionMilliseconds = 0.0;
+  double MotionCpuMilliseconds = 0.0;
+  // Thread CPU ms of the other phases: the pairs to examine (queue renewals, popping, the
+  // poses they need), the narrow phase, the response with its re-checks, the bound renewals.
+  double ScheduleCpuMilliseconds = 0.0;
+  double NarrowCpuMilliseconds = 0.0;
+  double ResponseCpuMilliseconds = 0.0;
+  double RenewCpuMilliseconds = 0.0;
+  double detectionMilliseconds() const { return this->Milliseconds - this->MotionMilliseconds; }
+  double detectionCpuMilliseconds() const
+  {
+    return this->CpuMilliseconds - this->MotionCpuMilliseconds;
+  }
   int DetectionSteps = 0;
   std::size_t CandidatePairs = 0; // pairs examined: due in the queue, or broad-phase candidates
   std::size_t PairsTested = 0;    // narrow-phase pair queries (with the re-checks)
+  std::size_t Culled = 0;         // examined pairs answered "no" by their bounding spheres
   std::size_t Collisions = 0;     // pairs answered "yes" or "maybe" (responded to)
   std::size_t Maybe = 0;          // of those, still "maybe" when the budget ran out
   std::size_t Swept = 0;          // pairs tested by conservative advancement (fast motion)
   std::size_t Conservative = 0;   // pairs sent back without a test (after the deadline)
+  std::size_t Interrupted = 0;    // swept tests the deadline stopped (then "maybe")
   std::size_t BoundUpdates = 0;   // space-time bounds computed
   std::size_t Rebuilds = 0;       // horizon broad phases of the queue
+  std::size_t Refreshes = 0;      // horizon boxes renewed one by one (staggered horizons)
   std::size_t Missed = 0;         // Verify: collisions among the pairs not examined
 };
 
@@ -88,12 +114,15 @@ struct SimulationSummary
   double P95Ms = 0.0;
   double MaxMs = 0.0;
   std::size_t PairsTested = 0;
+  std::size_t Culled = 0;
+  std::size_t Interrupted = 0;
   std::size_t CandidatePairs = 0;
   std::size_t Collisions = 0;
   std::size_t Maybe = 0;
   std::size_t Conservative = 0;
   std::size_t BoundUpdates = 0;
   std::size_t Rebuilds = 0;
+  std::size_t Refreshes = 0;
   std::size_t Missed = 0;
   double MeanDetectionSteps = 0.0;
   /** Frames longer than 1.1 x the budget (0 without a budget), by wall clock and CPU time. */
@@ -101,6 +130,14 @@ struct SimulationSummary
   std::size_t OverBudgetCpu = 0;
   double MedianCpuMs = 0.0;
   double MaxCpuMs = 0.0;
+  /** The detection time (frame minus motion integration), which the budget governs. */
+  std::size_t OverBudgetDetection = 0;
+  std::size_t OverBudgetDetectionCpu = 0;
+  double MedianDetectionMs = 0.0;
+  double MedianDetectionCpuMs = 0.0;
+  double MaxDetectionCpuMs = 0.0;
+  double MedianMotionMs = 0.0;
+  double MedianMotionCpuMs = 0.0;
 };
 
 /**
@@ -146,11 +183,18 @@ public:
   FrameStats frame();
   std::vector<FrameStats> run(int frames);
 
-  const std::vector<RigidBody>& bodies() const { return this->Bodies; }
+  /**
+   * The bodies at the current time. Bodies that no detection step needed keep their
+   * orientation lazily (spin angle since the last event, closed form); this call computes
+   * their poses (what rendering needs), so it costs a rotation per such body.
+   */
+  const std::vector<RigidBody>& bodies() const;
   const Aabb& world() const { return this->World; }
   const SimulationOptions& options() const { return this->Options; }
   void setMethod(BroadPhase method) { this->Options.Method = method; }
   void setBudgetMs(double budget) { this->Options.BudgetMs = budget; }
+  /** The queue's counters (Scheduling::Queue). */
+  const SpaceTimeQueue::Statistics& queueStatistics() const { return this->Queue.statistics(); }
   /** Simulated time in seconds. */
   double time() const { return this->Time; }
 
@@ -160,9 +204,16 @@ private:
   void detectionStep(double dt, double deadlineFraction, FrameStats& stats);
   SpaceTimeBound boundOf(std::size_t i, double now) const;
   void rebuildQueue(double now, double horizon, FrameStats& stats);
+  /** Renews the horizon boxes that end before until (builds the queue the first time). */
+  void refreshQueue(double now, double until, FrameStats& stats);
+  /** Lazy poses: the pose of body i now, from its anchor and spin angle. */
+  void materialize(std::size_t i) const;
+  /** Body i's pose was set (an event): it becomes the anchor, angle 0. */
+  void anchor(std::size_t i);
+  void initializeMotion();
 
   SimulationOptions Options;
-  std::vector<RigidBody> Bodies;
+  mutable std::vector<RigidBody> Bodies; // poses materialised lazily (bodies())
   Aabb World;
   std::mt19937 Random;
   double Time = 0.0;
@@ -184,14 +235,39 @@ private:
       const std::uint64_t x = this->State * 0x2545F4914F6CDD1DULL;
       return double(x >> 11) * (2.0 / 9007199254740992.0) - 1.0;
     }
+    /** Three uniforms in [-1, 1) (21 bits each) from one draw. */
+    void triple(double& a, double& b, double& c)
+    {
+      this->State ^= this->State >> 12;
+      this->State ^= this->State << 25;
+      this->State ^= this->State >> 27;
+      const std::uint64_t x = this->State * 0x2545F4914F6CDD1DULL;
+      constexpr double scale = 2.0 / 2097152.0;
+      a = double((x >> 43) & 0x1FFFFF) * scale - 1.0;
+      b = double((x >> 22) & 0x1FFFFF) * scale - 1.0;
+      c = double((x >> 1) & 0x1FFFFF) * scale - 1.0;
+    }
   };
   FastRandom Fast;
   /** The time from the refinement deadline to the end of a step (decaying maximum), in ms. */
   double TailMs = 0.0;
   // Per-step buffers, kept between steps.
-  std::vector<Pose> Before;
   std::vector<RigidMotion> Motion;
   std::vector<int> Reflected;
+  std::vector<char> Involved; // per step: the body is in an examined pair
+  // The motion state (structure of arrays). A body's pose is a function of these alone:
+  // R = rotation(Omega / |Omega|, Angle) AnchorR, T = Centre - R c (c the sphere centre in the
+  // body): so Where is a cache that materialize() fills only where it is needed, and equals
+  // what an eager update would give, whenever it is computed.
+  std::vector<std::array<double, 3>> Centre;
+  std::vector<std::array<double, 3>> CentreStart; // at the step's start (conservative revert)
+  std::vector<std::array<double, 9>> AnchorR;
+  std::vector<double> Angle;
+  std::vector<double> AngleStart;
+  std::vector<double> Spin;                 // |AngularVelocity|
+  mutable std::vector<std::uint64_t> Stamp; // the motion version Where was computed at
+  std::uint64_t Version = 1;
+  double FrameMotionMs = 0.0; // motion integration so far in this frame (wall)
 };
 } // namespace parallax
 

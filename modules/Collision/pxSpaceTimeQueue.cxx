@@ -8,15 +8,6 @@
 
 namespace parallax
 {
-namespace
-{
-std::uint64_t key(int i, int j)
-{
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::min(i, j))) << 32) |
-         static_cast<std::uint32_t>(std::max(i, j));
-}
-} // namespace
-
 double SpaceTimeBound::earliestContact(const SpaceTimeBound& a,
   const SpaceTimeBound& b,
   double now,
@@ -76,90 +67,175 @@ double SpaceTimeBound::earliestContact(const SpaceTimeBound& a,
   return now + u * (1.0 - 1e-9);
 }
 
+namespace
+{
+bool movesOf(const SpaceTimeBound& b)
+{
+  return b.Speed > 0.0 || b.Acceleration > 0.0 || b.Velocity[0] != 0.0 || b.Velocity[1] != 0.0 ||
+         b.Velocity[2] != 0.0;
+}
+
+bool finiteBox(const Aabb& box)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (!std::isfinite(box.Min[k]) || !std::isfinite(box.Max[k]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+template<typename T>
+void swapErase(std::vector<T>& list, std::size_t k)
+{
+  list[k] = list.back();
+  list.pop_back();
+}
+} // namespace
+
 int SpaceTimeQueue::pairIndex(int i, int j) const
 {
-  const auto it = this->Index.find(key(i, j));
-  return it == this->Index.end() ? -1 : it->second;
+  // Search the shorter partner list (a few entries).
+  const auto& pi = this->Partners[static_cast<std::size_t>(i)];
+  const auto& pj = this->Partners[static_cast<std::size_t>(j)];
+  const bool first = pi.size() <= pj.size();
+  const auto& list = first ? pi : pj;
+  const int other = first ? j : i;
+  for (std::size_t k = 0; k < list.size(); ++k)
+  {
+    if (list[k] == other)
+    {
+      return this->PartnerPairs[static_cast<std::size_t>(first ? i : j)][k];
+    }
+  }
+  return -1;
 }
 
 void SpaceTimeQueue::rebuild(const std::vector<SpaceTimeBound>& bounds,
   double now,
   double horizon,
-  BroadPhase method)
+  BroadPhase method,
+  double stagger)
 {
+  const std::size_t n = bounds.size();
   this->Bounds = bounds;
-  this->HorizonEnd = now + horizon;
-  this->HorizonBoxes.resize(bounds.size());
-  for (std::size_t i = 0; i < bounds.size(); ++i)
+  this->Horizon = horizon;
+  stagger = std::clamp(stagger, 0.0, 0.999);
+  this->End.assign(n, std::numeric_limits<double>::infinity());
+  this->HorizonBoxes.resize(n);
+  this->Expiries.clear();
+  std::size_t moving = 0;
+  for (const SpaceTimeBound& b : bounds)
   {
-    this->HorizonBoxes[i] = bounds[i].boxAt(this->HorizonEnd);
+    moving += movesOf(b);
   }
+  // The k-th moving body expires at now + horizon (1 - stagger (m - 1 - k) / m): in index
+  // order, so that the bodies renewed one after the other tend to be neighbours (memory).
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (movesOf(bounds[i]))
+    {
+      const std::size_t slot = k;
+      ++k;
+      const double fraction =
+        moving > 0 ? 1.0 - stagger * double(moving - 1 - slot) / double(moving) : 1.0;
+      this->End[i] = now + horizon * fraction;
+      this->HorizonBoxes[i] = bounds[i].boxAt(this->End[i]);
+      this->Expiries.push_back({ this->End[i], static_cast<int>(i) });
+    }
+    else
+    {
+      this->HorizonBoxes[i] = bounds[i].boxAt(now);
+    }
+  }
+  std::make_heap(this->Expiries.begin(), this->Expiries.end(), std::greater<Expiry>());
   const auto pairs = findOverlappingPairs(this->HorizonBoxes, method);
-  // The persistent sweep-and-prune list: the boxes sorted by their lower x.
-  this->Sorted.clear();
-  this->Sorted.reserve(bounds.size());
-  this->MaxExtent = 0.0;
-  for (std::size_t i = 0; i < bounds.size(); ++i)
+
+  // The grid: cells of the median box size over the boxes' extent, at most about 2 n cells.
+  Aabb all;
+  std::vector<double> sizes;
+  sizes.reserve(n);
+  for (const Aabb& box : this->HorizonBoxes)
   {
-    const Aabb& box = this->HorizonBoxes[i];
-    if (!box.empty())
+    if (!box.empty() && finiteBox(box))
     {
-      this->Sorted.emplace_back(box.Min[0], static_cast<int>(i));
-      this->MaxExtent = std::max(this->MaxExtent, box.Max[0] - box.Min[0]);
+      all.add(box);
+      sizes.push_back(
+        std::max({ box.Max[0] - box.Min[0], box.Max[1] - box.Min[1], box.Max[2] - box.Min[2] }));
     }
   }
-  std::sort(this->Sorted.begin(), this->Sorted.end());
-  // The query width: four times the median x extent; wider boxes (and boxes that grow wider)
-  // are also kept in the short list Wide, which every grown box tests directly.
-  std::vector<double> widths;
-  widths.reserve(this->Sorted.size());
-  for (const auto& entry : this->Sorted)
+  this->Origin = { 0, 0, 0 };
+  this->Cell = 1.0;
+  this->Dims = { 1, 1, 1 };
+  if (!sizes.empty())
   {
-    const Aabb& box = this->HorizonBoxes[static_cast<std::size_t>(entry.second)];
-    widths.push_back(box.Max[0] - box.Min[0]);
+    std::nth_element(
+      sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(sizes.size() / 2), sizes.end());
+    this->Origin = all.Min;
+    const std::array<double, 3> extent{
+      all.Max[0] - all.Min[0], all.Max[1] - all.Min[1], all.Max[2] - all.Min[2]
+    };
+    const double largest = std::max({ extent[0], extent[1], extent[2] });
+    this->Cell = std::max(sizes[sizes.size() / 2], largest * 1e-6);
+    if (!(this->Cell > 0.0))
+    {
+      this->Cell = 1.0;
+    }
+    const double most = 2.0 * double(n) + 8.0;
+    for (;;)
+    {
+      double cells = 1.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Dims[static_cast<std::size_t>(a)] = static_cast<int>(
+          std::clamp(std::floor(extent[static_cast<std::size_t>(a)] / this->Cell) + 1.0, 1.0, 1e6));
+        cells *= this->Dims[static_cast<std::size_t>(a)];
+      }
+      if (cells <= most)
+      {
+        break;
+      }
+      this->Cell *= 1.25;
+    }
   }
-  this->Width = this->MaxExtent;
-  if (!widths.empty())
+  const std::size_t cells = static_cast<std::size_t>(this->Dims[0]) *
+                            static_cast<std::size_t>(this->Dims[1]) *
+                            static_cast<std::size_t>(this->Dims[2]);
+  this->Cells.resize(cells);
+  for (auto& cell : this->Cells)
   {
-    std::nth_element(widths.begin(),
-      widths.begin() + static_cast<std::ptrdiff_t>(widths.size() / 2),
-      widths.end());
-    this->Width = std::min(this->MaxExtent, 4.0 * widths[widths.size() / 2]);
+    cell.clear();
   }
+  this->Range.assign(n, { -1, -1, -1, -1, -1, -1 });
   this->Wide.clear();
-  this->IsWide.assign(bounds.size(), 0);
-  for (const auto& entry : this->Sorted)
+  this->IsWide.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
   {
-    const Aabb& box = this->HorizonBoxes[static_cast<std::size_t>(entry.second)];
-    if (box.Max[0] - box.Min[0] > this->Width)
-    {
-      this->Wide.push_back(entry.second);
-      this->IsWide[static_cast<std::size_t>(entry.second)] = 1;
-    }
+    this->gridInsert(static_cast<int>(i));
   }
-  this->Position.assign(bounds.size(), -1);
-  for (std::size_t k = 0; k < this->Sorted.size(); ++k)
-  {
-    this->Position[static_cast<std::size_t>(this->Sorted[k].second)] = static_cast<int>(k);
-  }
+  this->Seen.assign(n, -1);
+  this->Query = 0;
+
   // Cleared, not freed: the lists keep their capacity from horizon to horizon.
-  this->Partners.resize(bounds.size());
-  this->PartnerPairs.resize(bounds.size());
-  for (std::size_t i = 0; i < bounds.size(); ++i)
+  this->Partners.resize(n);
+  this->PartnerPairs.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
   {
     this->Partners[i].clear();
     this->PartnerPairs[i].clear();
   }
   this->Pairs.clear();
-  this->Index.clear();
-  this->Index.reserve(pairs.size());
+  this->FreePairs.clear();
   this->Heap.clear();
   this->Grown.clear();
+  this->IsGrown.assign(n, 0);
   for (const auto& [i, j] : pairs)
   {
     const int p = static_cast<int>(this->Pairs.size());
-    this->Index.emplace(key(i, j), p);
-    this->Pairs.push_back({ i, j, 0.0, 0, true });
+    this->Pairs.push_back({ std::min(i, j), std::max(i, j), 0.0, 0, true, false });
     this->Partners[static_cast<std::size_t>(i)].push_back(j);
     this->Partners[static_cast<std::size_t>(j)].push_back(i);
     this->PartnerPairs[static_cast<std::size_t>(i)].push_back(p);
@@ -176,6 +252,90 @@ void SpaceTimeQueue::rebuild(const std::vector<SpaceTimeBound>& bounds,
   this->Stats.HorizonPairs = pairs.size();
 }
 
+bool SpaceTimeQueue::cellRange(const Aabb& box, std::array<int, 6>& range) const
+{
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    const double top = double(this->Dims[a] - 1);
+    const double lo = std::clamp(std::floor((box.Min[a] - this->Origin[a]) / this->Cell), 0.0, top);
+    const double hi = std::clamp(std::floor((box.Max[a] - this->Origin[a]) / this->Cell), 0.0, top);
+    range[2 * a] = static_cast<int>(lo);
+    range[2 * a + 1] = static_cast<int>(hi);
+  }
+  return true;
+}
+
+std::size_t SpaceTimeQueue::cellIndex(int x, int y, int z) const
+{
+  return (static_cast<std::size_t>(z) * static_cast<std::size_t>(this->Dims[1]) +
+           static_cast<std::size_t>(y)) *
+           static_cast<std::size_t>(this->Dims[0]) +
+         static_cast<std::size_t>(x);
+}
+
+void SpaceTimeQueue::gridInsert(int i)
+{
+  // The cells keep stale entries (a body that left a cell): a query drops an entry whose
+  // body's range no longer holds the cell, so moving a box costs no search in its old cells.
+  const std::size_t u = static_cast<std::size_t>(i);
+  const std::array<int, 6> old = this->Range[u];
+  const Aabb& box = this->HorizonBoxes[u];
+  this->Range[u][0] = -1;
+  if (box.empty())
+  {
+    this->dropWide(i);
+    return; // no partners
+  }
+  std::array<int, 6> r{};
+  const bool finite = finiteBox(box);
+  if (finite)
+  {
+    this->cellRange(box, r);
+  }
+  const double count =
+    finite ? double(r[1] - r[0] + 1) * double(r[3] - r[2] + 1) * double(r[5] - r[4] + 1) : 1e300;
+  if (count > 64.0)
+  {
+    if (!this->IsWide[u])
+    {
+      this->IsWide[u] = 1;
+      this->Wide.push_back(i);
+    }
+    return;
+  }
+  this->dropWide(i);
+  for (int z = r[4]; z <= r[5]; ++z)
+  {
+    for (int y = r[2]; y <= r[3]; ++y)
+    {
+      for (int x = r[0]; x <= r[1]; ++x)
+      {
+        const bool before = old[0] >= 0 && old[0] <= x && x <= old[1] && old[2] <= y &&
+                            y <= old[3] && old[4] <= z && z <= old[5];
+        if (!before)
+        {
+          this->Cells[this->cellIndex(x, y, z)].push_back(i);
+        }
+      }
+    }
+  }
+  this->Range[u] = r;
+}
+
+void SpaceTimeQueue::dropWide(int i)
+{
+  const std::size_t u = static_cast<std::size_t>(i);
+  if (this->IsWide[u])
+  {
+    this->IsWide[u] = 0;
+    const auto it = std::find(this->Wide.begin(), this->Wide.end(), i);
+    if (it != this->Wide.end())
+    {
+      swapErase(this->Wide, static_cast<std::size_t>(it - this->Wide.begin()));
+    }
+  }
+}
+
 void SpaceTimeQueue::schedule(int i, int j, double now)
 {
   const int p = this->pairIndex(i, j);
@@ -189,9 +349,10 @@ void SpaceTimeQueue::schedule(int i, int j, double now)
 void SpaceTimeQueue::scheduleIndex(int p, double now)
 {
   PairState& pair = this->Pairs[static_cast<std::size_t>(p)];
-  // Precision beyond the horizon is not needed: the queue is rebuilt before then.
-  pair.Time = SpaceTimeBound::earliestContact(
-    this->bound(pair.I), this->bound(pair.J), now, this->HorizonEnd);
+  // Precision beyond the horizon is not needed: the boxes are renewed before then.
+  const double until = std::min(
+    this->End[static_cast<std::size_t>(pair.I)], this->End[static_cast<std::size_t>(pair.J)]);
+  pair.Time = SpaceTimeBound::earliestContact(this->bound(pair.I), this->bound(pair.J), now, until);
   ++pair.Serial;
   pair.Out = false;
   ++this->Stats.TimesComputed;
@@ -201,8 +362,28 @@ void SpaceTimeQueue::scheduleIndex(int p, double now)
     if (!this->Batch)
     {
       std::push_heap(this->Heap.begin(), this->Heap.end(), std::greater<Entry>());
+      if (this->Heap.size() > 4 * this->Pairs.size() + 1024)
+      {
+        this->compactHeap();
+      }
     }
   }
+}
+
+void SpaceTimeQueue::compactHeap()
+{
+  // Drop the stale entries (pairs rescheduled, dropped or handed out since) in one pass.
+  std::size_t kept = 0;
+  for (const Entry& e : this->Heap)
+  {
+    const PairState& pair = this->Pairs[static_cast<std::size_t>(e.Pair)];
+    if (!pair.Out && !pair.Dead && pair.Serial == e.Serial)
+    {
+      this->Heap[kept++] = e;
+    }
+  }
+  this->Heap.resize(kept);
+  std::make_heap(this->Heap.begin(), this->Heap.end(), std::greater<Entry>());
 }
 
 std::vector<std::pair<int, int>> SpaceTimeQueue::popDue(double t)
@@ -214,9 +395,9 @@ std::vector<std::pair<int, int>> SpaceTimeQueue::popDue(double t)
     std::pop_heap(this->Heap.begin(), this->Heap.end(), std::greater<Entry>());
     this->Heap.pop_back();
     PairState& pair = this->Pairs[static_cast<std::size_t>(e.Pair)];
-    if (pair.Out || pair.Serial != e.Serial)
+    if (pair.Out || pair.Dead || pair.Serial != e.Serial)
     {
-      continue; // stale: rescheduled (or handed out) since
+      continue; // stale: rescheduled, dropped or handed out since
     }
     pair.Out = true;
     due.emplace_back(pair.I, pair.J);
@@ -232,7 +413,7 @@ double SpaceTimeQueue::nextTime()
   {
     const Entry& e = this->Heap.front();
     const PairState& pair = this->Pairs[static_cast<std::size_t>(e.Pair)];
-    if (!pair.Out && pair.Serial == e.Serial)
+    if (!pair.Out && !pair.Dead && pair.Serial == e.Serial)
     {
       return e.Time;
     }
@@ -242,16 +423,68 @@ double SpaceTimeQueue::nextTime()
   return std::numeric_limits<double>::infinity();
 }
 
+double SpaceTimeQueue::horizonEnd()
+{
+  while (!this->Expiries.empty())
+  {
+    const Expiry& e = this->Expiries.front();
+    if (this->End[static_cast<std::size_t>(e.Body)] == e.End)
+    {
+      return e.End;
+    }
+    std::pop_heap(this->Expiries.begin(), this->Expiries.end(), std::greater<Expiry>());
+    this->Expiries.pop_back();
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+int SpaceTimeQueue::popExpiring(double t)
+{
+  if (!(this->horizonEnd() < t))
+  {
+    return -1;
+  }
+  const int body = this->Expiries.front().Body;
+  std::pop_heap(this->Expiries.begin(), this->Expiries.end(), std::greater<Expiry>());
+  this->Expiries.pop_back();
+  return body;
+}
+
+void SpaceTimeQueue::setExpiry(int i, double end)
+{
+  this->End[static_cast<std::size_t>(i)] = end;
+  if (std::isfinite(end))
+  {
+    this->Expiries.push_back({ end, i });
+    std::push_heap(this->Expiries.begin(), this->Expiries.end(), std::greater<Expiry>());
+  }
+}
+
+void SpaceTimeQueue::markGrown(int i)
+{
+  if (!this->IsGrown[static_cast<std::size_t>(i)])
+  {
+    this->IsGrown[static_cast<std::size_t>(i)] = 1;
+    this->Grown.push_back(i);
+  }
+}
+
 bool SpaceTimeQueue::update(int i, const SpaceTimeBound& bound, double now, bool impulse)
 {
   ++this->Stats.BoundUpdates;
-  this->Bounds[static_cast<std::size_t>(i)] = bound;
+  const std::size_t u = static_cast<std::size_t>(i);
+  this->Bounds[u] = bound;
   if (!impulse)
   {
     return false; // a bound renewed from the same motion lies inside the old one
   }
-  Aabb& box = this->HorizonBoxes[static_cast<std::size_t>(i)];
-  const Aabb reach = bound.boxAt(this->HorizonEnd);
+  const bool moves = movesOf(bound);
+  if (moves && !std::isfinite(this->End[u]))
+  {
+    this->setExpiry(i, now + this->Horizon); // a body at rest starts to move
+  }
+  Aabb& box = this->HorizonBoxes[u];
+  const Aabb reach = moves ? bound.boxAt(this->End[u]) : bound.boxAt(now);
   const bool grown = !box.contains(reach);
   if (grown)
   {
@@ -259,12 +492,9 @@ bool SpaceTimeQueue::update(int i, const SpaceTimeBound& bound, double now, bool
     // overlaps (for all grown boxes at once).
     box.add(reach);
     ++this->Stats.Extensions;
-    if (std::find(this->Grown.begin(), this->Grown.end(), i) == this->Grown.end())
-    {
-      this->Grown.push_back(i);
-    }
+    this->markGrown(i);
   }
-  for (int p : this->PartnerPairs[static_cast<std::size_t>(i)])
+  for (int p : this->PartnerPairs[u])
   {
     if (!this->Pairs[static_cast<std::size_t>(p)].Out)
     {
@@ -274,15 +504,63 @@ bool SpaceTimeQueue::update(int i, const SpaceTimeBound& bound, double now, bool
   return grown;
 }
 
+void SpaceTimeQueue::refresh(int i, const SpaceTimeBound& bound, double now, double atLeastUntil)
+{
+  const std::size_t u = static_cast<std::size_t>(i);
+  ++this->Stats.Refreshes;
+  this->Bounds[u] = bound;
+  if (movesOf(bound))
+  {
+    this->setExpiry(i, std::max(now + this->Horizon, atLeastUntil));
+    this->HorizonBoxes[u] = bound.boxAt(this->End[u]);
+  }
+  else
+  {
+    this->setExpiry(i, std::numeric_limits<double>::infinity());
+    this->HorizonBoxes[u] = bound.boxAt(now);
+  }
+  const Aabb& box = this->HorizonBoxes[u];
+  // Backwards: removePair swaps the list's last entry (already visited) into place k.
+  for (std::size_t k = this->Partners[u].size(); k-- > 0;)
+  {
+    const int p = this->PartnerPairs[u][k];
+    const int j = this->Partners[u][k];
+    if (this->Pairs[static_cast<std::size_t>(p)].Out)
+    {
+      continue; // being examined: the caller schedules it again
+    }
+    if (!box.overlaps(this->HorizonBoxes[static_cast<std::size_t>(j)]))
+    {
+      this->removePair(p);
+    }
+    // A kept pair keeps its time: the old bound still holds (a bound renewed from the same
+    // motion lies inside it), so that time is still a lower bound.
+  }
+  this->markGrown(i);
+}
+
 void SpaceTimeQueue::addPair(int i, int j, double now)
 {
   if (i == j || this->pairIndex(i, j) >= 0)
   {
     return;
   }
-  const int p = static_cast<int>(this->Pairs.size());
-  this->Index.emplace(key(i, j), p);
-  this->Pairs.push_back({ std::min(i, j), std::max(i, j), 0.0, 0, true });
+  int p;
+  if (!this->FreePairs.empty())
+  {
+    p = this->FreePairs.back();
+    this->FreePairs.pop_back();
+    PairState& pair = this->Pairs[static_cast<std::size_t>(p)];
+    pair.I = std::min(i, j);
+    pair.J = std::max(i, j);
+    pair.Out = true;
+    pair.Dead = false;
+  }
+  else
+  {
+    p = static_cast<int>(this->Pairs.size());
+    this->Pairs.push_back({ std::min(i, j), std::max(i, j), 0.0, 0, true, false });
+  }
   this->Partners[static_cast<std::size_t>(i)].push_back(j);
   this->Partners[static_cast<std::size_t>(j)].push_back(i);
   this->PartnerPairs[static_cast<std::size_t>(i)].push_back(p);
@@ -291,47 +569,91 @@ void SpaceTimeQueue::addPair(int i, int j, double now)
   this->scheduleIndex(p, now);
 }
 
+void SpaceTimeQueue::removePair(int p)
+{
+  PairState& pair = this->Pairs[static_cast<std::size_t>(p)];
+  for (const auto& [a, b] : { std::make_pair(pair.I, pair.J), std::make_pair(pair.J, pair.I) })
+  {
+    auto& list = this->Partners[static_cast<std::size_t>(a)];
+    auto& indices = this->PartnerPairs[static_cast<std::size_t>(a)];
+    for (std::size_t k = 0; k < list.size(); ++k)
+    {
+      if (list[k] == b)
+      {
+        swapErase(list, k);
+        swapErase(indices, k);
+        break;
+      }
+    }
+  }
+  pair.Dead = true;
+  pair.Out = false;
+  ++pair.Serial;
+  this->FreePairs.push_back(p);
+  --this->Stats.HorizonPairs;
+}
+
 void SpaceTimeQueue::settle(double now, BroadPhase)
 {
-  // Incremental sweep and prune: a grown box moves left in the list sorted by lower x
-  // (insertion sort: it only moves past the boxes it now starts before), and its partners
-  // are the boxes whose lower x lies in [min x - Width, max x] that overlap it, and the wide
-  // boxes (x extent over Width) that overlap it.
-  for (int i : this->Grown)
+  // The grown or renewed boxes move to their new cells; their partners are the bodies in
+  // those cells (each tested once: Seen) and the wide boxes that overlap them.
+  std::vector<int> grown;
+  grown.swap(this->Grown);
+  for (int i : grown)
   {
-    const Aabb& box = this->HorizonBoxes[static_cast<std::size_t>(i)];
-    this->MaxExtent = std::max(this->MaxExtent, box.Max[0] - box.Min[0]);
-    if (box.Max[0] - box.Min[0] > this->Width && !this->IsWide[static_cast<std::size_t>(i)])
+    const std::size_t u = static_cast<std::size_t>(i);
+    this->IsGrown[u] = 0;
+    ++this->Stats.Settled;
+    this->gridInsert(i);
+    const Aabb& box = this->HorizonBoxes[u];
+    if (box.empty())
     {
-      this->IsWide[static_cast<std::size_t>(i)] = 1;
-      this->Wide.push_back(i);
+      continue;
     }
-    int k = this->Position[static_cast<std::size_t>(i)];
-    if (k < 0)
+    if (this->IsWide[u])
     {
-      continue; // an empty box has no partners
-    }
-    this->Sorted[static_cast<std::size_t>(k)].first = box.Min[0];
-    while (k > 0 && this->Sorted[static_cast<std::size_t>(k - 1)] >
-                      this->Sorted[static_cast<std::size_t>(k)])
-    {
-      std::swap(
-        this->Sorted[static_cast<std::size_t>(k - 1)], this->Sorted[static_cast<std::size_t>(k)]);
-      this->Position[static_cast<std::size_t>(this->Sorted[static_cast<std::size_t>(k)].second)] =
-        k;
-      --k;
-    }
-    this->Position[static_cast<std::size_t>(i)] = k;
-    const double from = box.Min[0] - this->Width;
-    auto it = std::lower_bound(this->Sorted.begin(),
-      this->Sorted.end(),
-      std::make_pair(from, std::numeric_limits<int>::min()));
-    for (; it != this->Sorted.end() && it->first <= box.Max[0]; ++it)
-    {
-      const int j = it->second;
-      if (j != i && box.overlaps(this->HorizonBoxes[static_cast<std::size_t>(j)]))
+      for (std::size_t j = 0; j < this->HorizonBoxes.size(); ++j)
       {
-        this->addPair(i, j, now);
+        if (j != u && box.overlaps(this->HorizonBoxes[j]))
+        {
+          this->addPair(i, static_cast<int>(j), now);
+        }
+      }
+      continue;
+    }
+    const int query = ++this->Query;
+    const std::array<int, 6> r = this->Range[u];
+    for (int z = r[4]; z <= r[5]; ++z)
+    {
+      for (int y = r[2]; y <= r[3]; ++y)
+      {
+        for (int x = r[0]; x <= r[1]; ++x)
+        {
+          auto& cell = this->Cells[this->cellIndex(x, y, z)];
+          for (std::size_t k = 0; k < cell.size();)
+          {
+            const int j = cell[k];
+            const std::array<int, 6>& rj = this->Range[static_cast<std::size_t>(j)];
+            if (!(rj[0] >= 0 && rj[0] <= x && x <= rj[1] && rj[2] <= y && y <= rj[3] &&
+                  rj[4] <= z && z <= rj[5]))
+            {
+              swapErase(cell, k); // stale: j left this cell
+              continue;
+            }
+            ++k;
+            ++this->Stats.GridVisits;
+            int& seen = this->Seen[static_cast<std::size_t>(j)];
+            if (j == i || seen == query)
+            {
+              continue;
+            }
+            seen = query;
+            if (box.overlaps(this->HorizonBoxes[static_cast<std::size_t>(j)]))
+            {
+              this->addPair(i, j, now);
+            }
+          }
+        }
       }
     }
     for (int j : this->Wide)
@@ -342,6 +664,8 @@ void SpaceTimeQueue::settle(double now, BroadPhase)
       }
     }
   }
-  this->Grown.clear();
+  grown.clear();
+  this->Grown.swap(grown); // keeps the capacity
+  this->Stats.HeapSize = this->Heap.size();
 }
 } // namespace parallax

@@ -10,8 +10,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <queue>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -81,38 +79,51 @@ struct SpaceTimeBound
  * collision time of each pair, computed from the bodies' space-time bounds, so a pair is
  * examined only when its time has come, and only its two bodies' bounds are renewed then.
  *
- * Which pairs are in the queue: rebuild() takes every body's bound over a horizon
- * [now, now + horizon] as a box and runs a broad phase on those boxes once; pairs whose boxes
- * do not overlap cannot collide before horizonEnd() (when the caller rebuilds again). A body
- * whose motion changes by an impulse gets a new bound by update(..., true): its pairs are
- * rescheduled from it, and if its new ball leaves its horizon box, the box grows to hold it;
- * settle() then adds the pairs of every grown box with every box it now overlaps (found by an
- * incremental sweep and prune over a persistent list of the horizon boxes sorted by lower x:
- * the grown box moves to its new place by insertion, and only the boxes starting within four
- * median box widths of it, and the few wider boxes, are tested; no broad phase from scratch),
- * so after settle() the list of possible partners is complete until horizonEnd().
+ * Which pairs are in the queue: every body has a horizon box, the box of its bound over
+ * [renewal, expiry(i)]; two bodies whose horizon boxes do not overlap cannot collide before the
+ * earlier of their expiries, so only overlapping pairs are queued. rebuild() takes every body's
+ * bound at once (one broad phase); with a stagger s > 0 the expiries are spread evenly over
+ * [now + (1 - s) horizon, now + horizon], so that afterwards only a slice of the bodies expires
+ * in any frame: the caller renews those with refresh() (popExpiring() hands them out in order),
+ * which replaces the body's box by its new bound over [now, now + horizon], drops the pairs
+ * whose boxes no longer overlap and adds the new ones; no frame pays a whole rebuild. A body
+ * that does not move (no velocity, no acceleration bound) never expires.
+ *
+ * A body whose motion changes by an impulse gets a new bound by update(..., true): its pairs
+ * are rescheduled from it, and if its new ball leaves its horizon box, the box grows to hold
+ * it; settle() then adds the pairs of every grown or refreshed box with every box it now
+ * overlaps, found in a persistent uniform grid of the horizon boxes (cells about the median box
+ * size; a box over 64 cells is "wide" and tested directly), so after settle() the list of
+ * possible partners is complete until the expiries.
  *
  * popDue(t) removes the pairs whose time is <= t; the caller examines them and schedules each
  * again (schedule()) once it has renewed their bounds. Stale heap entries (a pair rescheduled
- * since) are skipped, so every pair has one valid time.
+ * or dropped since) are skipped, so every pair has one valid time. Pairs are found from the
+ * partner lists (no hash map).
  */
 class PARALLAXCOLLISION_EXPORT SpaceTimeQueue
 {
 public:
   struct Statistics
   {
-    std::size_t Rebuilds = 0;      // horizon broad phases
-    std::size_t HorizonPairs = 0;  // pairs in the queue after the last rebuild
+    std::size_t Rebuilds = 0;      // horizon broad phases over all bodies
+    std::size_t HorizonPairs = 0;  // pairs in the queue now
     std::size_t TimesComputed = 0; // earliestContact() evaluations
     std::size_t Popped = 0;        // pairs handed out by popDue()
     std::size_t BoundUpdates = 0;  // update() calls
     std::size_t Extensions = 0;    // horizon boxes grown after an impulse
+    std::size_t Refreshes = 0;     // horizon boxes renewed one by one (refresh())
+    std::size_t GridVisits = 0;    // grid entries looked at by settle()
+    std::size_t Settled = 0;       // boxes settle() placed and queried
+    std::size_t HeapSize = 0;      // heap entries (with stale ones) after the last settle()
   };
 
+  /** All bodies' bounds and horizon boxes at once; stagger in [0, 1) spreads the expiries. */
   void rebuild(const std::vector<SpaceTimeBound>& bounds,
     double now,
     double horizon,
-    BroadPhase method);
+    BroadPhase method,
+    double stagger = 0.0);
   std::vector<std::pair<int, int>> popDue(double t);
   /** Computes and queues the pair's earliest possible contact from the current bounds. */
   void schedule(int i, int j, double now);
@@ -121,12 +132,25 @@ public:
    * (and adding pairs) when the new bound leaves it. Returns whether the box grew.
    */
   bool update(int i, const SpaceTimeBound& bound, double now, bool impulse);
-  /** Adds (and schedules) the pairs of the boxes grown since the last call. */
+  /**
+   * A new bound and horizon box for body i over [now, now + horizon] (the rebuild's horizon;
+   * at least until atLeastUntil, so rounding in now + horizon cannot end it early):
+   * drops the pairs whose boxes no longer overlap, reschedules the others; settle() adds the
+   * new ones.
+   */
+  void refresh(int i, const SpaceTimeBound& bound, double now, double atLeastUntil = 0.0);
+  /** The next body whose horizon ends before t (removed from the expiry order), or -1. */
+  int popExpiring(double t);
+  /** Adds (and schedules) the pairs of the boxes grown or refreshed since the last call. */
   void settle(double now, BroadPhase method);
 
   const SpaceTimeBound& bound(int i) const { return this->Bounds[static_cast<std::size_t>(i)]; }
   std::size_t size() const { return this->Bounds.size(); }
-  double horizonEnd() const { return this->HorizonEnd; }
+  /** The earliest expiry of any body's horizon (infinity when none moves). */
+  double horizonEnd();
+  double expiry(int i) const { return this->End[static_cast<std::size_t>(i)]; }
+  double horizon() const { return this->Horizon; }
+  const Aabb& horizonBox(int i) const { return this->HorizonBoxes[static_cast<std::size_t>(i)]; }
   /** The earliest queued time (infinity when nothing is queued). */
   double nextTime();
   /** The bodies that share a queued or handed-out pair with i. */
@@ -150,32 +174,53 @@ private:
     int J;
     double Time;
     std::uint32_t Serial;
-    bool Out; // handed out by popDue, not scheduled again yet
+    bool Out;  // handed out by popDue, not scheduled again yet
+    bool Dead; // dropped (its slot is free for a new pair)
+  };
+  struct Expiry
+  {
+    double End;
+    int Body;
+    bool operator>(const Expiry& other) const { return this->End > other.End; }
   };
   int pairIndex(int i, int j) const;
   void scheduleIndex(int p, double now);
   void addPair(int i, int j, double now);
+  void removePair(int p);
+  void setExpiry(int i, double end);
+  void markGrown(int i);
+  /** The cell range of a box (clamped to the grid); false for an empty box. */
+  bool cellRange(const Aabb& box, std::array<int, 6>& range) const;
+  std::size_t cellIndex(int x, int y, int z) const;
+  void gridInsert(int i);
+  void dropWide(int i);
+  void compactHeap();
 
   std::vector<SpaceTimeBound> Bounds;
   std::vector<Aabb> HorizonBoxes;
+  std::vector<double> End;      // per body: the end of its horizon box
+  std::vector<Expiry> Expiries; // min-heap on End (stale entries skipped)
+  double Horizon = 0.0;
   std::vector<std::vector<int>> Partners;
   std::vector<std::vector<int>> PartnerPairs; // the pair index of each entry of Partners
-  // The persistent sweep-and-prune list of the horizon boxes: (lower x, body) sorted, each
-  // body's place in it, and the widest box's x extent (settle()).
-  std::vector<std::pair<double, int>> Sorted;
-  std::vector<int> Position;
-  double MaxExtent = 0.0;
-  double Width = 0.0;       // the query width: 4 x the median x extent at rebuild()
-  std::vector<int> Wide;    // boxes wider than Width (tested by every grown box)
-  std::vector<char> IsWide; // per body: in Wide
-  std::vector<int> Grown;   // bodies whose horizon box grew since the last settle()
+  // The persistent uniform grid of the horizon boxes.
+  std::array<double, 3> Origin{ 0, 0, 0 };
+  double Cell = 1.0;
+  std::array<int, 3> Dims{ 1, 1, 1 };
+  std::vector<std::vector<int>> Cells;
+  std::vector<std::array<int, 6>> Range; // per body: its cells (Range[0] < 0: none)
+  std::vector<int> Wide;                 // boxes over 64 cells (not in the cells)
+  std::vector<char> IsWide;              // per body: in Wide
+  std::vector<int> Grown;                // bodies whose horizon box changed since settle()
+  std::vector<char> IsGrown;
+  std::vector<int> Seen; // settle(): the last query that saw each body (duplicates across cells)
+  int Query = 0;
   std::vector<PairState> Pairs;
-  std::unordered_map<std::uint64_t, int> Index;
+  std::vector<int> FreePairs;
   // A binary min-heap on Time (std::push_heap / pop_heap with greater), built in one
   // make_heap by rebuild().
   std::vector<Entry> Heap;
   bool Batch = false; // rebuild(): scheduleIndex appends without sifting
-  double HorizonEnd = 0.0;
   Statistics Stats;
 };
 } // namespace parallax

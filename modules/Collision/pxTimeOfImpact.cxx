@@ -107,6 +107,12 @@ TimeOfImpact timeOfImpact(const CollisionMesh& a,
       result.Converged = false;
       break;
     }
+    if (options.Deadline != std::chrono::steady_clock::time_point::max() &&
+        std::chrono::steady_clock::now() >= options.Deadline)
+    {
+      result.Interrupted = true; // safe up to s, the rest untested
+      break;
+    }
     // Nothing can close the gap d faster than mu: the contact is no earlier than s + d / mu.
     // Advancing to just short of tolerance below the gap keeps the stop distance positive.
     s = std::min(1.0, s + (d.Distance - 0.5 * tolerance) / mu);

@@ -7,6 +7,7 @@
 #include "pxRigidMotion.h"
 
 #include <array>
+#include <chrono>
 #include <cstddef>
 
 namespace parallax
@@ -17,6 +18,11 @@ struct TimeOfImpactOptions
   double Tolerance = 0.0;
   /** Advancement steps before giving up; the answer is then a (conservative) hit. */
   int MaxIterations = 100;
+  /**
+   * Interruptible (time-critical mode): once this time has passed, the test stops after its
+   * current distance query and reports Interrupted with S the safe time reached so far.
+   */
+  std::chrono::steady_clock::time_point Deadline = std::chrono::steady_clock::time_point::max();
 };
 
 struct TimeOfImpact
@@ -39,6 +45,12 @@ struct TimeOfImpact
   std::array<double, 3> Point{ 0, 0, 0 };
   int Iterations = 0;
   bool Converged = true; // false: MaxIterations reached (Hit is then set, conservatively)
+  /**
+   * The deadline stopped the test: no contact over [0, S] (the surfaces are more than the
+   * tolerance apart at S and cannot have touched before), the rest of the motion untested
+   * (Hit false: the caller counts the pair as "maybe").
+   */
+  bool Interrupted = false;
   std::size_t TriangleTests = 0;
 };
 

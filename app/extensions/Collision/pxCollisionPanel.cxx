@@ -727,10 +727,13 @@ bool CollisionPanel::stepDemo()
   surface->GetCellData()->SetScalars(colours);
   vtkPolyDataMapper::SafeDownCast(this->DemoActor->GetMapper())->SetInputData(surface);
   this->DemoStatistics->setText(
-    QObject::tr("Demo: %1 objects, %2 ms per frame, %3 detection steps, %4 pairs tested, "
-                "%5 collisions (%6 maybe), %7 objects in contact")
+    QObject::tr("Demo: %1 objects, %2 ms per frame (detection %3 ms, motion %4 ms), %5 "
+                "detection steps, %6 pairs tested, %7 collisions (%8 maybe), %9 objects in "
+                "contact")
       .arg(this->Demo->bodies().size())
       .arg(stats.Milliseconds, 0, 'f', 2)
+      .arg(stats.detectionMilliseconds(), 0, 'f', 2)
+      .arg(stats.MotionMilliseconds, 0, 'f', 2)
       .arg(stats.DetectionSteps)
       .arg(stats.PairsTested)
       .arg(stats.Collisions)

@@ -458,12 +458,20 @@ void benchQueue(const std::vector<int>& objects, int frames, int rounds)
 void benchTimeCritical(const std::vector<int>& objects, int frames, double onlyBudget)
 {
   std::printf("\n## Time-critical mode: generated scene, %d frames, grid broad phase, queue "
-              "scheduling, wall-clock and CPU frame times (load average before: %s)\n\n",
+              "scheduling (adaptive), wall-clock and thread CPU times (load average before: "
+              "%s)\n\n",
     frames,
     loadAverage().c_str());
-  std::printf("| objects | budget ms | median ms | p95 ms | max ms | within 1.1 x budget | CPU "
-              "median ms | CPU max ms | within 1.1 x budget (CPU) | pairs tested | collisions | "
-              "still maybe |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+    "Detection = frame minus motion integration (what the budget governs); frame = the whole "
+    "frame() call (the earlier definition); render = materialising every pose for rendering "
+    "(bodies()), after the frame. Within = frames <= 1.1 x budget. Stagger 0: the whole "
+    "horizon rebuilt at once (the earlier scheme); 0.9: staggered horizons.\n\n");
+  std::printf("| objects | budget ms | stagger | detection CPU median ms | detection CPU max ms | "
+              "within (detection, CPU) | within (detection, wall) | frame CPU median ms | "
+              "within (frame, CPU) | within (frame, wall) | motion CPU median ms | render CPU "
+              "median ms | horizon renewals / frame | pairs tested | collisions | still maybe "
+              "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int n : objects)
   {
     for (double budget : { 1.0, 16.0 })
@@ -472,28 +480,71 @@ void benchTimeCritical(const std::vector<int>& objects, int frames, double onlyB
       {
         continue;
       }
-      SimulationOptions options;
-      options.Objects = n;
-      options.Method = BroadPhase::Grid;
-      options.BudgetMs = budget;
-      CollisionSimulation simulation(options);
-      const auto all = simulation.run(frames);
-      const auto s = CollisionSimulation::summarize(all, budget);
-      std::printf(
-        "| %d | %.0f | %.3f | %.3f | %.3f | %.1f %% | %.3f | %.3f | %.1f %% | %zu | %zu | "
-        "%zu |\n",
-        n,
-        budget,
-        s.MedianMs,
-        s.P95Ms,
-        s.MaxMs,
-        100.0 * double(s.Frames - s.OverBudget) / double(s.Frames),
-        s.MedianCpuMs,
-        s.MaxCpuMs,
-        100.0 * double(s.Frames - s.OverBudgetCpu) / double(s.Frames),
-        s.PairsTested,
-        s.Collisions,
-        s.Maybe);
+      for (double stagger : { 0.0, 0.9 })
+      {
+        SimulationOptions options;
+        options.Objects = n;
+        options.Method = BroadPhase::Grid;
+        options.BudgetMs = budget;
+        options.Stagger = stagger;
+        CollisionSimulation simulation(options);
+        std::vector<FrameStats> all;
+        std::vector<double> render;
+        for (int f = 0; f < frames; ++f)
+        {
+          all.push_back(simulation.frame());
+          const double start = test::threadCpuMs();
+          const auto& bodies = simulation.bodies();
+          render.push_back(test::threadCpuMs() - start + 0.0 * double(bodies.size()));
+        }
+        const auto s = CollisionSimulation::summarize(all, budget);
+        const auto& q = simulation.queueStatistics();
+        {
+          std::vector<double> sc, na, re, rn;
+          for (const FrameStats& f : all)
+          {
+            sc.push_back(f.ScheduleCpuMilliseconds);
+            na.push_back(f.NarrowCpuMilliseconds);
+            re.push_back(f.ResponseCpuMilliseconds);
+            rn.push_back(f.RenewCpuMilliseconds);
+          }
+          std::fprintf(stderr,
+            "phases (CPU median ms): schedule %.3f narrow %.3f response %.3f renew %.3f\n",
+            median(sc),
+            median(na),
+            median(re),
+            median(rn));
+        }
+        std::fprintf(stderr,
+          "queue: rebuilds %zu refreshes %zu settled %zu grid visits %zu pairs %zu heap %zu "
+          "times %zu extensions %zu\n",
+          q.Rebuilds,
+          q.Refreshes,
+          q.Settled,
+          q.GridVisits,
+          q.HorizonPairs,
+          q.HeapSize,
+          q.TimesComputed,
+          q.Extensions);
+        std::printf("| %d | %.0f | %.1f | %.3f | %.3f | %.1f %% | %.1f %% | %.3f | %.1f %% | %.1f "
+                    "%% | %.3f | %.3f | %.0f | %zu | %zu | %zu |\n",
+          n,
+          budget,
+          stagger,
+          s.MedianDetectionCpuMs,
+          s.MaxDetectionCpuMs,
+          100.0 * double(s.Frames - s.OverBudgetDetectionCpu) / double(s.Frames),
+          100.0 * double(s.Frames - s.OverBudgetDetection) / double(s.Frames),
+          s.MedianCpuMs,
+          100.0 * double(s.Frames - s.OverBudgetCpu) / double(s.Frames),
+          100.0 * double(s.Frames - s.OverBudget) / double(s.Frames),
+          s.MedianMotionCpuMs,
+          median(render),
+          double(s.Refreshes + s.Rebuilds * std::size_t(n)) / double(s.Frames),
+          s.PairsTested,
+          s.Collisions,
+          s.Maybe);
+      }
     }
   }
   std::printf("\n(load average after: %s)\n", loadAverage().c_str());

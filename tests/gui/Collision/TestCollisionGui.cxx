@@ -292,6 +292,7 @@ TEST(CollisionGui, DemoSceneFileRuns)
   auto* label = panel->findChild<QLabel*>("collisionDemoStatistics");
   ASSERT_NE(label, nullptr);
   EXPECT_TRUE(label->text().contains("23 objects")) << label->text().toStdString();
+  EXPECT_TRUE(label->text().contains("ms per frame (detection ")) << label->text().toStdString();
   panel->stopDemo();
 }
 

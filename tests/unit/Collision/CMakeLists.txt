@@ -92,6 +92,16 @@ collision_cli_test(simulate_exact 0
 collision_cli_test(simulate_budget_json 0
   ARGS simulate;--objects;500;--broadphase;sap;--budget-ms;16;--steps;10;--json
   CHECKS "-DSTDOUT_REGEX=\"broadphase\": \"sap\".*\"budget_ms\": 16.0.*\"frames\": 10.*\"pairs_tested\": [1-9]")
+# Staggered horizons: one queue build, then boxes renewed one by one; --stagger 0 rebuilds.
+collision_cli_test(simulate_staggered_json 0
+  ARGS simulate;--objects;300;--steps;40;--json
+  CHECKS "-DSTDOUT_REGEX=\"horizon_renewals\": [1-9][0-9]*,.*\"queue_rebuilds\": 1,.*\"stagger\": 0.9")
+collision_cli_test(simulate_unstaggered_json 0
+  ARGS simulate;--objects;300;--steps;40;--stagger;0;--json
+  CHECKS "-DSTDOUT_REGEX=\"horizon_renewals\": 0,.*\"queue_rebuilds\": [2-9][0-9]*,.*\"stagger\": 0.0")
+collision_cli_test(error_simulate_stagger 2
+  ARGS simulate;--objects;10;--stagger;1.5
+  CHECKS "-DSTDERR_REGEX=stagger" -DSTDERR_ONE_LINE=ON)
 collision_cli_test(error_simulate_broadphase 2
   ARGS simulate;--objects;10;--broadphase;quadtree
   CHECKS "-DSTDERR_REGEX=broadphase" -DSTDERR_ONE_LINE=ON)

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -184,6 +185,165 @@ TEST(SpaceTimeQueue, PairsComeDueInTimeOrder)
   EXPECT_EQ(queue.statistics().HorizonPairs, 2U);
   EXPECT_EQ(queue.partners(0).size(), 2U);
   EXPECT_NEAR(queue.nextTime(), 1.6 + 1.4 / 50.0, 1e-6); // 0-1 first; 0-2 at 1.6 + 9.8 / 51
+}
+
+TEST(SpaceTimeQueue, StaggeredRenewalsKeepEveryOverlappingPair)
+{
+  // Random moving bounds; a staggered rebuild, then over many steps every body whose horizon
+  // ends is renewed alone (new bound from its motion at that time, a few with impulses). After
+  // each settle() the queued pairs must be exactly the pairs whose horizon boxes overlap
+  // (brute force over all pairs), and no body's horizon may have ended.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> where(0.0, 30.0);
+  std::uniform_real_distribution<double> velocity(-3.0, 3.0);
+  const int n = 300;
+  std::vector<std::array<double, 3>> centre(n);
+  std::vector<std::array<double, 3>> speed(n);
+  std::vector<SpaceTimeBound> bounds(n);
+  for (int i = 0; i < n; ++i)
+  {
+    centre[i] = { where(random), where(random), where(random) };
+    speed[i] = { velocity(random), velocity(random), velocity(random) };
+    if (i % 50 == 0)
+    {
+      speed[i] = { 0, 0, 0 }; // a few resting bodies (never expire)
+    }
+    SpaceTimeBound& b = bounds[i];
+    b.Center = centre[i];
+    b.Velocity = speed[i];
+    b.Radius = 0.5 + 0.01 * (i % 7);
+    b.Acceleration = i % 50 == 0 ? 0.0 : 2.0;
+  }
+  SpaceTimeQueue queue;
+  const double horizon = 0.5;
+  queue.rebuild(bounds, 0.0, horizon, BroadPhase::Grid, 0.9);
+  double t = 0.0;
+  const double dt = 1.0 / 60.0;
+  std::size_t renewed = 0;
+  for (int step = 0; step < 120; ++step)
+  {
+    const double t1 = t + dt;
+    for (int i = queue.popExpiring(t1); i >= 0; i = queue.popExpiring(t1))
+    {
+      SpaceTimeBound b = queue.bound(i);
+      b.Center = b.centerAt(t); // the body moves on the bound's centre line
+      b.Time = t;
+      queue.refresh(i, b, t);
+      ++renewed;
+    }
+    if (step % 10 == 3)
+    {
+      // An impulse: a new velocity for one body.
+      const int i = (step * 37) % n;
+      SpaceTimeBound b = queue.bound(i);
+      b.Center = b.centerAt(t);
+      b.Time = t;
+      b.Velocity = { velocity(random), velocity(random), velocity(random) };
+      b.Acceleration = 2.0;
+      queue.update(i, b, t, true);
+    }
+    queue.settle(t, BroadPhase::Grid);
+    ASSERT_GE(queue.horizonEnd(), t1) << "step " << step;
+    std::size_t overlapping = 0;
+    for (int i = 0; i < n; ++i)
+    {
+      for (int j = i + 1; j < n; ++j)
+      {
+        if (!queue.horizonBox(i).overlaps(queue.horizonBox(j)))
+        {
+          continue;
+        }
+        ++overlapping;
+        const auto& p = queue.partners(i);
+        ASSERT_NE(std::find(p.begin(), p.end(), j), p.end())
+          << "step " << step << ": pair " << i << "-" << j << " overlaps but is not queued";
+      }
+    }
+    // Pairs are dropped when a renewed box no longer overlaps, so the list stays close to the
+    // overlapping pairs (only boxes grown by impulses keep stale partners until renewed).
+    EXPECT_LE(queue.statistics().HorizonPairs, overlapping + 40) << "step " << step;
+    t = t1;
+  }
+  EXPECT_EQ(queue.statistics().Rebuilds, 1U);
+  // About n (1 - 1/50) bodies x (120 steps / (0.5 s / dt) renewals) and more: each body renewed
+  // at least once, and no step renewed them all.
+  EXPECT_GT(renewed, std::size_t(n));
+  EXPECT_EQ(queue.statistics().Refreshes, renewed);
+}
+
+TEST(CollisionSimulation, StaggeredHorizonsRenewASliceEachFrame)
+{
+  // With staggered horizons the queue is built once and afterwards no frame renews more than
+  // a slice of the bodies; with Stagger 0 every horizon end rebuilds all of them at once.
+  for (double stagger : { 0.0, 0.9 })
+  {
+    SimulationOptions options;
+    options.Objects = 216;
+    options.Stagger = stagger;
+    CollisionSimulation simulation(options);
+    std::size_t rebuilds = 0;
+    std::size_t most = 0;
+    for (int f = 0; f < 60; ++f)
+    {
+      const FrameStats stats = simulation.frame();
+      rebuilds += stats.Rebuilds;
+      if (f > 0)
+      {
+        most = std::max(most, stats.Refreshes + stats.Rebuilds * simulation.bodies().size());
+      }
+    }
+    if (stagger > 0.0)
+    {
+      EXPECT_EQ(rebuilds, 1U);
+      EXPECT_LT(most, simulation.bodies().size() / 3);
+    }
+    else
+    {
+      EXPECT_GT(rebuilds, 1U);
+      EXPECT_EQ(most, simulation.bodies().size());
+    }
+  }
+}
+
+TEST(CollisionSimulation, LazyPosesEqualTheClosedForm)
+{
+  // Two bodies far apart (never examined), spinning without acceleration: their poses come
+  // only from bodies() and must equal the closed form R(t) = rot(w, |w| t) R0,
+  // centre(t) = c0 + v t.
+  SimulationOptions options;
+  auto box = std::make_shared<const CollisionMesh>(
+    TriangleMesh::box({ -0.5, -0.2, -0.1 }, { 0.5, 0.4, 0.3 }), "b");
+  RigidBody a;
+  a.Mesh = box;
+  a.Where = Pose::axisAngle(0, 0.6, 0.8, 0.3, { 1, 2, 3 });
+  a.Velocity = { 0.5, 0, 0 };
+  a.AngularVelocity = { 0.3, -1.2, 2.0 };
+  a.MaxAcceleration = 0.0;
+  RigidBody b = a;
+  b.Where = Pose::translation(80, 80, 80);
+  b.Velocity = { 0, 0, 0 };
+  Aabb world;
+  world.Min = { -200, -200, -200 };
+  world.Max = { 200, 200, 200 };
+  const auto c0 = a.center();
+  CollisionSimulation simulation({ a, b }, world, options);
+  for (int f = 0; f < 45; ++f)
+  {
+    EXPECT_EQ(simulation.frame().CandidatePairs, 0U);
+  }
+  const double t = simulation.time();
+  const double w = std::sqrt(0.09 + 1.44 + 4.0);
+  const Pose turn = Pose::axisAngle(0.3 / w, -1.2 / w, 2.0 / w, w * t, {});
+  const Pose expected = turn * Pose{ a.Where.R, { 0, 0, 0 } };
+  const RigidBody& got = simulation.bodies()[0];
+  for (int k = 0; k < 9; ++k)
+  {
+    EXPECT_NEAR(got.Where.R[k], expected.R[k], 1e-12) << k;
+  }
+  const auto c = got.center();
+  EXPECT_NEAR(c[0], c0[0] + 0.5 * t, 1e-12);
+  EXPECT_NEAR(c[1], c0[1], 1e-12);
+  EXPECT_NEAR(c[2], c0[2], 1e-12);
 }
 
 TEST(CollisionSimulation, QueueFindsTheSameCollisionsAsExhaustiveChecking)

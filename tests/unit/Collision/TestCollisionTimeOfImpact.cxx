@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -199,6 +200,41 @@ TEST(TimeOfImpact, TranslationFirstContactIsAnalytic)
   fall.Displacement = { 0, 0, -2.999 };
   EXPECT_FALSE(
     timeOfImpact(cube, fall, wall, RigidMotion::still(Pose::identity(), { 0, 0, 0 }), options).Hit);
+}
+
+TEST(TimeOfImpact, InterruptedAtTheDeadlineIsSafeUpToS)
+{
+  // The cube falling 10 onto the plate from 3 (contact at s = 0.3): with a deadline already
+  // passed the test stops after its first distance query, contact-free up to the S it reached
+  // (no hit, Interrupted); without a deadline the same motion hits at 0.3.
+  TriangleMesh plate;
+  plate.Points = { { -5, -5, 0 }, { 5, -5, 0 }, { 5, 5, 0 }, { -5, 5, 0 } };
+  plate.Triangles = { { 0, 1, 2 }, { 0, 2, 3 } };
+  const CollisionMesh wall(plate, "plate");
+  const CollisionMesh cube(TriangleMesh::box({ -0.5, -0.5, -0.5 }, { 0.5, 0.5, 0.5 }), "cube");
+  RigidMotion fall = RigidMotion::still(Pose::translation(0, 0, 3.5), { 0, 0, 0 });
+  fall.Displacement = { 0, 0, -10 };
+  fall.Axis = { 1, 0, 0 };
+  fall.Angle = 0.7; // turning too: several advancement steps
+  const RigidMotion still = RigidMotion::still(Pose::identity(), { 0, 0, 0 });
+  TimeOfImpactOptions options;
+  options.Tolerance = 1e-10;
+  const TimeOfImpact full = timeOfImpact(cube, fall, wall, still, options);
+  ASSERT_TRUE(full.Hit);
+  EXPECT_FALSE(full.Interrupted);
+  EXPECT_GT(full.Iterations, 2);
+  options.Deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  const TimeOfImpact cut = timeOfImpact(cube, fall, wall, still, options);
+  EXPECT_TRUE(cut.Interrupted);
+  EXPECT_FALSE(cut.Hit);
+  EXPECT_EQ(cut.Iterations, 1);
+  EXPECT_LT(cut.S, full.S);
+  // Contact-free over [0, S]: a dense scan of the distance stays positive.
+  for (int k = 0; k <= 200; ++k)
+  {
+    const double s = cut.S * k / 200.0;
+    EXPECT_GT(meshDistance(cube, fall.at(s), wall, still.at(s), 1e-12).Distance, 0.0) << s;
+  }
 }
 
 TEST(CollisionSimulation, SpinningBladeDoesNotTunnel)

@@ -56,6 +56,12 @@ public:
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
     c->add_flag("--fixed-step", this->Fixed, "Keep m detection steps (no adaptive dt_d)");
+    c->add_option("--stagger",
+       this->Stagger,
+       "Queue: spread the horizon ends over [(1 - s) h, h] and renew each body's horizon box "
+       "alone (0: rebuild all at once when the horizon ends)")
+      ->check(CLI::Range(0.0, 0.999))
+      ->capture_default_str();
     c->add_option("--seed", this->Seed, "Random seed of the scene")->capture_default_str();
     c->add_flag("--json", this->Json, "Print JSON");
     return c;
@@ -88,6 +94,7 @@ public:
     options.MaxDetectionSteps = std::max(16, this->SubSteps);
     options.Adaptive = !this->Fixed;
     options.Seed = this->Seed;
+    options.Stagger = this->Stagger;
     std::unique_ptr<parallax::CollisionSimulation> simulation =
       scene ? std::make_unique<parallax::CollisionSimulation>(scene->Bodies, scene->World, options)
             : std::make_unique<parallax::CollisionSimulation>(options);
@@ -114,11 +121,21 @@ public:
         { "sent_back_untested", s.Conservative },
         { "bounds_computed", s.BoundUpdates },
         { "queue_rebuilds", s.Rebuilds },
+        { "stagger", options.Stagger },
         { "missed", this->Verify ? nlohmann::json(s.Missed) : nlohmann::json() },
         { "frame_cpu_ms_median", s.MedianCpuMs },
         { "frame_cpu_ms_max", s.MaxCpuMs },
         { "frames_over_budget", s.OverBudget },
-        { "frames_over_budget_cpu", s.OverBudgetCpu } };
+        { "frames_over_budget_cpu", s.OverBudgetCpu },
+        { "detection_ms_median", s.MedianDetectionMs },
+        { "detection_cpu_ms_median", s.MedianDetectionCpuMs },
+        { "detection_cpu_ms_max", s.MaxDetectionCpuMs },
+        { "motion_cpu_ms_median", s.MedianMotionCpuMs },
+        { "detection_over_budget", s.OverBudgetDetection },
+        { "detection_over_budget_cpu", s.OverBudgetDetectionCpu },
+        { "culled_by_spheres", s.Culled },
+        { "swept_interrupted", s.Interrupted },
+        { "horizon_renewals", s.Refreshes } };
       out << j.dump(2) << '\n';
       return 0;
     }
@@ -150,10 +167,16 @@ public:
     {
       out << "verify: collisions among pairs not examined: " << s.Missed << '\n';
     }
+    out << "detection ms (frame minus motion integration): median " << s.MedianDetectionMs
+        << " (CPU: median " << s.MedianDetectionCpuMs << ", max " << s.MaxDetectionCpuMs
+        << "); motion CPU ms median " << s.MedianMotionCpuMs << "\npairs culled by bounding "
+        << "spheres: " << s.Culled << "; swept tests interrupted: " << s.Interrupted
+        << "; horizon boxes renewed one by one: " << s.Refreshes << '\n';
     if (this->Budget > 0)
     {
       out << "frames over 1.1 x budget: " << s.OverBudget << " (by CPU time: " << s.OverBudgetCpu
-          << ")\n";
+          << "); detection over 1.1 x budget: " << s.OverBudgetDetection
+          << " (by CPU time: " << s.OverBudgetDetectionCpu << ")\n";
     }
     return 0;
   }
@@ -169,6 +192,7 @@ private:
   int Frames = 60;
   int SubSteps = 2;
   bool Fixed = false;
+  double Stagger = 0.9;
   unsigned Seed = 1;
   bool Json = false;
 };

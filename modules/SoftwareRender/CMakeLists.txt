@@ -8,6 +8,8 @@ vtk_module_add_module(Parallax::SoftwareRender
     pxClipVertex.cxx
     pxDepthBuffer.cxx
     pxFrameBuffer.cxx
+    pxMeshTopology.cxx
+    pxMeshTopologyCache.cxx
     pxPerspectiveProjection.cxx
     pxPhongReflection.cxx
     pxPolygonClipper.cxx
@@ -30,6 +32,8 @@ vtk_module_add_module(Parallax::SoftwareRender
     pxClipVertex.h
     pxDepthBuffer.h
     pxFrameBuffer.h
+    pxMeshTopology.h
+    pxMeshTopologyCache.h
     pxPerspectiveProjection.h
     pxPhongReflection.h
     pxPolygonClipper.h

@@ -92,8 +92,19 @@ std::size_t PolygonRasterizer::drawPolygon(const std::vector<ClipVertex>& poly,
   const std::vector<WindowPoint>& win,
   const Style& style)
 {
-  const std::size_t n = poly.size();
-  if (n < 3 || win.size() != n)
+  if (win.size() != poly.size())
+  {
+    return 0;
+  }
+  return this->drawPolygon(poly.data(), win.data(), poly.size(), style);
+}
+
+std::size_t PolygonRasterizer::drawPolygon(const ClipVertex* poly,
+  const WindowPoint* win,
+  std::size_t n,
+  const Style& style)
+{
+  if (n < 3)
   {
     return 0;
   }

@@ -72,6 +72,11 @@ public:
   std::size_t drawPolygon(const std::vector<ClipVertex>& polygon,
     const std::vector<WindowPoint>& window,
     const Style& style);
+  /** The same for n corners and their window points in arrays. */
+  std::size_t drawPolygon(const ClipVertex* polygon,
+    const WindowPoint* window,
+    std::size_t n,
+    const Style& style);
 
   /**
    * A clipped segment with Bresenham (BresenhamLine), colours (the vertices' Color) and depth

@@ -71,6 +71,11 @@ struct PARALLAXSOFTWARERENDER_EXPORT SoftwareOptions
   std::vector<ClipPlane> ClipPlanes;
   /** Keep, per pixel, the index of the triangle that wrote it (SoftwareFrame::TriangleIds). */
   bool TriangleIds = false;
+  /**
+   * Take each surface's triangles, edges, lines and points from MeshTopologyCache (built once
+   * per surface and MTime) instead of traversing its cells every frame. The image is the same.
+   */
+  bool CacheTopology = true;
 };
 } // namespace parallax
 

@@ -4,6 +4,8 @@
 #include "pxBackfaceCuller.h"
 #include "pxError.h"
 #include "pxFrameBuffer.h"
+#include "pxMeshTopology.h"
+#include "pxMeshTopologyCache.h"
 #include "pxPerspectiveProjection.h"
 #include "pxPolygonClipper.h"
 #include "pxPolygonRasterizer.h"
@@ -12,26 +14,23 @@
 #include "pxSeedTransform.h"
 #include "pxShadingSettings.h"
 
-#include <vtkCellArray.h>
-#include <vtkCellArrayIterator.h>
 #include <vtkDataArray.h>
-#include <vtkIdList.h>
-#include <vtkNew.h>
+#include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkPolygon.h>
-#include <vtkTriangleStrip.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <exception>
 #include <iterator>
 #include <mutex>
-#include <set>
 #include <thread>
 #include <utility>
 
@@ -192,103 +191,148 @@ Color3 hueRamp(double t)
   }
 }
 
-/** Triangles of a polygon cell: a fan when convex, VTK's ear cutting otherwise. */
-void triangulate(vtkPoints* points,
-  vtkIdType n,
-  const vtkIdType* ids,
-  std::vector<std::array<int, 3>>& out)
+/**
+ * Storage for one value per vertex that is not initialised on allocation (the vertex stage's
+ * threads write every element) and keeps its memory for the next frame (Workspace).
+ */
+template<typename T>
+class VertexArray
 {
-  if (n < 3)
+public:
+  void allocate(std::size_t n)
   {
-    return;
-  }
-  if (n == 3)
-  {
-    out.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
-    return;
-  }
-  std::vector<Vec3> p(static_cast<std::size_t>(n));
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    points->GetPoint(ids[i], p[static_cast<std::size_t>(i)].data());
-  }
-  // Newell normal, then convexity: every corner turns the same way.
-  Vec3 nn{ 0, 0, 0 };
-  for (std::size_t i = 0; i < p.size(); ++i)
-  {
-    const Vec3& a = p[i];
-    const Vec3& b = p[(i + 1) % p.size()];
-    nn[0] += (a[1] - b[1]) * (a[2] + b[2]);
-    nn[1] += (a[2] - b[2]) * (a[0] + b[0]);
-    nn[2] += (a[0] - b[0]) * (a[1] + b[1]);
-  }
-  bool convex = true;
-  for (std::size_t i = 0; i < p.size() && convex; ++i)
-  {
-    const Vec3& a = p[i];
-    const Vec3& b = p[(i + 1) % p.size()];
-    const Vec3& c = p[(i + 2) % p.size()];
-    const Vec3 turn = BackfaceCuller::polygonNormal(a, b, c);
-    convex = dot(turn, nn) >= 0.0;
-  }
-  if (!convex)
-  {
-    vtkNew<vtkPolygon> polygon;
-    polygon->GetPointIds()->SetNumberOfIds(n);
-    polygon->GetPoints()->SetNumberOfPoints(n);
-    for (vtkIdType i = 0; i < n; ++i)
+    if (n > this->Capacity)
     {
-      polygon->GetPointIds()->SetId(i, ids[i]);
-      polygon->GetPoints()->SetPoint(i, p[static_cast<std::size_t>(i)].data());
+      this->Data.reset(new T[n]);
+      this->Capacity = n;
     }
-    vtkNew<vtkIdList> tris;
-    if (polygon->Triangulate(tris) && tris->GetNumberOfIds() % 3 == 0 && tris->GetNumberOfIds() > 0)
+    this->Size = n;
+  }
+  /** Empty; the memory is kept. */
+  void reset() { this->Size = 0; }
+  bool empty() const { return this->Size == 0; }
+  std::size_t size() const { return this->Size; }
+  std::size_t bytes() const { return this->Capacity * sizeof(T); }
+  T& operator[](std::size_t i) { return this->Data[i]; }
+  const T& operator[](std::size_t i) const { return this->Data[i]; }
+
+private:
+  std::unique_ptr<T[]> Data;
+  std::size_t Size = 0;
+  std::size_t Capacity = 0;
+};
+
+/** The raw values of a float or double array with 3 components, for the vertex stage. */
+struct Raw3
+{
+  const float* F = nullptr;
+  const double* D = nullptr;
+  vtkDataArray* Array = nullptr;
+
+  explicit Raw3(vtkDataArray* a = nullptr)
+    : Array(a)
+  {
+    if (a && a->GetNumberOfComponents() == 3)
     {
-      for (vtkIdType t = 0; t < tris->GetNumberOfIds(); t += 3)
+      if (auto* f = vtkFloatArray::SafeDownCast(a))
       {
-        std::array<int, 3> tri;
-        for (int k = 0; k < 3; ++k)
-        {
-          const vtkIdType local = tris->GetId(t + k);
-          tri[k] = static_cast<int>(local >= 0 && local < n ? ids[local] : local);
-        }
-        out.push_back(tri);
+        this->F = f->GetPointer(0);
       }
-      return;
+      else if (auto* d = vtkDoubleArray::SafeDownCast(a))
+      {
+        this->D = d->GetPointer(0);
+      }
     }
   }
-  for (vtkIdType i = 1; i + 1 < n; ++i)
+  /** The same values as vtkDataArray::GetTuple (float widened to double). */
+  void get(std::size_t i, double out[3]) const
   {
-    out.push_back(
-      { static_cast<int>(ids[0]), static_cast<int>(ids[i]), static_cast<int>(ids[i + 1]) });
+    if (this->F)
+    {
+      const float* p = this->F + 3 * i;
+      out[0] = p[0];
+      out[1] = p[1];
+      out[2] = p[2];
+    }
+    else if (this->D)
+    {
+      const double* p = this->D + 3 * i;
+      out[0] = p[0];
+      out[1] = p[1];
+      out[2] = p[2];
+    }
+    else
+    {
+      this->Array->GetTuple(static_cast<vtkIdType>(i), out);
+    }
   }
-}
+};
 
 /** A mesh after stage 1: everything per vertex, in view and clip coordinates. */
 struct PreparedMesh
 {
   const SoftwareMesh* Source = nullptr;
-  std::vector<Vec3> Position; // view coordinates
-  std::vector<Vec4> Clip;
-  std::vector<Vec3> Normal;  // view coordinates, unit; empty: use face normals
-  std::vector<Color3> Color; // base colour per vertex; empty: the material colour
-  std::vector<Color3> Lit;   // Gouraud: lit colour per vertex (front side)
-  std::vector<std::array<int, 3>> Triangles;
-  std::vector<std::pair<int, int>> Lines;
-  std::vector<int> Points;
+  std::shared_ptr<const MeshTopology> Topology; // triangles, lines, points (flat arrays)
+  std::size_t VertexCount = 0;
+  std::size_t FirstVertex = 0; // over all meshes, for the vertex stage's partition
+  VertexArray<Vec3> Position;  // view coordinates
+  VertexArray<Vec4> Clip;
+  VertexArray<Vec3> Normal;  // view coordinates, unit; empty: use face normals
+  VertexArray<Color3> Color; // base colour per vertex; empty: the material colour
+  VertexArray<Color3> Lit;   // Gouraud: lit colour per vertex (front side)
+  // Inputs of the vertex stage.
+  SeedTransform ModelView;
+  SeedTransform NormalMatrix;
+  Raw3 Points;
+  Raw3 Normals;
+  vtkDataArray* RgbScalars = nullptr; // 8-bit RGB(A) colours read per vertex
   Color3 LineColor{ 0, 0, 0 };
   bool LinesUseVertexColors = false;
   PhongReflection::Coefficients K;
   const PhongReflection* Lighting = nullptr; // R.V or N.H, as the mesh asks
   std::vector<Vec4> UserPlanes;              // clipping planes in clip coordinates
   std::size_t FirstTriangle = 0;             // global index of its first triangle
+
+  const std::vector<std::array<int, 3>>& triangles() const
+  {
+    static const std::vector<std::array<int, 3>> none;
+    return this->Topology ? this->Topology->Triangles : none;
+  }
+  /** Back to the defaults, keeping the per-vertex memory. */
+  void reset()
+  {
+    this->Source = nullptr;
+    this->Topology.reset();
+    this->VertexCount = this->FirstVertex = this->FirstTriangle = 0;
+    for (VertexArray<Vec3>* a : { &this->Position, &this->Normal, &this->Color, &this->Lit })
+    {
+      a->reset();
+    }
+    this->Clip.reset();
+    this->ModelView = this->NormalMatrix = SeedTransform();
+    this->Points = this->Normals = Raw3();
+    this->RgbScalars = nullptr;
+    this->LineColor = { 0, 0, 0 };
+    this->LinesUseVertexColors = false;
+    this->K = PhongReflection::Coefficients();
+    this->Lighting = nullptr;
+    this->UserPlanes.clear();
+  }
+  std::size_t bytes() const
+  {
+    return this->Position.bytes() + this->Clip.bytes() + this->Normal.bytes() +
+           this->Color.bytes() + this->Lit.bytes();
+  }
 };
 
-/** A polygon after stages 2-4, ready for scan conversion. */
+/**
+ * A polygon after stages 2-4, ready for scan conversion: its corners are Count consecutive
+ * entries from First of its part's vertex and window pools.
+ */
 struct ScreenPolygon
 {
-  std::vector<ClipVertex> Vertices;
-  std::vector<WindowPoint> Window;
+  std::size_t First = 0;
+  std::size_t Count = 0;
   PolygonRasterizer::Style Style;
   int FirstRow = 0;
   int LastRow = -1;
@@ -308,37 +352,153 @@ struct ScreenPoint
   int Size;
 };
 
+/** The output of stages 2-4 for one part (a range of triangles); the parts stay separate. */
 struct GeometryOutput
 {
+  std::vector<ClipVertex> Vertices; // corners of all polygons of this part
+  std::vector<WindowPoint> Window;  // their window coordinates
   std::vector<ScreenPolygon> Opaque;
   std::vector<ScreenPolygon> Translucent;
   std::vector<ScreenLine> Lines;
   std::vector<ScreenPoint> Points;
   SoftwareStatistics Stats;
+
+  /** Empty, keeping the memory. */
+  void clear()
+  {
+    this->Vertices.clear();
+    this->Window.clear();
+    this->Opaque.clear();
+    this->Translucent.clear();
+    this->Lines.clear();
+    this->Points.clear();
+    this->Stats = SoftwareStatistics();
+  }
+  std::size_t bytes() const
+  {
+    return this->Vertices.capacity() * sizeof(ClipVertex) +
+           this->Window.capacity() * sizeof(WindowPoint) +
+           (this->Opaque.capacity() + this->Translucent.capacity()) * sizeof(ScreenPolygon) +
+           this->Lines.capacity() * sizeof(ScreenLine) +
+           this->Points.capacity() * sizeof(ScreenPoint);
+  }
 };
 
-void rowRange(ScreenPolygon& p)
+/**
+ * The memory of one render -- per-vertex arrays, the polygon pools of stages 2-4, the frame
+ * buffer -- kept for the next render, so that repeated frames neither fault fresh pages in nor
+ * return them to the system (at 1280 x 720 the colour and depth buffers alone are 15 MB).
+ * Each render leases one (renders on several threads at once each get their own).
+ */
+struct Workspace
 {
-  double lo = p.Window[0].Y, hi = p.Window[0].Y;
-  for (const WindowPoint& w : p.Window)
+  std::vector<PreparedMesh> Prepared;
+  std::vector<GeometryOutput> Parts;
+  GeometryOutput Extras;
+  std::unique_ptr<FrameBuffer> Target;
+  /**
+   * The pixels of the last image handed out. Reused for the next image only when nothing
+   * else holds them any more (reference count 1: the caller has released that frame's image).
+   */
+  vtkSmartPointer<vtkUnsignedCharArray> Pixels;
+
+  std::size_t bytes() const
   {
-    lo = std::min(lo, w.Y);
-    hi = std::max(hi, w.Y);
+    std::size_t n = this->Extras.bytes();
+    for (const PreparedMesh& m : this->Prepared)
+    {
+      n += m.bytes();
+    }
+    for (const GeometryOutput& g : this->Parts)
+    {
+      n += g.bytes();
+    }
+    if (this->Target)
+    {
+      n += static_cast<std::size_t>(this->Target->width()) *
+           static_cast<std::size_t>(this->Target->height()) * 20;
+    }
+    return n;
+  }
+};
+
+/** Takes a Workspace from the free list (or a new one) and gives it back at the end. */
+class WorkspaceLease
+{
+public:
+  WorkspaceLease()
+  {
+    {
+      std::lock_guard<std::mutex> guard(lock());
+      if (!pool().empty())
+      {
+        this->Space = std::move(pool().back());
+        pool().pop_back();
+      }
+    }
+    if (!this->Space)
+    {
+      this->Space = std::make_unique<Workspace>();
+    }
+  }
+  ~WorkspaceLease()
+  {
+    // Keep at most a few, and none that holds much (a huge mesh's arrays are freed).
+    constexpr std::size_t MaxBytes = std::size_t{ 96 } << 20;
+    if (this->Space->bytes() > MaxBytes)
+    {
+      return;
+    }
+    std::lock_guard<std::mutex> guard(lock());
+    if (pool().size() < 2)
+    {
+      pool().push_back(std::move(this->Space));
+    }
+  }
+  WorkspaceLease(const WorkspaceLease&) = delete;
+  WorkspaceLease& operator=(const WorkspaceLease&) = delete;
+  Workspace& operator*() { return *this->Space; }
+
+private:
+  static std::mutex& lock()
+  {
+    static std::mutex m;
+    return m;
+  }
+  static std::vector<std::unique_ptr<Workspace>>& pool()
+  {
+    static std::vector<std::unique_ptr<Workspace>> p;
+    return p;
+  }
+  std::unique_ptr<Workspace> Space;
+};
+
+void rowRange(ScreenPolygon& p, const WindowPoint* w)
+{
+  double lo = w[0].Y, hi = w[0].Y;
+  for (std::size_t k = 0; k < p.Count; ++k)
+  {
+    lo = std::min(lo, w[k].Y);
+    hi = std::max(hi, w[k].Y);
   }
   p.FirstRow = static_cast<int>(std::ceil(lo - 0.5));
   p.LastRow = static_cast<int>(std::ceil(hi - 0.5)) - 1;
 }
 
-/** Stage 1 for one mesh: vertices to view and clip space (row vectors), normals, colours. */
-PreparedMesh prepare(const SoftwareMesh& mesh,
+/**
+ * Stage 1a for one mesh, on the calling thread: the material, the user planes in clip space,
+ * the topology (from the cache or built: `topology`), the matrices, and the per-vertex
+ * storage, which stage 1b (vertexStage) fills.
+ */
+void setUp(PreparedMesh& m,
+  const SoftwareMesh& mesh,
   const SeedTransform& view,
-  const SeedTransform& projection,
   const PhongReflection& lighting,
   const Transform& worldToClip,
   const SoftwareOptions& options,
-  int threads)
+  std::shared_ptr<const MeshTopology> topology)
 {
-  PreparedMesh m;
+  m.reset();
   m.Source = &mesh;
   m.Lighting = &lighting;
   vtkPolyData* poly = mesh.Surface;
@@ -355,65 +515,46 @@ PreparedMesh prepare(const SoftwareMesh& mesh,
       }
     }
   }
+  // Edges of surface_with_edges are dark (SceneRenderer's edge colour); wireframe lines and
+  // lines cells take the surface's colours, lit at the vertices when there are normals.
+  m.LinesUseVertexColors = look.Style != Representation::SurfaceWithEdges;
+  m.LineColor = { 0.1, 0.1, 0.1 };
   vtkPoints* points = poly ? poly->GetPoints() : nullptr;
   if (!points || points->GetNumberOfPoints() == 0)
   {
-    return m;
+    return;
   }
+  m.Topology = std::move(topology);
   const vtkIdType np = points->GetNumberOfPoints();
+  const std::size_t n = static_cast<std::size_t>(np);
+  m.VertexCount = n;
   // P . M_world . M_view: the seed's chain, applied to row vectors.
-  const SeedTransform modelView = SeedTransform::fromTransform(mesh.World).then(view);
-  const SeedTransform normalMatrix = modelView.normalMatrix();
-  m.Position.resize(static_cast<std::size_t>(np));
-  m.Clip.resize(static_cast<std::size_t>(np));
+  m.ModelView = SeedTransform::fromTransform(mesh.World).then(view);
+  m.NormalMatrix = m.ModelView.normalMatrix();
+  m.Points = Raw3(points->GetData());
+  m.Position.allocate(n);
+  m.Clip.allocate(n);
   vtkDataArray* normals = poly->GetPointData()->GetNormals();
-  if (normals)
+  // Normals that are not one 3-vector per point are ignored (face normals are used instead).
+  if (normals && normals->GetNumberOfComponents() == 3 && normals->GetNumberOfTuples() == np)
   {
-    m.Normal.resize(static_cast<std::size_t>(np));
+    m.Normals = Raw3(normals);
+    m.Normal.allocate(n);
   }
-  // Per vertex, in parallel over ranges of vertices for large meshes (only reads of the VTK
-  // arrays, GetPoint/GetTuple into caller storage, which are thread-safe; each range writes its
-  // own elements).
-  const int vertexParts = np >= 4096 ? threads : 1;
-  parallelParts(vertexParts,
-    static_cast<std::size_t>(np),
-    [&](std::size_t b, std::size_t e, int)
-    {
-      for (std::size_t k = b; k < e; ++k)
-      {
-        const vtkIdType i = static_cast<vtkIdType>(k);
-        double p[3];
-        points->GetPoint(i, p);
-        const Vec4 v = modelView.apply({ p[0], p[1], p[2], 1.0 });
-        m.Position[k] = { v[0] / v[3], v[1] / v[3], v[2] / v[3] };
-        m.Clip[k] = projection.apply({ m.Position[k][0], m.Position[k][1], m.Position[k][2], 1.0 });
-        if (normals)
-        {
-          double n[3];
-          normals->GetTuple(i, n);
-          m.Normal[k] = unit(normalMatrix.applyDirection({ n[0], n[1], n[2] }));
-        }
-      }
-    });
   vtkDataArray* scalars = poly->GetPointData()->GetScalars();
   if (look.ScalarColoring && scalars && scalars->GetNumberOfTuples() == np)
   {
-    m.Color.resize(static_cast<std::size_t>(np));
+    m.Color.allocate(n);
     const int nc = scalars->GetNumberOfComponents();
     if (scalars->GetDataType() == VTK_UNSIGNED_CHAR && nc >= 3)
     {
-      for (vtkIdType i = 0; i < np; ++i)
-      {
-        m.Color[static_cast<std::size_t>(i)] = { scalars->GetComponent(i, 0) / 255.0,
-          scalars->GetComponent(i, 1) / 255.0,
-          scalars->GetComponent(i, 2) / 255.0 };
-      }
+      m.RgbScalars = scalars; // read per vertex in stage 1b
     }
     else
     {
       // The first component, or the magnitude of several, over its range (as SceneRenderer
       // sets the mapper's scalar range).
-      std::vector<double> value(static_cast<std::size_t>(np));
+      std::vector<double> value(n);
       double lo = HUGE_VAL, hi = -HUGE_VAL;
       for (vtkIdType i = 0; i < np; ++i)
       {
@@ -435,112 +576,74 @@ PreparedMesh prepare(const SoftwareMesh& mesh,
         hi = std::max(hi, v);
       }
       const double span = hi > lo ? hi - lo : 1.0;
-      for (vtkIdType i = 0; i < np; ++i)
+      for (std::size_t i = 0; i < n; ++i)
       {
-        m.Color[static_cast<std::size_t>(i)] =
-          hueRamp((value[static_cast<std::size_t>(i)] - lo) / span);
+        m.Color[i] = hueRamp((value[i] - lo) / span);
       }
     }
   }
-  auto baseColor = [&](int i) -> Color3
-  { return m.Color.empty() ? look.Color : m.Color[static_cast<std::size_t>(i)]; };
   if (options.Shading == ShadingModel::Gouraud && !m.Normal.empty())
   {
-    m.Lit.resize(static_cast<std::size_t>(np));
-    parallelParts(vertexParts,
-      static_cast<std::size_t>(np),
-      [&](std::size_t b, std::size_t e, int)
-      {
-        for (std::size_t k = b; k < e; ++k)
-        {
-          m.Lit[k] = clamp01(
-            lighting.shade(m.Position[k], m.Normal[k], m.K, baseColor(static_cast<int>(k))));
-        }
-      });
+    m.Lit.allocate(n);
   }
+}
 
-  // Cells: polygons (triangulated) and strips become triangles; lines and vertices stay.
-  const vtkIdType* ids = nullptr;
-  vtkIdType n = 0;
-  vtkCellArray* polys = poly->GetPolys();
-  std::set<std::pair<int, int>> edges;
-  const bool wantEdges = options.Lines && (look.Style == Representation::SurfaceWithEdges ||
-                                            look.Style == Representation::Wireframe);
-  // A polygon's triangles (unless only its edges or points are drawn) and its edges.
-  auto addCell = [&](vtkIdType count, const vtkIdType* cellIds)
+/**
+ * Stage 1b for vertices [b, e) of one mesh: to view and clip space (row vectors), normals,
+ * 8-bit colours and, for Gouraud, the lit colour. Only reads the VTK arrays (raw pointers or
+ * GetTuple/GetComponent into local storage, which are thread-safe) and writes its own
+ * elements, so disjoint ranges run on the threads at once.
+ */
+void vertexStage(PreparedMesh& m, const SeedTransform& projection, std::size_t b, std::size_t e)
+{
+  const bool hasNormals = !m.Normal.empty();
+  const Color3& materialColor = m.Source->Look.Color;
+  for (std::size_t k = b; k < e; ++k)
   {
-    if (look.Style != Representation::Wireframe && look.Style != Representation::Points)
+    double p[3];
+    m.Points.get(k, p);
+    const Vec4 v = m.ModelView.apply({ p[0], p[1], p[2], 1.0 });
+    const Vec3 position{ v[0] / v[3], v[1] / v[3], v[2] / v[3] };
+    m.Position[k] = position;
+    m.Clip[k] = projection.apply({ position[0], position[1], position[2], 1.0 });
+    if (hasNormals)
     {
-      triangulate(points, count, cellIds, m.Triangles);
+      double n[3];
+      m.Normals.get(k, n);
+      m.Normal[k] = unit(m.NormalMatrix.applyDirection({ n[0], n[1], n[2] }));
     }
-    if (wantEdges)
+    if (m.RgbScalars)
     {
-      for (vtkIdType i = 0; i < count; ++i)
-      {
-        const int a = static_cast<int>(cellIds[i]), b = static_cast<int>(cellIds[(i + 1) % count]);
-        edges.insert({ std::min(a, b), std::max(a, b) });
-      }
+      const vtkIdType i = static_cast<vtkIdType>(k);
+      m.Color[k] = { m.RgbScalars->GetComponent(i, 0) / 255.0,
+        m.RgbScalars->GetComponent(i, 1) / 255.0,
+        m.RgbScalars->GetComponent(i, 2) / 255.0 };
     }
-  };
-  auto cells = vtk::TakeSmartPointer(polys->NewIterator());
-  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
-  {
-    cells->GetCurrentCell(n, ids);
-    addCell(n, ids);
-  }
-  vtkCellArray* strips = poly->GetStrips();
-  if (strips->GetNumberOfCells() > 0)
-  {
-    vtkNew<vtkCellArray> tris;
-    auto stripCells = vtk::TakeSmartPointer(strips->NewIterator());
-    for (stripCells->GoToFirstCell(); !stripCells->IsDoneWithTraversal();
-         stripCells->GoToNextCell())
+    if (!m.Lit.empty())
     {
-      stripCells->GetCurrentCell(n, ids);
-      vtkTriangleStrip::DecomposeStrip(static_cast<int>(n), ids, tris);
-    }
-    auto triCells = vtk::TakeSmartPointer(tris->NewIterator());
-    for (triCells->GoToFirstCell(); !triCells->IsDoneWithTraversal(); triCells->GoToNextCell())
-    {
-      triCells->GetCurrentCell(n, ids);
-      addCell(n, ids);
+      const Color3& base = m.Color.empty() ? materialColor : m.Color[k];
+      m.Lit[k] = clamp01(m.Lighting->shade(m.Position[k], m.Normal[k], m.K, base));
     }
   }
-  m.Lines.assign(edges.begin(), edges.end());
-  if (options.Lines)
+}
+
+/** Append polygon corners to a part's pools with their window coordinates. */
+void appendPolygon(GeometryOutput& out,
+  const ClipVertex* corners,
+  std::size_t count,
+  ScreenPolygon& sp,
+  const SoftwareCamera& camera)
+{
+  sp.First = out.Vertices.size();
+  sp.Count = count;
+  for (std::size_t k = 0; k < count; ++k)
   {
-    auto lineCells = vtk::TakeSmartPointer(poly->GetLines()->NewIterator());
-    for (lineCells->GoToFirstCell(); !lineCells->IsDoneWithTraversal(); lineCells->GoToNextCell())
-    {
-      lineCells->GetCurrentCell(n, ids);
-      for (vtkIdType i = 0; i + 1 < n; ++i)
-      {
-        m.Lines.emplace_back(static_cast<int>(ids[i]), static_cast<int>(ids[i + 1]));
-      }
-    }
-    auto vertCells = vtk::TakeSmartPointer(poly->GetVerts()->NewIterator());
-    for (vertCells->GoToFirstCell(); !vertCells->IsDoneWithTraversal(); vertCells->GoToNextCell())
-    {
-      vertCells->GetCurrentCell(n, ids);
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        m.Points.push_back(static_cast<int>(ids[i]));
-      }
-    }
-    if (look.Style == Representation::Points)
-    {
-      m.Points.clear();
-      for (vtkIdType i = 0; i < np; ++i)
-      {
-        m.Points.push_back(static_cast<int>(i));
-      }
-    }
+    out.Vertices.push_back(corners[k]);
+    // Stage 3: division by w and the viewport.
+    out.Window.push_back(
+      PerspectiveProjection::toWindow(corners[k].Clip, camera.Width, camera.Height));
   }
-  // Edges of surface_with_edges are dark (SceneRenderer's edge colour); wireframe lines and
-  // lines cells take the surface's colours, lit at the vertices when there are normals.
-  m.LinesUseVertexColors = look.Style != Representation::SurfaceWithEdges;
-  m.LineColor = { 0.1, 0.1, 0.1 };
-  return m;
+  rowRange(sp, out.Window.data() + sp.First);
 }
 
 /** Stages 2-4 for triangles [begin, end) of the global numbering. */
@@ -558,16 +661,21 @@ void processTriangles(const std::vector<PreparedMesh>& meshes,
   {
     ++mi;
   }
+  // About half the triangles of closed meshes survive culling.
+  out.Vertices.reserve(3 * (end - begin) / 2 + 16);
+  out.Window.reserve(3 * (end - begin) / 2 + 16);
+  out.Opaque.reserve((end - begin) / 2 + 16);
+  std::vector<ClipVertex> clipped; // scratch for Sutherland-Hodgman
   for (std::size_t g = begin; g < end; ++g)
   {
-    while (g >= meshes[mi].FirstTriangle + meshes[mi].Triangles.size())
+    while (g >= meshes[mi].FirstTriangle + meshes[mi].triangles().size())
     {
       ++mi;
     }
     const PreparedMesh& m = meshes[mi];
     const Material& look = m.Source->Look;
     const PhongReflection& lighting = *m.Lighting;
-    const std::array<int, 3>& t = m.Triangles[g - m.FirstTriangle];
+    const std::array<int, 3>& t = m.triangles()[g - m.FirstTriangle];
     ++out.Stats.TrianglesIn;
     const Vec3& p0 = m.Position[static_cast<std::size_t>(t[0])];
     const Vec3& p1 = m.Position[static_cast<std::size_t>(t[1])];
@@ -610,12 +718,12 @@ void processTriangles(const std::vector<PreparedMesh>& meshes,
     }
     const Vec3 faceNormal = unit(BackfaceCuller::polygonNormal(p0, p1, p2));
     ScreenPolygon sp;
-    sp.Vertices.resize(3);
+    ClipVertex corners[3];
     Color3 mean{ 0, 0, 0 };
     for (int k = 0; k < 3; ++k)
     {
       const std::size_t i = static_cast<std::size_t>(t[k]);
-      ClipVertex& v = sp.Vertices[static_cast<std::size_t>(k)];
+      ClipVertex& v = corners[k];
       v.Clip = m.Clip[i];
       v.Position = m.Position[i];
       v.Normal = m.Normal.empty() ? faceNormal : m.Normal[i];
@@ -651,46 +759,47 @@ void processTriangles(const std::vector<PreparedMesh>& meshes,
       style.FlatColor = clamp01(lighting.shade(c, flip ? neg(faceNormal) : faceNormal, m.K, mean));
     }
     sp.SortDepth = (p0[2] + p1[2] + p2[2]) / 3.0;
-    // Stage 4b: Sutherland-Hodgman where the triangle crosses the boundary.
-    if (oc[0] | oc[1] | oc[2])
+    if (!(oc[0] | oc[1] | oc[2]) && !userClip)
     {
-      ++out.Stats.Clipped;
-      sp.Vertices = PolygonClipper::clip(sp.Vertices);
-      if (sp.Vertices.empty())
-      {
-        continue;
-      }
+      appendPolygon(out, corners, 3, sp, camera);
     }
-    // Stage 4c: the user's planes, the same Sutherland-Hodgman pass in homogeneous space.
-    if (userClip)
+    else
     {
-      if (!(oc[0] | oc[1] | oc[2]))
+      clipped.assign(corners, corners + 3);
+      // Stage 4b: Sutherland-Hodgman where the triangle crosses the boundary.
+      if (oc[0] | oc[1] | oc[2])
       {
         ++out.Stats.Clipped;
-      }
-      for (const Vec4& q : m.UserPlanes)
-      {
-        sp.Vertices = PolygonClipper::clipAgainst(sp.Vertices, q);
-        if (sp.Vertices.size() < 3)
+        clipped = PolygonClipper::clip(clipped);
+        if (clipped.empty())
         {
-          break;
+          continue;
         }
       }
-      if (sp.Vertices.size() < 3)
+      // Stage 4c: the user's planes, the same Sutherland-Hodgman pass in homogeneous space.
+      if (userClip)
       {
-        continue;
+        if (!(oc[0] | oc[1] | oc[2]))
+        {
+          ++out.Stats.Clipped;
+        }
+        for (const Vec4& q : m.UserPlanes)
+        {
+          clipped = PolygonClipper::clipAgainst(clipped, q);
+          if (clipped.size() < 3)
+          {
+            break;
+          }
+        }
+        if (clipped.size() < 3)
+        {
+          continue;
+        }
       }
+      appendPolygon(out, clipped.data(), clipped.size(), sp, camera);
     }
-    // Stage 3: division by w and the viewport.
-    sp.Window.resize(sp.Vertices.size());
-    for (std::size_t k = 0; k < sp.Vertices.size(); ++k)
-    {
-      sp.Window[k] =
-        PerspectiveProjection::toWindow(sp.Vertices[k].Clip, camera.Width, camera.Height);
-    }
-    rowRange(sp);
     ++out.Stats.Rasterized;
-    (look.Opacity < 1.0 ? out.Translucent : out.Opaque).push_back(std::move(sp));
+    (look.Opacity < 1.0 ? out.Translucent : out.Opaque).push_back(sp);
   }
 }
 
@@ -734,7 +843,11 @@ void processLinesAndPoints(const PreparedMesh& m,
     }
     return v;
   };
-  for (const auto& [ia, ib] : m.Lines)
+  if (!m.Topology)
+  {
+    return;
+  }
+  for (const auto& [ia, ib] : m.Topology->Lines)
   {
     ClipVertex a = vertex(ia), b = vertex(ib);
     if (!PolygonClipper::clipSegment(a, b) ||
@@ -748,7 +861,7 @@ void processLinesAndPoints(const PreparedMesh& m,
       a.Color,
       b.Color });
   }
-  for (int i : m.Points)
+  for (int i : m.Topology->Points)
   {
     const ClipVertex v = vertex(i);
     if (PolygonClipper::outcode(v.Clip) != 0 ||
@@ -1011,80 +1124,219 @@ SoftwareFrame SoftwareRenderer::render(const std::vector<SoftwareMesh>& meshes,
   const SeedTransform view = SeedTransform::fromTransform(camera.View);
   const SeedTransform projection = SeedTransform::fromTransform(camera.Projection);
 
-  // Stage 1, mesh after mesh (meshes may share one vtkPolyData: the cache hands the same
-  // surface to every node with the same source); within a large mesh the per-vertex work runs
-  // on the threads, the cell traversal serially.
-  std::vector<PreparedMesh> prepared(meshes.size());
-  for (std::size_t i = 0; i < meshes.size(); ++i)
+  // Stage 1a on this thread, per mesh: the clipping-plane limit, then the topology (the cell
+  // traversal: triangles, edges, lines, points as flat arrays). It comes from
+  // MeshTopologyCache while the surface's MTime is the one it was built at; the missing ones
+  // are built on the threads, one surface per task (meshes may share a vtkPolyData: the
+  // geometry cache hands the same surface to every node with the same source, and each
+  // surface is built once).
+  for (const SoftwareMesh& mesh : meshes)
   {
-    const PhongReflection::Highlight h = meshes[i].Highlight.value_or(options.Highlight);
     std::size_t planes = userPlanes;
-    for (const ClipPlane& p : meshes[i].ClipPlanes)
+    for (const ClipPlane& p : mesh.ClipPlanes)
     {
       planes += p.Enabled;
     }
     if (planes > static_cast<std::size_t>(ShadingSettings::MaxClipPlanes))
     {
       throw Error("software renderer",
-        "'" + meshes[i].Name + "' has " + std::to_string(planes) + " clipping planes; at most " +
+        "'" + mesh.Name + "' has " + std::to_string(planes) + " clipping planes; at most " +
           std::to_string(ShadingSettings::MaxClipPlanes) + " are supported");
     }
-    prepared[i] = prepare(meshes[i],
+  }
+  MeshTopologyCache& topologyCache = MeshTopologyCache::instance();
+  std::vector<std::shared_ptr<const MeshTopology>> topology(meshes.size());
+  auto sameTopology = [&](std::size_t a, std::size_t b) {
+    return meshes[a].Surface == meshes[b].Surface && meshes[a].Look.Style == meshes[b].Look.Style;
+  };
+  std::vector<std::size_t> missing; // the first mesh of each surface still to traverse
+  for (std::size_t i = 0; i < meshes.size(); ++i)
+  {
+    if (options.CacheTopology)
+    {
+      topology[i] = topologyCache.find(meshes[i].Surface, meshes[i].Look.Style, options.Lines);
+    }
+    if (!topology[i] &&
+        std::none_of(
+          missing.begin(), missing.end(), [&](std::size_t j) { return sameTopology(i, j); }))
+    {
+      missing.push_back(i);
+    }
+  }
+  if (!missing.empty())
+  {
+    std::vector<std::shared_ptr<const MeshTopology>> built(missing.size());
+    parallelParts(std::min(threads, static_cast<int>(missing.size())),
+      missing.size(),
+      [&](std::size_t b, std::size_t e, int)
+      {
+        for (std::size_t k = b; k < e; ++k)
+        {
+          const SoftwareMesh& mesh = meshes[missing[k]];
+          built[k] = std::make_shared<const MeshTopology>(
+            MeshTopology::build(mesh.Surface, mesh.Look.Style, options.Lines));
+        }
+      });
+    for (std::size_t k = 0; k < missing.size(); ++k)
+    {
+      const std::size_t first = missing[k];
+      if (options.CacheTopology)
+      {
+        topologyCache.insert(
+          meshes[first].Surface, meshes[first].Look.Style, options.Lines, built[k]);
+      }
+      for (std::size_t i = first; i < meshes.size(); ++i)
+      {
+        if (!topology[i] && sameTopology(i, first))
+        {
+          topology[i] = built[k];
+        }
+      }
+    }
+  }
+  // The rest of stage 1a: material, planes in clip space, matrices, per-vertex storage.
+  WorkspaceLease lease;
+  Workspace& space = *lease;
+  std::vector<PreparedMesh>& prepared = space.Prepared;
+  prepared.resize(meshes.size());
+  std::size_t vertices = 0;
+  for (std::size_t i = 0; i < meshes.size(); ++i)
+  {
+    const PhongReflection::Highlight h = meshes[i].Highlight.value_or(options.Highlight);
+    setUp(prepared[i],
+      meshes[i],
       view,
-      projection,
       h == PhongReflection::Highlight::HalfVector ? lightingNH : lightingRV,
       worldToClip,
       options,
-      threads);
+      topology[i]);
+    prepared[i].FirstVertex = vertices;
+    vertices += prepared[i].VertexCount;
   }
+  // Stage 1b: the vertices of all meshes as one sequence, cut into one contiguous part per
+  // thread (a part may span several meshes or a piece of one).
+  parallelParts(vertices >= 4096 ? threads : 1,
+    vertices,
+    [&](std::size_t b, std::size_t e, int)
+    {
+      for (PreparedMesh& m : prepared)
+      {
+        const std::size_t lo = std::max(b, m.FirstVertex);
+        const std::size_t hi = std::min(e, m.FirstVertex + m.VertexCount);
+        if (lo < hi)
+        {
+          vertexStage(m, projection, lo - m.FirstVertex, hi - m.FirstVertex);
+        }
+      }
+    });
   std::size_t triangles = 0;
   for (PreparedMesh& m : prepared)
   {
     m.FirstTriangle = triangles;
-    triangles += m.Triangles.size();
+    triangles += m.triangles().size();
   }
 
-  // Stages 2-4 over ranges of triangles; the parts are concatenated in order.
-  std::vector<GeometryOutput> parts(static_cast<std::size_t>(threads));
-  parallelParts(threads,
-    triangles,
-    [&](std::size_t b, std::size_t e, int p)
+  // Stages 2-4 in chunks of ChunkTriangles triangles in scene order, taken by the threads as
+  // they come free (a translucent mesh, never culled, costs more per triangle than a closed
+  // one, so equal ranges per thread would not balance); each chunk keeps its own output, and
+  // the chunks are drawn in order. Task 0 is the lines and points of all meshes.
+  constexpr std::size_t ChunkTriangles = 1024;
+  const std::size_t chunks = (triangles + ChunkTriangles - 1) / ChunkTriangles;
+  std::vector<GeometryOutput>& parts = space.Parts;
+  parts.resize(chunks);
+  GeometryOutput& extras = space.Extras;
+  extras.clear();
+  for (GeometryOutput& part : parts)
+  {
+    part.clear();
+  }
+  std::atomic<std::size_t> nextTask{ 0 };
+  parallelParts(std::min(threads, static_cast<int>(chunks) + 1),
+    static_cast<std::size_t>(threads),
+    [&](std::size_t, std::size_t, int)
     {
-      if (b < e)
+      for (std::size_t task = nextTask++; task <= chunks; task = nextTask++)
       {
-        processTriangles(prepared, b, e, eye, camera, options, parts[static_cast<std::size_t>(p)]);
+        if (task == 0)
+        {
+          for (const PreparedMesh& m : prepared)
+          {
+            if (m.Source && !m.Position.empty())
+            {
+              processLinesAndPoints(m, projection, eye, camera, options, extras);
+            }
+          }
+          continue;
+        }
+        GeometryOutput& part = parts[task - 1];
+        const std::size_t b = (task - 1) * ChunkTriangles;
+        processTriangles(
+          prepared, b, std::min(b + ChunkTriangles, triangles), eye, camera, options, part);
+        // Translucent polygons back to front (most negative view z first), ties in scene
+        // order; the chunks are merged below.
+        std::stable_sort(part.Translucent.begin(),
+          part.Translucent.end(),
+          [](const ScreenPolygon& x, const ScreenPolygon& y) { return x.SortDepth < y.SortDepth; });
       }
     });
-  GeometryOutput geometry = std::move(parts[0]);
-  for (std::size_t p = 1; p < parts.size(); ++p)
+  SoftwareStatistics geometryStats = extras.Stats;
+  // The chunks' sorted translucent lists merged: an earlier chunk's polygon comes first among
+  // equal depths, so this is a stable sort of all of them in scene order (chunk after chunk).
+  struct PolygonRef
   {
-    add(geometry.Stats, parts[p].Stats);
-    geometry.Opaque.insert(geometry.Opaque.end(),
-      std::make_move_iterator(parts[p].Opaque.begin()),
-      std::make_move_iterator(parts[p].Opaque.end()));
-    geometry.Translucent.insert(geometry.Translucent.end(),
-      std::make_move_iterator(parts[p].Translucent.begin()),
-      std::make_move_iterator(parts[p].Translucent.end()));
-  }
-  for (const PreparedMesh& m : prepared)
+    const GeometryOutput* Part;
+    const ScreenPolygon* Polygon;
+  };
+  auto nearer = [](const PolygonRef& a, const PolygonRef& b)
+  { return a.Polygon->SortDepth < b.Polygon->SortDepth; };
+  std::vector<PolygonRef> translucent, merged, next;
+  for (const GeometryOutput& part : parts)
   {
-    if (m.Source && !m.Position.empty())
+    add(geometryStats, part.Stats);
+    next.clear();
+    for (const ScreenPolygon& sp : part.Translucent)
     {
-      processLinesAndPoints(m, projection, eye, camera, options, geometry);
+      next.push_back({ &part, &sp });
     }
+    merged.clear();
+    std::merge(translucent.begin(),
+      translucent.end(),
+      next.begin(),
+      next.end(),
+      std::back_inserter(merged),
+      nearer);
+    translucent.swap(merged);
   }
-  // Translucent polygons back to front (most negative view z first), ties in scene order.
-  std::stable_sort(geometry.Translucent.begin(),
-    geometry.Translucent.end(),
-    [](const ScreenPolygon& a, const ScreenPolygon& b) { return a.SortDepth < b.SortDepth; });
   const Clock::time_point geometryDone = Clock::now();
 
   // Stages 5-7 per thread on its bands of rows.
-  FrameBuffer target(camera.Width, camera.Height, options.DepthBits, options.TriangleIds, false);
+  if (!space.Target || space.Target->width() != camera.Width ||
+      space.Target->height() != camera.Height ||
+      space.Target->depth().bits() != options.DepthBits ||
+      space.Target->keepsIds() != options.TriangleIds)
+  {
+    space.Target = std::make_unique<FrameBuffer>(
+      camera.Width, camera.Height, options.DepthBits, options.TriangleIds, false);
+  }
+  FrameBuffer& target = *space.Target; // every pixel is cleared by its thread below
   SoftwareFrame frame;
-  frame.Image = target.newImage();
-  unsigned char* rgb =
-    vtkUnsignedCharArray::SafeDownCast(frame.Image->GetPointData()->GetScalars())->GetPointer(0);
+  const vtkIdType pixelCount = static_cast<vtkIdType>(camera.Width) * camera.Height;
+  if (space.Pixels && space.Pixels->GetReferenceCount() == 1 &&
+      space.Pixels->GetNumberOfComponents() == 3 && space.Pixels->GetNumberOfTuples() == pixelCount)
+  {
+    // The last frame's pixels, released by their image: no fresh pages to fault in.
+    frame.Image = vtkSmartPointer<vtkImageData>::New();
+    frame.Image->SetDimensions(camera.Width, camera.Height, 1);
+    space.Pixels->SetName("RGB");
+    space.Pixels->Modified();
+    frame.Image->GetPointData()->SetScalars(space.Pixels);
+  }
+  else
+  {
+    frame.Image = target.newImage();
+    space.Pixels = vtkUnsignedCharArray::SafeDownCast(frame.Image->GetPointData()->GetScalars());
+  }
+  unsigned char* rgb = space.Pixels->GetPointer(0);
   const Color3 bottom = camera.Background;
   const Color3 top = camera.BackgroundTop.value_or(camera.Background);
   std::vector<std::size_t> written(static_cast<std::size_t>(threads), 0);
@@ -1100,27 +1352,32 @@ SoftwareFrame SoftwareRenderer::render(const std::vector<SoftwareMesh>& meshes,
       target.clearRows(bottom, top, [&rows](int y) { return rows.owns(y); });
       PolygonRasterizer raster(target, rows);
       std::size_t count = 0;
-      for (const ScreenPolygon& sp : geometry.Opaque)
+      auto draw = [&](const GeometryOutput& part, const ScreenPolygon& sp)
       {
         if (rows.ownsAny(sp.FirstRow, sp.LastRow))
         {
-          count += raster.drawPolygon(sp.Vertices, sp.Window, sp.Style);
+          count += raster.drawPolygon(
+            part.Vertices.data() + sp.First, part.Window.data() + sp.First, sp.Count, sp.Style);
+        }
+      };
+      for (const GeometryOutput& part : parts)
+      {
+        for (const ScreenPolygon& sp : part.Opaque)
+        {
+          draw(part, sp);
         }
       }
-      for (const ScreenLine& l : geometry.Lines)
+      for (const ScreenLine& l : extras.Lines)
       {
         count += raster.drawLine(l.A, l.B, l.ColorA, l.ColorB, 0.0);
       }
-      for (const ScreenPoint& pt : geometry.Points)
+      for (const ScreenPoint& pt : extras.Points)
       {
         count += raster.drawPoint(pt.P, pt.Color, pt.Size, 0.0);
       }
-      for (const ScreenPolygon& sp : geometry.Translucent)
+      for (const PolygonRef& r : translucent)
       {
-        if (rows.ownsAny(sp.FirstRow, sp.LastRow))
-        {
-          count += raster.drawPolygon(sp.Vertices, sp.Window, sp.Style);
-        }
+        draw(*r.Part, *r.Polygon);
       }
       target.writeRows(rgb, [&rows](int y) { return rows.owns(y); });
       written[static_cast<std::size_t>(p)] = count;
@@ -1135,7 +1392,7 @@ SoftwareFrame SoftwareRenderer::render(const std::vector<SoftwareMesh>& meshes,
   {
     frame.MeshFirstTriangle.push_back(m.FirstTriangle);
   }
-  frame.Stats = geometry.Stats;
+  frame.Stats = geometryStats;
   for (std::size_t c : written)
   {
     frame.Stats.PixelsWritten += c;

@@ -33,11 +33,15 @@ class Scene;
  *  7 shade       Phong's reflection model, flat / Gouraud / Phong / hybrid
  *                (PhongReflection, PolygonRasterizer)
  *
- * Stage 1 runs mesh by mesh (polygons with more than three corners are triangulated, strips
- * decomposed; the cells serially, the vertices of large meshes split over the threads).
- * User clipping planes (SoftwareOptions::ClipPlanes, SoftwareMesh::ClipPlanes) are a stage 4c
- * after the view volume. Stages 2-4 run per triangle, split over
- * the threads by ranges of triangles and concatenated in order; stages 5-7 run per thread
+ * Stage 1 reads each surface's cells into flat arrays once (MeshTopology: polygons with more
+ * than three corners triangulated, strips decomposed, edges, lines, points), kept in
+ * MeshTopologyCache while the surface's MTime does not change, so that repeated frames skip
+ * the serial cell traversal; then the vertices of all meshes, as one sequence split over the
+ * threads, are transformed, lit (Gouraud) and projected. User clipping planes
+ * (SoftwareOptions::ClipPlanes, SoftwareMesh::ClipPlanes) are a stage 4c after the view
+ * volume. Stages 2-4 run per triangle, in chunks of 1024 triangles that the threads take as
+ * they come free (each chunk's polygons in flat vertex pools, drawn chunk after chunk); stages
+ * 5-7 run per thread
  * on the thread's horizontal bands of the image (seed IV.3, "Partition"). Every band sees
  * the same triangles in the same order, so the image does not depend on the number of
  * threads. Opaque polygons are drawn in scene order (depth-first node order, then

@@ -8,10 +8,12 @@ target_link_libraries(px-bench-shading PRIVATE
 parallax_use_offscreen(px-bench-shading)
 
 # px-bench-software-threads: wall-clock 1 against 2 threads of the software pipeline (Google
-# Benchmark, UseRealTime; the demo scene and a 1-million-triangle sphere).
+# Benchmark, UseRealTime; the demo scene and a 1-million-triangle sphere; llvmpipe on the demo).
 find_package(benchmark REQUIRED)
 add_executable(px-bench-software-threads pxBenchSoftwareThreads.cxx)
 target_link_libraries(px-bench-software-threads PRIVATE
-  Parallax::SoftwareRender Parallax::Scene Parallax::IO Parallax::Core benchmark::benchmark)
+  Parallax::SoftwareRender Parallax::Scene Parallax::IO Parallax::Core
+  VTK::RenderingCore VTK::RenderingOpenGL2 benchmark::benchmark)
+parallax_use_offscreen(px-bench-software-threads)
 target_compile_definitions(px-bench-software-threads PRIVATE
   PARALLAX_DEMO_SCENE="${CMAKE_SOURCE_DIR}/data/demo/demo.parallax.json")

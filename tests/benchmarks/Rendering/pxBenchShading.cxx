@@ -3,6 +3,7 @@
 // 1280x720: the GPU path (OSMesa, Mesa llvmpipe) and the software pipeline (1 and 2 threads),
 // in one run, medians of wall and CPU time. Usage:
 //   px-bench-shading [--size WxH] [--resolution THETA,PHI] [--repeat N] [--models a,b,..]
+//                    [--pause-ms MS]
 #include "pxGeometryCache.h"
 #include "pxGpuShading.h"
 #include "pxOffscreenWindow.h"
@@ -29,6 +30,7 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 using namespace parallax;
@@ -63,12 +65,20 @@ struct Timing
   double CpuMs = 0.0;
 };
 
+/**
+ * Milliseconds of sleep before every timed frame (--pause-ms, default 250): keeps a run under
+ * `chrt -f 1` below the kernel's real-time budget (95 % of each second per CPU), which would
+ * otherwise throttle whichever frame is running when it is used up.
+ */
+int PauseMs = 250;
+
 template<typename F>
 Timing time(int repeat, F&& frame)
 {
   std::vector<double> wall, cpu;
   for (int i = 0; i < repeat; ++i)
   {
+    std::this_thread::sleep_for(std::chrono::milliseconds(PauseMs));
     const double c0 = cpuSeconds();
     const auto t0 = std::chrono::steady_clock::now();
     frame(i);
@@ -97,6 +107,10 @@ int main(int argc, char** argv)
     {
       std::sscanf(argv[i + 1], "%d,%d", &theta, &phi);
     }
+    else if (a == "--pause-ms")
+    {
+      PauseMs = std::max(0, std::atoi(argv[i + 1]));
+    }
     else if (a == "--repeat")
     {
       repeat = std::max(1, std::atoi(argv[i + 1]));
@@ -122,7 +136,7 @@ int main(int argc, char** argv)
     else
     {
       std::cerr << "usage: px-bench-shading [--size WxH] [--resolution T,P] [--repeat N] "
-                   "[--models flat,gouraud,phong,hybrid]\n";
+                   "[--models flat,gouraud,phong,hybrid] [--pause-ms MS]\n";
       return 2;
     }
   }

@@ -11,6 +11,8 @@ parallax_add_gtest(SoftwareRenderTests LABEL unit
     TestClipPlanes.cxx
     TestShadingSettings.cxx
     TestVertexNormals.cxx
+    TestMeshTopology.cxx
+    TestParallelStages.cxx
   LIBRARIES Parallax::SoftwareRender Parallax::Display Parallax::Scene Parallax::Core
     VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::RenderingCore
     VTK::FiltersCore VTK::FiltersSources)

@@ -43,11 +43,14 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
   this->Fragments.clear();
   this->Vertices.clear();
   this->NodeFragments.clear();
+  this->ClusterPlanes.clear();
+  this->Clusters = 0;
+  this->ClusterFragments = 0;
   this->SplitPolygons = 0;
   this->Depth = 0;
   this->InputPolygons = static_cast<std::int64_t>(mesh.numberOfTriangles());
   if (options.Candidates < 1 || options.ScoreSample < 1 || !(options.SplitWeight >= 0) ||
-      !(options.Tolerance >= 0) || options.ExhaustiveBelow < 0)
+      !(options.Tolerance >= 0) || options.ExhaustiveBelow < 0 || options.ClusterBelow < 0)
   {
     throw Error("BSP tree", "candidates and score sample must be >= 1, weight and tolerance >= 0");
   }
@@ -77,6 +80,30 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
 
   // Input triangles become fragments; degenerate ones (no plane) are dropped.
   std::vector<Plane> planes; // per fragment: its supporting plane
+  // Per fragment: a bounding sphere (centre, radius), so most classifications take one plane
+  // evaluation instead of one per vertex (the planes' normals are unit vectors).
+  std::vector<std::array<double, 4>> spheres;
+  auto addSphere = [&](std::uint32_t first, std::uint32_t count)
+  {
+    V3 c{ 0, 0, 0 };
+    for (std::uint32_t k = 0; k < count; ++k)
+    {
+      for (std::size_t a = 0; a < 3; ++a)
+      {
+        c[a] += this->Vertices[first + k][a] / static_cast<double>(count);
+      }
+    }
+    double r2 = 0;
+    for (std::uint32_t k = 0; k < count; ++k)
+    {
+      const V3& v = this->Vertices[first + k];
+      r2 = std::max(r2,
+        (v[0] - c[0]) * (v[0] - c[0]) + (v[1] - c[1]) * (v[1] - c[1]) +
+          (v[2] - c[2]) * (v[2] - c[2]));
+    }
+    // Inflated against rounding: the test below must never claim a side wrongly.
+    spheres.push_back({ c[0], c[1], c[2], std::sqrt(r2) * (1 + 1e-9) + 1e-300 });
+  };
   std::vector<std::uint32_t> all;
   this->Vertices.reserve(3 * mesh.numberOfTriangles());
   for (std::size_t t = 0; t < mesh.numberOfTriangles(); ++t)
@@ -111,6 +138,7 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     all.push_back(static_cast<std::uint32_t>(this->Fragments.size()));
     this->Fragments.push_back(f);
     planes.push_back({ n[0], n[1], n[2], -(n[0] * v[0][0] + n[1] * v[0][1] + n[2] * v[0][2]) });
+    addSphere(f.First, f.Count);
   }
   if (all.empty())
   {
@@ -119,8 +147,19 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
   std::vector<std::uint8_t> wasSplit(mesh.numberOfTriangles(), 0);
   std::mt19937 rng(options.Seed);
 
+  const double margin = tol + 1e-12 * (diagonal > 0 ? diagonal : 1.0);
   auto classify = [&](const Plane& p, std::uint32_t frag)
   {
+    const auto& sphere = spheres[frag];
+    const double centre = p[0] * sphere[0] + p[1] * sphere[1] + p[2] * sphere[2] + p[3];
+    if (centre > sphere[3] + margin)
+    {
+      return static_cast<int>(FrontSide);
+    }
+    if (centre < -(sphere[3] + margin))
+    {
+      return static_cast<int>(BackSide);
+    }
     const Fragment& f = this->Fragments[frag];
     int side = OnPlane;
     for (std::uint32_t k = 0; k < f.Count; ++k)
@@ -136,6 +175,143 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       }
     }
     return side;
+  };
+
+  // Convex position: every fragment of list has all the others on one side of its plane (within
+  // the tolerance); inner receives the planes oriented with the others on the positive side.
+  auto convexCluster = [&](const std::vector<std::uint32_t>& list, std::vector<Plane>& inner)
+  {
+    inner.clear();
+    for (std::uint32_t f : list)
+    {
+      const Plane& p = planes[f];
+      bool front = false;
+      bool back = false;
+      for (std::uint32_t g : list)
+      {
+        if (g == f)
+        {
+          continue;
+        }
+        const Fragment& fr = this->Fragments[g];
+        for (std::uint32_t k = 0; k < fr.Count; ++k)
+        {
+          const double s = eval(p, this->Vertices[fr.First + k]);
+          front |= s > tol;
+          back |= s < -tol;
+        }
+        if (front && back)
+        {
+          return false;
+        }
+      }
+      inner.push_back(back ? Plane{ -p[0], -p[1], -p[2], -p[3] } : p);
+    }
+    return true;
+  };
+  std::vector<Plane> inner;
+
+  // The unit eigenvectors of the two largest eigenvalues of the covariance of the fragments'
+  // vertices (Jacobi rotations); returns how many were found (0 for degenerate input).
+  auto principalAxes = [&](const std::vector<std::uint32_t>& frags, V3& first, V3& second)
+  {
+    double mean[3] = { 0, 0, 0 };
+    std::size_t nv = 0;
+    for (std::uint32_t f : frags)
+    {
+      const Fragment& fr = this->Fragments[f];
+      for (std::uint32_t k = 0; k < fr.Count; ++k)
+      {
+        const V3& v = this->Vertices[fr.First + k];
+        mean[0] += v[0];
+        mean[1] += v[1];
+        mean[2] += v[2];
+        ++nv;
+      }
+    }
+    if (nv < 3)
+    {
+      return std::size_t(0);
+    }
+    for (double& c : mean)
+    {
+      c /= static_cast<double>(nv);
+    }
+    double a[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
+    for (std::uint32_t f : frags)
+    {
+      const Fragment& fr = this->Fragments[f];
+      for (std::uint32_t k = 0; k < fr.Count; ++k)
+      {
+        const V3& v = this->Vertices[fr.First + k];
+        const double d[3] = { v[0] - mean[0], v[1] - mean[1], v[2] - mean[2] };
+        for (int r = 0; r < 3; ++r)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            a[r][c] += d[r] * d[c];
+          }
+        }
+      }
+    }
+    double e[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } }; // columns: eigenvectors
+    for (int sweep = 0; sweep < 16; ++sweep)
+    {
+      const double off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
+      const double diag = a[0][0] * a[0][0] + a[1][1] * a[1][1] + a[2][2] * a[2][2];
+      if (!(off > 1e-24 * diag))
+      {
+        break;
+      }
+      for (int p = 0; p < 2; ++p)
+      {
+        for (int q = p + 1; q < 3; ++q)
+        {
+          if (a[p][q] == 0)
+          {
+            continue;
+          }
+          const double theta = (a[q][q] - a[p][p]) / (2 * a[p][q]);
+          const double t =
+            (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1));
+          const double c = 1 / std::sqrt(t * t + 1);
+          const double sn = t * c;
+          for (int k = 0; k < 3; ++k)
+          {
+            const double akp = a[k][p];
+            const double akq = a[k][q];
+            a[k][p] = c * akp - sn * akq;
+            a[k][q] = sn * akp + c * akq;
+          }
+          for (int k = 0; k < 3; ++k)
+          {
+            const double apk = a[p][k];
+            const double aqk = a[q][k];
+            a[p][k] = c * apk - sn * aqk;
+            a[q][k] = sn * apk + c * aqk;
+          }
+          for (int k = 0; k < 3; ++k)
+          {
+            const double ekp = e[k][p];
+            const double ekq = e[k][q];
+            e[k][p] = c * ekp - sn * ekq;
+            e[k][q] = sn * ekp + c * ekq;
+          }
+        }
+      }
+    }
+    int order[3] = { 0, 1, 2 };
+    std::sort(order, order + 3, [&](int x, int y) { return a[x][x] > a[y][y]; });
+    if (!(a[order[1]][order[1]] > 0))
+    {
+      return std::size_t(0);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      first[static_cast<std::size_t>(k)] = e[k][order[0]];
+      second[static_cast<std::size_t>(k)] = e[k][order[1]];
+    }
+    return std::size_t(2);
   };
 
   std::vector<WorkItem> work;
@@ -169,9 +345,10 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
         sample.push_back(list[pick(rng)]);
       }
     }
+    std::size_t span = 0;
     auto score = [&](const Plane& p, std::size_t& front, std::size_t& back)
     {
-      std::size_t span = 0;
+      span = 0;
       front = back = 0;
       for (std::uint32_t f : sample)
       {
@@ -198,6 +375,9 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
                                 ? m
                                 : std::min<std::size_t>(m, static_cast<std::size_t>(candidates));
     std::uniform_int_distribution<std::size_t> pickCandidate(0, m - 1);
+    // A candidate with sampled fragments on both sides (or split) proves the node is not a
+    // convex cluster; only nodes without such a witness get the exact O(m^2) test.
+    bool mayBeCluster = m >= 2 && m <= static_cast<std::size_t>(options.ClusterBelow);
     for (std::size_t c = 0; c < tries; ++c)
     {
       const std::uint32_t f = tries == m ? list[c] : list[pickCandidate(rng)];
@@ -209,29 +389,67 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
         bestScore = s;
         bestPlane = planes[f];
       }
+      if ((front > 0 && back > 0) || span > 0)
+      {
+        mayBeCluster = false;
+      }
     }
-    // Free axis-aligned planes at the 35 %, 50 % and 65 % quantiles of the sampled vertices'
-    // coordinates (planes through vertices cut fewer polygons of structured meshes).
+    if (mayBeCluster && convexCluster(list, inner))
+    {
+      Node& node = this->Nodes[static_cast<std::size_t>(item.Node)];
+      node.Cluster = true;
+      node.First = static_cast<std::uint32_t>(this->NodeFragments.size());
+      node.Count = static_cast<std::uint32_t>(m);
+      this->NodeFragments.insert(this->NodeFragments.end(), list.begin(), list.end());
+      this->ClusterPlanes.insert(this->ClusterPlanes.end(), inner.begin(), inner.end());
+      ++this->Clusters;
+      this->ClusterFragments += m;
+      continue;
+    }
+    // Free planes at the 35 %, 50 % and 65 % quantiles of the sampled vertices' coordinates
+    // along the axes (planes through vertices cut fewer polygons of structured meshes) and,
+    // with PrincipalPlanes, along the two main axes of the sampled vertices' covariance: a cut
+    // across a surface patch's length crosses the fewest polygons.
     if (options.FreePlanes && m > 2)
     {
-      for (std::size_t a = 0; a < 3; ++a)
+      std::array<V3, 5> directions{ { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } };
+      std::size_t count = 3;
+      if (options.PrincipalPlanes)
       {
+        count += principalAxes(sample, directions[3], directions[4]);
+      }
+      for (std::size_t a = 0; a < count; ++a)
+      {
+        const V3& d = directions[a];
         tmp.clear();
         for (std::uint32_t f : sample)
         {
           const Fragment& fr = this->Fragments[f];
           for (std::uint32_t k = 0; k < fr.Count; ++k)
           {
-            tmp.push_back(this->Vertices[fr.First + k][a]);
+            const V3& v = this->Vertices[fr.First + k];
+            tmp.push_back(d[0] * v[0] + d[1] * v[1] + d[2] * v[2]);
           }
         }
+        // The median first; the other two quantiles then lie in its lower and upper part.
+        const auto half = static_cast<std::ptrdiff_t>(0.5 * static_cast<double>(tmp.size() - 1));
         for (double quantile : { 0.5, 0.35, 0.65 })
         {
           const auto at =
             static_cast<std::ptrdiff_t>(quantile * static_cast<double>(tmp.size() - 1));
-          std::nth_element(tmp.begin(), tmp.begin() + at, tmp.end());
-          Plane p{ 0, 0, 0, -tmp[static_cast<std::size_t>(at)] };
-          p[a] = 1;
+          if (quantile == 0.5)
+          {
+            std::nth_element(tmp.begin(), tmp.begin() + at, tmp.end());
+          }
+          else if (at < half)
+          {
+            std::nth_element(tmp.begin(), tmp.begin() + at, tmp.begin() + half);
+          }
+          else if (at > half)
+          {
+            std::nth_element(tmp.begin() + half + 1, tmp.begin() + at, tmp.end());
+          }
+          const Plane p{ d[0], d[1], d[2], -tmp[static_cast<std::size_t>(at)] };
           std::size_t front = 0;
           std::size_t back = 0;
           const double s = score(p, front, back);
@@ -316,6 +534,7 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
             this->Fragments.push_back(piece);
             const Plane supporting = planes[f];
             planes.push_back(supporting);
+            addSphere(piece.First, piece.Count);
           };
           add(frontPoly, fr);
           add(backPoly, bk);
@@ -341,6 +560,7 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     node.First = static_cast<std::uint32_t>(this->NodeFragments.size());
     node.Count = static_cast<std::uint32_t>(on.size());
     this->NodeFragments.insert(this->NodeFragments.end(), on.begin(), on.end());
+    this->ClusterPlanes.resize(this->NodeFragments.size(), Plane{ 0, 0, 0, 0 });
     std::vector<std::uint32_t>().swap(list);
     if (!frontList.empty())
     {
@@ -367,34 +587,54 @@ void BSPTree::backToFront(const double eye[3], std::vector<std::uint32_t>& order
   {
     return;
   }
-  order.reserve(this->NodeFragments.size());
+  // Every fragment comes out exactly once: write into place.
+  order.resize(this->NodeFragments.size());
+  std::uint32_t* out = order.data();
   const V3 e{ eye[0], eye[1], eye[2] };
-  std::vector<std::pair<std::int32_t, bool>> stack;
-  stack.emplace_back(0, false);
-  while (!stack.empty())
+  // In-order walk, far side first: one stack entry per split node (the node and its near
+  // side), pushed when the walk goes down its far side and popped when that is done.
+  std::vector<std::pair<std::int32_t, std::int32_t>> stack;
+  std::int32_t id = 0;
+  while (true)
   {
-    const auto [id, emit] = stack.back();
-    stack.pop_back();
-    const Node& n = this->Nodes[static_cast<std::size_t>(id)];
-    const bool eyeInFront = eval(n.Plane, e) >= 0;
-    const std::int32_t nearSide = eyeInFront ? n.Front : n.Back;
-    const std::int32_t farSide = eyeInFront ? n.Back : n.Front;
-    if (!emit)
+    while (id >= 0)
     {
-      stack.emplace_back(id, true);
-      if (farSide >= 0)
+      const Node& n = this->Nodes[static_cast<std::size_t>(id)];
+      if (n.Cluster)
       {
-        stack.emplace_back(farSide, false);
+        // The fragments with the eye on the others' side first (from the front of the
+        // cluster's slot), those facing the eye from outside after them (from its back).
+        std::uint32_t* inner = out;
+        std::uint32_t* outer = out + n.Count;
+        for (std::uint32_t k = n.First; k < n.First + n.Count; ++k)
+        {
+          if (eval(this->ClusterPlanes[k], e) >= 0)
+          {
+            *inner++ = this->NodeFragments[k];
+          }
+          else
+          {
+            *--outer = this->NodeFragments[k];
+          }
+        }
+        out += n.Count;
+        id = -1;
+        break;
       }
-      continue;
+      const bool eyeInFront = eval(n.Plane, e) >= 0;
+      stack.emplace_back(id, eyeInFront ? n.Front : n.Back);
+      id = eyeInFront ? n.Back : n.Front;
     }
-    order.insert(order.end(),
-      this->NodeFragments.begin() + n.First,
-      this->NodeFragments.begin() + n.First + n.Count);
-    if (nearSide >= 0)
+    if (stack.empty())
     {
-      stack.emplace_back(nearSide, false);
+      break;
     }
+    const auto [node, nearSide] = stack.back();
+    stack.pop_back();
+    const Node& n = this->Nodes[static_cast<std::size_t>(node)];
+    out = std::copy(
+      this->NodeFragments.begin() + n.First, this->NodeFragments.begin() + n.First + n.Count, out);
+    id = nearSide;
   }
 }
 } // namespace parallax

@@ -26,6 +26,14 @@ namespace parallax
  * bounding-box diagonal; default 1e-6, above float precision, so float meshes' planar quads stay
  * whole) of a plane count as on it.
  *
+ * Convex clusters: a node of at most ClusterBelow fragments in which every fragment has all
+ * the others on one side of its plane (a piece of a convex or concave surface) is not split
+ * further but kept as a cluster leaf. Such fragments need no mutual splitting: seen from any
+ * eye, those whose plane has the eye on the others' side cannot hide each other nor any of the
+ * rest, and the rest (facing the eye from outside) cannot be hidden by anything in the cluster,
+ * so drawing the first group, then the second, is a painter's order (the segment from the eye
+ * to a point of a fragment lies in the open half-space in which the occluder is not).
+ *
  * backToFront(eye) walks the tree far side first: for any eye the fragments come out in an
  * order in which no fragment is hidden by one drawn before it (the painter's order).
  */
@@ -50,7 +58,19 @@ public:
      * them) instead of Candidates random ones (0: never).
      */
     int ExhaustiveBelow = 0;
+    /**
+     * Nodes of at most this many fragments in convex position become cluster leaves (see
+     * above; 0: never). The test is exact and costs O(m^2) only for nodes that pass a cheap
+     * filter (no scored candidate plane has fragments on both sides).
+     */
+    int ClusterBelow = 256;
     bool FreePlanes = true;
+    /**
+     * With FreePlanes: planes across the two main axes of the node's vertices (covariance)
+     * at the same quantiles compete as well (off by default: on the turbine blade 1.5 % fewer
+     * fragments for 40 % more build time).
+     */
+    bool PrincipalPlanes = false;
     double Tolerance = 1e-6;
     unsigned Seed = 1;
   };
@@ -70,6 +90,12 @@ public:
     std::uint32_t First = 0; ///< into nodeFragments(): the fragments in this plane
     std::uint32_t Count = 0;
     bool FreePlane = false; ///< an axis-aligned plane, not a polygon's
+    /**
+     * A cluster leaf: no plane of its own (Plane is unused); its fragments' planes, oriented
+     * with the other fragments of the cluster on the positive side, are clusterPlanes()[First
+     * .. First + Count).
+     */
+    bool Cluster = false;
   };
 
   /** Throws parallax::Error for non-finite points or bad indices. */
@@ -80,6 +106,11 @@ public:
   const std::vector<Fragment>& fragments() const { return this->Fragments; }
   const std::vector<std::array<double, 3>>& vertices() const { return this->Vertices; }
   const std::vector<std::uint32_t>& nodeFragments() const { return this->NodeFragments; }
+  /** Parallel to nodeFragments(): for fragments of cluster leaves their oriented plane. */
+  const std::vector<std::array<double, 4>>& clusterPlanes() const { return this->ClusterPlanes; }
+  /** Cluster leaves and the fragments in them. */
+  std::size_t numberOfClusters() const { return this->Clusters; }
+  std::size_t numberOfClusterFragments() const { return this->ClusterFragments; }
   /** Input triangles that were split at least once. */
   std::int64_t numberOfSplitPolygons() const { return this->SplitPolygons; }
   std::int64_t numberOfInputPolygons() const { return this->InputPolygons; }
@@ -94,6 +125,9 @@ private:
   std::vector<Fragment> Fragments;
   std::vector<std::array<double, 3>> Vertices;
   std::vector<std::uint32_t> NodeFragments;
+  std::vector<std::array<double, 4>> ClusterPlanes;
+  std::size_t Clusters = 0;
+  std::size_t ClusterFragments = 0;
   std::int64_t SplitPolygons = 0;
   std::int64_t InputPolygons = 0;
   int Depth = 0;

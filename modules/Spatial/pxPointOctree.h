@@ -102,6 +102,12 @@ public:
     double PixelThreshold = 2;
     /** Optional culling planes a x + b y + c z + d >= 0 inside (vtkCamera::GetFrustumPlanes). */
     std::vector<std::array<double, 4>> Planes;
+    /**
+     * At most this many points (0: no limit). With a budget the nodes are refined largest
+     * projected size first (a priority queue), so when the budget stops the refinement the
+     * screen is covered evenly at the finest level the budget allows.
+     */
+    std::size_t PointBudget = 0;
   };
 
   /** The result: the nodes chosen and the input indices of the points to draw. */
@@ -117,7 +123,10 @@ public:
    * the eye at the distance of the box's nearest point): descend while s >= PixelThreshold; a
    * node with s < PixelThreshold contributes one point (its middle one in Morton order), a
    * leaf still larger min(count, ceil((s / PixelThreshold)^2)) points evenly spread over its
-   * range (all of them for threshold 0). Nodes entirely outside a plane are skipped.
+   * range (all of them for threshold 0). Nodes entirely outside a plane are skipped. With
+   * View::PointBudget the nodes are refined in decreasing projected size while the points
+   * fit the budget: then no chosen node of size >= PixelThreshold is smaller than a refined
+   * one, and Points.size() <= PointBudget.
    */
   Selection selectLevelOfDetail(const View& view) const;
 

@@ -118,6 +118,13 @@ void addFilters()
         "culling", "Frustum culling", Type::Boolean, { 1 }, 0, 1, "skip unseen nodes"),
       FilterProperty::numeric(
         "leaf_size", "Leaf size", Type::Integer, { 32 }, 1, 1 << 20, "points per leaf"),
+      FilterProperty::numeric("budget",
+        "Point budget",
+        Type::Integer,
+        { 0 },
+        0,
+        4e9,
+        "at most this many points, largest nodes refined first (0: no limit)"),
     };
     e.Create = [](const FilterParameters& p) -> vtkSmartPointer<vtkAlgorithm>
     {
@@ -135,6 +142,7 @@ void addFilters()
       lod->SetPixelThreshold(p.number("pixels"));
       lod->SetFrustumCulling(p.number("culling") != 0.0);
       lod->SetLeafSize(static_cast<int>(p.number("leaf_size")));
+      lod->SetPointBudget(static_cast<vtkIdType>(p.number("budget")));
       return lod;
     };
     registry.add(std::move(e));

@@ -96,6 +96,7 @@ bool vtkPxBSPTree::BuildTree(vtkPolyData* input)
     options.Candidates = this->Candidates;
     options.SplitWeight = this->SplitWeight;
     options.FreePlanes = this->FreePlanes;
+    options.ClusterBelow = this->ClusterBelow;
     options.Seed = this->Seed;
     options.Tolerance = this->Tolerance;
     this->Tree->build(mesh, options);
@@ -191,6 +192,7 @@ void vtkPxBSPTree::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Candidates: " << this->Candidates << "\n";
   os << indent << "SplitWeight: " << this->SplitWeight << "\n";
   os << indent << "FreePlanes: " << this->FreePlanes << "\n";
+  os << indent << "ClusterBelow: " << this->ClusterBelow << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "Nodes: " << this->GetNumberOfNodes() << "\n";
   os << indent << "Fragments: " << this->GetNumberOfFragments() << "\n";

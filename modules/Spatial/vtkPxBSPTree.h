@@ -43,6 +43,12 @@ public:
   vtkGetMacro(FreePlanes, bool);
   vtkBooleanMacro(FreePlanes, bool);
   /**
+   * Nodes of at most this many fragments in convex position become cluster leaves, drawn
+   * without splitting (parallax::BSPTree::Options::ClusterBelow; default 256, 0: never).
+   */
+  vtkSetClampMacro(ClusterBelow, int, 0, VTK_INT_MAX);
+  vtkGetMacro(ClusterBelow, int);
+  /**
    * Vertices closer to a plane than Tolerance times the bounding-box diagonal count as on it
    * (default 1e-6). Larger values (1e-4) split far fewer nearly coplanar neighbours of smooth
    * meshes, at the price of an order that is exact only up to that depth difference.
@@ -85,6 +91,7 @@ protected:
   int Candidates = 8;
   double SplitWeight = 8.0;
   bool FreePlanes = true;
+  int ClusterBelow = 256;
   unsigned int Seed = 1;
   double Tolerance = 1e-6;
 

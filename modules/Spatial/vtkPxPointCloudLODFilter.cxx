@@ -8,6 +8,8 @@
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
+#include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkMath.h>
@@ -138,25 +140,77 @@ int vtkPxPointCloudLODFilter::RequestData(vtkInformation*,
         { planes[4 * p], planes[4 * p + 1], planes[4 * p + 2], planes[4 * p + 3] });
     }
   }
+  view.PointBudget = static_cast<std::size_t>(this->PointBudget);
   const auto selection = this->Octree->selectLevelOfDetail(view);
 
+  // The output in bulk: typed gathers of the coordinates, the vertex cells as two arrays,
+  // the point data through id lists.
+  const auto m = static_cast<vtkIdType>(selection.Points.size());
   vtkNew<vtkPoints> points;
-  points->SetDataType(input->GetPoints()->GetDataType());
-  points->SetNumberOfPoints(static_cast<vtkIdType>(selection.Points.size()));
-  vtkPointData* inPD = input->GetPointData();
-  vtkPointData* outPD = output->GetPointData();
-  outPD->CopyAllocate(inPD, static_cast<vtkIdType>(selection.Points.size()));
-  vtkNew<vtkCellArray> verts;
-  verts->AllocateExact(static_cast<vtkIdType>(selection.Points.size()),
-    static_cast<vtkIdType>(selection.Points.size()));
-  for (std::size_t i = 0; i < selection.Points.size(); ++i)
+  vtkDataArray* inData = input->GetPoints()->GetData();
+  points->SetDataType(inData->GetDataType());
+  points->SetNumberOfPoints(m);
+  auto gather = [&](auto* from, auto* to)
   {
-    const auto id = static_cast<vtkIdType>(i);
-    const auto src = static_cast<vtkIdType>(selection.Points[i]);
-    points->SetPoint(id, input->GetPoint(src));
-    outPD->CopyData(inPD, src, id);
-    verts->InsertNextCell(1, &id);
+    for (vtkIdType i = 0; i < m; ++i)
+    {
+      const std::size_t src =
+        3 * static_cast<std::size_t>(selection.Points[static_cast<std::size_t>(i)]);
+      to[3 * i] = from[src];
+      to[3 * i + 1] = from[src + 1];
+      to[3 * i + 2] = from[src + 2];
+    }
+  };
+  auto* inFloat = vtkFloatArray::SafeDownCast(inData);
+  auto* outFloat = vtkFloatArray::SafeDownCast(points->GetData());
+  auto* inDouble = vtkDoubleArray::SafeDownCast(inData);
+  auto* outDouble = vtkDoubleArray::SafeDownCast(points->GetData());
+  if (inFloat && outFloat && inFloat->GetNumberOfComponents() == 3)
+  {
+    gather(inFloat->GetPointer(0), outFloat->GetPointer(0));
   }
+  else if (inDouble && outDouble && inDouble->GetNumberOfComponents() == 3)
+  {
+    gather(inDouble->GetPointer(0), outDouble->GetPointer(0));
+  }
+  else
+  {
+    for (vtkIdType i = 0; i < m; ++i)
+    {
+      points->SetPoint(
+        i, input->GetPoint(static_cast<vtkIdType>(selection.Points[static_cast<std::size_t>(i)])));
+    }
+  }
+  vtkPointData* inPD = input->GetPointData();
+  if (inPD->GetNumberOfArrays() > 0)
+  {
+    vtkPointData* outPD = output->GetPointData();
+    outPD->CopyAllocate(inPD, m);
+    vtkNew<vtkIdList> from;
+    vtkNew<vtkIdList> to;
+    from->SetNumberOfIds(m);
+    to->SetNumberOfIds(m);
+    for (vtkIdType i = 0; i < m; ++i)
+    {
+      from->SetId(i, static_cast<vtkIdType>(selection.Points[static_cast<std::size_t>(i)]));
+      to->SetId(i, i);
+    }
+    outPD->CopyData(inPD, from, to);
+  }
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfValues(m + 1);
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfValues(m);
+  vtkIdType* o = offsets->GetPointer(0);
+  vtkIdType* c = connectivity->GetPointer(0);
+  for (vtkIdType i = 0; i < m; ++i)
+  {
+    o[i] = i;
+    c[i] = i;
+  }
+  o[m] = m;
+  vtkNew<vtkCellArray> verts;
+  verts->SetData(offsets, connectivity);
   output->SetPoints(points);
   output->SetVerts(verts);
   return 1;
@@ -171,5 +225,6 @@ void vtkPxPointCloudLODFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PixelThreshold: " << this->PixelThreshold << "\n";
   os << indent << "FrustumCulling: " << this->FrustumCulling << "\n";
   os << indent << "LeafSize: " << this->LeafSize << "\n";
+  os << indent << "PointBudget: " << this->PointBudget << "\n";
   os << indent << "CameraRelativeToBounds: " << this->CameraRelativeToBounds << "\n";
 }

@@ -51,6 +51,13 @@ public:
   vtkSetMacro(FrustumCulling, bool);
   vtkGetMacro(FrustumCulling, bool);
   vtkBooleanMacro(FrustumCulling, bool);
+  /**
+   * At most this many output points (0, the default: no limit): nodes are then refined
+   * largest on screen first until the budget is reached (PointOctree::View::PointBudget), so
+   * the frame cost stays bounded however close the camera gets.
+   */
+  vtkSetClampMacro(PointBudget, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(PointBudget, vtkIdType);
   /** Points per octree leaf (default 32). */
   vtkSetClampMacro(LeafSize, int, 1, 1 << 20);
   vtkGetMacro(LeafSize, int);
@@ -73,6 +80,7 @@ protected:
   double PixelThreshold = 2.0;
   bool FrustumCulling = true;
   int LeafSize = 32;
+  vtkIdType PointBudget = 0;
   bool CameraRelativeToBounds = false;
 
 private:

@@ -202,6 +202,15 @@ OctreePanel::OctreePanel(MainWindow& window)
   this->LodPixels->setToolTip(
     QObject::tr("Octree nodes smaller than this on screen are one point"));
   lodLayout->addRow(QObject::tr("Pixel threshold"), this->LodPixels);
+  this->LodBudget = new QSpinBox(lodBox);
+  this->LodBudget->setObjectName("lodBudget");
+  this->LodBudget->setRange(0, 100000000);
+  this->LodBudget->setSingleStep(50000);
+  this->LodBudget->setValue(100000);
+  this->LodBudget->setSpecialValueText(QObject::tr("no limit"));
+  this->LodBudget->setToolTip(QObject::tr(
+    "At most this many points per frame; the nodes largest on screen are refined first"));
+  lodLayout->addRow(QObject::tr("Point budget"), this->LodBudget);
   this->LodStatus = new QLabel(lodBox);
   this->LodStatus->setObjectName("lodStatus");
   this->LodStatus->setWordWrap(true);
@@ -242,6 +251,10 @@ OctreePanel::OctreePanel(MainWindow& window)
     [this](double) { this->ThresholdEdited = true; });
   QObject::connect(
     this->LodEnabled, &QCheckBox::toggled, this, [this](bool on) { this->setLevelOfDetail(on); });
+  QObject::connect(this->LodBudget,
+    QOverload<int>::of(&QSpinBox::valueChanged),
+    this,
+    [this](int) { this->followCamera(); });
   QObject::connect(this->LodPixels,
     QOverload<double>::of(&QDoubleSpinBox::valueChanged),
     this,
@@ -528,6 +541,10 @@ bool OctreePanel::showSplitPlanes(int levels)
     Item item = std::move(stack.back());
     stack.pop_back();
     const BSPTree::Node& n = t.nodes()[static_cast<std::size_t>(item.Node)];
+    if (n.Cluster)
+    {
+      continue; // a cluster leaf has no split plane
+    }
     std::vector<V3> poly = boxSection(b, n.Plane);
     for (const Plane& side : item.Sides)
     {
@@ -752,6 +769,7 @@ void OctreePanel::followCamera()
     const int* size = renderer->GetSize();
     this->Lod->SetViewportSize(std::max(1, size[0]), std::max(1, size[1]));
     this->Lod->SetPixelThreshold(this->LodPixels->value());
+    this->Lod->SetPointBudget(this->LodBudget->value());
     this->Lod->Update();
     vtkDataSet* input = vtkDataSet::SafeDownCast(this->Lod->GetInputDataObject(0, 0));
     this->LodStatus->setText(QObject::tr("%1 of %2 points drawn (octree depth %3)")

@@ -87,6 +87,7 @@ private:
 
   QCheckBox* LodEnabled = nullptr;
   QDoubleSpinBox* LodPixels = nullptr;
+  QSpinBox* LodBudget = nullptr;
   QLabel* LodStatus = nullptr;
   vtkSmartPointer<vtkActor> LodActor;
   vtkSmartPointer<vtkActor> LodHidden; // the cloud's own actor while LOD is on

@@ -14,3 +14,10 @@ target_link_libraries(px-bench-spatial PRIVATE Parallax::Spatial Parallax::Core
   benchmark::benchmark)
 target_compile_definitions(px-bench-spatial PRIVATE
   PARALLAX_SHARED_DATA_DIR="${PARALLAX_SHARED_DATA_DIR}")
+
+# px-bench-spatial-lod: point-cloud level of detail on 10 M points, frame times through OSMesa
+# (llvmpipe) at 1280x720 against drawing every point. Plain timings printed as a table.
+add_executable(px-bench-spatial-lod pxBenchPointLOD.cxx)
+target_link_libraries(px-bench-spatial-lod PRIVATE Parallax::Spatial Parallax::Core
+  VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2)
+parallax_use_offscreen(px-bench-spatial-lod)

@@ -27,6 +27,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -227,6 +228,36 @@ void RadiusVtk(benchmark::State& state)
     static_cast<double>(hits) / static_cast<double>(kQueries * state.iterations());
 }
 
+// ---- memory bandwidth: the physical limit of the 10 M-point build ----------------------------
+/** memcpy between two touched buffers; bytes/s counts what is read plus what is written. */
+void MemoryCopy(benchmark::State& state)
+{
+  const auto bytes = static_cast<std::size_t>(state.range(0));
+  std::vector<char> from(bytes, 1);
+  std::vector<char> to(bytes, 2);
+  for (auto _ : state)
+  {
+    std::memcpy(to.data(), from.data(), bytes);
+    benchmark::ClobberMemory();
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(2 * bytes) * state.iterations());
+}
+
+/** Writing a freshly allocated buffer (page faults and the kernel's zeroing included). */
+void MemoryFirstTouch(benchmark::State& state)
+{
+  const auto bytes = static_cast<std::size_t>(state.range(0));
+  for (auto _ : state)
+  {
+    void* p = std::malloc(bytes);
+    std::memset(p, 3, bytes);
+    benchmark::DoNotOptimize(p);
+    benchmark::ClobberMemory();
+    std::free(p);
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(bytes) * state.iterations());
+}
+
 // ---- BSP -------------------------------------------------------------------------------------
 parallax::TriangleMesh meshOf(vtkPolyData* input)
 {
@@ -321,6 +352,14 @@ void BSPBuild(benchmark::State& state)
   {
     options.ExhaustiveBelow = std::atoi(s);
   }
+  if (const char* s = std::getenv("PX_BSP_CLUSTER"))
+  {
+    options.ClusterBelow = std::atoi(s);
+  }
+  if (const char* s = std::getenv("PX_BSP_PRINCIPAL"))
+  {
+    options.PrincipalPlanes = std::atoi(s) != 0;
+  }
   if (const char* s = std::getenv("PX_BSP_TOLERANCE"))
   {
     options.Tolerance = std::atof(s);
@@ -335,6 +374,8 @@ void BSPBuild(benchmark::State& state)
   state.counters["fragments/input"] = static_cast<double>(tree.nodeFragments().size()) /
                                       static_cast<double>(mesh.numberOfTriangles());
   state.counters["depth"] = tree.depth();
+  state.counters["cluster_fragments/input"] = static_cast<double>(tree.numberOfClusterFragments()) /
+                                              static_cast<double>(mesh.numberOfTriangles());
 }
 
 void BSPTraversal(benchmark::State& state)
@@ -423,6 +464,13 @@ int main(int argc, char** argv)
       ->Arg(n)
       ->Unit(benchmark::kMillisecond);
   }
+  // 10 M float points: 120 MB.
+  benchmark::RegisterBenchmark("Memory/memcpy", MemoryCopy)
+    ->Arg(120000000)
+    ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("Memory/first_touch", MemoryFirstTouch)
+    ->Arg(120000000)
+    ->Unit(benchmark::kMillisecond);
   for (int mesh : { 0, 1 })
   {
     // Arguments: mesh, split weight, candidates; the first is the default.

@@ -137,6 +137,13 @@ TEST(SpatialGui, LevelOfDetailFollowsTheCamera)
   EXPECT_LT(far, near / 2) << near << " near, " << far << " far";
   EXPECT_TRUE(panel->lodLabel()->text().contains("of 3903 points"))
     << panel->lodLabel()->text().toStdString();
+  // The point budget caps the points per frame.
+  window->view().renderer()->GetActiveCamera()->Dolly(20);
+  panel->findChild<QSpinBox*>("lodBudget")->setValue(100);
+  window->view().render();
+  EXPECT_LE(panel->lodFilter()->GetOutput()->GetNumberOfPoints(), 100);
+  EXPECT_GT(panel->lodFilter()->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(panel->lodFilter()->GetPointBudget(), 100);
   ASSERT_TRUE(panel->setLevelOfDetail(false));
   EXPECT_EQ(panel->lodActor(), nullptr);
   EXPECT_TRUE(own->GetVisibility());

@@ -68,6 +68,10 @@ spatial_cli_test(error_octree_keeps_old_output 2
 spatial_cli_test(bsp_json 0
   ARGS bsp;${spatial_data}/cube1.off;--json
   CHECKS "-DSTDOUT_REGEX=\"nodes\": [1-9][0-9]*.*\"split_polygons\": [0-9]+")
+# A convex surface: its polygons end in convex cluster leaves, drawn without splits.
+spatial_cli_test(bsp_convex_clusters 0
+  ARGS bsp;${spatial_data}/cube1.off;--json
+  CHECKS "-DSTDOUT_REGEX=\"cluster_fragments\": [1-9][0-9]*,.*\"clusters\": [1-9]")
 spatial_cli_test(bsp_writes_sorted 0
   ARGS bsp;${spatial_data}/owl_decimated.vtp;--eye;0,0,5;--output;${spatial_out}/owl-sorted.vtp
   CHECKS "-DSTDOUT_REGEX=Fragments: +[0-9]+")

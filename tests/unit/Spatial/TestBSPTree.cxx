@@ -231,6 +231,7 @@ TEST(BSPTree, ConvexSurfaceNeedsNoSplitsWithoutFreePlanes)
   sphere->Update();
   vtkNew<vtkPxBSPTree> tree;
   tree->FreePlanesOff();
+  tree->SetClusterBelow(0);
   ASSERT_TRUE(tree->BuildTree(sphere->GetOutput()));
   // Every polygon of a convex surface is behind all the others: no splits, a chain.
   EXPECT_EQ(tree->GetNumberOfSplitPolygons(), 0);
@@ -249,6 +250,102 @@ TEST(BSPTree, ConvexSurfaceNeedsNoSplitsWithoutFreePlanes)
   vtkNew<vtkIdList> order;
   balanced->BackToFront(eye, order);
   EXPECT_EQ(order->GetNumberOfIds(), balanced->GetNumberOfFragments());
+}
+
+namespace
+{
+TriangleMesh sphereMesh(double cx, double cy, double cz, double r, int theta, int phi)
+{
+  vtkNew<vtkSphereSource> s;
+  s->SetCenter(cx, cy, cz);
+  s->SetRadius(r);
+  s->SetThetaResolution(theta);
+  s->SetPhiResolution(phi);
+  s->Update();
+  vtkPolyData* p = s->GetOutput();
+  TriangleMesh m;
+  for (vtkIdType i = 0; i < p->GetNumberOfPoints(); ++i)
+  {
+    const double* x = p->GetPoint(i);
+    m.Points.insert(m.Points.end(), { x[0], x[1], x[2] });
+  }
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  for (p->GetPolys()->InitTraversal(); p->GetPolys()->GetNextCell(npts, pts);)
+  {
+    m.Triangles.insert(m.Triangles.end(), { pts[0], pts[1], pts[2] });
+  }
+  return m;
+}
+
+void append(TriangleMesh& to, const TriangleMesh& from)
+{
+  const auto offset = static_cast<std::int64_t>(to.numberOfPoints());
+  to.Points.insert(to.Points.end(), from.Points.begin(), from.Points.end());
+  for (std::int64_t id : from.Triangles)
+  {
+    to.Triangles.push_back(id + offset);
+  }
+}
+} // namespace
+
+TEST(BSPTree, ConvexClustersKeepThePaintersOrder)
+{
+  // Two interpenetrating spheres (convex pieces: clusters), a small one inside the first
+  // (seen from inside the big one: a concave cluster) and a few random triangles.
+  TriangleMesh m = sphereMesh(0, 0, 0, 0.5, 14, 9);
+  append(m, sphereMesh(0.45, 0.1, 0.05, 0.35, 12, 8));
+  append(m, sphereMesh(-0.2, 0.05, 0.0, 0.1, 8, 6));
+  append(m, randomSoup(8, 23));
+  BSPTree::Options options;
+  BSPTree tree;
+  tree.build(m, options);
+  EXPECT_GT(tree.numberOfClusters(), 0u);
+  EXPECT_GT(tree.numberOfClusterFragments(), m.numberOfTriangles() / 4);
+  options.ClusterBelow = 0;
+  BSPTree plain;
+  plain.build(m, options);
+  EXPECT_EQ(plain.numberOfClusters(), 0u);
+  EXPECT_LT(tree.nodeFragments().size(), plain.nodeFragments().size());
+  std::size_t inClusters = 0;
+  for (const auto& node : tree.nodes())
+  {
+    if (node.Cluster)
+    {
+      inClusters += node.Count;
+      EXPECT_EQ(node.Front, -1);
+      EXPECT_EQ(node.Back, -1);
+      // Every fragment has the rest of its cluster on the positive side of its plane (within
+      // the tolerance, 1e-6 of the diagonal, which is below 2.5 here).
+      for (std::uint32_t a = node.First; a < node.First + node.Count; ++a)
+      {
+        const auto& p = tree.clusterPlanes()[a];
+        for (std::uint32_t b = node.First; b < node.First + node.Count; ++b)
+        {
+          const auto& fr = tree.fragments()[tree.nodeFragments()[b]];
+          for (std::uint32_t k = 0; k < fr.Count; ++k)
+          {
+            const V3& v = tree.vertices()[fr.First + k];
+            EXPECT_GE(p[0] * v[0] + p[1] * v[1] + p[2] * v[2] + p[3], -3e-6); // tolerance
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(inClusters, tree.numberOfClusterFragments());
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  for (int e = 0; e < 30; ++e)
+  {
+    // Outside everything, inside the big sphere (around the small one), inside the overlap.
+    const V3 eye = e % 3 == 0   ? V3{ -0.35, 0.2 + 0.01 * e, 0.1 }
+                   : e % 3 == 1 ? V3{ 0.3, 0.05, 0.02 * e - 0.3 }
+                                : V3{ u(rng), u(rng), u(rng) };
+    const auto order = orderedPolygons(tree, eye);
+    ASSERT_EQ(order.size(), tree.nodeFragments().size());
+    EXPECT_EQ(painterViolations(order, eye), 0)
+      << "eye " << eye[0] << " " << eye[1] << " " << eye[2];
+  }
 }
 
 TEST(BSPTree, DepthSortFilterIsExactWhereCentroidSortingFails)

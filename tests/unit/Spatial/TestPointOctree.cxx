@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace parallax;
@@ -313,6 +314,92 @@ TEST(PointOctree, LevelOfDetailFollowsProjectedSize)
   EXPECT_LT(previous, n / 100);
 }
 
+TEST(PointOctree, LevelOfDetailPointBudgetRefinesLargestFirst)
+{
+  const std::size_t n = 40000;
+  const auto xyz = makeCloud(n, 12);
+  PointOctree tree;
+  tree.build(xyz.data(), n, 8);
+  PointOctree::View view;
+  view.Eye = { 0.3, -0.2, 2.5 };
+  view.PixelsPerRadian = 1000;
+  view.PixelThreshold = 2;
+  // A budget above what the threshold asks for changes nothing (same points as no budget).
+  auto unlimited = tree.selectLevelOfDetail(view);
+  view.PointBudget = unlimited.Points.size();
+  auto same = tree.selectLevelOfDetail(view);
+  std::sort(unlimited.Points.begin(), unlimited.Points.end());
+  std::sort(same.Points.begin(), same.Points.end());
+  EXPECT_EQ(same.Points, unlimited.Points);
+  ASSERT_GT(unlimited.Points.size(), 2000u);
+
+  for (std::size_t budget :
+    { std::size_t(1), std::size_t(50), std::size_t(999), std::size_t(2000) })
+  {
+    view.PointBudget = budget;
+    const auto sel = tree.selectLevelOfDetail(view);
+    EXPECT_LE(sel.Points.size(), budget);
+    EXPECT_GE(sel.Points.size(), 1u);
+    // The chosen nodes still partition the cloud.
+    std::vector<int> covered(n, 0);
+    std::size_t emitted = 0;
+    for (std::size_t i = 0; i < sel.Nodes.size(); ++i)
+    {
+      const auto& node = tree.nodes()[static_cast<std::size_t>(sel.Nodes[i])];
+      for (std::uint32_t p = node.Begin; p < node.End; ++p)
+      {
+        ++covered[p];
+      }
+      emitted += sel.Emitted[i];
+      ASSERT_GE(sel.Emitted[i], 1u);
+    }
+    EXPECT_EQ(emitted, sel.Points.size());
+    EXPECT_TRUE(std::all_of(covered.begin(), covered.end(), [](int c) { return c == 1; }));
+    // Best first: every refined node (an ancestor of a chosen node) is at least as large on
+    // screen as every chosen node that is still above the threshold, up to the one that
+    // stopped the refinement.
+    std::vector<char> chosen(tree.nodes().size(), 0);
+    for (std::int32_t id : sel.Nodes)
+    {
+      chosen[static_cast<std::size_t>(id)] = 1;
+    }
+    std::vector<char> refined(tree.nodes().size(), 0);
+    for (std::size_t i = tree.nodes().size(); i-- > 0;)
+    {
+      // Children come after their parents: refinement propagates upwards in one pass.
+      const auto& node = tree.nodes()[i];
+      for (int c = 0; c < node.ChildCount; ++c)
+      {
+        if (refined[static_cast<std::size_t>(node.FirstChild + c)] ||
+            chosen[static_cast<std::size_t>(node.FirstChild + c)])
+        {
+          refined[i] = 1;
+        }
+      }
+    }
+    std::vector<double> waiting;
+    double smallestInner = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < tree.nodes().size(); ++i)
+    {
+      const double size = PointOctree::projectedSize(tree.nodes()[i], view);
+      if (refined[i] && !chosen[i])
+      {
+        smallestInner = std::min(smallestInner, size);
+      }
+      if (chosen[i] && tree.nodes()[i].FirstChild >= 0 && size >= view.PixelThreshold)
+      {
+        waiting.push_back(size);
+      }
+    }
+    // A child is never larger on screen than its parent, so the refined nodes came out of
+    // the queue before every node left in it.
+    for (double size : waiting)
+    {
+      EXPECT_LE(size, smallestInner) << budget;
+    }
+  }
+}
+
 TEST(PointOctree, LodFilterCullsAndThins)
 {
   const std::size_t n = 20000;
@@ -364,4 +451,21 @@ TEST(PointOctree, LodFilterCullsAndThins)
   EXPECT_EQ(lod->GetOctree(), octree);
   EXPECT_LT(lod->GetOutput()->GetNumberOfPoints(), static_cast<vtkIdType>(n / 3));
   EXPECT_GT(lod->GetOutput()->GetNumberOfPoints(), 10);
+  // A point budget caps the output; points and point data still belong together.
+  camera->SetPosition(0, 0, 6);
+  lod->SetPixelThreshold(0.5);
+  lod->SetPointBudget(200);
+  lod->Update();
+  out = lod->GetOutput();
+  EXPECT_LE(out->GetNumberOfPoints(), 200);
+  EXPECT_GT(out->GetNumberOfPoints(), 150);
+  EXPECT_EQ(out->GetNumberOfVerts(), out->GetNumberOfPoints());
+  outId = out->GetPointData()->GetArray("id");
+  ASSERT_NE(outId, nullptr);
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    const auto src = 3 * static_cast<std::size_t>(outId->GetTuple1(i));
+    EXPECT_EQ(out->GetPoint(i)[0], xyz[src]);
+    EXPECT_EQ(out->GetPoint(i)[2], xyz[src + 2]);
+  }
 }

@@ -336,6 +336,8 @@ public:
         { "fragments", tree->GetNumberOfFragments() },
         { "split_polygons", tree->GetNumberOfSplitPolygons() },
         { "depth", tree->GetDepth() },
+        { "clusters", tree->GetTree().numberOfClusters() },
+        { "cluster_fragments", tree->GetTree().numberOfClusterFragments() },
         { "build_seconds", tree->GetBuildTime() } };
       if (haveEye)
       {
@@ -355,6 +357,8 @@ public:
     out << "Fragments: " << tree->GetNumberOfFragments() << " (" << tree->GetNumberOfSplitPolygons()
         << " polygons split)\n";
     out << "Depth:     " << tree->GetDepth() << "\n";
+    out << "Clusters:  " << tree->GetTree().numberOfClusters() << " convex leaves with "
+        << tree->GetTree().numberOfClusterFragments() << " fragments\n";
     out << std::setprecision(4) << "Build:     " << tree->GetBuildTime() << " s\n";
     if (haveEye)
     {

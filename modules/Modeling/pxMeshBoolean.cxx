@@ -1,6 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The one CGAL translation unit of Parallax::Modeling: conversion between vtkPolyData and
 // CGAL::Surface_mesh, the checks of the inputs and the corefinement.
+//
+// Two implementations of the conversions and of the whole-mesh self-intersection test give the
+// same answers. The direct one (default) reads the VTK arrays once, merges points in an open
+// addressing table, writes the Surface_mesh connectivity straight from halfedge arrays, copies
+// meshes between kernels index by index and finds candidate triangle pairs for the
+// self-intersection test in a uniform grid, deciding each pair with CGAL's exact predicates.
+// CGAL's generic one (Surface_mesh::add_face, does_self_intersect; selected by
+// BooleanOptions::ReferenceImplementation) is kept for the tests and benchmarks, and it is the
+// fallback for every mesh the direct builder does not take (open, non-manifold, ...), so the
+// error messages are the same.
 #include "pxMeshBoolean.h"
 
 #include "pxError.h"
@@ -9,6 +19,7 @@
 #include <vtkCellArrayIterator.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -29,10 +40,14 @@
 #include <array>
 #include <cctype>
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <future>
 #include <iterator>
+#include <limits>
 #include <list>
 #include <mutex>
 #include <string>
@@ -47,15 +62,46 @@ namespace
 {
 // Exact predicates everywhere; the corefinement's new points are exact constructions by
 // default (EPECK, lazy exact), or doubles (EPICK) in the fast mode.
-using FastMesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
-using ExactMesh = CGAL::Surface_mesh<CGAL::Exact_predicates_exact_constructions_kernel::Point_3>;
+using FastKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using ExactKernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using FastMesh = CGAL::Surface_mesh<FastKernel::Point_3>;
+using ExactMesh = CGAL::Surface_mesh<ExactKernel::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
+using VertexIndex = CGAL::SM_Vertex_index;
+using HalfedgeIndex = CGAL::SM_Halfedge_index;
+using FaceIndex = CGAL::SM_Face_index;
+constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
 
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point start)
+/** CPU time of the calling thread (robust against other processes on a loaded machine). */
+double threadCpuSeconds()
 {
-  return std::chrono::duration<double>(Clock::now() - start).count();
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
+
+/** Appends one BooleanStage per lap: the thread CPU seconds since the last lap. */
+class StageClock
+{
+public:
+  StageClock(std::vector<BooleanStage>& stages, int thread)
+    : Stages(stages)
+    , Thread(thread)
+    , Last(threadCpuSeconds())
+  {
+  }
+  void lap(const char* name)
+  {
+    const double now = threadCpuSeconds();
+    this->Stages.push_back({ name, this->Thread, now - this->Last });
+    this->Last = now;
+  }
+
+private:
+  std::vector<BooleanStage>& Stages;
+  int Thread;
+  double Last;
+};
 
 struct PositionHash
 {
@@ -69,6 +115,13 @@ struct PositionHash
       std::memcpy(&bits, &c, sizeof bits);
       h ^= bits + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
     }
+    // Final mix (splitmix64): coordinates read from floats have 29 zero low mantissa bits, and
+    // the open addressing table indexes by the low bits.
+    h ^= h >> 30;
+    h *= 0xbf58476d1ce4e5b9ull;
+    h ^= h >> 27;
+    h *= 0x94d049bb133111ebull;
+    h ^= h >> 31;
     return h;
   }
 };
@@ -78,15 +131,40 @@ std::string plural(size_t n, const char* one, const char* many)
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
-/** vtkPolyData polygons -> Surface_mesh (points merged by exact position, fan-triangulated). */
-template<class Mesh>
-Mesh toSurfaceMesh(vtkPolyData* polyData, const std::string& name)
+void checkInput(vtkPolyData* polyData, const std::string& name)
 {
   if (!polyData || !polyData->GetPoints() || !polyData->GetPolys() ||
       polyData->GetNumberOfPolys() == 0)
   {
     throw Error(name, "mesh has no polygons (a closed surface mesh is needed)");
   }
+}
+
+[[noreturn]] void throwBadPointId(const std::string& name,
+  vtkIdType polygon,
+  vtkIdType id,
+  vtkIdType points)
+{
+  throw Error(name,
+    "polygon " + std::to_string(polygon) + " refers to point " + std::to_string(id) +
+      ", but the mesh has " + plural(static_cast<size_t>(points), "point", "points"));
+}
+
+[[noreturn]] void throwNotManifold(const std::string& name, size_t polygon)
+{
+  throw Error(name,
+    "mesh is not a consistently oriented 2-manifold (polygon " + std::to_string(polygon) +
+      " would give an edge more than two triangles or flip the orientation)");
+}
+
+/**
+ * CGAL's generic way (the reference): vtkPolyData polygons -> Surface_mesh with add_face
+ * (points merged by exact position, fan-triangulated).
+ */
+template<class Mesh>
+Mesh toSurfaceMeshReference(vtkPolyData* polyData, const std::string& name)
+{
+  checkInput(polyData, name);
   Mesh mesh;
   const vtkIdType n = polyData->GetNumberOfPoints();
   using Size = typename Mesh::size_type;
@@ -112,13 +190,19 @@ Mesh toSurfaceMesh(vtkPolyData* polyData, const std::string& name)
   }
 
   vtkIdType cellIndex = 0;
-  size_t dropped = 0;
   auto iter = vtk::TakeSmartPointer(polyData->GetPolys()->NewIterator());
   for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++cellIndex)
   {
     vtkIdType size = 0;
     const vtkIdType* ids = nullptr;
     iter->GetCurrentCell(size, ids);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= n)
+      {
+        throwBadPointId(name, cellIndex, ids[k], n);
+      }
+    }
     for (vtkIdType k = 1; k + 1 < size; ++k)
     {
       const Vertex a = vertexOf[static_cast<size_t>(ids[0])];
@@ -126,18 +210,14 @@ Mesh toSurfaceMesh(vtkPolyData* polyData, const std::string& name)
       const Vertex c = vertexOf[static_cast<size_t>(ids[k + 1])];
       if (a == b || b == c || a == c)
       {
-        ++dropped; // repeated corner after merging: a zero-area sliver of a polygon strip
-        continue;
+        continue; // repeated corner after merging: a zero-area sliver of a polygon strip
       }
       if (mesh.add_face(a, b, c) == Mesh::null_face())
       {
-        throw Error(name,
-          "mesh is not a consistently oriented 2-manifold (polygon " + std::to_string(cellIndex) +
-            " would give an edge more than two triangles or flip the orientation)");
+        throwNotManifold(name, static_cast<size_t>(cellIndex));
       }
     }
   }
-  (void)dropped;
   if (mesh.number_of_faces() == 0)
   {
     throw Error(name, "mesh has no triangles");
@@ -160,6 +240,334 @@ Mesh toSurfaceMesh(vtkPolyData* polyData, const std::string& name)
     mesh.collect_garbage();
   }
   return mesh;
+}
+
+/** The points (merged by exact position) and triangles of a vtkPolyData, as plain arrays. */
+struct TriangleArrays
+{
+  std::vector<double> Points;     ///< x y z of the merged points, in order of first occurrence
+  std::vector<uint32_t> Corners;  ///< three merged point indices per triangle
+  std::vector<uint32_t> Polygons; ///< the input polygon of each triangle (for messages)
+  size_t points() const { return this->Points.size() / 3; }
+  size_t triangles() const { return this->Corners.size() / 3; }
+};
+
+/** The input coordinates as doubles, without a virtual call per point for float or double. */
+std::vector<double> readCoordinates(vtkPoints* points)
+{
+  const vtkIdType n = points->GetNumberOfPoints();
+  std::vector<double> xyz(3 * static_cast<size_t>(n));
+  vtkDataArray* data = points->GetData();
+  if (auto* d = vtkDoubleArray::SafeDownCast(data))
+  {
+    std::copy(d->GetPointer(0), d->GetPointer(0) + xyz.size(), xyz.begin());
+  }
+  else if (auto* f = vtkFloatArray::SafeDownCast(data))
+  {
+    std::copy(f->GetPointer(0), f->GetPointer(0) + xyz.size(), xyz.begin());
+  }
+  else
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      points->GetPoint(i, xyz.data() + 3 * static_cast<size_t>(i));
+    }
+  }
+  return xyz;
+}
+
+/** Merges the points (open addressing on the exact position) and fan-triangulates. */
+TriangleArrays readTriangles(vtkPolyData* polyData, const std::string& name)
+{
+  checkInput(polyData, name);
+  const vtkIdType n = polyData->GetNumberOfPoints();
+  if (static_cast<unsigned long long>(n) >= kNone / 4)
+  {
+    throw Error(name, "mesh has too many points for CSG (" + std::to_string(n) + ")");
+  }
+  const std::vector<double> xyz = readCoordinates(polyData->GetPoints());
+  TriangleArrays arrays;
+  arrays.Points.reserve(xyz.size());
+  std::vector<uint32_t> mergedOf(static_cast<size_t>(n));
+  size_t capacity = 16;
+  while (capacity < 2 * static_cast<size_t>(n))
+  {
+    capacity *= 2;
+  }
+  std::vector<uint32_t> table(capacity, kNone);
+  const PositionHash hash;
+  for (size_t i = 0; i < static_cast<size_t>(n); ++i)
+  {
+    const std::array<double, 3> p = { xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2] };
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      throw Error(name, "point " + std::to_string(i) + " has a non-finite coordinate");
+    }
+    size_t slot = hash(p) & (capacity - 1);
+    for (;; slot = (slot + 1) & (capacity - 1))
+    {
+      const uint32_t m = table[slot];
+      if (m == kNone)
+      {
+        table[slot] = static_cast<uint32_t>(arrays.points());
+        mergedOf[i] = table[slot];
+        arrays.Points.insert(arrays.Points.end(), p.begin(), p.end());
+        break;
+      }
+      const double* q = arrays.Points.data() + 3 * static_cast<size_t>(m);
+      if (q[0] == p[0] && q[1] == p[1] && q[2] == p[2])
+      {
+        mergedOf[i] = m;
+        break;
+      }
+    }
+  }
+
+  vtkCellArray* polys = polyData->GetPolys();
+  auto visit = [&](const auto* offsets, const auto* connectivity)
+  {
+    const vtkIdType cells = polys->GetNumberOfCells();
+    arrays.Corners.reserve(3 * static_cast<size_t>(offsets[cells] - offsets[0]));
+    arrays.Polygons.reserve(static_cast<size_t>(offsets[cells] - offsets[0]));
+    for (vtkIdType c = 0; c < cells; ++c)
+    {
+      const auto begin = offsets[c];
+      const auto size = static_cast<vtkIdType>(offsets[c + 1] - begin);
+      const auto* ids = connectivity + begin;
+      for (vtkIdType k = 0; k < size; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= n)
+        {
+          throwBadPointId(name, c, static_cast<vtkIdType>(ids[k]), n);
+        }
+      }
+      for (vtkIdType k = 1; k + 1 < size; ++k)
+      {
+        const uint32_t a = mergedOf[static_cast<size_t>(ids[0])];
+        const uint32_t b = mergedOf[static_cast<size_t>(ids[k])];
+        const uint32_t d = mergedOf[static_cast<size_t>(ids[k + 1])];
+        if (a == b || b == d || a == d)
+        {
+          continue; // repeated corner after merging: a zero-area sliver of a polygon strip
+        }
+        arrays.Corners.insert(arrays.Corners.end(), { a, b, d });
+        arrays.Polygons.push_back(static_cast<uint32_t>(c));
+      }
+    }
+  };
+  if (polys->IsStorage64Bit())
+  {
+    visit(
+      polys->GetOffsetsArray64()->GetPointer(0), polys->GetConnectivityArray64()->GetPointer(0));
+  }
+  else
+  {
+    visit(
+      polys->GetOffsetsArray32()->GetPointer(0), polys->GetConnectivityArray32()->GetPointer(0));
+  }
+  if (arrays.Corners.empty())
+  {
+    throw Error(name, "mesh has no triangles");
+  }
+  return arrays;
+}
+
+/** Removes the vertices no triangle uses, the way the reference builder does. */
+template<class Mesh>
+void removeIsolatedVertices(Mesh& mesh)
+{
+  std::vector<typename Mesh::Vertex_index> isolated;
+  for (auto v : mesh.vertices())
+  {
+    if (mesh.is_isolated(v))
+    {
+      isolated.push_back(v);
+    }
+  }
+  for (auto v : isolated)
+  {
+    mesh.remove_vertex(v);
+  }
+  if (!isolated.empty())
+  {
+    mesh.collect_garbage();
+  }
+}
+
+/** add_face on the arrays: the fallback for what buildClosedManifold does not take. */
+template<class Mesh>
+Mesh buildGeneric(const TriangleArrays& arrays, const std::string& name)
+{
+  Mesh mesh;
+  using Size = typename Mesh::size_type;
+  mesh.reserve(static_cast<Size>(arrays.points()),
+    static_cast<Size>(3 * arrays.points()),
+    static_cast<Size>(arrays.triangles()));
+  for (size_t v = 0; v < arrays.points(); ++v)
+  {
+    const double* p = arrays.Points.data() + 3 * v;
+    mesh.add_vertex(typename Mesh::Point(p[0], p[1], p[2]));
+  }
+  for (size_t t = 0; t < arrays.triangles(); ++t)
+  {
+    const uint32_t* c = arrays.Corners.data() + 3 * t;
+    if (mesh.add_face(VertexIndex(c[0]), VertexIndex(c[1]), VertexIndex(c[2])) == Mesh::null_face())
+    {
+      throwNotManifold(name, arrays.Polygons[t]);
+    }
+  }
+  removeIsolatedVertices(mesh);
+  return mesh;
+}
+
+/**
+ * Writes the Surface_mesh connectivity straight from halfedge arrays (no per-face search) when
+ * the triangles form a closed, consistently oriented 2-manifold: every directed edge occurs
+ * once and has its opposite, and the triangles around every point form one fan. Returns false
+ * otherwise (then buildGeneric decides, with its error messages).
+ */
+template<class Mesh>
+bool buildClosedManifold(const TriangleArrays& arrays, Mesh& mesh)
+{
+  const size_t nv = arrays.points();
+  const size_t nh = arrays.Corners.size(); // halfedge slot s = 3 t + k: corner k -> k + 1
+  if (nh >= kNone / 2)
+  {
+    return false;
+  }
+  const uint32_t* corner = arrays.Corners.data();
+  auto next = [](uint32_t s) { return s % 3 == 2 ? s - 2 : s + 1; };
+  auto prev = [](uint32_t s) { return s % 3 == 0 ? s + 2 : s - 1; };
+  auto target = [&](uint32_t s) { return corner[next(s)]; };
+  // Outgoing slots per point (counting sort by source).
+  std::vector<uint32_t> first(nv + 1, 0);
+  for (size_t s = 0; s < nh; ++s)
+  {
+    ++first[corner[s] + 1];
+  }
+  for (size_t v = 0; v < nv; ++v)
+  {
+    first[v + 1] += first[v];
+  }
+  std::vector<uint32_t> outgoing(nh);
+  {
+    std::vector<uint32_t> fill(first.begin(), first.end() - 1);
+    for (uint32_t s = 0; s < nh; ++s)
+    {
+      outgoing[fill[corner[s]]++] = s;
+    }
+  }
+  std::vector<uint32_t> opposite(nh, kNone);
+  for (uint32_t s = 0; s < nh; ++s)
+  {
+    const uint32_t u = corner[s];
+    const uint32_t w = target(s);
+    uint32_t found = kNone;
+    for (uint32_t i = first[w]; i < first[w + 1]; ++i)
+    {
+      if (target(outgoing[i]) == u)
+      {
+        if (found != kNone)
+        {
+          return false; // the edge has more than two triangles
+        }
+        found = outgoing[i];
+      }
+    }
+    if (found == kNone)
+    {
+      return false; // a boundary edge
+    }
+    for (uint32_t i = first[u]; i < first[u + 1]; ++i)
+    {
+      if (outgoing[i] != s && target(outgoing[i]) == w)
+      {
+        return false; // the same directed edge twice: flipped orientation or a third triangle
+      }
+    }
+    opposite[s] = found;
+  }
+  // One fan per point: rotating around it visits all its outgoing slots.
+  for (size_t v = 0; v < nv; ++v)
+  {
+    const uint32_t degree = first[v + 1] - first[v];
+    if (degree == 0)
+    {
+      continue;
+    }
+    const uint32_t start = outgoing[first[v]];
+    uint32_t s = start;
+    uint32_t steps = 0;
+    do
+    {
+      s = opposite[prev(s)];
+      ++steps;
+    } while (s != start && steps <= degree);
+    if (steps != degree)
+    {
+      return false;
+    }
+  }
+  // Halfedge numbers: edges in the order of their first slot, as add_face numbers them.
+  std::vector<uint32_t> halfedge(nh, kNone);
+  uint32_t edges = 0;
+  for (uint32_t s = 0; s < nh; ++s)
+  {
+    if (halfedge[s] == kNone)
+    {
+      halfedge[s] = 2 * edges;
+      halfedge[opposite[s]] = 2 * edges + 1;
+      ++edges;
+    }
+  }
+  using Size = typename Mesh::size_type;
+  const size_t nf = arrays.triangles();
+  mesh.reserve(static_cast<Size>(nv), static_cast<Size>(edges), static_cast<Size>(nf));
+  for (size_t v = 0; v < nv; ++v)
+  {
+    const double* p = arrays.Points.data() + 3 * v;
+    mesh.add_vertex(typename Mesh::Point(p[0], p[1], p[2]));
+  }
+  for (uint32_t e = 0; e < edges; ++e)
+  {
+    mesh.add_edge();
+  }
+  for (size_t f = 0; f < nf; ++f)
+  {
+    mesh.add_face();
+  }
+  for (uint32_t s = 0; s < nh; ++s)
+  {
+    const HalfedgeIndex h(halfedge[s]);
+    const VertexIndex v(target(s));
+    mesh.set_target(h, v);
+    mesh.set_face(h, FaceIndex(s / 3));
+    mesh.set_next(h, HalfedgeIndex(halfedge[next(s)]));
+    mesh.set_halfedge(v, h);
+  }
+  for (size_t f = 0; f < nf; ++f)
+  {
+    mesh.set_halfedge(FaceIndex(static_cast<uint32_t>(f)), HalfedgeIndex(halfedge[3 * f]));
+  }
+  removeIsolatedVertices(mesh);
+  return true;
+}
+
+/** vtkPolyData polygons -> Surface_mesh (points merged by exact position, fan-triangulated). */
+template<class Mesh>
+Mesh toSurfaceMesh(vtkPolyData* polyData, const std::string& name, bool reference)
+{
+  if (reference)
+  {
+    return toSurfaceMeshReference<Mesh>(polyData, name);
+  }
+  const TriangleArrays arrays = readTriangles(polyData, name);
+  Mesh mesh;
+  if (buildClosedManifold(arrays, mesh))
+  {
+    return mesh;
+  }
+  return buildGeneric<Mesh>(arrays, name);
 }
 
 template<class Mesh>
@@ -186,18 +594,20 @@ vtkSmartPointer<vtkPolyData> toPolyData(Mesh& mesh)
   offsets->SetNumberOfValues(faces + 1);
   vtkNew<vtkIdTypeArray> connectivity;
   connectivity->SetNumberOfValues(3 * faces);
+  vtkIdType* offset = offsets->GetPointer(0);
+  vtkIdType* ids = connectivity->GetPointer(0);
   vtkIdType f = 0;
   for (auto face : mesh.faces())
   {
-    offsets->SetValue(f, 3 * f);
+    offset[f] = 3 * f;
     vtkIdType k = 3 * f;
     for (auto v : CGAL::vertices_around_face(mesh.halfedge(face), mesh))
     {
-      connectivity->SetValue(k++, static_cast<vtkIdType>(v.idx()));
+      ids[k++] = static_cast<vtkIdType>(v.idx());
     }
     ++f;
   }
-  offsets->SetValue(faces, 3 * faces);
+  offset[faces] = 3 * faces;
   vtkNew<vtkCellArray> polys;
   polys->SetData(offsets, connectivity);
   auto result = vtkSmartPointer<vtkPolyData>::New();
@@ -228,7 +638,6 @@ size_t countDegenerate(const Mesh& mesh)
   return n;
 }
 
-/** Validates one converted input; reorients it outward. Returns the seconds of the checks. */
 /**
  * Remove zero-area triangles (collapsing their short edges, flipping the long edge of caps);
  * returns how many there were. Throws when CGAL cannot remove them all.
@@ -253,56 +662,77 @@ size_t repairDegenerate(FastMesh& mesh, const std::string& name)
   return degenerate;
 }
 
-/** "" or "mesh self-intersects: N pairs of intersecting triangles" (whole-mesh test). */
-template<class Mesh>
-std::string selfIntersectionProblem(const Mesh& mesh)
+/** An exact point rounded the way CGAL::to_double rounds each coordinate, without creating a
+ * lazy coordinate object per call: the interval's value where it is precise enough, else the
+ * exact value's rounding. */
+FastKernel::Point_3 roundedPoint(const ExactKernel::Point_3& p)
 {
-  if (!PMP::does_self_intersect(mesh))
+  const auto& a = p.approx();
+  double c[3];
+  for (int k = 0; k < 3; ++k)
   {
-    return std::string();
-  }
-  std::vector<std::pair<typename Mesh::Face_index, typename Mesh::Face_index>> pairs;
-  PMP::self_intersections(mesh, std::back_inserter(pairs));
-  return "mesh self-intersects: " +
-         plural(pairs.size(), "pair of intersecting triangles", "pairs of intersecting triangles");
-}
-
-template<class Mesh>
-bool validateSolid(Mesh& mesh,
-  const std::string& name,
-  bool checkSelfIntersections,
-  size_t& repaired)
-{
-  const size_t border = countBorderEdges(mesh);
-  if (border > 0)
-  {
-    throw Error(name,
-      "mesh is not closed: " + plural(border, "boundary edge", "boundary edges") +
-        " (CSG needs a watertight surface)");
-  }
-  repaired += repairDegenerate(mesh, name);
-  if (countBorderEdges(mesh) > 0)
-  {
-    throw Error(name, "mesh is not closed after removing its degenerate triangles");
-  }
-  if (checkSelfIntersections)
-  {
-    const std::string problem = selfIntersectionProblem(mesh);
-    if (!problem.empty())
+    double r = 0.0;
+    if (CGAL::fit_in_double(a[k], r))
     {
-      throw Error(name, problem);
+      c[k] = r;
+    }
+    else if (CGAL::has_smaller_relative_precision(
+               a[k], ExactKernel::FT::get_relative_precision_of_to_double()))
+    {
+      c[k] = CGAL::to_double(a[k]);
+    }
+    else
+    {
+      c[k] = CGAL::to_double(p[k]); // refines through the exact value
     }
   }
-  if (!PMP::is_outward_oriented(mesh))
-  {
-    PMP::reverse_face_orientations(mesh);
-    return true;
-  }
-  return false;
+  return FastKernel::Point_3(c[0], c[1], c[2]);
 }
 
-/** The same mesh with its points rounded to doubles; vertex and face order kept. */
-FastMesh toFast(ExactMesh& exact)
+/**
+ * The same mesh in another kernel, index for index (vertices, halfedges, edges, faces keep
+ * their numbers): connectivity copied array to array, no face is searched or added.
+ */
+template<class Out, class In, class Convert>
+Out copyMesh(In& in, Convert convert)
+{
+  if (in.has_garbage())
+  {
+    in.collect_garbage();
+  }
+  Out out;
+  out.reserve(in.number_of_vertices(), in.number_of_edges(), in.number_of_faces());
+  for (auto v : in.vertices())
+  {
+    out.add_vertex(convert(in.point(v)));
+  }
+  for (size_t e = 0; e < in.number_of_edges(); ++e)
+  {
+    out.add_edge();
+  }
+  for (size_t f = 0; f < in.number_of_faces(); ++f)
+  {
+    out.add_face();
+  }
+  for (auto h : in.halfedges())
+  {
+    out.set_target(h, in.target(h));
+    out.set_next(h, in.next(h));
+    out.set_face(h, in.face(h));
+  }
+  for (auto v : in.vertices())
+  {
+    out.set_halfedge(v, in.halfedge(v));
+  }
+  for (auto f : in.faces())
+  {
+    out.set_halfedge(f, in.halfedge(f));
+  }
+  return out;
+}
+
+/** The reference: rounded to doubles with add_face; vertex and face order kept. */
+FastMesh toFastReference(ExactMesh& exact)
 {
   if (exact.has_garbage())
   {
@@ -329,8 +759,8 @@ FastMesh toFast(ExactMesh& exact)
   return fast;
 }
 
-/** The same mesh with exact (Epeck) points; vertex and face order kept. */
-ExactMesh toExact(const FastMesh& fast)
+/** The reference: exact (Epeck) points with add_face; vertex and face order kept. */
+ExactMesh toExactReference(const FastMesh& fast)
 {
   ExactMesh exact;
   exact.reserve(fast.number_of_vertices(), fast.number_of_edges(), fast.number_of_faces());
@@ -350,6 +780,509 @@ ExactMesh toExact(const FastMesh& fast)
     exact.add_face(corners[0], corners[1], corners[2]);
   }
   return exact;
+}
+
+ExactMesh toExact(FastMesh& fast, bool reference)
+{
+  return reference ? toExactReference(fast)
+                   : copyMesh<ExactMesh>(fast,
+                       [](const FastKernel::Point_3& p)
+                       { return ExactKernel::Point_3(p.x(), p.y(), p.z()); });
+}
+
+FastMesh toFast(ExactMesh& exact, bool reference)
+{
+  return reference ? toFastReference(exact) : copyMesh<FastMesh>(exact, roundedPoint);
+}
+
+/**
+ * The exact decision for one pair of non-degenerate triangles whose boxes overlap, with CGAL's
+ * predicates: the same answer as CGAL's do_faces_intersect (used by does_self_intersect),
+ * reached with fewer and cheaper predicate calls for the common pairs of neighbours. The side of
+ * a point against a triangle's plane is first decided from the triangle's precomputed edge
+ * cross product and a static error bound (four times the bound of CGAL's static filter for
+ * orientation_3, same input ranges); only where that is not certain does CGAL's exact
+ * orientation decide.
+ */
+class TrianglePairTest
+{
+public:
+  using Point = FastKernel::Point_3;
+  TrianglePairTest(const FastMesh& mesh,
+    const std::vector<Point>& points,
+    const std::vector<std::array<uint32_t, 3>>& triangles)
+    : Mesh(mesh)
+    , Points(points)
+    , Triangles(triangles)
+    , Planes(triangles.size())
+  {
+    for (size_t t = 0; t < triangles.size(); ++t)
+    {
+      const Point& a = points[triangles[t][0]];
+      const Point& b = points[triangles[t][1]];
+      const Point& c = points[triangles[t][2]];
+      const double u[3] = { b.x() - a.x(), b.y() - a.y(), b.z() - a.z() };
+      const double v[3] = { c.x() - a.x(), c.y() - a.y(), c.z() - a.z() };
+      Plane& p = this->Planes[t];
+      p = { { a.x(), a.y(), a.z() },
+        { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] },
+        { std::max(std::abs(u[0]), std::abs(v[0])),
+          std::max(std::abs(u[1]), std::abs(v[1])),
+          std::max(std::abs(u[2]), std::abs(v[2])) } };
+    }
+  }
+
+  /** CGAL::orientation(corners of triangle t, p), mostly without CGAL's call. */
+  CGAL::Orientation side(uint32_t t, const Point& p) const
+  {
+    const Plane& plane = this->Planes[t];
+    const double w[3] = {
+      p.x() - plane.Origin[0], p.y() - plane.Origin[1], p.z() - plane.Origin[2]
+    };
+    const double det = w[0] * plane.Normal[0] + w[1] * plane.Normal[1] + w[2] * plane.Normal[2];
+    const double mx = std::max(plane.Extent[0], std::abs(w[0]));
+    const double my = std::max(plane.Extent[1], std::abs(w[1]));
+    const double mz = std::max(plane.Extent[2], std::abs(w[2]));
+    const double lower = std::min({ mx, my, mz });
+    const double upper = std::max({ mx, my, mz });
+    if (lower >= 1e-97 && upper <= 1e102)
+    {
+      const double bound = 2.0442851131989320e-14 * mx * my * mz;
+      if (det > bound)
+      {
+        return CGAL::POSITIVE;
+      }
+      if (det < -bound)
+      {
+        return CGAL::NEGATIVE;
+      }
+    }
+    const auto& c = this->Triangles[t];
+    return CGAL::orientation(this->Points[c[0]], this->Points[c[1]], this->Points[c[2]], p);
+  }
+
+  bool operator()(uint32_t f, uint32_t g) const
+  {
+    const auto& a = this->Triangles[f];
+    const auto& b = this->Triangles[g];
+    // Shared corners as a bit mask (bit 3 i + j: a[i] == b[j]), without data-dependent
+    // branches; the lowest bit is the first match in CGAL's loop order.
+    unsigned mask = 0;
+    for (unsigned i = 0; i < 3; ++i)
+    {
+      for (unsigned j = 0; j < 3; ++j)
+      {
+        mask |= static_cast<unsigned>(a[i] == b[j]) << (3 * i + j);
+      }
+    }
+    const int shared = __builtin_popcount(mask);
+    const int firstShared = mask != 0 ? __builtin_ctz(mask) : 0;
+    const int ia = firstShared / 3;
+    const int ib = firstShared % 3;
+    const auto& P = this->Points;
+    if (shared == 0)
+    {
+      // All corners of one strictly on one side of the other's plane: apart (exact).
+      const auto s0 = this->side(f, P[b[0]]);
+      if (s0 != CGAL::COPLANAR && s0 == this->side(f, P[b[1]]) && s0 == this->side(f, P[b[2]]))
+      {
+        return false;
+      }
+      const auto t0 = this->side(g, P[a[0]]);
+      if (t0 != CGAL::COPLANAR && t0 == this->side(g, P[a[1]]) && t0 == this->side(g, P[a[2]]))
+      {
+        return false;
+      }
+      return CGAL::do_intersect(FastKernel::Triangle_3(P[a[0]], P[a[1]], P[a[2]]),
+        FastKernel::Triangle_3(P[b[0]], P[b[1]], P[b[2]]));
+    }
+    if (shared == 1)
+    {
+      // They meet in more than the shared point only if the opposite edge of one meets the
+      // other triangle (CGAL's test). If both other corners of one triangle lie strictly on
+      // one side of the other's plane, neither edge can (the two corners of the opposite edge
+      // are off the plane; the triangle meets the plane only in the shared point, which a
+      // non-degenerate triangle's opposite edge does not contain).
+      const Point& a1 = P[a[(ia + 1) % 3]];
+      const Point& a2 = P[a[(ia + 2) % 3]];
+      const Point& b1 = P[b[(ib + 1) % 3]];
+      const Point& b2 = P[b[(ib + 2) % 3]];
+      const auto o1 = this->side(f, b1);
+      if (o1 != CGAL::COPLANAR && o1 == this->side(f, b2))
+      {
+        return false;
+      }
+      const auto o3 = this->side(g, a1);
+      if (o3 != CGAL::COPLANAR && o3 == this->side(g, a2))
+      {
+        return false;
+      }
+      return CGAL::do_intersect(
+               FastKernel::Triangle_3(P[a[0]], P[a[1]], P[a[2]]), FastKernel::Segment_3(b1, b2)) ||
+             CGAL::do_intersect(
+               FastKernel::Triangle_3(P[b[0]], P[b[1]], P[b[2]]), FastKernel::Segment_3(a1, a2));
+    }
+    if (shared == 2)
+    {
+      // A shared edge p -> q (in a's order): they overlap only if folded onto each other.
+      int ir = 0;
+      while (a[ir] == b[0] || a[ir] == b[1] || a[ir] == b[2])
+      {
+        ++ir;
+      }
+      int is = 0;
+      while (b[is] == a[0] || b[is] == a[1] || b[is] == a[2])
+      {
+        ++is;
+      }
+      const Point& s = P[b[is]];
+      if (this->side(f, s) != CGAL::COPLANAR)
+      {
+        return false; // not coplanar (orientation of a rotation of a's corners and s)
+      }
+      const Point& p = P[a[(ir + 1) % 3]];
+      const Point& q = P[a[(ir + 2) % 3]];
+      const Point& r = P[a[ir]];
+      return CGAL::coplanar(p, q, r, s) && CGAL::coplanar_orientation(p, q, r, s) == CGAL::POSITIVE;
+    }
+    // The same three corners twice: CGAL's own test.
+    const FastKernel kernel;
+    return PMP::internal::do_faces_intersect<FastKernel>(this->Mesh.halfedge(FaceIndex(f)),
+      this->Mesh.halfedge(FaceIndex(g)),
+      this->Mesh,
+      this->Mesh.points(),
+      kernel.construct_segment_3_object(),
+      kernel.construct_triangle_3_object(),
+      kernel.do_intersect_3_object());
+  }
+
+private:
+  struct Plane
+  {
+    double Origin[3]; ///< the first corner a
+    double Normal[3]; ///< (b - a) x (c - a), rounded
+    double Extent[3]; ///< per axis max(|b - a|, |c - a|)
+  };
+  const FastMesh& Mesh;
+  const std::vector<Point>& Points;
+  const std::vector<std::array<uint32_t, 3>>& Triangles;
+  std::vector<Plane> Planes;
+};
+
+/**
+ * The number of pairs of triangles that intersect in more than a shared vertex or edge, counted
+ * the way CGAL's self_intersections counts them (a degenerate triangle counts as one pair with
+ * itself and is not tested against others), 0 or 1 when firstOnly. Candidate pairs come from a
+ * bounding-volume hierarchy over the triangles in Morton order of their box centres (split at
+ * the highest differing bit, so nodes are octree cells; up to four triangles per leaf),
+ * traversed against itself: every pair of overlapping triangle boxes is met exactly once and
+ * decided with exact predicates.
+ */
+size_t bvhSelfIntersections(const FastMesh& mesh, bool firstOnly, bool knownNonDegenerate)
+{
+  if (mesh.has_garbage())
+  {
+    std::vector<std::pair<FaceIndex, FaceIndex>> pairs;
+    PMP::self_intersections(mesh, std::back_inserter(pairs));
+    return firstOnly ? std::min<size_t>(pairs.size(), 1) : pairs.size();
+  }
+  using Box = std::array<double, 6>; // min x y z, max x y z
+  const size_t nv = mesh.number_of_vertices();
+  std::vector<FastKernel::Point_3> points(nv);
+  for (auto v : mesh.vertices())
+  {
+    points[v.idx()] = mesh.point(v);
+  }
+  std::vector<std::array<uint32_t, 3>> triangles(mesh.number_of_faces());
+  std::vector<uint32_t> faces;
+  std::vector<Box> faceBoxes;
+  faces.reserve(triangles.size());
+  faceBoxes.reserve(triangles.size());
+  size_t count = 0;
+  for (auto f : mesh.faces())
+  {
+    const auto h = mesh.halfedge(f);
+    auto& t = triangles[f.idx()];
+    t = { static_cast<uint32_t>(mesh.target(h)),
+      static_cast<uint32_t>(mesh.target(mesh.next(h))),
+      static_cast<uint32_t>(mesh.source(h)) };
+    if (!knownNonDegenerate && CGAL::collinear(points[t[0]], points[t[1]], points[t[2]]))
+    {
+      ++count; // CGAL reports (f, f)
+      if (firstOnly)
+      {
+        return count;
+      }
+      continue;
+    }
+    Box b;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double x0 = points[t[0]][k];
+      const double x1 = points[t[1]][k];
+      const double x2 = points[t[2]][k];
+      b[k] = std::min({ x0, x1, x2 });
+      b[k + 3] = std::max({ x0, x1, x2 });
+    }
+    faces.push_back(static_cast<uint32_t>(f.idx()));
+    faceBoxes.push_back(b);
+  }
+  const size_t n = faces.size();
+  if (n < 2)
+  {
+    return count;
+  }
+  // Morton order of the box centres (10 bits per axis).
+  double lo[3] = { faceBoxes[0][0], faceBoxes[0][1], faceBoxes[0][2] };
+  double hi[3] = { lo[0], lo[1], lo[2] };
+  for (const Box& b : faceBoxes)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const double c = 0.5 * (b[k] + b[k + 3]);
+      lo[k] = std::min(lo[k], c);
+      hi[k] = std::max(hi[k], c);
+    }
+  }
+  auto spread = [](uint64_t x)
+  {
+    x &= 0x3ff;
+    x = (x | (x << 16)) & 0x30000ff;
+    x = (x | (x << 8)) & 0x300f00f;
+    x = (x | (x << 4)) & 0x30c30c3;
+    x = (x | (x << 2)) & 0x9249249;
+    return x;
+  };
+  std::vector<uint64_t> keys(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    uint64_t code = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double extent = hi[k] - lo[k];
+      const double c = 0.5 * (faceBoxes[i][k] + faceBoxes[i][k + 3]);
+      const auto cell =
+        extent > 0 ? static_cast<uint64_t>(std::min(1023.0, (c - lo[k]) / extent * 1024.0)) : 0;
+      code |= spread(cell) << k;
+    }
+    keys[i] = (code << 32) | i;
+  }
+  {
+    // Stable radix sort on the 30 code bits (10 per pass); the indices are already ascending.
+    std::vector<uint64_t> scratch(n);
+    for (int shift = 32; shift < 62; shift += 10)
+    {
+      std::vector<uint32_t> offsets(1025, 0);
+      for (uint64_t key : keys)
+      {
+        ++offsets[((key >> shift) & 1023) + 1];
+      }
+      for (size_t d = 0; d < 1024; ++d)
+      {
+        offsets[d + 1] += offsets[d];
+      }
+      for (uint64_t key : keys)
+      {
+        scratch[offsets[(key >> shift) & 1023]++] = key;
+      }
+      keys.swap(scratch);
+    }
+  }
+  std::vector<uint32_t> sortedFace(n);
+  std::vector<Box> boxes(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    const auto j = static_cast<size_t>(keys[i] & 0xffffffffu);
+    sortedFace[i] = faces[j];
+    boxes[i] = faceBoxes[j];
+  }
+  // The hierarchy over the Morton order; leaves of at most four triangles.
+  struct Node
+  {
+    Box Bounds;
+    uint32_t First;
+    uint32_t Count;
+    uint32_t Left; ///< kNone for a leaf; the right child is Left + 1
+  };
+  std::vector<Node> nodes;
+  nodes.reserve(n);
+  auto unite = [](Box& a, const Box& b)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      a[k] = std::min(a[k], b[k]);
+      a[k + 3] = std::max(a[k + 3], b[k + 3]);
+    }
+  };
+  std::function<void(uint32_t)> build = [&](uint32_t node)
+  {
+    Node& me = nodes[node];
+    if (me.Count <= 4)
+    {
+      me.Bounds = boxes[me.First];
+      for (uint32_t i = me.First + 1; i < me.First + me.Count; ++i)
+      {
+        unite(me.Bounds, boxes[i]);
+      }
+      return;
+    }
+    // Split where the Morton codes (made unique by the index below them) first differ, so
+    // the children are octree cells, compact in space (a median split is not).
+    const uint64_t lowKey = keys[me.First];
+    const uint64_t highKey = keys[me.First + me.Count - 1];
+    const int bit = 63 - __builtin_clzll(lowKey ^ highKey);
+    const auto split = std::partition_point(keys.begin() + me.First,
+      keys.begin() + me.First + me.Count,
+      [bit](uint64_t key) { return ((key >> bit) & 1) == 0; });
+    const auto half = static_cast<uint32_t>(split - (keys.begin() + me.First));
+    const uint32_t left = static_cast<uint32_t>(nodes.size());
+    const uint32_t first = me.First;
+    const uint32_t total = me.Count;
+    nodes[node].Left = left;
+    nodes.push_back({ {}, first, half, kNone });
+    nodes.push_back({ {}, first + half, total - half, kNone });
+    build(left);
+    build(left + 1);
+    nodes[node].Bounds = nodes[left].Bounds;
+    unite(nodes[node].Bounds, nodes[left + 1].Bounds);
+  };
+  nodes.push_back({ {}, 0, static_cast<uint32_t>(n), kNone });
+  build(0);
+
+  const TrianglePairTest intersect(mesh, points, triangles);
+  auto overlap = [](const Box& a, const Box& b)
+  {
+    // Without short-circuits: one well-predicted branch instead of six unpredictable ones.
+    return static_cast<bool>(static_cast<int>(a[0] <= b[3]) & static_cast<int>(b[0] <= a[3]) &
+                             static_cast<int>(a[1] <= b[4]) & static_cast<int>(b[1] <= a[4]) &
+                             static_cast<int>(a[2] <= b[5]) & static_cast<int>(b[2] <= a[5]));
+  };
+  // Pairs of nodes still to compare; a node paired with itself stands for its inner pairs.
+  std::vector<std::pair<uint32_t, uint32_t>> stack;
+  stack.emplace_back(0, 0);
+  while (!stack.empty())
+  {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    const Node& na = nodes[a];
+    const Node& nb = nodes[b];
+    if (a == b)
+    {
+      if (na.Left != kNone)
+      {
+        stack.emplace_back(na.Left, na.Left);
+        stack.emplace_back(na.Left + 1, na.Left + 1);
+        stack.emplace_back(na.Left, na.Left + 1);
+        continue;
+      }
+      for (uint32_t i = na.First; i < na.First + na.Count; ++i)
+      {
+        for (uint32_t j = i + 1; j < na.First + na.Count; ++j)
+        {
+          if (overlap(boxes[i], boxes[j]) && intersect(sortedFace[i], sortedFace[j]))
+          {
+            ++count;
+            if (firstOnly)
+            {
+              return count;
+            }
+          }
+        }
+      }
+      continue;
+    }
+    if (!overlap(na.Bounds, nb.Bounds))
+    {
+      continue;
+    }
+    if (na.Left == kNone && nb.Left == kNone)
+    {
+      for (uint32_t i = na.First; i < na.First + na.Count; ++i)
+      {
+        for (uint32_t j = nb.First; j < nb.First + nb.Count; ++j)
+        {
+          if (overlap(boxes[i], boxes[j]) && intersect(sortedFace[i], sortedFace[j]))
+          {
+            ++count;
+            if (firstOnly)
+            {
+              return count;
+            }
+          }
+        }
+      }
+    }
+    else if (na.Left == kNone || (nb.Left != kNone && nb.Count > na.Count))
+    {
+      stack.emplace_back(a, nb.Left);
+      stack.emplace_back(a, nb.Left + 1);
+    }
+    else
+    {
+      stack.emplace_back(na.Left, b);
+      stack.emplace_back(na.Left + 1, b);
+    }
+  }
+  return count;
+}
+
+/**
+ * Pairs of intersecting triangles (CGAL's self_intersections); 0 or 1 when firstOnly.
+ * knownNonDegenerate: the mesh passed validateSolid (no zero-area triangles left), so the
+ * direct test need not look for them again.
+ */
+size_t countSelfIntersections(const FastMesh& mesh,
+  bool firstOnly,
+  bool reference,
+  bool knownNonDegenerate = false)
+{
+  if (!reference)
+  {
+    return bvhSelfIntersections(mesh, firstOnly, knownNonDegenerate);
+  }
+  if (firstOnly)
+  {
+    return PMP::does_self_intersect(mesh) ? 1 : 0;
+  }
+  std::vector<std::pair<FaceIndex, FaceIndex>> pairs;
+  PMP::self_intersections(mesh, std::back_inserter(pairs));
+  return pairs.size();
+}
+
+/** "" or "mesh self-intersects: N pairs of intersecting triangles" (whole-mesh test). */
+std::string selfIntersectionProblem(const FastMesh& mesh, bool reference)
+{
+  // Called on validated meshes only (after validateSolid).
+  if (countSelfIntersections(mesh, true, reference, true) == 0)
+  {
+    return std::string();
+  }
+  return "mesh self-intersects: " + plural(countSelfIntersections(mesh, false, reference),
+                                      "pair of intersecting triangles",
+                                      "pairs of intersecting triangles");
+}
+
+/** Closed, free of degenerate triangles (repaired), outward; true when it was reoriented. */
+bool validateSolid(FastMesh& mesh, const std::string& name, size_t& repaired)
+{
+  const size_t border = countBorderEdges(mesh);
+  if (border > 0)
+  {
+    throw Error(name,
+      "mesh is not closed: " + plural(border, "boundary edge", "boundary edges") +
+        " (CSG needs a watertight surface)");
+  }
+  repaired += repairDegenerate(mesh, name);
+  if (countBorderEdges(mesh) > 0)
+  {
+    throw Error(name, "mesh is not closed after removing its degenerate triangles");
+  }
+  if (!PMP::is_outward_oriented(mesh))
+  {
+    PMP::reverse_face_orientations(mesh);
+    return true;
+  }
+  return false;
 }
 } // namespace
 
@@ -389,9 +1322,12 @@ const char* booleanOperationName(BooleanOperation operation)
   return "union";
 }
 
-SolidCheck checkSolid(vtkPolyData* polyData, const std::string& name, bool checkSelfIntersections)
+SolidCheck checkSolid(vtkPolyData* polyData,
+  const std::string& name,
+  bool checkSelfIntersections,
+  bool referenceImplementation)
 {
-  FastMesh mesh = toSurfaceMesh<FastMesh>(polyData, name);
+  FastMesh mesh = toSurfaceMesh<FastMesh>(polyData, name, referenceImplementation);
   SolidCheck check;
   check.Triangles = static_cast<vtkIdType>(mesh.number_of_faces());
   check.BoundaryEdges = static_cast<vtkIdType>(countBorderEdges(mesh));
@@ -399,7 +1335,11 @@ SolidCheck checkSolid(vtkPolyData* polyData, const std::string& name, bool check
   if (checkSelfIntersections)
   {
     check.SelfIntersectionsChecked = true;
-    check.SelfIntersecting = PMP::does_self_intersect(mesh);
+    check.SelfIntersecting = countSelfIntersections(mesh, true, referenceImplementation) > 0;
+    check.IntersectingPairs =
+      check.SelfIntersecting
+        ? static_cast<vtkIdType>(countSelfIntersections(mesh, false, referenceImplementation))
+        : 0;
   }
   if (check.Closed)
   {
@@ -489,48 +1429,104 @@ void rememberSolid(std::vector<unsigned char> key,
   }
 }
 
-/** One input, converted, checked closed and free of degenerate triangles, oriented outward. */
+/**
+ * One input, converted, checked (closed, no degenerate triangles, and with the whole-mesh
+ * test free of self-intersections), oriented outward, as the mesh the corefinement works on.
+ */
+template<class Mesh>
 struct PreparedSolid
 {
-  FastMesh Mesh;
-  std::vector<unsigned char> Key; ///< content key for the cache (empty: not cached)
+  Mesh Working;
   size_t Repaired = 0;
   bool Hit = false;
-  /** The whole-mesh self-intersection test is still to do (it runs beside the corefinement). */
-  bool NeedsSelfIntersectionTest = false;
+  std::vector<BooleanStage> Stages;
 };
 
-/** The converted, validated, outward-oriented mesh, from the cache when it was seen before. */
-PreparedSolid preparedSolid(vtkPolyData* polyData,
-  const std::string& name,
-  const BooleanOptions& options)
+template<class Mesh>
+Mesh workingCopy(FastMesh& checked, bool reference)
 {
-  PreparedSolid solid;
+  if constexpr (std::is_same_v<Mesh, FastMesh>)
+  {
+    (void)reference;
+    return checked;
+  }
+  else
+  {
+    return toExact(checked, reference);
+  }
+}
+
+/** Prepares one input on the calling thread (thread: 0 or 1, for the stage list). */
+template<class Mesh>
+PreparedSolid<Mesh> preparedSolid(vtkPolyData* polyData,
+  const std::string& name,
+  const BooleanOptions& options,
+  int thread)
+{
+  PreparedSolid<Mesh> solid;
+  StageClock clock(solid.Stages, thread);
+  const bool reference = options.ReferenceImplementation;
+  std::vector<unsigned char> key;
   if (options.CacheInputs)
   {
-    solid.Key = contentKey(polyData);
+    key = contentKey(polyData);
     std::lock_guard<std::mutex> lock(cacheMutex);
     auto& cache = solidCache();
     for (auto it = cache.begin(); it != cache.end(); ++it)
     {
-      if ((it->SelfIntersectionsChecked || !options.CheckSelfIntersections) && it->Key == solid.Key)
+      if ((it->SelfIntersectionsChecked || !options.CheckSelfIntersections) && it->Key == key)
       {
         cache.splice(cache.begin(), cache, it); // most recently used first
         solid.Repaired = cache.front().Repaired;
         solid.Hit = true;
-        solid.Mesh = cache.front().Mesh;
+        solid.Working = workingCopy<Mesh>(cache.front().Mesh, reference);
+        clock.lap("cache hit (copy)");
         return solid;
       }
     }
+    clock.lap("cache lookup");
   }
-  solid.Mesh = toSurfaceMesh<FastMesh>(polyData, name);
-  validateSolid(solid.Mesh, name, false, solid.Repaired);
-  solid.NeedsSelfIntersectionTest = options.CheckSelfIntersections;
-  if (!solid.NeedsSelfIntersectionTest && options.CacheInputs)
+  FastMesh checked = toSurfaceMesh<FastMesh>(polyData, name, reference);
+  clock.lap("VTK -> Surface_mesh");
+  validateSolid(checked, name, solid.Repaired);
+  clock.lap("closed, degenerate, orientation checks");
+  if (options.CheckSelfIntersections)
   {
-    rememberSolid(solid.Key, solid.Mesh, solid.Repaired, false);
+    const std::string problem = selfIntersectionProblem(checked, reference);
+    if (!problem.empty())
+    {
+      throw Error(name, problem);
+    }
+    clock.lap("whole-mesh self-intersection test");
+  }
+  if (options.CacheInputs)
+  {
+    rememberSolid(std::move(key), checked, solid.Repaired, options.CheckSelfIntersections);
+    clock.lap("cache store");
+  }
+  if constexpr (std::is_same_v<Mesh, FastMesh>)
+  {
+    solid.Working = std::move(checked);
+  }
+  else
+  {
+    solid.Working = toExact(checked, reference);
+    clock.lap("copy to the exact kernel");
   }
   return solid;
+}
+
+double sumStages(const std::vector<BooleanStage>& stages, std::initializer_list<const char*> names)
+{
+  double sum = 0.0;
+  for (const auto& s : stages)
+  {
+    for (const char* n : names)
+    {
+      sum += s.Name == n ? s.CpuSeconds : 0.0;
+    }
+  }
+  return sum;
 }
 
 template<class Mesh>
@@ -542,137 +1538,57 @@ BooleanResult run(vtkPolyData* first,
   const std::string& nameSecond)
 {
   BooleanResult result;
-  auto start = Clock::now();
-  // The second input is converted and checked on a second thread while the first is done
-  // here (independent meshes; CGAL's filtered predicates keep their rounding mode per thread).
-  // The checks use exact predicates on the input doubles: the same answers in both kernels.
-  auto secondJob =
-    std::async(std::launch::async, [&] { return preparedSolid(secondMesh, nameSecond, options); });
-  PreparedSolid pa;
+  // The two inputs are prepared side by side (independent meshes; CGAL's filtered predicates
+  // keep their rounding mode per thread). The checks use exact predicates on the input
+  // doubles: the same answers in both kernels.
+  auto prepareSecond = [&] { return preparedSolid<Mesh>(secondMesh, nameSecond, options, 1); };
+  std::future<PreparedSolid<Mesh>> secondJob =
+    std::async(options.Parallel ? std::launch::async : std::launch::deferred, prepareSecond);
+  PreparedSolid<Mesh> pa;
   try
   {
-    pa = preparedSolid(first, nameFirst, options);
+    pa = preparedSolid<Mesh>(first, nameFirst, options, 0);
   }
   catch (...)
   {
     secondJob.wait(); // never leave the thread running on our stack's references
     throw;
   }
-  PreparedSolid pb = secondJob.get(); // rethrows the second input's error
+  PreparedSolid<Mesh> pb = secondJob.get(); // rethrows the second input's error
   result.CachedInputs = (pa.Hit ? 1 : 0) + (pb.Hit ? 1 : 0);
   result.RepairedInputTriangles = static_cast<vtkIdType>(pa.Repaired + pb.Repaired);
-  result.CheckSeconds = secondsSince(start);
+  result.Stages = pa.Stages;
+  result.Stages.insert(result.Stages.end(), pb.Stages.begin(), pb.Stages.end());
+  std::vector<BooleanStage> mainStages;
+  StageClock clock(mainStages, 0);
 
-  // The whole-mesh self-intersection tests (CGAL's does_self_intersect, about as long as a
-  // third of the corefinement) run on a second thread beside the conversion and the
-  // corefinement, on meshes the corefinement does not touch; their verdict is waited for
-  // before anything is returned, so a self-intersecting input is still an error.
-  const bool testA = pa.NeedsSelfIntersectionTest;
-  const bool testB = pb.NeedsSelfIntersectionTest;
-  FastMesh copyA, copyB; // the corefinement of FastMesh modifies its inputs in place
-  if constexpr (std::is_same_v<Mesh, FastMesh>)
-  {
-    if (testA)
-    {
-      copyA = pa.Mesh;
-    }
-    if (testB)
-    {
-      copyB = pb.Mesh;
-    }
-  }
-  const FastMesh& checkA = std::is_same_v<Mesh, FastMesh> ? copyA : pa.Mesh;
-  const FastMesh& checkB = std::is_same_v<Mesh, FastMesh> ? copyB : pb.Mesh;
-  auto selfTest = std::async(testA || testB ? std::launch::async : std::launch::deferred,
-    [&]
-    {
-      std::pair<std::string, std::string> problems;
-      if (testA)
-      {
-        problems.first = selfIntersectionProblem(checkA);
-      }
-      if (testB && problems.first.empty())
-      {
-        problems.second = selfIntersectionProblem(checkB);
-      }
-      return problems;
-    });
-  // Throws the self-intersection error if there is one (after the test has finished).
-  auto finishSelfTest = [&]
-  {
-    const auto problems = selfTest.get();
-    if (!problems.first.empty())
-    {
-      throw Error(nameFirst, problems.first);
-    }
-    if (!problems.second.empty())
-    {
-      throw Error(nameSecond, problems.second);
-    }
-    if (options.CacheInputs)
-    {
-      if (testA)
-      {
-        rememberSolid(std::move(pa.Key), checkA, pa.Repaired, true);
-      }
-      if (testB)
-      {
-        rememberSolid(std::move(pb.Key), checkB, pb.Repaired, true);
-      }
-    }
-  };
-
-  start = Clock::now();
-  Mesh a, b;
+  // With both inputs tested over the whole mesh, the corefinement's own test of the triangles
+  // near the intersection curve would only repeat it; without, it is the only one.
+  const bool localTest = !options.CheckSelfIntersections || options.ReferenceImplementation;
   Mesh out;
   bool ok = false;
   try
   {
-    if constexpr (std::is_same_v<Mesh, FastMesh>)
-    {
-      a = std::move(pa.Mesh);
-      b = std::move(pb.Mesh);
-    }
-    else
-    {
-      a = toExact(pa.Mesh);
-      b = toExact(pb.Mesh);
-    }
-    result.ConvertSeconds += secondsSince(start);
-
-    start = Clock::now();
-    const auto np = CGAL::parameters::throw_on_self_intersection(true);
+    const auto np = CGAL::parameters::throw_on_self_intersection(localTest);
     switch (operation)
     {
       case BooleanOperation::Union:
-        ok = PMP::corefine_and_compute_union(a, b, out, np, np);
+        ok = PMP::corefine_and_compute_union(pa.Working, pb.Working, out, np, np);
         break;
       case BooleanOperation::Intersection:
-        ok = PMP::corefine_and_compute_intersection(a, b, out, np, np);
+        ok = PMP::corefine_and_compute_intersection(pa.Working, pb.Working, out, np, np);
         break;
       case BooleanOperation::Difference:
-        ok = PMP::corefine_and_compute_difference(a, b, out, np, np);
+        ok = PMP::corefine_and_compute_difference(pa.Working, pb.Working, out, np, np);
         break;
     }
-    result.CorefineSeconds = secondsSince(start);
   }
   catch (const PMP::Corefinement::Self_intersection_exception&)
   {
-    finishSelfTest(); // the whole-mesh message names the input and counts the pairs
     throw Error(nameFirst + " " + booleanOperationName(operation) + " " + nameSecond,
       "an input mesh self-intersects where the two meshes meet");
   }
-  catch (...)
-  {
-    if (selfTest.valid())
-    {
-      selfTest.wait();
-    }
-    throw;
-  }
-  start = Clock::now();
-  finishSelfTest();
-  result.CheckSeconds += secondsSince(start); // only the wait beyond the corefinement
+  clock.lap("corefinement");
   if (!ok)
   {
     throw Error(nameFirst + " " + booleanOperationName(operation) + " " + nameSecond,
@@ -680,7 +1596,6 @@ BooleanResult run(vtkPolyData* first,
       "only); move one input slightly");
   }
 
-  start = Clock::now();
   // Round to doubles keeping the connectivity; an edge shorter than the rounding collapses to
   // a zero-area triangle, which is removed again.
   FastMesh rounded;
@@ -690,27 +1605,56 @@ BooleanResult run(vtkPolyData* first,
   }
   else
   {
-    rounded = toFast(out);
+    rounded = toFast(out, options.ReferenceImplementation);
+    clock.lap("round to doubles");
   }
-  if (countDegenerate(rounded) > 0)
+  const size_t degenerate = countDegenerate(rounded);
+  if (degenerate > 0)
   {
-    result.RepairedResultTriangles = static_cast<vtkIdType>(countDegenerate(rounded));
+    result.RepairedResultTriangles = static_cast<vtkIdType>(degenerate);
     PMP::remove_degenerate_faces(rounded);
     rounded.collect_garbage();
   }
   result.Triangles = static_cast<vtkIdType>(rounded.number_of_faces());
   result.Closed = CGAL::is_closed(rounded);
   result.Volume = rounded.number_of_faces() > 0 ? PMP::volume(rounded) : 0.0;
+  clock.lap("result checks (degenerate, closed, volume)");
   result.Mesh = toPolyData(rounded);
+  clock.lap("Surface_mesh -> VTK");
   if (options.CheckResult)
   {
     // On the rounded double result, the one that is handed on.
     result.ResultChecked = true;
     result.SelfIntersecting =
       result.Triangles > 0 &&
-      PMP::does_self_intersect(toSurfaceMesh<FastMesh>(result.Mesh, "result"));
+      countSelfIntersections(
+        toSurfaceMesh<FastMesh>(result.Mesh, "result", options.ReferenceImplementation),
+        true,
+        options.ReferenceImplementation) > 0;
+    clock.lap("result self-intersection test");
   }
-  result.OutputSeconds = secondsSince(start);
+  // Free the large meshes inside the timed part (the exact ones hold lazy numbers).
+  out = Mesh();
+  pa.Working = Mesh();
+  pb.Working = Mesh();
+  rounded = FastMesh();
+  clock.lap("free the meshes");
+  result.Stages.insert(result.Stages.end(), mainStages.begin(), mainStages.end());
+  result.ConvertSeconds = sumStages(result.Stages,
+    { "cache lookup",
+      "cache hit (copy)",
+      "VTK -> Surface_mesh",
+      "cache store",
+      "copy to the exact kernel" });
+  result.CheckSeconds = sumStages(result.Stages,
+    { "closed, degenerate, orientation checks", "whole-mesh self-intersection test" });
+  result.CorefineSeconds = sumStages(result.Stages, { "corefinement" });
+  result.OutputSeconds = sumStages(result.Stages,
+    { "round to doubles",
+      "result checks (degenerate, closed, volume)",
+      "Surface_mesh -> VTK",
+      "result self-intersection test",
+      "free the meshes" });
   return result;
 }
 } // namespace

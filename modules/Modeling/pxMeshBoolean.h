@@ -8,6 +8,7 @@
 #include <vtkType.h>
 
 #include <string>
+#include <vector>
 
 class vtkPolyData;
 
@@ -33,6 +34,8 @@ struct PARALLAXMODELING_EXPORT SolidCheck
   bool Closed = false;
   bool SelfIntersectionsChecked = false;
   bool SelfIntersecting = false;
+  /** Pairs of triangles that intersect in more than a shared vertex or edge (when checked). */
+  vtkIdType IntersectingPairs = 0;
   double Volume = 0.0; ///< signed; negative for an inward-facing mesh
 };
 
@@ -60,6 +63,23 @@ struct PARALLAXMODELING_EXPORT BooleanOptions
    * clearBooleanInputCache() empties it.
    */
   bool CacheInputs = true;
+  /**
+   * Use CGAL's generic routines instead of the direct ones: Surface_mesh::add_face to build
+   * the meshes, does_self_intersect / self_intersections for the whole-mesh test, add_face
+   * copies between the kernels, and the corefinement's own local test as well. The same
+   * answers, slower; for tests (exactness of the direct paths) and benchmarks.
+   */
+  bool ReferenceImplementation = false;
+  /** Prepare (convert, check) the second input on a second thread. Off: all on the caller's. */
+  bool Parallel = true;
+};
+
+/** One step of a boolean operation and the CPU time its thread spent in it. */
+struct PARALLAXMODELING_EXPORT BooleanStage
+{
+  std::string Name;
+  int Thread = 0; ///< 0: the calling thread; 1: the thread that prepares the second input
+  double CpuSeconds = 0.0;
 };
 
 struct PARALLAXMODELING_EXPORT BooleanResult
@@ -80,26 +100,28 @@ struct PARALLAXMODELING_EXPORT BooleanResult
   /** Inputs (0, 1 or 2) taken from the cache of validated inputs. */
   int CachedInputs = 0;
   /**
-   * Seconds spent in conversion of the inputs to CGAL meshes and their checks (CheckSeconds;
-   * the second input is converted and checked on a second thread meanwhile; nearly nothing
-   * for cached inputs; the whole-mesh self-intersection tests run on a second thread beside
-   * the conversion to the exact kernel and the corefinement, and only the wait for them after
-   * the corefinement is counted here), conversion to the exact kernel (ConvertSeconds),
-   * corefinement, conversion back.
+   * CPU seconds (of the threads that did the work, summed): conversion of the inputs to CGAL
+   * meshes, the cache and the copies to the exact kernel (ConvertSeconds); the checks of the
+   * inputs with the whole-mesh self-intersection tests (CheckSeconds); the corefinement; the
+   * rounding, the checks of the result, the conversion to VTK and freeing the CGAL meshes
+   * (OutputSeconds). Stages lists every step with its thread.
    */
   double ConvertSeconds = 0.0;
   double CheckSeconds = 0.0;
   double CorefineSeconds = 0.0;
   double OutputSeconds = 0.0;
+  std::vector<BooleanStage> Stages;
 };
 
 /**
  * Checks one mesh the way booleanOperation does and returns the facts without throwing for
  * a bad mesh (it throws parallax::Error only for an empty mesh or non-manifold connectivity).
+ * referenceImplementation: CGAL's generic routines (BooleanOptions::ReferenceImplementation).
  */
 PARALLAXMODELING_EXPORT SolidCheck checkSolid(vtkPolyData* mesh,
   const std::string& name,
-  bool checkSelfIntersections = true);
+  bool checkSelfIntersections = true,
+  bool referenceImplementation = false);
 
 /**
  * first OP second with CGAL's corefinement (Polygon_mesh_processing, exact predicates).

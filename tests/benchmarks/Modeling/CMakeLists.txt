@@ -5,7 +5,9 @@ add_executable(px-bench-modeling pxBenchModeling.cxx)
 target_link_libraries(px-bench-modeling PRIVATE
   Parallax::Modeling Parallax::Core
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
-  CGAL::CGAL benchmark::benchmark)
+  VTK::IOGeometry CGAL::CGAL benchmark::benchmark)
+target_compile_definitions(px-bench-modeling PRIVATE
+  PARALLAX_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 # GCC 12 reports false maybe-uninitialized warnings inside CGAL's inlined templates.
 set_source_files_properties(pxBenchModeling.cxx PROPERTIES
   COMPILE_OPTIONS "-Wno-maybe-uninitialized")

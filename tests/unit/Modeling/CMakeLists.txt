@@ -1,5 +1,5 @@
 parallax_add_gtest(ModelingTests LABEL unit
-  SOURCES TestMeshBoolean.cxx TestSplineSurface.cxx TestImplicitShape.cxx
+  SOURCES TestMeshBoolean.cxx TestMeshBooleanPaths.cxx TestSplineSurface.cxx TestImplicitShape.cxx
     TestModelingRegistry.cxx
   LIBRARIES Parallax::Modeling Parallax::Scene Parallax::IO Parallax::Core VTK::CommonDataModel
     VTK::FiltersGeometry

@@ -180,6 +180,14 @@ public:
         { "check", r.CheckSeconds },
         { "corefine", r.CorefineSeconds },
         { "output", r.OutputSeconds } };
+      json stages = json::array();
+      for (const auto& stage : r.Stages)
+      {
+        stages.push_back({ { "stage", stage.Name },
+          { "thread", stage.Thread },
+          { "cpu_seconds", stage.CpuSeconds } });
+      }
+      facts["stages"] = stages;
     }
     facts["bounds"] = boundsJson(result);
     if (!this->Output.empty())

@@ -44,7 +44,9 @@ void macGeneric(const float* __restrict xf,
   }
 }
 
-void weightedSumGeneric(float* __restrict o,
+// The weighted sum's loops, inlined into a portable and an AVX2 + FMA caller below so the
+// compiler vectorises them for each target.
+__attribute__((always_inline)) inline void weightedSumBody(float* __restrict o,
   const float* __restrict b0,
   const float* __restrict b1,
   const float* __restrict b2,
@@ -82,6 +84,19 @@ void weightedSumGeneric(float* __restrict o,
       o[i] = 0.0f;
     }
   }
+}
+
+void weightedSumGeneric(float* __restrict o,
+  const float* __restrict b0,
+  const float* __restrict b1,
+  const float* __restrict b2,
+  float g0,
+  float g1,
+  float g2,
+  int count,
+  std::size_t n)
+{
+  weightedSumBody(o, b0, b1, b2, g0, g1, g2, count, n);
 }
 
 inline float lagrange(float f, float xm1, float x0, float x1, float x2)
@@ -196,34 +211,7 @@ PX_AVX2 void weightedSumAvx2(float* __restrict o,
   int count,
   std::size_t n)
 {
-  if (count >= 3)
-  {
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      o[i] = g0 * b0[i] + g1 * b1[i] + g2 * b2[i];
-    }
-  }
-  else if (count == 2)
-  {
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      o[i] = g0 * b0[i] + g1 * b1[i];
-    }
-  }
-  else if (count == 1)
-  {
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      o[i] = g0 * b0[i];
-    }
-  }
-  else
-  {
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      o[i] = 0.0f;
-    }
-  }
+  weightedSumBody(o, b0, b1, b2, g0, g1, g2, count, n);
 }
 
 // Eight outputs per step: the positions in double (two vectors of four, exact fractions

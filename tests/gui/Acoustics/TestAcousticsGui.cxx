@@ -75,6 +75,26 @@ AudioPanel* noiseOnTheLeft(parallax::gui::MainWindow& window)
   return panel->attachSound(node, QString(), "noise") ? panel : nullptr;
 }
 
+// The source 2 m ahead of where the head of tests/data/Acoustics/head-turn.trc starts (scene
+// (1, 1.6, -2), facing -z): the last node added, the sphere the noise is attached to, is moved
+// to (1, 1.6, -4). Returns that node (NoNode when the scene is empty).
+parallax::NodeId placeSourceAheadOfTheTrialHead(parallax::gui::MainWindow& window)
+{
+  const parallax::Scene& scene = window.document().scene();
+  parallax::NodeId node = parallax::NoNode;
+  for (parallax::NodeId id : scene.depthFirst())
+  {
+    node = id;
+  }
+  if (node != parallax::NoNode)
+  {
+    parallax::TransformSpec ahead;
+    ahead.Translate = { 1.0, 1.6, -4.0 };
+    window.document().setTransform(node, ahead);
+  }
+  return node;
+}
+
 TEST(AcousticsGui, AttachRenderAndDirections)
 {
   if (!QFile::exists(PARALLAX_KEMAR_SOFA))
@@ -187,16 +207,7 @@ TEST(AcousticsGui, ListenerFromAMotionCaptureTrial)
   ASSERT_NE(panel, nullptr);
   // The source 2 m ahead of where the trial's head starts (scene (1, 1.6, -2), facing -z);
   // the head then turns 90 degrees left, so for most of the file the source is on its right.
-  const parallax::Scene& scene = window->document().scene();
-  parallax::NodeId node = parallax::NoNode;
-  for (parallax::NodeId id : scene.depthFirst())
-  {
-    node = id; // the sphere the noise is attached to, added last
-  }
-  ASSERT_NE(node, parallax::NoNode);
-  parallax::TransformSpec ahead;
-  ahead.Translate = { 1.0, 1.6, -4.0 };
-  window->document().setTransform(node, ahead);
+  ASSERT_NE(placeSourceAheadOfTheTrialHead(*window), parallax::NoNode);
   QString why;
   const QString plain = parallax::gui::test::outputDir() + "/audio-no-trial.wav";
   ASSERT_TRUE(panel->renderToFile(plain, &why)) << why.toStdString();
@@ -236,16 +247,7 @@ TEST(AcousticsGui, HeadTrialFromTheMocapDock)
   ASSERT_TRUE(mocap->openTrial(PARALLAX_TEST_DATA_DIR "/Acoustics/head-turn.trc"));
   panel->headTrialFromMocapButton()->click();
   EXPECT_EQ(panel->headTrialEdit()->text().toStdString(), mocap->filePath().toStdString());
-  const parallax::Scene& scene = window->document().scene();
-  parallax::NodeId node = parallax::NoNode;
-  for (parallax::NodeId id : scene.depthFirst())
-  {
-    node = id; // the sphere the noise is attached to, added last
-  }
-  ASSERT_NE(node, parallax::NoNode);
-  parallax::TransformSpec ahead;
-  ahead.Translate = { 1.0, 1.6, -4.0 };
-  window->document().setTransform(node, ahead);
+  ASSERT_NE(placeSourceAheadOfTheTrialHead(*window), parallax::NoNode);
   const QString turned = parallax::gui::test::outputDir() + "/audio-mocap-dock-trial.wav";
   ASSERT_TRUE(panel->renderToFile(turned, &why)) << why.toStdString();
   const Energies b = energies(turned);

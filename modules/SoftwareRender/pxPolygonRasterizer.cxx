@@ -20,6 +20,10 @@ inline Color3 clamp01(const Color3& c)
 
 bool PolygonRasterizer::Rows::owns(int y) const
 {
+  if (this->Band >= 0 && this->BandRows > 0)
+  {
+    return y / this->BandRows == this->Band;
+  }
   if (this->Parts <= 1)
   {
     return true;
@@ -33,6 +37,10 @@ bool PolygonRasterizer::Rows::owns(int y) const
 
 bool PolygonRasterizer::Rows::ownsAny(int first, int last) const
 {
+  if (this->Band >= 0 && this->BandRows > 0)
+  {
+    return first <= last && last >= this->begin() && first < this->end();
+  }
   if (this->Parts <= 1)
   {
     return last >= first;
@@ -63,6 +71,10 @@ bool PolygonRasterizer::Rows::ownsAny(int first, int last) const
 
 int PolygonRasterizer::Rows::begin() const
 {
+  if (this->Band >= 0 && this->BandRows > 0)
+  {
+    return this->Band * this->BandRows;
+  }
   if (this->Parts <= 1 || this->BandRows > 0)
   {
     return 0;
@@ -72,6 +84,10 @@ int PolygonRasterizer::Rows::begin() const
 
 int PolygonRasterizer::Rows::end() const
 {
+  if (this->Band >= 0 && this->BandRows > 0)
+  {
+    return std::min(this->Height, (this->Band + 1) * this->BandRows);
+  }
   if (this->Parts <= 1 || this->BandRows > 0)
   {
     return this->Height;
@@ -86,6 +102,12 @@ PolygonRasterizer::PolygonRasterizer(FrameBuffer& target, const Rows& rows)
   , Contours(1)
 {
   this->Part.Height = target.height();
+}
+
+void PolygonRasterizer::setRows(const Rows& rows)
+{
+  this->Part = rows;
+  this->Part.Height = this->Target.height();
 }
 
 std::size_t PolygonRasterizer::drawPolygon(const std::vector<ClipVertex>& poly,

@@ -41,6 +41,8 @@ public:
     int Index = 0;
     int BandRows = 0; // 0: contiguous bands of height / Parts rows
     int Height = 0;
+    /** >= 0 (with BandRows > 0): only band Band, rows [Band * BandRows, + BandRows). */
+    int Band = -1;
     bool owns(int y) const;
     /** True if some row of [first, last] is owned. */
     bool ownsAny(int first, int last) const;
@@ -63,6 +65,8 @@ public:
   };
 
   PolygonRasterizer(FrameBuffer& target, const Rows& rows);
+  /** Write other rows from now on (the target's height is kept). */
+  void setRows(const Rows& rows);
 
   /**
    * A convex polygon inside the view volume (after PolygonClipper) with its window points.

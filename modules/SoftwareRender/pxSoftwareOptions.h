@@ -34,6 +34,13 @@ struct PARALLAXSOFTWARERENDER_EXPORT SoftwareOptions
    */
   int BandRows = 16;
   /**
+   * With several threads and BandRows > 0: every polygon is listed in the bands it touches
+   * and the threads take the bands one at a time as they come free, each band cleared, drawn
+   * and converted while it is in the cache (false: thread t draws the bands b with
+   * b mod Threads == t straight into the whole frame buffer, the scheme before binning).
+   */
+  bool BinnedBands = true;
+  /**
    * Default: VTK's light kit, as SceneRenderer uses for the OpenGL view. SoftwareRenderer::
    * render(const Scene&, ...) replaces them by the scene shading section's lights when it has
    * any and SceneLights is on (as applySceneShading does on the GPU path).

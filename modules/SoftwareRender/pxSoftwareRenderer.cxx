@@ -1340,48 +1340,142 @@ SoftwareFrame SoftwareRenderer::render(const std::vector<SoftwareMesh>& meshes,
   const Color3 bottom = camera.Background;
   const Color3 top = camera.BackgroundTop.value_or(camera.Background);
   std::vector<std::size_t> written(static_cast<std::size_t>(threads), 0);
-  parallelParts(threads,
-    static_cast<std::size_t>(threads),
-    [&](std::size_t, std::size_t, int p)
-    {
-      PolygonRasterizer::Rows rows;
-      rows.Parts = threads;
-      rows.Index = p;
-      rows.BandRows = options.BandRows;
-      rows.Height = camera.Height;
-      target.clearRows(bottom, top, [&rows](int y) { return rows.owns(y); });
-      PolygonRasterizer raster(target, rows);
-      std::size_t count = 0;
-      auto draw = [&](const GeometryOutput& part, const ScreenPolygon& sp)
+  if (threads > 1 && options.BandRows > 0 && options.BinnedBands)
+  {
+    // Binned: every polygon is listed in the bands its rows touch, then the threads take the
+    // bands one at a time as they come free and clear, draw and convert each band while its
+    // rows (BandRows x width x 16 bytes) are in their cache. The lists are built in parallel,
+    // segment s of the scene order by thread s, and a band's lists are drawn segment after
+    // segment, so every pixel sees the polygons in scene order, as on the serial path.
+    const int bandRows = options.BandRows;
+    const int bands = (camera.Height + bandRows - 1) / bandRows;
+    const std::size_t segments = static_cast<std::size_t>(threads);
+    const std::size_t nb = static_cast<std::size_t>(bands);
+    std::vector<std::vector<PolygonRef>> opaqueBins(segments * nb), translucentBins(segments * nb);
+    parallelParts(threads,
+      segments,
+      [&](std::size_t, std::size_t, int p)
       {
-        if (rows.ownsAny(sp.FirstRow, sp.LastRow))
+        const std::size_t s = static_cast<std::size_t>(p);
+        auto bin = [&](std::vector<std::vector<PolygonRef>>& bins, const PolygonRef& r)
         {
-          count += raster.drawPolygon(
-            part.Vertices.data() + sp.First, part.Window.data() + sp.First, sp.Count, sp.Style);
-        }
-      };
-      for (const GeometryOutput& part : parts)
-      {
-        for (const ScreenPolygon& sp : part.Opaque)
+          const int first = std::max(r.Polygon->FirstRow, 0);
+          const int last = std::min(r.Polygon->LastRow, camera.Height - 1);
+          for (int b = first / bandRows; first <= last && b <= last / bandRows; ++b)
+          {
+            bins[s * nb + static_cast<std::size_t>(b)].push_back(r);
+          }
+        };
+        for (std::size_t i = parts.size() * s / segments; i < parts.size() * (s + 1) / segments;
+             ++i)
         {
-          draw(part, sp);
+          for (const ScreenPolygon& sp : parts[i].Opaque)
+          {
+            bin(opaqueBins, { &parts[i], &sp });
+          }
         }
-      }
-      for (const ScreenLine& l : extras.Lines)
+        for (std::size_t i = translucent.size() * s / segments;
+             i < translucent.size() * (s + 1) / segments;
+             ++i)
+        {
+          bin(translucentBins, translucent[i]);
+        }
+      });
+    std::atomic<int> nextBand{ 0 };
+    parallelParts(threads,
+      segments,
+      [&](std::size_t, std::size_t, int p)
       {
-        count += raster.drawLine(l.A, l.B, l.ColorA, l.ColorB, 0.0);
-      }
-      for (const ScreenPoint& pt : extras.Points)
+        PolygonRasterizer::Rows rows;
+        rows.BandRows = bandRows;
+        rows.Height = camera.Height;
+        PolygonRasterizer raster(target, rows);
+        std::size_t count = 0;
+        auto draw = [&](const PolygonRef& r)
+        {
+          count += raster.drawPolygon(r.Part->Vertices.data() + r.Polygon->First,
+            r.Part->Window.data() + r.Polygon->First,
+            r.Polygon->Count,
+            r.Polygon->Style);
+        };
+        for (int band = nextBand++; band < bands; band = nextBand++)
+        {
+          rows.Band = band;
+          raster.setRows(rows);
+          const int y0 = rows.begin(), y1 = rows.end();
+          target.clearRows(bottom, top, y0, y1);
+          for (std::size_t s = 0; s < segments; ++s)
+          {
+            for (const PolygonRef& r : opaqueBins[s * nb + static_cast<std::size_t>(band)])
+            {
+              draw(r);
+            }
+          }
+          for (const ScreenLine& l : extras.Lines)
+          {
+            count += raster.drawLine(l.A, l.B, l.ColorA, l.ColorB, 0.0);
+          }
+          for (const ScreenPoint& pt : extras.Points)
+          {
+            count += raster.drawPoint(pt.P, pt.Color, pt.Size, 0.0);
+          }
+          for (std::size_t s = 0; s < segments; ++s)
+          {
+            for (const PolygonRef& r : translucentBins[s * nb + static_cast<std::size_t>(band)])
+            {
+              draw(r);
+            }
+          }
+          target.writeRows(rgb, y0, y1);
+        }
+        written[static_cast<std::size_t>(p)] = count;
+      });
+  }
+  else
+  {
+    parallelParts(threads,
+      static_cast<std::size_t>(threads),
+      [&](std::size_t, std::size_t, int p)
       {
-        count += raster.drawPoint(pt.P, pt.Color, pt.Size, 0.0);
-      }
-      for (const PolygonRef& r : translucent)
-      {
-        draw(*r.Part, *r.Polygon);
-      }
-      target.writeRows(rgb, [&rows](int y) { return rows.owns(y); });
-      written[static_cast<std::size_t>(p)] = count;
-    });
+        PolygonRasterizer::Rows rows;
+        rows.Parts = threads;
+        rows.Index = p;
+        rows.BandRows = options.BandRows;
+        rows.Height = camera.Height;
+        target.clearRows(bottom, top, [&rows](int y) { return rows.owns(y); });
+        PolygonRasterizer raster(target, rows);
+        std::size_t count = 0;
+        auto draw = [&](const GeometryOutput& part, const ScreenPolygon& sp)
+        {
+          if (rows.ownsAny(sp.FirstRow, sp.LastRow))
+          {
+            count += raster.drawPolygon(
+              part.Vertices.data() + sp.First, part.Window.data() + sp.First, sp.Count, sp.Style);
+          }
+        };
+        for (const GeometryOutput& part : parts)
+        {
+          for (const ScreenPolygon& sp : part.Opaque)
+          {
+            draw(part, sp);
+          }
+        }
+        for (const ScreenLine& l : extras.Lines)
+        {
+          count += raster.drawLine(l.A, l.B, l.ColorA, l.ColorB, 0.0);
+        }
+        for (const ScreenPoint& pt : extras.Points)
+        {
+          count += raster.drawPoint(pt.P, pt.Color, pt.Size, 0.0);
+        }
+        for (const PolygonRef& r : translucent)
+        {
+          draw(*r.Part, *r.Polygon);
+        }
+        target.writeRows(rgb, [&rows](int y) { return rows.owns(y); });
+        written[static_cast<std::size_t>(p)] = count;
+      });
+  }
   const Clock::time_point rasterDone = Clock::now();
 
   if (options.TriangleIds)

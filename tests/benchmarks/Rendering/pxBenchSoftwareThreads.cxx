@@ -100,6 +100,20 @@ const Workload& sphere()
  */
 int PauseMs = 10;
 
+/** Rows per band of the image partition: PX_BENCH_BAND_ROWS, else the options' default. */
+int BandRows()
+{
+  const char* v = std::getenv("PX_BENCH_BAND_ROWS");
+  return v && *v ? std::atoi(v) : SoftwareOptions().BandRows;
+}
+
+/** PX_BENCH_BINNED=0: the threads draw their interleaved bands unbinned (A/B runs). */
+bool BinnedBands()
+{
+  const char* v = std::getenv("PX_BENCH_BINNED");
+  return v && *v ? std::atoi(v) != 0 : SoftwareOptions().BinnedBands;
+}
+
 void pause(benchmark::State& state)
 {
   if (PauseMs > 0)
@@ -115,6 +129,8 @@ void run(benchmark::State& state, const Workload& w, bool cacheTopology = true)
   SoftwareOptions options;
   options.Threads = static_cast<int>(state.range(0));
   options.CacheTopology = cacheTopology;
+  options.BandRows = BandRows();
+  options.BinnedBands = BinnedBands();
   double geometry = 0, raster = 0, cpu = 0, critical = 0;
   for (auto _ : state)
   {
@@ -164,6 +180,8 @@ void BM_DemoSpeedUpPaired(benchmark::State& state)
   SoftwareOptions one, two;
   one.Threads = 1;
   two.Threads = 2;
+  two.BandRows = BandRows();
+  two.BinnedBands = BinnedBands();
   double t[2] = { 0, 0 };
   int i = 0;
   for (auto _ : state)

@@ -134,6 +134,25 @@ TEST(ParallelStages, EveryShadingModelGivesTheImageOfTheSerialPath)
             name + ", " + std::to_string(threads) + " threads, frame " + std::to_string(frame));
         }
       }
+      // Binned bands (the default) and the fixed interleaved bands, with a band height that
+      // does not divide the image's (a short last band).
+      for (bool binned : { true, false })
+      {
+        for (int bandRows : { 16, 7 })
+        {
+          SoftwareOptions b = o;
+          b.BinnedBands = binned;
+          b.BandRows = bandRows;
+          for (int threads : { 2, 3 })
+          {
+            b.Threads = threads;
+            expectSameFrame(serial,
+              SoftwareRenderer::render(meshes, cam, b),
+              name + ", " + std::to_string(threads) + " threads, " +
+                (binned ? "binned" : "interleaved") + " bands of " + std::to_string(bandRows));
+          }
+        }
+      }
     }
   }
 }

@@ -78,6 +78,22 @@ double bruteForceDistance(const CollisionMesh& a,
   }
   return best;
 }
+// The plate [-5, 5]^2 in z = 0, two triangles.
+TriangleMesh squarePlate()
+{
+  TriangleMesh plate;
+  plate.Points = { { -5, -5, 0 }, { 5, -5, 0 }, { 5, 5, 0 }, { -5, 5, 0 } };
+  plate.Triangles = { { 0, 1, 2 }, { 0, 2, 3 } };
+  return plate;
+}
+
+// A body at height z moving down by 10 in one step.
+RigidMotion fallingTenFrom(double z)
+{
+  RigidMotion fall = RigidMotion::still(Pose::translation(0, 0, z), { 0, 0, 0 });
+  fall.Displacement = { 0, 0, -10 };
+  return fall;
+}
 } // namespace
 
 TEST(MeshDistance, TrianglesAnalytic)
@@ -181,13 +197,9 @@ TEST(TimeOfImpact, SpinningBladeFirstContactIsAnalytic)
 TEST(TimeOfImpact, TranslationFirstContactIsAnalytic)
 {
   // A unit cube 3 above a plate moving down by 10 in one step: contact at s = 3 / 10.
-  TriangleMesh plate;
-  plate.Points = { { -5, -5, 0 }, { 5, -5, 0 }, { 5, 5, 0 }, { -5, 5, 0 } };
-  plate.Triangles = { { 0, 1, 2 }, { 0, 2, 3 } };
-  const CollisionMesh wall(plate, "plate");
+  const CollisionMesh wall(squarePlate(), "plate");
   const CollisionMesh cube(TriangleMesh::box({ -0.5, -0.5, -0.5 }, { 0.5, 0.5, 0.5 }), "cube");
-  RigidMotion fall = RigidMotion::still(Pose::translation(0, 0, 3.5), { 0, 0, 0 });
-  fall.Displacement = { 0, 0, -10 };
+  RigidMotion fall = fallingTenFrom(3.5);
   TimeOfImpactOptions options;
   options.Tolerance = 1e-10;
   const TimeOfImpact toi =
@@ -207,13 +219,9 @@ TEST(TimeOfImpact, InterruptedAtTheDeadlineIsSafeUpToS)
   // The cube falling 10 onto the plate from 3 (contact at s = 0.3): with a deadline already
   // passed the test stops after its first distance query, contact-free up to the S it reached
   // (no hit, Interrupted); without a deadline the same motion hits at 0.3.
-  TriangleMesh plate;
-  plate.Points = { { -5, -5, 0 }, { 5, -5, 0 }, { 5, 5, 0 }, { -5, 5, 0 } };
-  plate.Triangles = { { 0, 1, 2 }, { 0, 2, 3 } };
-  const CollisionMesh wall(plate, "plate");
+  const CollisionMesh wall(squarePlate(), "plate");
   const CollisionMesh cube(TriangleMesh::box({ -0.5, -0.5, -0.5 }, { 0.5, 0.5, 0.5 }), "cube");
-  RigidMotion fall = RigidMotion::still(Pose::translation(0, 0, 3.5), { 0, 0, 0 });
-  fall.Displacement = { 0, 0, -10 };
+  RigidMotion fall = fallingTenFrom(3.5);
   fall.Axis = { 1, 0, 0 };
   fall.Angle = 0.7; // turning too: several advancement steps
   const RigidMotion still = RigidMotion::still(Pose::identity(), { 0, 0, 0 });

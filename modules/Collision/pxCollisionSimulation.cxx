@@ -235,6 +235,31 @@ void CollisionSimulation::anchor(std::size_t i)
   this->Stamp[i] = this->Version;
 }
 
+Pose CollisionSimulation::poseAt(std::size_t i,
+  double angle,
+  const std::array<double, 3>& centre) const
+{
+  const RigidBody& b = this->Bodies[i];
+  Pose pose;
+  if (angle == 0.0 || !(this->Spin[i] > 0.0))
+  {
+    pose.R = this->AnchorR[i];
+  }
+  else
+  {
+    const double w = this->Spin[i];
+    const Pose turn = Pose::axisAngle(
+      b.AngularVelocity[0] / w, b.AngularVelocity[1] / w, b.AngularVelocity[2] / w, angle, {});
+    pose.R = (turn * Pose{ this->AnchorR[i], { 0, 0, 0 } }).R;
+  }
+  const auto rc = pose.rotate(b.Mesh->sphere().Center);
+  for (std::size_t k = 0; k < 3; ++k)
+  {
+    pose.T[k] = centre[k] - rc[k];
+  }
+  return pose;
+}
+
 void CollisionSimulation::materialize(std::size_t i) const
 {
   if (this->Stamp[i] == this->Version)
@@ -242,24 +267,7 @@ void CollisionSimulation::materialize(std::size_t i) const
     return;
   }
   this->Stamp[i] = this->Version;
-  RigidBody& b = this->Bodies[i];
-  const double angle = this->Angle[i];
-  if (angle == 0.0 || !(this->Spin[i] > 0.0))
-  {
-    b.Where.R = this->AnchorR[i];
-  }
-  else
-  {
-    const double w = this->Spin[i];
-    const Pose turn = Pose::axisAngle(
-      b.AngularVelocity[0] / w, b.AngularVelocity[1] / w, b.AngularVelocity[2] / w, angle, {});
-    b.Where.R = (turn * Pose{ this->AnchorR[i], { 0, 0, 0 } }).R;
-  }
-  const auto rc = b.Where.rotate(b.Mesh->sphere().Center);
-  for (std::size_t k = 0; k < 3; ++k)
-  {
-    b.Where.T[k] = this->Centre[i][k] - rc[k];
-  }
+  this->Bodies[i].Where = this->poseAt(i, this->Angle[i], this->Centre[i]);
 }
 
 const std::vector<RigidBody>& CollisionSimulation::bodies() const
@@ -365,20 +373,39 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
   }
   stats.CandidatePairs += candidates.size();
 
-  // The bodies of the examined pairs need their poses (the others stay lazy).
+  // The bodies of the examined pairs: their motion over the step is prepared only when a
+  // pair of theirs passes the bounding-sphere level (most are culled there), so the others'
+  // orientations stay lazy. Involved: 0 not examined, 1 start pose to compute, 2 start pose
+  // known (the cached pose of t0), 3 motion prepared.
   std::vector<char>& involved = this->Involved;
-  involved.assign(n, this->Options.Verify ? 1 : 0);
+  involved.assign(n, 0);
+  auto involve = [&](std::size_t u)
+  {
+    if (involved[u])
+    {
+      return;
+    }
+    if (this->Stamp[u] == this->Version)
+    {
+      involved[u] = 2; // the cached pose is the pose at t0: keep it (a copy, no rotation)
+      motion[u] = RigidMotion::still(this->Bodies[u].Where, this->Bodies[u].Mesh->sphere().Center);
+    }
+    else
+    {
+      involved[u] = 1;
+    }
+  };
+  if (this->Options.Verify)
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      involve(i);
+    }
+  }
   for (const auto& [i, j] : candidates)
   {
-    involved[static_cast<std::size_t>(i)] = involved[static_cast<std::size_t>(j)] = 1;
-  }
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    if (involved[i])
-    {
-      this->materialize(i);
-      motion[i] = RigidMotion::still(this->Bodies[i].Where, this->Bodies[i].Mesh->sphere().Center);
-    }
+    involve(static_cast<std::size_t>(i));
+    involve(static_cast<std::size_t>(j));
   }
 
   // 2. Motion: constant acceleration |a| <= A over the step, constant spin about the centre,
@@ -445,13 +472,21 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     phaseCpu = threadCpuMs();
     stats.MotionCpuMilliseconds += phaseCpu - motionCpuStart;
   }
-  for (std::size_t i = 0; i < n; ++i)
+  // The motion of an involved body over the step (its pose at t0 from the spin angle and
+  // centre at t0, exactly what materialize() gave there), and its pose at t1.
+  auto prepare = [&](std::size_t i)
   {
-    if (!involved[i])
+    if (involved[i] == 3 || involved[i] == 0)
     {
-      continue;
+      return;
     }
     const RigidBody& b = this->Bodies[i];
+    if (involved[i] == 1)
+    {
+      motion[i] = RigidMotion::still(
+        this->poseAt(i, this->AngleStart[i], this->CentreStart[i]), b.Mesh->sphere().Center);
+    }
+    involved[i] = 3;
     RigidMotion& m = motion[i];
     for (std::size_t k = 0; k < 3; ++k)
     {
@@ -464,6 +499,13 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       m.Angle = w * dt;
     }
     this->materialize(i);
+  };
+  if (this->Options.Verify)
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      prepare(i);
+    }
   }
   if (queued)
   {
@@ -495,14 +537,20 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
   double mostReach = 0.0;
   auto reachOf = [&](int i, int j)
   {
-    const RigidBody& a = this->Bodies[static_cast<std::size_t>(i)];
-    const RigidBody& b = this->Bodies[static_cast<std::size_t>(j)];
-    const auto& ma = motion[static_cast<std::size_t>(i)];
-    const auto& mb = motion[static_cast<std::size_t>(j)];
-    const std::array<double, 3> rel{ ma.Displacement[0] - mb.Displacement[0],
-      ma.Displacement[1] - mb.Displacement[1],
-      ma.Displacement[2] - mb.Displacement[2] };
-    const double reach = std::sqrt(dot(rel, rel)) + ma.Angle * a.radius() + mb.Angle * b.radius();
+    const std::size_t u = static_cast<std::size_t>(i);
+    const std::size_t v = static_cast<std::size_t>(j);
+    const RigidBody& a = this->Bodies[u];
+    const RigidBody& b = this->Bodies[v];
+    // The motion's displacements and turn angles (as prepare() sets them), from the centres.
+    std::array<double, 3> rel;
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      rel[k] = (this->Centre[u][k] - this->CentreStart[u][k]) -
+               (this->Centre[v][k] - this->CentreStart[v][k]);
+    }
+    const double angleA = a.InverseMass > 0.0 && this->Spin[u] > 0.0 ? this->Spin[u] * dt : 0.0;
+    const double angleB = b.InverseMass > 0.0 && this->Spin[v] > 0.0 ? this->Spin[v] * dt : 0.0;
+    const double reach = std::sqrt(dot(rel, rel)) + angleA * a.radius() + angleB * b.radius();
     return reach / (0.5 * std::min(a.radius(), b.radius()));
   };
   auto fast = [&](int i, int j) { return reachOf(i, j) > 1.0; };
@@ -585,6 +633,8 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       }
       continue; // "no"
     }
+    prepare(static_cast<std::size_t>(i));
+    prepare(static_cast<std::size_t>(j));
     if (reach > 1.0)
     {
       if (budgeted && Clock::now() >= deadline)
@@ -943,8 +993,12 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     const bool test = round < 8 && !(budgeted && Clock::now() >= deadline);
     for (const auto& [i, j] : pairs)
     {
-      this->materialize(static_cast<std::size_t>(i));
-      this->materialize(static_cast<std::size_t>(j));
+      // Before a response can change them: the motion of an examined body (its pose at t0).
+      for (int k : { i, j })
+      {
+        prepare(static_cast<std::size_t>(k));
+        this->materialize(static_cast<std::size_t>(k));
+      }
       if (test)
       {
         ++stats.PairsTested;
@@ -966,6 +1020,7 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
           const std::size_t u = static_cast<std::size_t>(k);
           if (involved[u])
           {
+            prepare(u);
             this->Bodies[u].Where = motion[u].Start;
           }
           else
@@ -1087,8 +1142,10 @@ FrameStats CollisionSimulation::frame()
     {
       // Hubbard's adaptive step: up to the earliest possible collision, but at least the step
       // the collision likelihood asks for (dt_r / m), at most the rest of the frame.
+      const double horizonCpu = threadCpuMs();
       this->refreshQueue(this->Time, this->Time + (total - done), stats);
       const double next = this->Queue.nextTime() - this->Time;
+      stats.HorizonCpuMilliseconds += threadCpuMs() - horizonCpu;
       dt = std::min(total - done, std::max(total / std::min(most, this->Steps), next));
     }
     done += dt;

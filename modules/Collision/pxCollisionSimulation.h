@@ -86,6 +86,9 @@ struct FrameStats
   double NarrowCpuMilliseconds = 0.0;
   double ResponseCpuMilliseconds = 0.0;
   double RenewCpuMilliseconds = 0.0;
+  // The horizon boxes renewed (or the queue rebuilt) before the steps of an adaptive frame,
+  // and the next due time (outside the steps' phases above).
+  double HorizonCpuMilliseconds = 0.0;
   double detectionMilliseconds() const { return this->Milliseconds - this->MotionMilliseconds; }
   double detectionCpuMilliseconds() const
   {
@@ -208,6 +211,8 @@ private:
   void refreshQueue(double now, double until, FrameStats& stats);
   /** Lazy poses: the pose of body i now, from its anchor and spin angle. */
   void materialize(std::size_t i) const;
+  /** Body i's pose at spin angle angle (since its anchor) with its sphere centre at centre. */
+  Pose poseAt(std::size_t i, double angle, const std::array<double, 3>& centre) const;
   /** Body i's pose was set (an event): it becomes the anchor, angle 0. */
   void anchor(std::size_t i);
   void initializeMotion();
@@ -254,7 +259,7 @@ private:
   // Per-step buffers, kept between steps.
   std::vector<RigidMotion> Motion;
   std::vector<int> Reflected;
-  std::vector<char> Involved; // per step: the body is in an examined pair
+  std::vector<char> Involved; // per step: the body is in an examined pair (and how far prepared)
   // The motion state (structure of arrays). A body's pose is a function of these alone:
   // R = rotation(Omega / |Omega|, Angle) AnchorR, T = Centre - R c (c the sphere centre in the
   // body): so Where is a cache that materialize() fills only where it is needed, and equals

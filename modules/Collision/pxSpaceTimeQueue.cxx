@@ -87,6 +87,28 @@ bool finiteBox(const Aabb& box)
   return true;
 }
 
+/** The largest float <= x (-infinity below the float range). */
+float floatBelow(double x)
+{
+  float f = static_cast<float>(x);
+  if (double(f) > x)
+  {
+    f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  }
+  return f;
+}
+
+/** The smallest float >= x (+infinity above the float range). */
+float floatAbove(double x)
+{
+  float f = static_cast<float>(x);
+  if (double(f) < x)
+  {
+    f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  }
+  return f;
+}
+
 template<typename T>
 void swapErase(std::vector<T>& list, std::size_t k)
 {
@@ -151,7 +173,7 @@ void SpaceTimeQueue::rebuild(const std::vector<SpaceTimeBound>& bounds,
       this->HorizonBoxes[i] = bounds[i].boxAt(now);
     }
   }
-  std::make_heap(this->Expiries.begin(), this->Expiries.end(), std::greater<Expiry>());
+  // Pushed in index order with increasing ends: already sorted.
   const auto pairs = findOverlappingPairs(this->HorizonBoxes, method);
 
   // The grid: cells of the median box size over the boxes' extent, at most about 2 n cells.
@@ -204,19 +226,19 @@ void SpaceTimeQueue::rebuild(const std::vector<SpaceTimeBound>& bounds,
   const std::size_t cells = static_cast<std::size_t>(this->Dims[0]) *
                             static_cast<std::size_t>(this->Dims[1]) *
                             static_cast<std::size_t>(this->Dims[2]);
-  this->Cells.resize(cells);
-  for (auto& cell : this->Cells)
+  this->Cells.assign(cells, FlatCell{});
+  this->Spill.resize(cells);
+  for (auto& spill : this->Spill)
   {
-    cell.clear();
+    spill.clear();
   }
-  this->Range.assign(n, { -1, -1, -1, -1, -1, -1 });
+  this->Grid.assign(n, GridBody{});
   this->Wide.clear();
   this->IsWide.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i)
   {
     this->gridInsert(static_cast<int>(i));
   }
-  this->Seen.assign(n, -1);
   this->Query = 0;
 
   // Cleared, not freed: the lists keep their capacity from horizon to horizon.
@@ -229,7 +251,18 @@ void SpaceTimeQueue::rebuild(const std::vector<SpaceTimeBound>& bounds,
   }
   this->Pairs.clear();
   this->FreePairs.clear();
-  this->Heap.clear();
+  for (auto& bucket : this->Wheel)
+  {
+    bucket.clear(); // keeps the capacity
+  }
+  this->Wheel.resize(WheelSize);
+  this->Overflow.clear();
+  this->OverflowSlot = std::numeric_limits<double>::infinity();
+  this->Queued = 0;
+  this->Cursor = 0;
+  this->WheelOrigin = now;
+  // Buckets of 1/128 of the horizon: the wheel spans four horizons.
+  this->SlotSeconds = std::isfinite(horizon) && horizon > 0.0 ? horizon / 128.0 : 1.0 / 240.0;
   this->Grown.clear();
   this->IsGrown.assign(n, 0);
   for (const auto& [i, j] : pairs)
@@ -241,13 +274,10 @@ void SpaceTimeQueue::rebuild(const std::vector<SpaceTimeBound>& bounds,
     this->PartnerPairs[static_cast<std::size_t>(i)].push_back(p);
     this->PartnerPairs[static_cast<std::size_t>(j)].push_back(p);
   }
-  this->Batch = true;
   for (std::size_t p = 0; p < this->Pairs.size(); ++p)
   {
     this->scheduleIndex(static_cast<int>(p), now);
   }
-  this->Batch = false;
-  std::make_heap(this->Heap.begin(), this->Heap.end(), std::greater<Entry>());
   ++this->Stats.Rebuilds;
   this->Stats.HorizonPairs = pairs.size();
 }
@@ -278,9 +308,9 @@ void SpaceTimeQueue::gridInsert(int i)
   // The cells keep stale entries (a body that left a cell): a query drops an entry whose
   // body's range no longer holds the cell, so moving a box costs no search in its old cells.
   const std::size_t u = static_cast<std::size_t>(i);
-  const std::array<int, 6> old = this->Range[u];
+  const std::array<int, 6> old = this->Grid[u].Range;
   const Aabb& box = this->HorizonBoxes[u];
-  this->Range[u][0] = -1;
+  this->Grid[u].Range[0] = -1;
   if (box.empty())
   {
     this->dropWide(i);
@@ -314,12 +344,44 @@ void SpaceTimeQueue::gridInsert(int i)
                             y <= old[3] && old[4] <= z && z <= old[5];
         if (!before)
         {
-          this->Cells[this->cellIndex(x, y, z)].push_back(i);
+          this->cellPush(this->cellIndex(x, y, z), i);
         }
       }
     }
   }
-  this->Range[u] = r;
+  GridBody& g = this->Grid[u];
+  g.Range = r;
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    g.Lo[a] = floatBelow(box.Min[a]);
+    g.Hi[a] = floatAbove(box.Max[a]);
+  }
+}
+
+void SpaceTimeQueue::cellPush(std::size_t c, int body)
+{
+  FlatCell& cell = this->Cells[c];
+  if (cell.Count < 7)
+  {
+    cell.Items[static_cast<std::size_t>(cell.Count)] = body;
+  }
+  else
+  {
+    this->Spill[c].push_back(body);
+  }
+  ++cell.Count;
+}
+
+void SpaceTimeQueue::cellErase(std::size_t c, int k)
+{
+  FlatCell& cell = this->Cells[c];
+  const int last = cell.Count - 1;
+  this->cellItem(c, k) = this->cellItem(c, last);
+  if (last >= 7)
+  {
+    this->Spill[c].pop_back();
+  }
+  --cell.Count;
 }
 
 void SpaceTimeQueue::dropWide(int i)
@@ -358,13 +420,61 @@ void SpaceTimeQueue::scheduleIndex(int p, double now)
   ++this->Stats.TimesComputed;
   if (std::isfinite(pair.Time))
   {
-    this->Heap.push_back({ pair.Time, p, pair.Serial });
-    if (!this->Batch)
+    this->push({ pair.Time, p, pair.Serial });
+    if (this->Queued > 4 * this->Pairs.size() + 1024)
     {
-      std::push_heap(this->Heap.begin(), this->Heap.end(), std::greater<Entry>());
-      if (this->Heap.size() > 4 * this->Pairs.size() + 1024)
+      this->compactHeap();
+    }
+  }
+}
+
+bool SpaceTimeQueue::stale(const Entry& e) const
+{
+  const PairState& pair = this->Pairs[static_cast<std::size_t>(e.Pair)];
+  return pair.Out || pair.Dead || pair.Serial != e.Serial;
+}
+
+double SpaceTimeQueue::slotOf(double t) const
+{
+  // Monotone in t (a difference, a quotient and floor, each monotone in rounding): a later
+  // slot holds only later times, so the wheel's order is exact.
+  return std::floor((t - this->WheelOrigin) / this->SlotSeconds);
+}
+
+void SpaceTimeQueue::push(const Entry& e)
+{
+  if (this->Wheel.empty())
+  {
+    this->Wheel.resize(WheelSize);
+  }
+  ++this->Queued;
+  const double slot = std::max(this->slotOf(e.Time), double(this->Cursor));
+  if (!(slot < double(this->Cursor + WheelSize)))
+  {
+    this->Overflow.push_back(e);
+    this->OverflowSlot = std::min(this->OverflowSlot, slot);
+    return;
+  }
+  this->Wheel[static_cast<std::size_t>(static_cast<std::int64_t>(slot) & (WheelSize - 1))]
+    .push_back(e);
+}
+
+void SpaceTimeQueue::advance()
+{
+  ++this->Cursor;
+  if (double(this->Cursor + WheelSize / 2) > this->OverflowSlot)
+  {
+    // Entries far in the future come near: move those in the wheel's range into their
+    // buckets (half a turn early, so the overflow is scanned at most every half turn).
+    std::vector<Entry> later;
+    later.swap(this->Overflow);
+    this->OverflowSlot = std::numeric_limits<double>::infinity();
+    for (const Entry& e : later)
+    {
+      --this->Queued;
+      if (!this->stale(e))
       {
-        this->compactHeap();
+        this->push(e);
       }
     }
   }
@@ -373,34 +483,86 @@ void SpaceTimeQueue::scheduleIndex(int p, double now)
 void SpaceTimeQueue::compactHeap()
 {
   // Drop the stale entries (pairs rescheduled, dropped or handed out since) in one pass.
-  std::size_t kept = 0;
-  for (const Entry& e : this->Heap)
+  auto compact = [this](std::vector<Entry>& list)
   {
-    const PairState& pair = this->Pairs[static_cast<std::size_t>(e.Pair)];
-    if (!pair.Out && !pair.Dead && pair.Serial == e.Serial)
+    std::size_t kept = 0;
+    for (const Entry& e : list)
     {
-      this->Heap[kept++] = e;
+      if (!this->stale(e))
+      {
+        list[kept++] = e;
+      }
     }
+    this->Queued -= list.size() - kept;
+    list.resize(kept);
+  };
+  for (auto& bucket : this->Wheel)
+  {
+    compact(bucket);
   }
-  this->Heap.resize(kept);
-  std::make_heap(this->Heap.begin(), this->Heap.end(), std::greater<Entry>());
+  compact(this->Overflow);
 }
 
 std::vector<std::pair<int, int>> SpaceTimeQueue::popDue(double t)
 {
   std::vector<std::pair<int, int>> due;
-  while (!this->Heap.empty() && this->Heap.front().Time <= t)
+  if (this->Wheel.empty())
   {
-    const Entry e = this->Heap.front();
-    std::pop_heap(this->Heap.begin(), this->Heap.end(), std::greater<Entry>());
-    this->Heap.pop_back();
-    PairState& pair = this->Pairs[static_cast<std::size_t>(e.Pair)];
-    if (pair.Out || pair.Dead || pair.Serial != e.Serial)
+    return due; // nothing was ever queued
+  }
+  auto take = [&](std::vector<Entry>& bucket, bool all)
+  {
+    // all: every valid entry of the bucket is due (its slot is before t's); else test each.
+    std::size_t kept = 0;
+    for (const Entry& e : bucket)
     {
-      continue; // stale: rescheduled, dropped or handed out since
+      if (this->stale(e))
+      {
+        continue; // stale: rescheduled, dropped or handed out since
+      }
+      if (all || e.Time <= t)
+      {
+        PairState& pair = this->Pairs[static_cast<std::size_t>(e.Pair)];
+        pair.Out = true;
+        due.emplace_back(pair.I, pair.J);
+        continue;
+      }
+      bucket[kept++] = e;
     }
-    pair.Out = true;
-    due.emplace_back(pair.I, pair.J);
+    this->Queued -= bucket.size() - kept;
+    bucket.resize(kept);
+  };
+  const double target = this->slotOf(t);
+  if (target >= double(this->Cursor + WheelSize))
+  {
+    // Beyond the wheel: test everything, then restart the wheel at t's slot.
+    std::vector<Entry> rest;
+    for (auto& bucket : this->Wheel)
+    {
+      take(bucket, false);
+      rest.insert(rest.end(), bucket.begin(), bucket.end());
+      this->Queued -= bucket.size();
+      bucket.clear();
+    }
+    take(this->Overflow, false);
+    rest.insert(rest.end(), this->Overflow.begin(), this->Overflow.end());
+    this->Queued -= this->Overflow.size();
+    this->Overflow.clear();
+    this->OverflowSlot = std::numeric_limits<double>::infinity();
+    this->Cursor = static_cast<std::int64_t>(std::min(target, 4e18));
+    for (const Entry& e : rest)
+    {
+      this->push(e);
+    }
+  }
+  else
+  {
+    while (double(this->Cursor) < target)
+    {
+      take(this->Wheel[static_cast<std::size_t>(this->Cursor & (WheelSize - 1))], true);
+      this->advance();
+    }
+    take(this->Wheel[static_cast<std::size_t>(this->Cursor & (WheelSize - 1))], false);
   }
   std::sort(due.begin(), due.end());
   this->Stats.Popped += due.size();
@@ -409,18 +571,33 @@ std::vector<std::pair<int, int>> SpaceTimeQueue::popDue(double t)
 
 double SpaceTimeQueue::nextTime()
 {
-  while (!this->Heap.empty())
+  // The first bucket with a valid entry holds the earliest time (slots are monotone).
+  auto earliest = [this](std::vector<Entry>& bucket)
   {
-    const Entry& e = this->Heap.front();
-    const PairState& pair = this->Pairs[static_cast<std::size_t>(e.Pair)];
-    if (!pair.Out && !pair.Dead && pair.Serial == e.Serial)
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t kept = 0;
+    for (const Entry& e : bucket)
     {
-      return e.Time;
+      if (!this->stale(e))
+      {
+        best = std::min(best, e.Time);
+        bucket[kept++] = e;
+      }
     }
-    std::pop_heap(this->Heap.begin(), this->Heap.end(), std::greater<Entry>());
-    this->Heap.pop_back();
+    this->Queued -= bucket.size() - kept;
+    bucket.resize(kept);
+    return best;
+  };
+  for (std::int64_t k = 0; k < WheelSize && !this->Wheel.empty(); ++k)
+  {
+    const double best =
+      earliest(this->Wheel[static_cast<std::size_t>((this->Cursor + k) & (WheelSize - 1))]);
+    if (best < std::numeric_limits<double>::infinity())
+    {
+      return best;
+    }
   }
-  return std::numeric_limits<double>::infinity();
+  return earliest(this->Overflow);
 }
 
 double SpaceTimeQueue::horizonEnd()
@@ -432,8 +609,7 @@ double SpaceTimeQueue::horizonEnd()
     {
       return e.End;
     }
-    std::pop_heap(this->Expiries.begin(), this->Expiries.end(), std::greater<Expiry>());
-    this->Expiries.pop_back();
+    this->Expiries.pop_front(); // stale: the body's horizon was renewed since
   }
   return std::numeric_limits<double>::infinity();
 }
@@ -445,8 +621,7 @@ int SpaceTimeQueue::popExpiring(double t)
     return -1;
   }
   const int body = this->Expiries.front().Body;
-  std::pop_heap(this->Expiries.begin(), this->Expiries.end(), std::greater<Expiry>());
-  this->Expiries.pop_back();
+  this->Expiries.pop_front();
   return body;
 }
 
@@ -455,8 +630,20 @@ void SpaceTimeQueue::setExpiry(int i, double end)
   this->End[static_cast<std::size_t>(i)] = end;
   if (std::isfinite(end))
   {
-    this->Expiries.push_back({ end, i });
-    std::push_heap(this->Expiries.begin(), this->Expiries.end(), std::greater<Expiry>());
+    // New ends are now + horizon with now non-decreasing: nearly always the latest, an
+    // append; otherwise into its sorted place.
+    if (this->Expiries.empty() || !(end < this->Expiries.back().End))
+    {
+      this->Expiries.push_back({ end, i });
+    }
+    else
+    {
+      const auto at = std::upper_bound(this->Expiries.begin(),
+        this->Expiries.end(),
+        end,
+        [](double x, const Expiry& e) { return x < e.End; });
+      this->Expiries.insert(at, { end, i });
+    }
   }
 }
 
@@ -599,6 +786,9 @@ void SpaceTimeQueue::settle(double now, BroadPhase)
   // those cells (each tested once: Seen) and the wide boxes that overlap them.
   std::vector<int> grown;
   grown.swap(this->Grown);
+  // In body order: neighbouring bodies (the generated scene's lattice order) share cells, so
+  // consecutive queries find their cells and entries in the cache.
+  std::sort(grown.begin(), grown.end());
   for (int i : grown)
   {
     const std::size_t u = static_cast<std::size_t>(i);
@@ -622,33 +812,50 @@ void SpaceTimeQueue::settle(double now, BroadPhase)
       continue;
     }
     const int query = ++this->Query;
-    const std::array<int, 6> r = this->Range[u];
+    // Its present partners are pairs already: marked seen, the query skips them (no box test,
+    // no search of the partner lists).
+    for (int j : this->Partners[u])
+    {
+      this->Grid[static_cast<std::size_t>(j)].Seen = query;
+    }
+    this->Grid[u].Seen = query; // and itself
+    const std::array<int, 6> r = this->Grid[u].Range;
+    const GridBody& gi = this->Grid[u];
     for (int z = r[4]; z <= r[5]; ++z)
     {
       for (int y = r[2]; y <= r[3]; ++y)
       {
         for (int x = r[0]; x <= r[1]; ++x)
         {
-          auto& cell = this->Cells[this->cellIndex(x, y, z)];
-          for (std::size_t k = 0; k < cell.size();)
+          const std::size_t cell = this->cellIndex(x, y, z);
+          for (int k = 0; k < this->Cells[cell].Count;)
           {
-            const int j = cell[k];
-            const std::array<int, 6>& rj = this->Range[static_cast<std::size_t>(j)];
-            if (!(rj[0] >= 0 && rj[0] <= x && x <= rj[1] && rj[2] <= y && y <= rj[3] &&
-                  rj[4] <= z && z <= rj[5]))
+            const int j = this->cellItem(cell, k);
+            GridBody& gj = this->Grid[static_cast<std::size_t>(j)];
+            const std::array<int, 6>& rj = gj.Range;
+            // lo <= c <= hi as one unsigned comparison (a range of -1 holds no cell); the
+            // conditions are combined without branches.
+            auto within = [](int c, int lo, int hi)
+            { return unsigned(c - lo) <= unsigned(hi - lo); };
+            if (!(within(x, rj[0], rj[1]) & within(y, rj[2], rj[3]) & within(z, rj[4], rj[5])))
             {
-              swapErase(cell, k); // stale: j left this cell
+              this->cellErase(cell, k); // stale: j left this cell
               continue;
             }
             ++k;
             ++this->Stats.GridVisits;
-            int& seen = this->Seen[static_cast<std::size_t>(j)];
-            if (j == i || seen == query)
+            if (gj.Seen == query)
             {
-              continue;
+              continue; // itself, a partner, or seen in another cell
             }
-            seen = query;
-            if (box.overlaps(this->HorizonBoxes[static_cast<std::size_t>(j)]))
+            gj.Seen = query;
+            // The float boxes first (from this line alone), then the exact test. A body still
+            // waiting in this settle may have an older float box: test it exactly.
+            const bool maybe =
+              this->IsGrown[static_cast<std::size_t>(j)] |
+              ((gi.Lo[0] <= gj.Hi[0]) & (gj.Lo[0] <= gi.Hi[0]) & (gi.Lo[1] <= gj.Hi[1]) &
+                (gj.Lo[1] <= gi.Hi[1]) & (gi.Lo[2] <= gj.Hi[2]) & (gj.Lo[2] <= gi.Hi[2]));
+            if (maybe && box.overlaps(this->HorizonBoxes[static_cast<std::size_t>(j)]))
             {
               this->addPair(i, j, now);
             }
@@ -666,6 +873,6 @@ void SpaceTimeQueue::settle(double now, BroadPhase)
   }
   grown.clear();
   this->Grown.swap(grown); // keeps the capacity
-  this->Stats.HeapSize = this->Heap.size();
+  this->Stats.HeapSize = this->Queued;
 }
 } // namespace parallax

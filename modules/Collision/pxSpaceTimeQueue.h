@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -115,7 +116,7 @@ public:
     std::size_t Refreshes = 0;     // horizon boxes renewed one by one (refresh())
     std::size_t GridVisits = 0;    // grid entries looked at by settle()
     std::size_t Settled = 0;       // boxes settle() placed and queried
-    std::size_t HeapSize = 0;      // heap entries (with stale ones) after the last settle()
+    std::size_t HeapSize = 0;      // queued times (with stale ones) after the last settle()
   };
 
   /** All bodies' bounds and horizon boxes at once; stagger in [0, 1) spreads the expiries. */
@@ -166,7 +167,6 @@ private:
     double Time;
     int Pair;
     std::uint32_t Serial;
-    bool operator>(const Entry& other) const { return this->Time > other.Time; }
   };
   struct PairState
   {
@@ -181,7 +181,6 @@ private:
   {
     double End;
     int Body;
-    bool operator>(const Expiry& other) const { return this->End > other.End; }
   };
   int pairIndex(int i, int j) const;
   void scheduleIndex(int p, double now);
@@ -198,8 +197,8 @@ private:
 
   std::vector<SpaceTimeBound> Bounds;
   std::vector<Aabb> HorizonBoxes;
-  std::vector<double> End;      // per body: the end of its horizon box
-  std::vector<Expiry> Expiries; // min-heap on End (stale entries skipped)
+  std::vector<double> End;     // per body: the end of its horizon box
+  std::deque<Expiry> Expiries; // sorted on End, a FIFO (stale entries skipped)
   double Horizon = 0.0;
   std::vector<std::vector<int>> Partners;
   std::vector<std::vector<int>> PartnerPairs; // the pair index of each entry of Partners
@@ -207,20 +206,64 @@ private:
   std::array<double, 3> Origin{ 0, 0, 0 };
   double Cell = 1.0;
   std::array<int, 3> Dims{ 1, 1, 1 };
-  std::vector<std::vector<int>> Cells;
-  std::vector<std::array<int, 6>> Range; // per body: its cells (Range[0] < 0: none)
-  std::vector<int> Wide;                 // boxes over 64 cells (not in the cells)
-  std::vector<char> IsWide;              // per body: in Wide
-  std::vector<int> Grown;                // bodies whose horizon box changed since settle()
+  /**
+   * The cells in one flat array: a cell's count and first seven bodies in 32 bytes (a query
+   * reads a cell with one load, no list to follow), more bodies in Spill (rare).
+   */
+  struct alignas(32) FlatCell
+  {
+    int Count = 0;
+    std::array<int, 7> Items{};
+  };
+  std::vector<FlatCell> Cells;
+  std::vector<std::vector<int>> Spill; // per cell: its bodies from the eighth on
+  int& cellItem(std::size_t c, int k)
+  {
+    return k < 7 ? this->Cells[c].Items[static_cast<std::size_t>(k)]
+                 : this->Spill[c][static_cast<std::size_t>(k - 7)];
+  }
+  void cellPush(std::size_t c, int body);
+  /** Removes the k-th body of cell c (the last one takes its place). */
+  void cellErase(std::size_t c, int k);
+  /**
+   * What a grid query reads of a body, in one cache line: its cells (Range[0] < 0: none), the
+   * last query that saw it (duplicates across cells), and its horizon box rounded outwards to
+   * floats (a conservative first test; the exact test on the doubles follows on a hit).
+   */
+  struct alignas(64) GridBody
+  {
+    std::array<int, 6> Range{ -1, -1, -1, -1, -1, -1 };
+    int Seen = -1;
+    std::array<float, 3> Lo{ 0, 0, 0 };
+    std::array<float, 3> Hi{ 0, 0, 0 };
+  };
+  std::vector<GridBody> Grid;
+  std::vector<int> Wide;    // boxes over 64 cells (not in the cells)
+  std::vector<char> IsWide; // per body: in Wide
+  std::vector<int> Grown;   // bodies whose horizon box changed since settle()
   std::vector<char> IsGrown;
-  std::vector<int> Seen; // settle(): the last query that saw each body (duplicates across cells)
   int Query = 0;
   std::vector<PairState> Pairs;
   std::vector<int> FreePairs;
-  // A binary min-heap on Time (std::push_heap / pop_heap with greater), built in one
-  // make_heap by rebuild().
-  std::vector<Entry> Heap;
-  bool Batch = false; // rebuild(): scheduleIndex appends without sifting
+  /** Whether a queued entry is out of date (its pair rescheduled, dropped or handed out). */
+  bool stale(const Entry& e) const;
+  /** The wheel slot of time t (floor((t - WheelOrigin) / SlotSeconds), monotone in t). */
+  double slotOf(double t) const;
+  void push(const Entry& e);
+  /** The cursor to the next slot; entries of the overflow that come into range move in. */
+  void advance();
+  // A timing wheel of the pairs' times (a calendar queue): WheelSize buckets of SlotSeconds,
+  // bucket (slot mod WheelSize) for the slots [Cursor, Cursor + WheelSize), later times in
+  // Overflow; O(1) to queue a time, popDue() empties the buckets up to t's slot in order.
+  // Stale entries stay until a pass meets them (or compactHeap()).
+  static constexpr std::int64_t WheelSize = 512;
+  std::vector<std::vector<Entry>> Wheel;
+  std::vector<Entry> Overflow;
+  double OverflowSlot = std::numeric_limits<double>::infinity(); // the earliest slot in it
+  double WheelOrigin = 0.0;
+  double SlotSeconds = 1.0 / 240.0;
+  std::int64_t Cursor = 0;
+  std::size_t Queued = 0; // entries in the wheel and the overflow (with stale ones)
   Statistics Stats;
 };
 } // namespace parallax

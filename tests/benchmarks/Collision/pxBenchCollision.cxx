@@ -500,16 +500,22 @@ void benchTimeCritical(const std::vector<int>& objects, int frames, double onlyB
         const auto s = CollisionSimulation::summarize(all, budget);
         const auto& q = simulation.queueStatistics();
         {
-          std::vector<double> sc, na, re, rn;
+          std::vector<double> ho, sc, na, re, rn;
           for (const FrameStats& f : all)
           {
+            ho.push_back(f.HorizonCpuMilliseconds);
             sc.push_back(f.ScheduleCpuMilliseconds);
             na.push_back(f.NarrowCpuMilliseconds);
             re.push_back(f.ResponseCpuMilliseconds);
             rn.push_back(f.RenewCpuMilliseconds);
           }
           std::fprintf(stderr,
-            "phases (CPU median ms): schedule %.3f narrow %.3f response %.3f renew %.3f\n",
+            "N = %d, budget %.0f, stagger %.1f: phases (CPU median ms): horizon renewals %.3f "
+            "schedule %.3f narrow %.3f response %.3f renew %.3f\n",
+            n,
+            budget,
+            stagger,
+            median(ho),
             median(sc),
             median(na),
             median(re),

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <random>
 
 using namespace parallax;
@@ -185,6 +186,122 @@ TEST(SpaceTimeQueue, PairsComeDueInTimeOrder)
   EXPECT_EQ(queue.statistics().HorizonPairs, 2U);
   EXPECT_EQ(queue.partners(0).size(), 2U);
   EXPECT_NEAR(queue.nextTime(), 1.6 + 1.4 / 50.0, 1e-6); // 0-1 first; 0-2 at 1.6 + 9.8 / 51
+}
+
+TEST(SpaceTimeQueue, TimingWheelHandsOutExactlyTheDueTimes)
+{
+  // The queue's timing wheel against a reference list: every queued pair's time computed
+  // independently (earliestContact on the same bounds), the due pairs of each step chosen by
+  // brute force. Steps of about 0.1 s (several slots) for 40 s with one jump of 30 s (beyond
+  // the wheel's span of four horizons), and a third of the due pairs rescheduled with slow
+  // bounds, whose times lie up to minutes ahead (the overflow, moved into the wheel as the
+  // cursor comes near).
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> where(0.0, 20.0);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const int n = 200;
+  std::vector<SpaceTimeBound> bounds(n);
+  for (int i = 0; i < n; ++i)
+  {
+    SpaceTimeBound& b = bounds[i];
+    b.Center = { where(random), where(random), where(random) };
+    b.Velocity = { 2.0 * unit(random), 2.0 * unit(random), 2.0 * unit(random) };
+    b.Radius = 0.5 + 0.25 * (i % 3);
+    b.Acceleration = 0.5;
+  }
+  SpaceTimeQueue queue;
+  queue.rebuild(bounds, 0.0, 2.0, BroadPhase::Grid, 0.0);
+  auto reference = [&](int i, int j, double now)
+  {
+    return SpaceTimeBound::earliestContact(
+      queue.bound(i), queue.bound(j), now, std::min(queue.expiry(i), queue.expiry(j)));
+  };
+  std::map<std::pair<int, int>, double> queued;
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j : queue.partners(i))
+    {
+      const double t = reference(std::min(i, j), std::max(i, j), 0.0);
+      if (i < j && std::isfinite(t))
+      {
+        queued[{ i, j }] = t;
+      }
+    }
+  }
+  ASSERT_GT(queued.size(), 50U);
+  double now = 0.0;
+  std::size_t handedOut = 0;
+  std::size_t far = 0;
+  for (int step = 0; step < 400; ++step)
+  {
+    const double t = now + (step == 200 ? 30.0 : 0.1 * (1.0 + 0.5 * unit(random)));
+    double earliest = std::numeric_limits<double>::infinity();
+    for (const auto& [pair, time] : queued)
+    {
+      earliest = std::min(earliest, time);
+    }
+    ASSERT_EQ(queue.nextTime(), earliest) << "step " << step;
+    std::vector<std::pair<int, int>> expected;
+    for (auto it = queued.begin(); it != queued.end();)
+    {
+      if (it->second <= t)
+      {
+        expected.push_back(it->first);
+        it = queued.erase(it);
+      }
+      else
+      {
+        ++it;
+      }
+    }
+    const auto due = queue.popDue(t);
+    ASSERT_EQ(due, expected) << "step " << step;
+    handedOut += due.size();
+    for (std::size_t k = 0; k < due.size(); k += 3)
+    {
+      const auto [i, j] = due[k];
+      SpaceTimeBound b = queue.bound(i);
+      b.Center = b.centerAt(t);
+      b.Time = t;
+      const double slow = k % 2 ? 1.0 : 0.01;
+      b.Velocity = { slow * unit(random), slow * unit(random), slow * unit(random) };
+      b.Acceleration = k % 2 ? 0.5 : 0.0;
+      queue.update(i, b, t, false);
+      queue.schedule(i, j, t);
+      const double time = reference(i, j, t);
+      if (std::isfinite(time))
+      {
+        queued[{ i, j }] = time;
+        far += time > t + 8.0;
+      }
+    }
+    now = t;
+  }
+  EXPECT_GT(handedOut, 100U);
+  EXPECT_GT(far, 5U); // the overflow was used
+}
+
+TEST(SpaceTimeQueue, ExpiriesComeOutInTimeOrder)
+{
+  // The expiry order is a FIFO (ends are now + horizon with now non-decreasing); an end that
+  // is earlier than the last one queued goes to its sorted place. Staggered ends 2/3, 5/6 and
+  // 1 of a horizon of 1; body 0 renewed from -0.5 ends at 0.5, before the others.
+  std::vector<SpaceTimeBound> bounds{ bound(0, 1, 1, 0), bound(50, 1, 1, 0), bound(100, 1, 1, 0) };
+  SpaceTimeQueue queue;
+  queue.rebuild(bounds, 0.0, 1.0, BroadPhase::Grid, 0.5);
+  EXPECT_NEAR(queue.horizonEnd(), 2.0 / 3.0, 1e-12);
+  EXPECT_EQ(queue.popExpiring(0.5), -1);
+  EXPECT_EQ(queue.popExpiring(0.7), 0);
+  queue.refresh(0, bound(0, 1, 1, 0, -0.5), -0.5);
+  EXPECT_NEAR(queue.expiry(0), 0.5, 1e-12);
+  EXPECT_NEAR(queue.horizonEnd(), 0.5, 1e-12);
+  std::vector<int> order;
+  for (int i = queue.popExpiring(0.95); i >= 0; i = queue.popExpiring(0.95))
+  {
+    order.push_back(i);
+  }
+  EXPECT_EQ(order, (std::vector<int>{ 0, 1 }));
+  EXPECT_NEAR(queue.horizonEnd(), 1.0, 1e-12);
 }
 
 TEST(SpaceTimeQueue, StaggeredRenewalsKeepEveryOverlappingPair)

@@ -6,7 +6,8 @@
 // same answers. The direct one (default) reads the VTK arrays once, merges points in an open
 // addressing table, writes the Surface_mesh connectivity straight from halfedge arrays, copies
 // meshes between kernels index by index and finds candidate triangle pairs for the
-// self-intersection test in a uniform grid, deciding each pair with CGAL's exact predicates.
+// self-intersection test in a bounding-volume hierarchy, deciding each pair with CGAL's exact
+// predicates, except the pairs of neighbours inside an umbrella certified to project one to one.
 // CGAL's generic one (Surface_mesh::add_face, does_self_intersect; selected by
 // BooleanOptions::ReferenceImplementation) is kept for the tests and benchmarks, and it is the
 // fallback for every mesh the direct builder does not take (open, non-manifold, ...), so the
@@ -55,6 +56,10 @@
 #include <unordered_map>
 #include <utility>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace parallax
 {
@@ -449,43 +454,54 @@ bool buildClosedManifold(const TriangleArrays& arrays, Mesh& mesh)
   {
     first[v + 1] += first[v];
   }
+  // The outgoing slots of each point and, beside them, their targets (searched below without
+  // going back to the triangles).
   std::vector<uint32_t> outgoing(nh);
+  std::vector<uint32_t> outTarget(nh);
   {
     std::vector<uint32_t> fill(first.begin(), first.end() - 1);
-    for (uint32_t s = 0; s < nh; ++s)
+    for (uint32_t t = 0; t < nh; t += 3)
     {
-      outgoing[fill[corner[s]]++] = s;
+      for (uint32_t k = 0; k < 3; ++k)
+      {
+        const uint32_t i = fill[corner[t + k]]++;
+        outgoing[i] = t + k;
+        outTarget[i] = corner[t + (k == 2 ? 0 : k + 1)];
+      }
     }
   }
   std::vector<uint32_t> opposite(nh, kNone);
-  for (uint32_t s = 0; s < nh; ++s)
+  for (uint32_t u = 0; u < nv; ++u)
   {
-    const uint32_t u = corner[s];
-    const uint32_t w = target(s);
-    uint32_t found = kNone;
-    for (uint32_t i = first[w]; i < first[w + 1]; ++i)
+    for (uint32_t o = first[u]; o < first[u + 1]; ++o)
     {
-      if (target(outgoing[i]) == u)
+      const uint32_t s = outgoing[o];
+      const uint32_t w = outTarget[o];
+      for (uint32_t i = first[u]; i < first[u + 1]; ++i)
       {
-        if (found != kNone)
+        if (i != o && outTarget[i] == w)
         {
-          return false; // the edge has more than two triangles
+          return false; // the same directed edge twice: flipped orientation or a third triangle
         }
-        found = outgoing[i];
       }
-    }
-    if (found == kNone)
-    {
-      return false; // a boundary edge
-    }
-    for (uint32_t i = first[u]; i < first[u + 1]; ++i)
-    {
-      if (outgoing[i] != s && target(outgoing[i]) == w)
+      uint32_t found = kNone;
+      for (uint32_t i = first[w]; i < first[w + 1]; ++i)
       {
-        return false; // the same directed edge twice: flipped orientation or a third triangle
+        if (outTarget[i] == u)
+        {
+          if (found != kNone)
+          {
+            return false; // the edge has more than two triangles
+          }
+          found = outgoing[i];
+        }
       }
+      if (found == kNone)
+      {
+        return false; // a boundary edge
+      }
+      opposite[s] = found;
     }
-    opposite[s] = found;
   }
   // One fan per point: rotating around it visits all its outgoing slots.
   for (size_t v = 0; v < nv; ++v)
@@ -522,19 +538,13 @@ bool buildClosedManifold(const TriangleArrays& arrays, Mesh& mesh)
   }
   using Size = typename Mesh::size_type;
   const size_t nf = arrays.triangles();
-  mesh.reserve(static_cast<Size>(nv), static_cast<Size>(edges), static_cast<Size>(nf));
+  // All elements at once (one resize per property array, as Surface_mesh::join does), not
+  // one push_back per element and property.
+  mesh.resize(static_cast<Size>(nv), static_cast<Size>(edges), static_cast<Size>(nf));
   for (size_t v = 0; v < nv; ++v)
   {
     const double* p = arrays.Points.data() + 3 * v;
-    mesh.add_vertex(typename Mesh::Point(p[0], p[1], p[2]));
-  }
-  for (uint32_t e = 0; e < edges; ++e)
-  {
-    mesh.add_edge();
-  }
-  for (size_t f = 0; f < nf; ++f)
-  {
-    mesh.add_face();
+    mesh.point(VertexIndex(static_cast<uint32_t>(v))) = typename Mesh::Point(p[0], p[1], p[2]);
   }
   for (uint32_t s = 0; s < nh; ++s)
   {
@@ -701,18 +711,10 @@ Out copyMesh(In& in, Convert convert)
     in.collect_garbage();
   }
   Out out;
-  out.reserve(in.number_of_vertices(), in.number_of_edges(), in.number_of_faces());
+  out.resize(in.number_of_vertices(), in.number_of_edges(), in.number_of_faces());
   for (auto v : in.vertices())
   {
-    out.add_vertex(convert(in.point(v)));
-  }
-  for (size_t e = 0; e < in.number_of_edges(); ++e)
-  {
-    out.add_edge();
-  }
-  for (size_t f = 0; f < in.number_of_faces(); ++f)
-  {
-    out.add_face();
+    out.point(v) = convert(in.point(v));
   }
   for (auto h : in.halfedges())
   {
@@ -810,10 +812,12 @@ public:
   using Point = FastKernel::Point_3;
   TrianglePairTest(const FastMesh& mesh,
     const std::vector<Point>& points,
-    const std::vector<std::array<uint32_t, 3>>& triangles)
+    const std::vector<std::array<uint32_t, 3>>& triangles,
+    const std::vector<uint32_t>& faceOf)
     : Mesh(mesh)
     , Points(points)
     , Triangles(triangles)
+    , FaceOf(faceOf)
     , Planes(triangles.size())
   {
     for (size_t t = 0; t < triangles.size(); ++t)
@@ -830,6 +834,188 @@ public:
           std::max(std::abs(u[1]), std::abs(v[1])),
           std::max(std::abs(u[2]), std::abs(v[2])) } };
     }
+  }
+
+  /**
+   * Marks the vertices whose umbrella (the triangles around them) cannot intersect itself:
+   * projected along the coordinate axis closest to the vertex's normal, every triangle of the
+   * umbrella keeps its orientation (exact sign) and the triangles go around the vertex exactly
+   * once (winding number 1, counted exactly as the number of sectors that cross the positive
+   * first axis). The projection is then one to one on the umbrella, so two of its triangles
+   * meet only in their shared vertex or edge, and such pairs need no test. Only for closed
+   * meshes (every umbrella a closed fan); a vertex with two fans winds at least twice.
+   */
+  void certifyUmbrellas(const std::vector<std::array<uint32_t, 3>>& all, size_t vertices)
+  {
+    const auto& P = this->Points;
+    std::vector<std::array<double, 3>> normal(vertices, { 0.0, 0.0, 0.0 });
+    for (const auto& t : all)
+    {
+      const Point& a = P[t[0]];
+      const Point& b = P[t[1]];
+      const Point& c = P[t[2]];
+      const double u[3] = { b.x() - a.x(), b.y() - a.y(), b.z() - a.z() };
+      const double v[3] = { c.x() - a.x(), c.y() - a.y(), c.z() - a.z() };
+      const double n[3] = {
+        u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]
+      };
+      for (uint32_t corner : t)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          normal[corner][k] += n[k];
+        }
+      }
+    }
+    // Per vertex: the two projected coordinates (first, second), ordered so that the
+    // triangles must turn counterclockwise.
+    std::vector<std::array<uint8_t, 2>> plane(vertices);
+    for (size_t v = 0; v < vertices; ++v)
+    {
+      const auto& n = normal[v];
+      int k = 0;
+      for (int q = 1; q < 3; ++q)
+      {
+        k = std::abs(n[q]) > std::abs(n[k]) ? q : k;
+      }
+      const auto i = static_cast<uint8_t>((k + 1) % 3);
+      const auto j = static_cast<uint8_t>((k + 2) % 3);
+      plane[v] = n[k] >= 0.0 ? std::array<uint8_t, 2>{ i, j } : std::array<uint8_t, 2>{ j, i };
+    }
+    std::vector<uint8_t> bad(vertices, 0);
+    std::vector<uint32_t> winding(vertices, 0);
+    for (const auto& t : all)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const uint32_t v = t[k];
+        const Point& pv = P[v];
+        const Point& pa = P[t[(k + 1) % 3]];
+        const Point& pb = P[t[(k + 2) % 3]];
+        const int i = plane[v][0];
+        const int j = plane[v][1];
+        if (orientation2(pa[i], pa[j], pb[i], pb[j], pv[i], pv[j]) != CGAL::POSITIVE)
+        {
+          bad[v] = 1;
+          continue;
+        }
+        // Half-plane of a direction from v: 0 for angles in [0, pi), 1 for [pi, 2 pi) (exact
+        // comparisons). A counterclockwise sector narrower than pi crosses angle 0 exactly
+        // when it goes from half 1 to half 0, so these crossings count the turns.
+        auto half = [&](const Point& p)
+        { return (p[j] > pv[j] || (p[j] == pv[j] && p[i] > pv[i])) ? 0u : 1u; };
+        winding[v] += (half(pa) == 1u && half(pb) == 0u) ? 1u : 0u;
+      }
+    }
+    this->Certified.assign(vertices, 0);
+    std::vector<uint32_t> retry(vertices, kNone);
+    std::vector<std::array<Point, 2>> axes; // per retried vertex: s and r below
+    for (size_t v = 0; v < vertices; ++v)
+    {
+      this->Certified[v] = (bad[v] == 0 && winding[v] == 1) ? 1 : 0;
+      const auto& n = normal[v];
+      const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if (this->Certified[v] == 0 && length > 0.0 && std::isfinite(length))
+      {
+        // Where the triangles around v are not all seen from one coordinate axis (sharp
+        // edges and corners of CAD parts), project along their normal instead: the exact
+        // direction s - v, s = v + n scaled (rounded, but the same s for all of v's tests),
+        // and count the turns across the plane through v, s and r = v + the coordinate axis
+        // least aligned with n.
+        const Point& pv = P[v];
+        const double scale =
+          (1.0 + std::max({ std::abs(pv.x()), std::abs(pv.y()), std::abs(pv.z()) })) / length;
+        int least = 0;
+        for (int q = 1; q < 3; ++q)
+        {
+          least = std::abs(n[q]) < std::abs(n[least]) ? q : least;
+        }
+        double r[3] = { pv.x(), pv.y(), pv.z() };
+        r[least] += scale * length;
+        retry[v] = static_cast<uint32_t>(axes.size());
+        axes.push_back({ Point(pv.x() + scale * n[0], pv.y() + scale * n[1], pv.z() + scale * n[2]),
+          Point(r[0], r[1], r[2]) });
+        bad[v] = 0;
+        winding[v] = 0;
+      }
+    }
+    if (axes.empty())
+    {
+      return;
+    }
+    std::vector<int8_t> turn(axes.size(), 0); // the orientation all of v's triangles must have
+    for (const auto& t : all)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const uint32_t v = t[k];
+        if (retry[v] == kNone || bad[v] != 0)
+        {
+          continue;
+        }
+        const Point& pv = P[v];
+        const Point& pa = P[t[(k + 1) % 3]];
+        const Point& pb = P[t[(k + 2) % 3]];
+        const Point& s = axes[retry[v]][0];
+        const Point& r = axes[retry[v]][1];
+        const auto o = static_cast<int8_t>(CGAL::orientation(pv, pa, pb, s));
+        const auto sa = CGAL::orientation(pv, s, r, pa);
+        const auto sb = CGAL::orientation(pv, s, r, pb);
+        int8_t& expected = turn[retry[v]];
+        if (o == 0 || (expected != 0 && o != expected) || sa == CGAL::COPLANAR ||
+            sb == CGAL::COPLANAR)
+        {
+          bad[v] = 1;
+          continue;
+        }
+        expected = o;
+        // Every sector turns the same way and is narrower than pi, so the sectors that go
+        // from the negative to the positive side of the plane cross one of its two rays from
+        // the axis, each time in the same direction: their number is the winding number.
+        winding[v] += (sa == CGAL::NEGATIVE && sb == CGAL::POSITIVE) ? 1u : 0u;
+      }
+    }
+    for (size_t v = 0; v < vertices; ++v)
+    {
+      if (retry[v] != kNone)
+      {
+        this->Certified[v] = (bad[v] == 0 && winding[v] == 1) ? 1 : 0;
+      }
+    }
+  }
+
+  /** Per vertex, 1 where its umbrella was certified (empty when certifyUmbrellas did not run). */
+  const std::vector<uint8_t>& certified() const { return this->Certified; }
+
+  /**
+   * The exact sign of the 2D orientation of (a, b, c), mostly from a static error bound (the
+   * first stage of Shewchuk's orient2d); CGAL's exact predicate where that is not certain.
+   */
+  static CGAL::Orientation orientation2(double ax,
+    double ay,
+    double bx,
+    double by,
+    double cx,
+    double cy)
+  {
+    const double left = (ax - cx) * (by - cy);
+    const double right = (ay - cy) * (bx - cx);
+    const double det = left - right;
+    const double sum = std::abs(left) + std::abs(right);
+    if (sum > 1e-280 && sum < 1e280)
+    {
+      const double bound = 3.3306690738754716e-16 * sum;
+      if (det > bound)
+      {
+        return CGAL::POSITIVE;
+      }
+      if (det < -bound)
+      {
+        return CGAL::NEGATIVE;
+      }
+    }
+    using Point2 = FastKernel::Point_2;
+    return CGAL::orientation(Point2(ax, ay), Point2(bx, by), Point2(cx, cy));
   }
 
   /** CGAL::orientation(corners of triangle t, p), mostly without CGAL's call. */
@@ -879,6 +1065,15 @@ public:
     const int firstShared = mask != 0 ? __builtin_ctz(mask) : 0;
     const int ia = firstShared / 3;
     const int ib = firstShared % 3;
+    if (!this->Certified.empty() && (shared == 1 || shared == 2))
+    {
+      // Pairs in a certified umbrella meet only in their shared vertex or edge.
+      const int second = shared == 2 ? __builtin_ctz(mask & (mask - 1)) / 3 : ia;
+      if (this->Certified[a[ia]] != 0 || this->Certified[a[second]] != 0)
+      {
+        return false;
+      }
+    }
     const auto& P = this->Points;
     if (shared == 0)
     {
@@ -947,8 +1142,9 @@ public:
     }
     // The same three corners twice: CGAL's own test.
     const FastKernel kernel;
-    return PMP::internal::do_faces_intersect<FastKernel>(this->Mesh.halfedge(FaceIndex(f)),
-      this->Mesh.halfedge(FaceIndex(g)),
+    return PMP::internal::do_faces_intersect<FastKernel>(
+      this->Mesh.halfedge(FaceIndex(this->FaceOf[f])),
+      this->Mesh.halfedge(FaceIndex(this->FaceOf[g])),
       this->Mesh,
       this->Mesh.points(),
       kernel.construct_segment_3_object(),
@@ -965,18 +1161,37 @@ private:
   };
   const FastMesh& Mesh;
   const std::vector<Point>& Points;
-  const std::vector<std::array<uint32_t, 3>>& Triangles;
+  const std::vector<std::array<uint32_t, 3>>& Triangles; ///< corners, in the test's order
+  const std::vector<uint32_t>& FaceOf;                   ///< the mesh face of each
   std::vector<Plane> Planes;
+  std::vector<uint8_t> Certified; ///< per vertex: its umbrella cannot intersect itself
 };
+
+/** The next float above (up) or below a float that is not NaN (std::nextafter, inline). */
+float floatStep(float f, bool up)
+{
+  if (f == 0.0f)
+  {
+    return up ? std::numeric_limits<float>::denorm_min()
+              : -std::numeric_limits<float>::denorm_min();
+  }
+  uint32_t bits = 0;
+  std::memcpy(&bits, &f, sizeof bits);
+  bits = ((f > 0.0f) == up) ? bits + 1 : bits - 1; // magnitude up or down
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
+}
 
 /**
  * The number of pairs of triangles that intersect in more than a shared vertex or edge, counted
  * the way CGAL's self_intersections counts them (a degenerate triangle counts as one pair with
  * itself and is not tested against others), 0 or 1 when firstOnly. Candidate pairs come from a
  * bounding-volume hierarchy over the triangles in Morton order of their box centres (split at
- * the highest differing bit, so nodes are octree cells; up to four triangles per leaf),
- * traversed against itself: every pair of overlapping triangle boxes is met exactly once and
- * decided with exact predicates.
+ * the highest differing bit, so nodes are octree cells; up to 16 triangles per leaf, their
+ * boxes compared four at a time as floats rounded outward), traversed against itself: every
+ * pair of overlapping triangle boxes is met exactly once and decided with exact predicates,
+ * except the pairs of neighbours inside a certified umbrella (TrianglePairTest::
+ * certifyUmbrellas), which cannot intersect.
  */
 size_t bvhSelfIntersections(const FastMesh& mesh, bool firstOnly, bool knownNonDegenerate)
 {
@@ -986,12 +1201,25 @@ size_t bvhSelfIntersections(const FastMesh& mesh, bool firstOnly, bool knownNonD
     PMP::self_intersections(mesh, std::back_inserter(pairs));
     return firstOnly ? std::min<size_t>(pairs.size(), 1) : pairs.size();
   }
-  using Box = std::array<double, 6>; // min x y z, max x y z
+  using Box = std::array<float, 6>; // min x y z, max x y z, rounded outward from the doubles
   const size_t nv = mesh.number_of_vertices();
   std::vector<FastKernel::Point_3> points(nv);
+  // Each point's coordinates as floats rounded down and up: a triangle's float box (the min and
+  // max of its corners' roundings) contains its double box, so overlapping double boxes give
+  // overlapping float boxes.
+  std::vector<Box> pointBoxes(nv);
   for (auto v : mesh.vertices())
   {
-    points[v.idx()] = mesh.point(v);
+    const auto& p = mesh.point(v);
+    points[v.idx()] = p;
+    Box& box = pointBoxes[v.idx()];
+    for (int k = 0; k < 3; ++k)
+    {
+      const double x = p[k];
+      const float f = static_cast<float>(x);
+      box[k] = static_cast<double>(f) > x ? floatStep(f, false) : f;
+      box[k + 3] = static_cast<double>(f) < x ? floatStep(f, true) : f;
+    }
   }
   std::vector<std::array<uint32_t, 3>> triangles(mesh.number_of_faces());
   std::vector<uint32_t> faces;
@@ -1015,14 +1243,14 @@ size_t bvhSelfIntersections(const FastMesh& mesh, bool firstOnly, bool knownNonD
       }
       continue;
     }
+    const Box& b0 = pointBoxes[t[0]];
+    const Box& b1 = pointBoxes[t[1]];
+    const Box& b2 = pointBoxes[t[2]];
     Box b;
     for (int k = 0; k < 3; ++k)
     {
-      const double x0 = points[t[0]][k];
-      const double x1 = points[t[1]][k];
-      const double x2 = points[t[2]][k];
-      b[k] = std::min({ x0, x1, x2 });
-      b[k + 3] = std::max({ x0, x1, x2 });
+      b[k] = std::min(b0[k], std::min(b1[k], b2[k]));
+      b[k + 3] = std::max(b0[k + 3], std::max(b1[k + 3], b2[k + 3]));
     }
     faces.push_back(static_cast<uint32_t>(f.idx()));
     faceBoxes.push_back(b);
@@ -1033,13 +1261,13 @@ size_t bvhSelfIntersections(const FastMesh& mesh, bool firstOnly, bool knownNonD
     return count;
   }
   // Morton order of the box centres (10 bits per axis).
-  double lo[3] = { faceBoxes[0][0], faceBoxes[0][1], faceBoxes[0][2] };
-  double hi[3] = { lo[0], lo[1], lo[2] };
+  float lo[3] = { faceBoxes[0][0], faceBoxes[0][1], faceBoxes[0][2] };
+  float hi[3] = { lo[0], lo[1], lo[2] };
   for (const Box& b : faceBoxes)
   {
     for (int k = 0; k < 3; ++k)
     {
-      const double c = 0.5 * (b[k] + b[k + 3]);
+      const float c = 0.5f * (b[k] + b[k + 3]);
       lo[k] = std::min(lo[k], c);
       hi[k] = std::max(hi[k], c);
     }
@@ -1054,16 +1282,20 @@ size_t bvhSelfIntersections(const FastMesh& mesh, bool firstOnly, bool knownNonD
     return x;
   };
   std::vector<uint64_t> keys(n);
+  double scale[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const double extent = static_cast<double>(hi[k]) - static_cast<double>(lo[k]);
+    scale[k] = extent > 0 && std::isfinite(extent) ? 1024.0 / extent : 0.0;
+  }
   for (size_t i = 0; i < n; ++i)
   {
     uint64_t code = 0;
     for (int k = 0; k < 3; ++k)
     {
-      const double extent = hi[k] - lo[k];
-      const double c = 0.5 * (faceBoxes[i][k] + faceBoxes[i][k + 3]);
-      const auto cell =
-        extent > 0 ? static_cast<uint64_t>(std::min(1023.0, (c - lo[k]) / extent * 1024.0)) : 0;
-      code |= spread(cell) << k;
+      const double c = 0.5 * (static_cast<double>(faceBoxes[i][k]) + faceBoxes[i][k + 3]);
+      const double cell = std::min(1023.0, std::max(0.0, (c - lo[k]) * scale[k]));
+      code |= spread(static_cast<uint64_t>(cell)) << k;
     }
     keys[i] = (code << 32) | i;
   }
@@ -1088,15 +1320,30 @@ size_t bvhSelfIntersections(const FastMesh& mesh, bool firstOnly, bool knownNonD
       keys.swap(scratch);
     }
   }
+  // Everything the traversal touches in Morton order: boxes (one array per bound, padded for
+  // the four-wide tests at the end), corners, planes.
+  constexpr size_t kLanes = 4;
   std::vector<uint32_t> sortedFace(n);
-  std::vector<Box> boxes(n);
+  std::vector<std::array<uint32_t, 3>> sortedTriangles(n);
+  std::vector<float> floatBounds(6 * (n + kLanes));
+  float* bound[6];
+  for (int k = 0; k < 6; ++k)
+  {
+    bound[k] = floatBounds.data() + static_cast<size_t>(k) * (n + kLanes);
+  }
   for (size_t i = 0; i < n; ++i)
   {
     const auto j = static_cast<size_t>(keys[i] & 0xffffffffu);
     sortedFace[i] = faces[j];
-    boxes[i] = faceBoxes[j];
+    sortedTriangles[i] = triangles[faces[j]];
+    for (int k = 0; k < 6; ++k)
+    {
+      bound[k][i] = faceBoxes[j][k];
+    }
   }
-  // The hierarchy over the Morton order; leaves of at most four triangles.
+  // The hierarchy over the Morton order; leaves of at most kLeaf triangles, whose pairs are
+  // tested four at a time.
+  constexpr uint32_t kLeaf = 16;
   struct Node
   {
     Box Bounds;
@@ -1105,7 +1352,7 @@ size_t bvhSelfIntersections(const FastMesh& mesh, bool firstOnly, bool knownNonD
     uint32_t Left; ///< kNone for a leaf; the right child is Left + 1
   };
   std::vector<Node> nodes;
-  nodes.reserve(n);
+  nodes.reserve(2 * (n / 4 + 1));
   auto unite = [](Box& a, const Box& b)
   {
     for (int k = 0; k < 3; ++k)
@@ -1117,12 +1364,14 @@ size_t bvhSelfIntersections(const FastMesh& mesh, bool firstOnly, bool knownNonD
   std::function<void(uint32_t)> build = [&](uint32_t node)
   {
     Node& me = nodes[node];
-    if (me.Count <= 4)
+    if (me.Count <= kLeaf)
     {
-      me.Bounds = boxes[me.First];
-      for (uint32_t i = me.First + 1; i < me.First + me.Count; ++i)
+      for (int k = 0; k < 3; ++k)
       {
-        unite(me.Bounds, boxes[i]);
+        const float* low = bound[k] + me.First;
+        const float* high = bound[k + 3] + me.First;
+        me.Bounds[k] = *std::min_element(low, low + me.Count);
+        me.Bounds[k + 3] = *std::max_element(high, high + me.Count);
       }
       return;
     }
@@ -1149,13 +1398,94 @@ size_t bvhSelfIntersections(const FastMesh& mesh, bool firstOnly, bool knownNonD
   nodes.push_back({ {}, 0, static_cast<uint32_t>(n), kNone });
   build(0);
 
-  const TrianglePairTest intersect(mesh, points, triangles);
+  TrianglePairTest intersect(mesh, points, sortedTriangles, sortedFace);
+  // Pairs of neighbours are decided per umbrella where possible (closed meshes only: a
+  // validated input is closed, checkSolid's may not be).
+  if (knownNonDegenerate || CGAL::is_closed(mesh))
+  {
+    intersect.certifyUmbrellas(triangles, nv);
+  }
   auto overlap = [](const Box& a, const Box& b)
   {
     // Without short-circuits: one well-predicted branch instead of six unpredictable ones.
     return static_cast<bool>(static_cast<int>(a[0] <= b[3]) & static_cast<int>(b[0] <= a[3]) &
                              static_cast<int>(a[1] <= b[4]) & static_cast<int>(b[1] <= a[4]) &
                              static_cast<int>(a[2] <= b[5]) & static_cast<int>(b[2] <= a[5]));
+  };
+  // Triangle i against the triangles [j, end) of a leaf, four at a time: each overlap of
+  // their float boxes goes to the exact test. Returns false when firstOnly is satisfied.
+  const std::vector<uint8_t>& certified = intersect.certified();
+  auto against = [&](uint32_t i, uint32_t j, uint32_t end)
+  {
+    // Pairs that share one or two corners, one of them with a certified umbrella, are apart
+    // (TrianglePairTest's first shortcut, without the call).
+    const auto& ti = sortedTriangles[i];
+    const bool checkCorners = !certified.empty();
+    const unsigned c0 = checkCorners ? certified[ti[0]] : 0u;
+    const unsigned c1 = checkCorners ? certified[ti[1]] : 0u;
+    const unsigned c2 = checkCorners ? certified[ti[2]] : 0u;
+#if defined(__SSE2__)
+    const __m128 loX = _mm_set1_ps(bound[0][i]);
+    const __m128 loY = _mm_set1_ps(bound[1][i]);
+    const __m128 loZ = _mm_set1_ps(bound[2][i]);
+    const __m128 hiX = _mm_set1_ps(bound[3][i]);
+    const __m128 hiY = _mm_set1_ps(bound[4][i]);
+    const __m128 hiZ = _mm_set1_ps(bound[5][i]);
+#endif
+    for (; j < end; j += kLanes)
+    {
+#if defined(__SSE2__)
+      __m128 m = _mm_and_ps(_mm_cmple_ps(loX, _mm_loadu_ps(bound[3] + j)),
+        _mm_cmple_ps(_mm_loadu_ps(bound[0] + j), hiX));
+      m = _mm_and_ps(m, _mm_cmple_ps(loY, _mm_loadu_ps(bound[4] + j)));
+      m = _mm_and_ps(m, _mm_cmple_ps(_mm_loadu_ps(bound[1] + j), hiY));
+      m = _mm_and_ps(m, _mm_cmple_ps(loZ, _mm_loadu_ps(bound[5] + j)));
+      m = _mm_and_ps(m, _mm_cmple_ps(_mm_loadu_ps(bound[2] + j), hiZ));
+      auto bits = static_cast<unsigned>(_mm_movemask_ps(m));
+#else
+      unsigned bits = 0;
+      for (uint32_t q = 0; q < kLanes; ++q)
+      {
+        const uint32_t o = j + q;
+        bits |= static_cast<unsigned>(bound[0][i] <= bound[3][o] && bound[0][o] <= bound[3][i] &&
+                                      bound[1][i] <= bound[4][o] && bound[1][o] <= bound[4][i] &&
+                                      bound[2][i] <= bound[5][o] && bound[2][o] <= bound[5][i])
+                << q;
+      }
+#endif
+      if (end - j < kLanes)
+      {
+        bits &= (1u << (end - j)) - 1u;
+      }
+      while (bits != 0)
+      {
+        const uint32_t o = j + static_cast<uint32_t>(__builtin_ctz(bits));
+        bits &= bits - 1;
+        const auto& to = sortedTriangles[o];
+        const unsigned s0 = static_cast<unsigned>(ti[0] == to[0]) |
+                            static_cast<unsigned>(ti[0] == to[1]) |
+                            static_cast<unsigned>(ti[0] == to[2]);
+        const unsigned s1 = static_cast<unsigned>(ti[1] == to[0]) |
+                            static_cast<unsigned>(ti[1] == to[1]) |
+                            static_cast<unsigned>(ti[1] == to[2]);
+        const unsigned s2 = static_cast<unsigned>(ti[2] == to[0]) |
+                            static_cast<unsigned>(ti[2] == to[1]) |
+                            static_cast<unsigned>(ti[2] == to[2]);
+        if (((s0 & c0) | (s1 & c1) | (s2 & c2)) != 0 && s0 + s1 + s2 < 3)
+        {
+          continue;
+        }
+        if (intersect(i, o))
+        {
+          ++count;
+          if (firstOnly)
+          {
+            return false;
+          }
+        }
+      }
+    }
+    return true;
   };
   // Pairs of nodes still to compare; a node paired with itself stands for its inner pairs.
   std::vector<std::pair<uint32_t, uint32_t>> stack;
@@ -1175,18 +1505,11 @@ size_t bvhSelfIntersections(const FastMesh& mesh, bool firstOnly, bool knownNonD
         stack.emplace_back(na.Left, na.Left + 1);
         continue;
       }
-      for (uint32_t i = na.First; i < na.First + na.Count; ++i)
+      for (uint32_t i = na.First; i + 1 < na.First + na.Count; ++i)
       {
-        for (uint32_t j = i + 1; j < na.First + na.Count; ++j)
+        if (!against(i, i + 1, na.First + na.Count))
         {
-          if (overlap(boxes[i], boxes[j]) && intersect(sortedFace[i], sortedFace[j]))
-          {
-            ++count;
-            if (firstOnly)
-            {
-              return count;
-            }
-          }
+          return count;
         }
       }
       continue;
@@ -1199,16 +1522,9 @@ size_t bvhSelfIntersections(const FastMesh& mesh, bool firstOnly, bool knownNonD
     {
       for (uint32_t i = na.First; i < na.First + na.Count; ++i)
       {
-        for (uint32_t j = nb.First; j < nb.First + nb.Count; ++j)
+        if (!against(i, nb.First, nb.First + nb.Count))
         {
-          if (overlap(boxes[i], boxes[j]) && intersect(sortedFace[i], sortedFace[j]))
-          {
-            ++count;
-            if (firstOnly)
-            {
-              return count;
-            }
-          }
+          return count;
         }
       }
     }
@@ -1402,7 +1718,7 @@ std::vector<unsigned char> contentKey(vtkPolyData* mesh)
 }
 
 void rememberSolid(std::vector<unsigned char> key,
-  const FastMesh& mesh,
+  FastMesh mesh,
   size_t repaired,
   bool selfIntersectionsChecked)
 {
@@ -1412,7 +1728,7 @@ void rememberSolid(std::vector<unsigned char> key,
   }
   std::lock_guard<std::mutex> lock(cacheMutex);
   auto& cache = solidCache();
-  cache.push_front({ std::move(key), mesh, repaired, selfIntersectionsChecked });
+  cache.push_front({ std::move(key), std::move(mesh), repaired, selfIntersectionsChecked });
   size_t faces = 0;
   size_t kept = 0;
   for (auto it = cache.begin(); it != cache.end();)
@@ -1499,19 +1815,26 @@ PreparedSolid<Mesh> preparedSolid(vtkPolyData* polyData,
     }
     clock.lap("whole-mesh self-intersection test");
   }
-  if (options.CacheInputs)
-  {
-    rememberSolid(std::move(key), checked, solid.Repaired, options.CheckSelfIntersections);
-    clock.lap("cache store");
-  }
   if constexpr (std::is_same_v<Mesh, FastMesh>)
   {
+    if (options.CacheInputs)
+    {
+      rememberSolid(std::move(key), checked, solid.Repaired, options.CheckSelfIntersections);
+      clock.lap("cache store");
+    }
     solid.Working = std::move(checked);
   }
   else
   {
     solid.Working = toExact(checked, reference);
     clock.lap("copy to the exact kernel");
+    if (options.CacheInputs)
+    {
+      // The double mesh is not needed any more: moved into the cache, not copied.
+      rememberSolid(
+        std::move(key), std::move(checked), solid.Repaired, options.CheckSelfIntersections);
+      clock.lap("cache store");
+    }
   }
   return solid;
 }

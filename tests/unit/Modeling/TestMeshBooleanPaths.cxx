@@ -373,3 +373,81 @@ TEST(MeshBooleanPaths, StagesAreReportedPerThread)
   }
   EXPECT_NEAR(sum, r.ConvertSeconds + r.CheckSeconds + r.CorefineSeconds + r.OutputSeconds, 1e-9);
 }
+
+TEST(MeshBooleanPaths, UmbrellaShortcutKeepsCgalCounts)
+{
+  // The direct test skips the pairs of neighbours inside an umbrella that projects one to one
+  // (all its triangles keep their orientation and go around their vertex once). Umbrellas that
+  // go around twice, fold or are flipped must still be tested: the counts equal CGAL's.
+  //
+  // A double pyramid over a pentagram: the five triangles around each apex go around it twice
+  // (their edges along the pentagram cross), so they intersect each other; every triangle
+  // keeps its orientation in the projection along the axis.
+  std::vector<std::array<double, 3>> points = { { 0, 0, 1 }, { 0, 0, -1 } };
+  for (int k = 0; k < 5; ++k)
+  {
+    const double angle = 2.0 * vtkMath::Pi() * k / 5.0;
+    points.push_back({ std::cos(angle), std::sin(angle), 0.0 });
+  }
+  std::vector<std::vector<vtkIdType>> triangles;
+  for (int i = 0; i < 5; ++i)
+  {
+    const vtkIdType q0 = 2 + (2 * i) % 5;
+    const vtkIdType q1 = 2 + (2 * (i + 1)) % 5;
+    triangles.push_back({ 0, q0, q1 });
+    triangles.push_back({ 1, q1, q0 });
+  }
+  auto pentagram = mesh(points, triangles);
+  expectSameCheck(pentagram, "pentagram double pyramid");
+  const SolidCheck star = checkSolid(pentagram, "pentagram");
+  EXPECT_TRUE(star.Closed);
+  EXPECT_TRUE(star.SelfIntersecting);
+  EXPECT_GE(star.IntersectingPairs, 10); // each apex: its five triangles cross pairwise
+  // The same through booleanOperation (validated inputs, the other entry of the test): the
+  // same error, with the same pair count, as the reference.
+  for (const bool exact : { true, false })
+  {
+    BooleanOptions direct;
+    direct.CacheInputs = false;
+    direct.ExactConstructions = exact;
+    BooleanOptions reference = direct;
+    reference.ReferenceImplementation = true;
+    auto cube = box(0.5, 0.5, 0.5, 1.0);
+    const std::string d = errorOf(
+      [&] { booleanOperation(pentagram, cube, BooleanOperation::Union, direct, "star.off"); });
+    EXPECT_NE(d.find("star.off: mesh self-intersects: "), std::string::npos) << d;
+    EXPECT_EQ(d,
+      errorOf([&]
+        { booleanOperation(pentagram, cube, BooleanOperation::Union, reference, "star.off"); }));
+  }
+
+  // A fine sphere with one point pushed in: slightly (a dent, no intersection), through the
+  // centre and out at the far side (its umbrella crosses the far triangles), and folded back
+  // along the surface over its neighbours (its umbrella flips).
+  auto ball = sphere(0, 0, 0, 1.0, 48);
+  const vtkIdType moved = ball->GetNumberOfPoints() / 2 + 7;
+  double p[3];
+  ball->GetPoint(moved, p);
+  double q[3] = { 0, 0, 0 };
+  ball->GetPoint(moved + 1, q);
+  const double moves[][3] = { { 0.97 * p[0], 0.97 * p[1], 0.97 * p[2] },
+    { -1.02 * p[0], -1.02 * p[1], -1.02 * p[2] },
+    { p[0] + 2.5 * (q[0] - p[0]), p[1] + 2.5 * (q[1] - p[1]), p[2] + 2.5 * (q[2] - p[2]) } };
+  int intersecting = 0;
+  for (const auto& to : moves)
+  {
+    vtkNew<vtkPoints> copy;
+    copy->DeepCopy(ball->GetPoints());
+    copy->SetPoint(moved, to);
+    vtkNew<vtkPolyData> dented;
+    dented->SetPoints(copy);
+    dented->SetPolys(ball->GetPolys());
+    expectSameCheck(dented, "sphere with a moved point");
+    intersecting += checkSolid(dented, "dented").SelfIntersecting ? 1 : 0;
+  }
+  EXPECT_GE(intersecting, 2);
+  // A finer sphere with a light jitter: most umbrellas are certified, the slivers at the poles
+  // fold. The counts must still be CGAL's.
+  auto fine = jittered(sphere(0, 0, 0, 1.0, 120), 0.003, 11);
+  expectSameCheck(fine, "finely jittered sphere");
+}

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <utility>
@@ -28,6 +29,94 @@ enum Side : int
   BackSide = 2,
   Spanning = 3
 };
+
+/**
+ * Sorts v ascending and applies the same permutation to carry (when not null; scratch: work
+ * space): insertion sort for small arrays, else a radix sort on the values rounded to float
+ * (4 passes of 8 bits, passes in which all keys share the byte skipped) followed by an
+ * insertion sort that fixes the order among equal float keys (few moves: the array is then
+ * nearly sorted). Fewer mispredicted branches than std::sort.
+ */
+struct SortScratch
+{
+  std::vector<double> Values;
+  std::vector<double> Carry;
+  std::vector<std::uint32_t> Keys;
+  std::vector<std::uint32_t> KeyScratch;
+};
+
+template<bool Carry>
+void sortValues(std::vector<double>& v, std::vector<double>* carry, SortScratch& scratch)
+{
+  const std::size_t n = v.size();
+  if (n > 48)
+  {
+    auto& keys = scratch.Keys;
+    auto& keyScratch = scratch.KeyScratch;
+    keys.resize(n);
+    keyScratch.resize(n);
+    scratch.Values.resize(n);
+    scratch.Carry.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const float f = static_cast<float>(v[k]);
+      std::uint32_t bits;
+      std::memcpy(&bits, &f, sizeof bits);
+      keys[k] = (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
+    }
+    for (int shift = 0; shift < 32; shift += 8)
+    {
+      std::size_t count[257] = {};
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        ++count[((keys[k] >> shift) & 0xffu) + 1];
+      }
+      if (count[((keys[0] >> shift) & 0xffu) + 1] == n)
+      {
+        continue;
+      }
+      for (std::size_t b = 1; b < 257; ++b)
+      {
+        count[b] += count[b - 1];
+      }
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        const std::size_t at = count[(keys[k] >> shift) & 0xffu]++;
+        keyScratch[at] = keys[k];
+        scratch.Values[at] = v[k];
+        if (Carry)
+        {
+          scratch.Carry[at] = (*carry)[k];
+        }
+      }
+      keys.swap(keyScratch);
+      v.swap(scratch.Values);
+      if (Carry)
+      {
+        carry->swap(scratch.Carry);
+      }
+    }
+  }
+  for (std::size_t k = 1; k < n; ++k)
+  {
+    const double x = v[k];
+    const double c = Carry ? (*carry)[k] : 0.0;
+    std::size_t l = k;
+    for (; l > 0 && v[l - 1] > x; --l)
+    {
+      v[l] = v[l - 1];
+      if (Carry)
+      {
+        (*carry)[l] = (*carry)[l - 1];
+      }
+    }
+    v[l] = x;
+    if (Carry)
+    {
+      (*carry)[l] = c;
+    }
+  }
+}
 
 struct WorkItem
 {
@@ -83,6 +172,8 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
   // Per fragment: a bounding sphere (centre, radius), so most classifications take one plane
   // evaluation instead of one per vertex (the planes' normals are unit vectors).
   std::vector<std::array<double, 4>> spheres;
+  // Per fragment: its bounding box (x min, x max, y min, ...): the sweeps along the axes.
+  std::vector<std::array<double, 6>> boxes;
   auto addSphere = [&](std::uint32_t first, std::uint32_t count)
   {
     V3 c{ 0, 0, 0 };
@@ -103,6 +194,17 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     }
     // Inflated against rounding: the test below must never claim a side wrongly.
     spheres.push_back({ c[0], c[1], c[2], std::sqrt(r2) * (1 + 1e-9) + 1e-300 });
+    std::array<double, 6> box{ { c[0], c[0], c[1], c[1], c[2], c[2] } };
+    for (std::uint32_t k = 0; k < count; ++k)
+    {
+      const V3& v = this->Vertices[first + k];
+      for (std::size_t a = 0; a < 3; ++a)
+      {
+        box[2 * a] = std::min(box[2 * a], v[a]);
+        box[2 * a + 1] = std::max(box[2 * a + 1], v[a]);
+      }
+    }
+    boxes.push_back(box);
   };
   std::vector<std::uint32_t> all;
   this->Vertices.reserve(3 * mesh.numberOfTriangles());
@@ -162,43 +264,71 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     }
     const Fragment& f = this->Fragments[frag];
     int side = OnPlane;
+    // Without branches: the sides of a polygon near the plane are hard to predict.
     for (std::uint32_t k = 0; k < f.Count; ++k)
     {
       const double s = eval(p, this->Vertices[f.First + k]);
-      if (s > tol)
-      {
-        side |= FrontSide;
-      }
-      else if (s < -tol)
-      {
-        side |= BackSide;
-      }
+      side |= static_cast<int>(s > tol) | (static_cast<int>(s < -tol) << 1);
     }
     return side;
   };
 
   // Convex position: every fragment of list has all the others on one side of its plane (within
   // the tolerance); inner receives the planes oriented with the others on the positive side.
+  // The bounding spheres of the list, as structure of arrays for the O(m^2) loop below.
+  std::vector<double> clusterX;
+  std::vector<double> clusterY;
+  std::vector<double> clusterZ;
+  std::vector<double> clusterR;
+  std::vector<std::uint32_t> clusterUnsure;
   auto convexCluster = [&](const std::vector<std::uint32_t>& list, std::vector<Plane>& inner)
   {
     inner.clear();
-    for (std::uint32_t f : list)
+    const std::size_t n = list.size();
+    clusterX.resize(n);
+    clusterY.resize(n);
+    clusterZ.resize(n);
+    clusterR.resize(n);
+    clusterUnsure.resize(n + 1);
+    for (std::size_t k = 0; k < n; ++k)
     {
-      const Plane& p = planes[f];
+      const auto& sphere = spheres[list[k]];
+      clusterX[k] = sphere[0];
+      clusterY[k] = sphere[1];
+      clusterZ[k] = sphere[2];
+      clusterR[k] = sphere[3] + margin;
+    }
+    for (std::size_t a = 0; a < n; ++a)
+    {
+      const Plane& p = planes[list[a]];
+      // First the spheres: those entirely beyond the tolerance on one side (the same test as
+      // in classify()); the others' vertices after, only when the spheres show no side yet
+      // on which both are.
       bool front = false;
       bool back = false;
-      for (std::uint32_t g : list)
+      std::size_t unsure = 0;
+      for (std::size_t b = 0; b < n; ++b)
       {
-        if (g == f)
-        {
-          continue;
-        }
-        const Fragment& fr = this->Fragments[g];
+        const double d = p[0] * clusterX[b] + p[1] * clusterY[b] + p[2] * clusterZ[b] + p[3];
+        const bool f = d > clusterR[b];
+        const bool k = d < -clusterR[b];
+        front |= f;
+        back |= k;
+        clusterUnsure[unsure] = static_cast<std::uint32_t>(b);
+        unsure += !f && !k && b != a;
+      }
+      if (front && back)
+      {
+        return false;
+      }
+      for (std::size_t u = 0; u < unsure; ++u)
+      {
+        const Fragment& fr = this->Fragments[list[clusterUnsure[u]]];
         for (std::uint32_t k = 0; k < fr.Count; ++k)
         {
-          const double s = eval(p, this->Vertices[fr.First + k]);
-          front |= s > tol;
-          back |= s < -tol;
+          const double d = eval(p, this->Vertices[fr.First + k]);
+          front |= d > tol;
+          back |= d < -tol;
         }
         if (front && back)
         {
@@ -213,45 +343,55 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
 
   // The unit eigenvectors of the two largest eigenvalues of the covariance of the fragments'
   // vertices (Jacobi rotations); returns how many were found (0 for degenerate input).
-  auto principalAxes = [&](const std::vector<std::uint32_t>& frags, V3& first, V3& second)
+  // With centres: of the fragments' bounding-sphere centres (one point per fragment).
+  auto principalAxes =
+    [&](const std::vector<std::uint32_t>& frags, bool centres, V3& first, V3& second)
   {
-    double mean[3] = { 0, 0, 0 };
+    // One pass, the points shifted by the first one against cancellation.
+    double a[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
+    double sum[3] = { 0, 0, 0 };
     std::size_t nv = 0;
+    if (frags.empty())
+    {
+      return std::size_t(0);
+    }
+    const V3 origin = this->Vertices[this->Fragments[frags[0]].First];
+    auto add = [&](const double* v)
+    {
+      const double d[3] = { v[0] - origin[0], v[1] - origin[1], v[2] - origin[2] };
+      for (int r = 0; r < 3; ++r)
+      {
+        sum[r] += d[r];
+        for (int c = r; c < 3; ++c)
+        {
+          a[r][c] += d[r] * d[c];
+        }
+      }
+      ++nv;
+    };
     for (std::uint32_t f : frags)
     {
+      if (centres)
+      {
+        add(spheres[f].data());
+        continue;
+      }
       const Fragment& fr = this->Fragments[f];
       for (std::uint32_t k = 0; k < fr.Count; ++k)
       {
-        const V3& v = this->Vertices[fr.First + k];
-        mean[0] += v[0];
-        mean[1] += v[1];
-        mean[2] += v[2];
-        ++nv;
+        add(this->Vertices[fr.First + k].data());
       }
     }
     if (nv < 3)
     {
       return std::size_t(0);
     }
-    for (double& c : mean)
+    for (int r = 0; r < 3; ++r)
     {
-      c /= static_cast<double>(nv);
-    }
-    double a[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
-    for (std::uint32_t f : frags)
-    {
-      const Fragment& fr = this->Fragments[f];
-      for (std::uint32_t k = 0; k < fr.Count; ++k)
+      for (int c = r; c < 3; ++c)
       {
-        const V3& v = this->Vertices[fr.First + k];
-        const double d[3] = { v[0] - mean[0], v[1] - mean[1], v[2] - mean[2] };
-        for (int r = 0; r < 3; ++r)
-        {
-          for (int c = 0; c < 3; ++c)
-          {
-            a[r][c] += d[r] * d[c];
-          }
-        }
+        a[r][c] -= sum[r] * sum[c] / static_cast<double>(nv);
+        a[c][r] = a[r][c];
       }
     }
     double e[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } }; // columns: eigenvectors
@@ -319,6 +459,80 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
   work.push_back({ 0, 1, std::move(all) });
   std::vector<std::uint32_t> sample;
   std::vector<double> tmp;
+  std::vector<double> los;
+  std::vector<double> his;
+  SortScratch sortScratch;
+  // The best free plane d.x = offset along the unit direction d (axis: its index, or -1) for
+  // the sampled fragments: over all offsets through an extreme vertex of one of them, the
+  // least SplitWeight * spanning + |front - back| with fragments on both sides (exact, from
+  // the sorted extents). Returns the score (max() when no such plane exists).
+  auto sweepPlane = [&](const V3& d, int axis, double& offset)
+  {
+    los.clear();
+    his.clear();
+    for (std::uint32_t f : sample)
+    {
+      if (axis >= 0)
+      {
+        los.push_back(boxes[f][static_cast<std::size_t>(2 * axis)]);
+        his.push_back(boxes[f][static_cast<std::size_t>(2 * axis + 1)]);
+        continue;
+      }
+      const Fragment& fr = this->Fragments[f];
+      double a = std::numeric_limits<double>::max();
+      double b = -a;
+      for (std::uint32_t k = 0; k < fr.Count; ++k)
+      {
+        const V3& v = this->Vertices[fr.First + k];
+        const double x = d[0] * v[0] + d[1] * v[1] + d[2] * v[2];
+        a = std::min(a, x);
+        b = std::max(b, x);
+      }
+      los.push_back(a);
+      his.push_back(b);
+    }
+    // The his first, carrying the los along: the los are then nearly sorted (small polygons:
+    // lo close to hi), which the insertion sort of the second call finishes in few moves.
+    sortValues<true>(his, &los, sortScratch);
+    sortValues<false>(los, nullptr, sortScratch);
+    const std::size_t n = los.size();
+    const double weight = options.SplitWeight;
+    double best = std::numeric_limits<double>::max();
+    // At offset x the fragments with lo >= x - tol are in front (i: those below), those with
+    // hi <= x + tol behind (j), the others spanning (as classify() would count them). The
+    // offsets: every hi (the plane touches a fragment from above); an offset at a lo or
+    // between the extremes has the counts of the next extreme below it, or worse ones.
+    auto consider = [&](double x, std::size_t i, std::size_t j)
+    {
+      const std::size_t front = n - i;
+      const std::size_t back = j;
+      const double spanning = i > j ? static_cast<double>(i - j) : 0.0;
+      const double s =
+        weight * spanning + std::abs(static_cast<double>(front) - static_cast<double>(back));
+      if (front > 0 && back > 0 && front + back < 2 * n && s < best)
+      {
+        best = s;
+        offset = x;
+      }
+    };
+    std::size_t i = 0;
+    std::size_t j = 0;
+    for (std::size_t b = 0; b < n; ++b)
+    {
+      const double x = his[b];
+      while (i < n && los[i] < x - tol)
+      {
+        ++i;
+      }
+      j = std::max(j, b + 1);
+      while (j < n && his[j] <= x + tol)
+      {
+        ++j;
+      }
+      consider(x, i, j);
+    }
+    return best;
+  };
   std::vector<V3> frontPoly;
   std::vector<V3> backPoly;
   while (!work.empty())
@@ -328,7 +542,6 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     this->Depth = std::max(this->Depth, item.Level);
     std::vector<std::uint32_t>& list = item.Fragments;
     const std::size_t m = list.size();
-
     // The fragments the score is evaluated on.
     sample.clear();
     const auto sampleSize = static_cast<std::size_t>(std::max<double>(
@@ -346,25 +559,42 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       }
     }
     std::size_t span = 0;
-    auto score = [&](const Plane& p, std::size_t& front, std::size_t& back)
+    // With a bound: stops (returning the bound) as soon as the score cannot be below it.
+    auto score = [&](const Plane& p,
+                   std::size_t& front,
+                   std::size_t& back,
+                   double bound = std::numeric_limits<double>::max())
     {
       span = 0;
       front = back = 0;
-      for (std::uint32_t f : sample)
+      const std::size_t n = sample.size();
+      for (std::size_t k = 0; k < n; ++k)
       {
-        const int side = classify(p, f);
+        const int side = classify(p, sample[k]);
         span += side == Spanning;
         front += side == FrontSide;
         back += side == BackSide;
+        if ((k & 7) == 7)
+        {
+          const double imbalance =
+            std::abs(static_cast<double>(front) - static_cast<double>(back)) -
+            static_cast<double>(n - 1 - k);
+          if (options.SplitWeight * static_cast<double>(span) + std::max(0.0, imbalance) >= bound)
+          {
+            return bound;
+          }
+        }
       }
       return options.SplitWeight * static_cast<double>(span) +
              std::abs(static_cast<double>(front) - static_cast<double>(back));
     };
 
-    // Polygon-plane candidates.
     Plane bestPlane = planes[list[0]];
     double bestScore = std::numeric_limits<double>::max();
     bool bestFree = false;
+    const bool sweeping = options.SweepPlanes && options.FreePlanes && m > 2;
+
+    // Polygon-plane candidates.
     double candidates = options.Candidates;
     if (options.CandidateGrowth > 0 && m > static_cast<std::size_t>(options.ScoreSample))
     {
@@ -378,21 +608,30 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     // A candidate with sampled fragments on both sides (or split) proves the node is not a
     // convex cluster; only nodes without such a witness get the exact O(m^2) test.
     bool mayBeCluster = m >= 2 && m <= static_cast<std::size_t>(options.ClusterBelow);
-    for (std::size_t c = 0; c < tries; ++c)
+    std::size_t c = 0;
+    // Until a witness is found each candidate is counted in full; then only as far as it can
+    // still beat the best.
+    auto tryCandidate = [&]()
     {
       const std::uint32_t f = tries == m ? list[c] : list[pickCandidate(rng)];
       std::size_t front = 0;
       std::size_t back = 0;
-      const double s = score(planes[f], front, back);
+      const double s = score(
+        planes[f], front, back, mayBeCluster ? std::numeric_limits<double>::max() : bestScore);
       if (s < bestScore)
       {
         bestScore = s;
         bestPlane = planes[f];
+        bestFree = false;
       }
       if ((front > 0 && back > 0) || span > 0)
       {
         mayBeCluster = false;
       }
+    };
+    for (; c < tries && mayBeCluster; ++c)
+    {
+      tryCandidate();
     }
     if (mayBeCluster && convexCluster(list, inner))
     {
@@ -406,58 +645,127 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       this->ClusterFragments += m;
       continue;
     }
-    // Free planes at the 35 %, 50 % and 65 % quantiles of the sampled vertices' coordinates
-    // along the axes (planes through vertices cut fewer polygons of structured meshes) and,
-    // with PrincipalPlanes, along the two main axes of the sampled vertices' covariance: a cut
-    // across a surface patch's length crosses the fewest polygons.
-    if (options.FreePlanes && m > 2)
+    if (sweeping)
     {
+      // Free planes before the remaining polygon planes (their scores bound those): along x,
+      // y, z and, with PrincipalPlanes, the two main axes of the sampled fragments' centres,
+      // each at its best offset through an extreme vertex of a sampled fragment. A plane of
+      // score 0 or 1 (no split, balanced) cannot be beaten by more than 1: the search stops.
       std::array<V3, 5> directions{ { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } };
       std::size_t count = 3;
-      if (options.PrincipalPlanes)
-      {
-        count += principalAxes(sample, directions[3], directions[4]);
-      }
-      for (std::size_t a = 0; a < count; ++a)
+      std::array<Plane, 5> swept;
+      std::size_t found = 0;
+      double sweptScore = std::numeric_limits<double>::max();
+      Plane sweptPlane{ 0, 0, 1, 0 };
+      for (std::size_t a = 0; a < count && std::min(sweptScore, bestScore) > 1; ++a)
       {
         const V3& d = directions[a];
-        tmp.clear();
-        for (std::uint32_t f : sample)
+        double offset = 0;
+        const double s = sweepPlane(d, a < 3 ? static_cast<int>(a) : -1, offset);
+        if (s < std::numeric_limits<double>::max())
         {
-          const Fragment& fr = this->Fragments[f];
-          for (std::uint32_t k = 0; k < fr.Count; ++k)
-          {
-            const V3& v = this->Vertices[fr.First + k];
-            tmp.push_back(d[0] * v[0] + d[1] * v[1] + d[2] * v[2]);
-          }
+          swept[found++] = Plane{ d[0], d[1], d[2], -offset };
         }
-        // The median first; the other two quantiles then lie in its lower and upper part.
-        const auto half = static_cast<std::ptrdiff_t>(0.5 * static_cast<double>(tmp.size() - 1));
-        for (double quantile : { 0.5, 0.35, 0.65 })
+        if (s < sweptScore)
         {
-          const auto at =
-            static_cast<std::ptrdiff_t>(quantile * static_cast<double>(tmp.size() - 1));
-          if (quantile == 0.5)
-          {
-            std::nth_element(tmp.begin(), tmp.begin() + at, tmp.end());
-          }
-          else if (at < half)
-          {
-            std::nth_element(tmp.begin(), tmp.begin() + at, tmp.begin() + half);
-          }
-          else if (at > half)
-          {
-            std::nth_element(tmp.begin() + half + 1, tmp.begin() + at, tmp.end());
-          }
-          const Plane p{ d[0], d[1], d[2], -tmp[static_cast<std::size_t>(at)] };
+          sweptScore = s;
+          sweptPlane = Plane{ d[0], d[1], d[2], -offset };
+        }
+        if (a == 2 && options.PrincipalPlanes && std::min(sweptScore, bestScore) > 1)
+        {
+          count += principalAxes(sample, true, directions[3], directions[4]);
+        }
+      }
+      if (m > sample.size() && found > 0)
+      {
+        // The offsets are optimal for the sample they were swept on, so their scores there
+        // are biased low (a plane that splits 1 % of a large node's polygons has an offset
+        // splitting none of 200 of them): score the planes on a fresh sample, which the
+        // remaining polygon planes are then scored on as well.
+        std::uniform_int_distribution<std::size_t> pick(0, m - 1);
+        for (std::uint32_t& f : sample)
+        {
+          f = list[pick(rng)];
+        }
+        sweptScore = std::numeric_limits<double>::max();
+        for (std::size_t k = 0; k < found; ++k)
+        {
           std::size_t front = 0;
           std::size_t back = 0;
-          const double s = score(p, front, back);
-          if (s < bestScore && front > 0 && back > 0)
+          const double s = score(swept[k], front, back, sweptScore);
+          if (s < sweptScore)
           {
-            bestScore = s;
-            bestPlane = p;
-            bestFree = true;
+            sweptScore = s;
+            sweptPlane = swept[k];
+          }
+        }
+      }
+      if (sweptScore < bestScore)
+      {
+        bestScore = sweptScore;
+        bestPlane = sweptPlane;
+        bestFree = true;
+      }
+    }
+    for (; c < tries; ++c)
+    {
+      tryCandidate();
+    }
+    if (!sweeping && options.FreePlanes && m > 2)
+    {
+      // Free planes at the 35 %, 50 % and 65 % quantiles of the sampled vertices' coordinates
+      // along the axes (planes through vertices cut fewer polygons of structured meshes) and,
+      // with PrincipalPlanes, along the two main axes of the sampled vertices' covariance: a cut
+      // across a surface patch's length crosses the fewest polygons.
+      if (options.FreePlanes && m > 2)
+      {
+        std::array<V3, 5> directions{ { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } };
+        std::size_t count = 3;
+        if (options.PrincipalPlanes)
+        {
+          count += principalAxes(sample, false, directions[3], directions[4]);
+        }
+        for (std::size_t a = 0; a < count; ++a)
+        {
+          const V3& d = directions[a];
+          tmp.clear();
+          for (std::uint32_t f : sample)
+          {
+            const Fragment& fr = this->Fragments[f];
+            for (std::uint32_t k = 0; k < fr.Count; ++k)
+            {
+              const V3& v = this->Vertices[fr.First + k];
+              tmp.push_back(d[0] * v[0] + d[1] * v[1] + d[2] * v[2]);
+            }
+          }
+          // The median first; the other two quantiles then lie in its lower and upper part.
+          const auto half = static_cast<std::ptrdiff_t>(0.5 * static_cast<double>(tmp.size() - 1));
+          for (double quantile : { 0.5, 0.35, 0.65 })
+          {
+            const auto at =
+              static_cast<std::ptrdiff_t>(quantile * static_cast<double>(tmp.size() - 1));
+            if (quantile == 0.5)
+            {
+              std::nth_element(tmp.begin(), tmp.begin() + at, tmp.end());
+            }
+            else if (at < half)
+            {
+              std::nth_element(tmp.begin(), tmp.begin() + at, tmp.begin() + half);
+            }
+            else if (at > half)
+            {
+              std::nth_element(tmp.begin() + half + 1, tmp.begin() + at, tmp.end());
+            }
+            const Plane p{ d[0], d[1], d[2], -tmp[static_cast<std::size_t>(at)] };
+            std::size_t front = 0;
+            std::size_t back = 0;
+            const double s = score(p, front, back);
+            if (s < bestScore && front > 0 && back > 0)
+            {
+              bestScore = s;
+              bestPlane = p;
+              bestFree = true;
+            }
           }
         }
       }

@@ -19,8 +19,13 @@ namespace parallax
  * |front - back| (evaluated on at most ScoreSample polygons), which trades the number of
  * split polygons against the depth of the tree. A purely autopartitioning tree of a convex
  * cluster (every polygon in front of all others) degenerates into a chain of O(n^2) work, so
- * with FreePlanes axis-aligned planes at the 35, 50 and 65 % quantiles of the node's vertex
- * coordinates (x, y, z: nine planes) compete as well and win when they score better. Straddling
+ * with FreePlanes free planes compete as well and win when they score better: with
+ * SweepPlanes (default) planes across x, y, z and (PrincipalPlanes) the two main axes of the
+ * sampled fragments' centres, each at the offset of least score among all offsets through an
+ * extreme vertex of a sampled fragment (a sweep over the sorted extents, exact on the
+ * sample: it finds the gaps between the two sides of a thin shell and the planes between rows
+ * of a structured mesh); without, axis-aligned planes at the 35, 50 and 65 % quantiles of the
+ * node's vertex coordinates (nine planes, the behaviour before 2026-12-12). Straddling
  * polygons are split and every fragment is kept (convex polygons with the source triangle's id);
  * polygons in a node's plane are stored at the node. Vertices within Tolerance (relative to the
  * bounding-box diagonal; default 1e-6, above float precision, so float meshes' planar quads stay
@@ -43,14 +48,17 @@ public:
   struct Options
   {
     int Candidates = 8;
-    double SplitWeight = 8.0;
+    /** 12 since the sweep planes (8 before): on the turbine blade 1.49 instead of 1.53. */
+    double SplitWeight = 12.0;
     int ScoreSample = 200;
     /**
      * Large nodes score on more polygons: max(ScoreSample, SampleGrowth * sqrt(m)) of their
      * m polygons (0: always ScoreSample). A plane through a large smooth mesh splits only a
-     * small share of it, which a small sample cannot see.
+     * small share of it, which a small sample cannot see. Default 4 since the swept planes
+     * (0 before): the sphere of 100,000 triangles then needs 1.018 fragments per triangle
+     * instead of 1.031, for 4 % more build time.
      */
-    double SampleGrowth = 0.0;
+    double SampleGrowth = 4.0;
     /** Extra polygon-plane candidates per doubling of m above ScoreSample (0: Candidates). */
     double CandidateGrowth = 0.0;
     /**
@@ -66,11 +74,20 @@ public:
     int ClusterBelow = 256;
     bool FreePlanes = true;
     /**
-     * With FreePlanes: planes across the two main axes of the node's vertices (covariance)
-     * at the same quantiles compete as well (off by default: on the turbine blade 1.5 % fewer
-     * fragments for 40 % more build time).
+     * With FreePlanes: the free planes' offsets come from an exact sweep over the sampled
+     * fragments' extents (see above) instead of three quantiles of their vertices, and they
+     * are scored before the polygon planes, whose counting then stops as soon as a candidate
+     * cannot win (the same choice, less work).
      */
-    bool PrincipalPlanes = false;
+    bool SweepPlanes = true;
+    /**
+     * With FreePlanes: planes across the two main axes (covariance) of the node's sampled
+     * fragments compete as well (with SweepPlanes: of their centres, at the swept offset; on
+     * by default since then: on the turbine blade 1.49 instead of 1.54 fragments per input;
+     * without SweepPlanes: of their vertices at the quantiles, 1.5 % fewer fragments for 40 %
+     * more build time).
+     */
+    bool PrincipalPlanes = true;
     double Tolerance = 1e-6;
     unsigned Seed = 1;
   };

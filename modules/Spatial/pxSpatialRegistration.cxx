@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxSpatialRegistration.h"
 
+#include "pxBSPTree.h"
 #include "pxFilterRegistry.h"
 #include "pxReaderRegistry.h"
 #include "vtkPxBSPDepthSortFilter.h"
@@ -164,12 +165,17 @@ void addFilters()
         0,
         1,
         "eye in bounding-box diagonals from the data's centre"),
-      FilterProperty::numeric(
-        "candidates", "Candidates", Type::Integer, { 8 }, 1, 1000, "planes per node"),
+      FilterProperty::numeric("candidates",
+        "Candidates",
+        Type::Integer,
+        { static_cast<double>(parallax::BSPTree::Options{}.Candidates) },
+        1,
+        1000,
+        "planes per node"),
       FilterProperty::numeric("split_weight",
         "Split weight",
         Type::Number,
-        { 8 },
+        { parallax::BSPTree::Options{}.SplitWeight },
         0,
         1e6,
         "cost of one split polygon against one polygon of imbalance"),

@@ -35,10 +35,16 @@ public:
   /** Random polygon planes tried per node (default 8). */
   vtkSetClampMacro(Candidates, int, 1, 1000);
   vtkGetMacro(Candidates, int);
-  /** Weight of one split polygon against one polygon of imbalance (default 8). */
+  /**
+   * Weight of one split polygon against one polygon of imbalance (default 12, the default of
+   * parallax::BSPTree::Options since the swept free planes; 8 before).
+   */
   vtkSetClampMacro(SplitWeight, double, 0.0, 1e9);
   vtkGetMacro(SplitWeight, double);
-  /** Let axis-aligned planes compete with polygon planes (default on). */
+  /**
+   * Let free planes (axis-aligned and across the main axes, at swept offsets) compete with
+   * polygon planes (default on).
+   */
   vtkSetMacro(FreePlanes, bool);
   vtkGetMacro(FreePlanes, bool);
   vtkBooleanMacro(FreePlanes, bool);
@@ -89,7 +95,7 @@ protected:
   ~vtkPxBSPTree() override;
 
   int Candidates = 8;
-  double SplitWeight = 8.0;
+  double SplitWeight = 12.0;
   bool FreePlanes = true;
   int ClusterBelow = 256;
   unsigned int Seed = 1;

@@ -332,6 +332,26 @@ void BSPBuild(benchmark::State& state)
   parallax::BSPTree::Options options;
   options.SplitWeight = static_cast<double>(state.range(1));
   options.Candidates = static_cast<int>(state.range(2));
+  // Fourth argument 0: the heuristic before the sweep planes (quantile planes, no principal
+  // axes, no sample growth), the baseline in the same run.
+  if (state.range(3) == 0)
+  {
+    options.SweepPlanes = false;
+    options.PrincipalPlanes = false;
+    options.SampleGrowth = 0;
+  }
+  if (const char* s = std::getenv("PX_BSP_WEIGHT"))
+  {
+    options.SplitWeight = std::atof(s);
+  }
+  if (const char* s = std::getenv("PX_BSP_SEED"))
+  {
+    options.Seed = static_cast<unsigned>(std::atoi(s));
+  }
+  if (const char* s = std::getenv("PX_BSP_CANDIDATES"))
+  {
+    options.Candidates = std::atoi(s);
+  }
   if (const char* s = std::getenv("PX_BSP_SAMPLE"))
   {
     options.ScoreSample = std::atoi(s);
@@ -374,6 +394,7 @@ void BSPBuild(benchmark::State& state)
   state.counters["fragments/input"] = static_cast<double>(tree.nodeFragments().size()) /
                                       static_cast<double>(mesh.numberOfTriangles());
   state.counters["depth"] = tree.depth();
+  state.counters["nodes"] = static_cast<double>(tree.nodes().size());
   state.counters["cluster_fragments/input"] = static_cast<double>(tree.numberOfClusterFragments()) /
                                               static_cast<double>(mesh.numberOfTriangles());
 }
@@ -473,9 +494,13 @@ int main(int argc, char** argv)
     ->Unit(benchmark::kMillisecond);
   for (int mesh : { 0, 1 })
   {
-    // Arguments: mesh, split weight, candidates; the first is the default.
-    for (const std::vector<std::int64_t>& args :
-      { std::vector<std::int64_t>{ mesh, 8, 8 }, { mesh, 4, 8 }, { mesh, 16, 8 }, { mesh, 8, 32 } })
+    // Arguments: mesh, split weight, candidates, sweep planes; the first is the default, the
+    // second the previous default (weight 8, quantile planes).
+    for (const std::vector<std::int64_t>& args : { std::vector<std::int64_t>{ mesh, 12, 8, 1 },
+           { mesh, 8, 8, 0 },
+           { mesh, 8, 8, 1 },
+           { mesh, 16, 8, 1 },
+           { mesh, 12, 16, 1 } })
     {
       benchmark::RegisterBenchmark("BSPBuild", BSPBuild)->Args(args)->Unit(benchmark::kMillisecond);
     }

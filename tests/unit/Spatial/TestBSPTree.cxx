@@ -21,8 +21,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace parallax;
@@ -481,4 +483,198 @@ TEST(BSPTree, BadInputIsAnError)
   EXPECT_FALSE(vtree->BuildTree(empty));
   testing::internal::GetCapturedStderr();
   EXPECT_NE(vtree->GetErrorMessage().find("no polygons"), std::string::npos);
+}
+
+namespace
+{
+/**
+ * Brute force: the score W * spanning + |front - back| of plane p over the triangles of m
+ * (vertices within tol of the plane count as on it, as in the tree).
+ */
+double bruteScore(const TriangleMesh& m,
+  const std::array<double, 4>& p,
+  double w,
+  double tol,
+  std::size_t* front = nullptr,
+  std::size_t* back = nullptr)
+{
+  std::size_t f = 0;
+  std::size_t b = 0;
+  std::size_t s = 0;
+  for (std::size_t t = 0; t < m.numberOfTriangles(); ++t)
+  {
+    bool pos = false;
+    bool neg = false;
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      const double* v = &m.Points[3 * static_cast<std::size_t>(m.Triangles[3 * t + k])];
+      const double d = p[0] * v[0] + p[1] * v[1] + p[2] * v[2] + p[3];
+      pos |= d > tol;
+      neg |= d < -tol;
+    }
+    f += pos && !neg;
+    b += neg && !pos;
+    s += pos && neg;
+  }
+  if (front)
+  {
+    *front = f;
+  }
+  if (back)
+  {
+    *back = b;
+  }
+  return w * static_cast<double>(s) + std::abs(static_cast<double>(f) - static_cast<double>(b));
+}
+
+/** Brute force: the least score over every polygon's plane and every axis plane through a vertex.
+ */
+double bruteBest(const TriangleMesh& m, double w, double tol)
+{
+  double best = std::numeric_limits<double>::max();
+  for (std::size_t t = 0; t < m.numberOfTriangles(); ++t)
+  {
+    V3 v[3];
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      const double* x = &m.Points[3 * static_cast<std::size_t>(m.Triangles[3 * t + k])];
+      v[k] = { x[0], x[1], x[2] };
+    }
+    V3 n = cross(sub(v[1], v[0]), sub(v[2], v[0]));
+    const double len = std::sqrt(dot(n, n));
+    n = { n[0] / len, n[1] / len, n[2] / len };
+    best = std::min(best, bruteScore(m, { n[0], n[1], n[2], -dot(n, v[0]) }, w, tol));
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      for (std::size_t a = 0; a < 3; ++a)
+      {
+        std::array<double, 4> p{ 0, 0, 0, -v[k][a] };
+        p[a] = 1;
+        std::size_t front = 0;
+        std::size_t back = 0;
+        const double s = bruteScore(m, p, w, tol, &front, &back);
+        if (front > 0 && back > 0)
+        {
+          best = std::min(best, s);
+        }
+      }
+    }
+  }
+  return best;
+}
+} // namespace
+
+TEST(BSPTree, SweptFreePlanesAreTheBestAxisPlanesThroughAVertex)
+{
+  // Small nodes score every polygon plane and sweep every axis-plane offset exactly, so the
+  // root's plane has the least score found by brute force over all polygon planes and all
+  // axis planes through a vertex (the sweep stops early at a score of 1 or less). The
+  // quantile planes of the previous heuristic miss it on some of the sets.
+  BSPTree::Options options;
+  options.ClusterBelow = 0;
+  options.PrincipalPlanes = false;
+  BSPTree::Options quantiles = options;
+  quantiles.SweepPlanes = false;
+  int quantilesWorse = 0;
+  for (unsigned seed = 1; seed <= 40; ++seed)
+  {
+    TriangleMesh m;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int t = 0; t < 7; ++t)
+    {
+      // Small triangles scattered in the unit cube: many planes between them split none.
+      const V3 c{ u(rng), u(rng), u(rng) };
+      for (int k = 0; k < 3; ++k)
+      {
+        m.Points.insert(
+          m.Points.end(), { c[0] + 0.2 * u(rng), c[1] + 0.2 * u(rng), c[2] + 0.2 * u(rng) });
+        m.Triangles.push_back(static_cast<std::int64_t>(3 * t + k));
+      }
+    }
+    double lo[3] = { 1e9, 1e9, 1e9 };
+    double hi[3] = { -1e9, -1e9, -1e9 };
+    for (std::size_t i = 0; i < m.Points.size(); ++i)
+    {
+      lo[i % 3] = std::min(lo[i % 3], m.Points[i]);
+      hi[i % 3] = std::max(hi[i % 3], m.Points[i]);
+    }
+    const double diagonal =
+      std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    const double tol = options.Tolerance * diagonal;
+    const double best = bruteBest(m, options.SplitWeight, tol);
+    BSPTree tree;
+    tree.build(m, options);
+    const double root = bruteScore(m, tree.nodes()[0].Plane, options.SplitWeight, tol);
+    if (best > 1)
+    {
+      EXPECT_EQ(root, best) << "seed " << seed;
+    }
+    else
+    {
+      EXPECT_LE(root, 1.0) << "seed " << seed;
+    }
+    BSPTree old;
+    old.build(m, quantiles);
+    quantilesWorse += bruteScore(m, old.nodes()[0].Plane, options.SplitWeight, tol) > root;
+  }
+  EXPECT_GT(quantilesWorse, 0);
+}
+
+TEST(BSPTree, SweepPlanesKeepThePaintersOrderOnAThinShell)
+{
+  // Two noisy wavy sheets 0.02 apart (the two faces of a thin curved shell, like a scanned
+  // turbine blade): the order stays exact from eyes around and between them, and the tree
+  // needs fewer fragments than with the quantile planes.
+  TriangleMesh m;
+  const int n = 14;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> noise(-1, 1);
+  for (int sheet = 0; sheet < 2; ++sheet)
+  {
+    const auto base = static_cast<std::int64_t>(m.numberOfPoints());
+    for (int i = 0; i <= n; ++i)
+    {
+      for (int j = 0; j <= n; ++j)
+      {
+        // A twisted half cylinder of radius 0.5 and 0.52, with noise.
+        const double h = static_cast<double>(j) / n;
+        const double theta = 3.1 * static_cast<double>(i) / n + 0.8 * h;
+        const double r = 0.5 + 0.02 * sheet + 0.004 * noise(rng);
+        m.Points.insert(m.Points.end(), { r * std::cos(theta), r * std::sin(theta), h });
+      }
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      for (int j = 0; j < n; ++j)
+      {
+        const std::int64_t a = base + i * (n + 1) + j;
+        const std::int64_t b = a + n + 1;
+        m.Triangles.insert(m.Triangles.end(), { a, b, a + 1 });
+        m.Triangles.insert(m.Triangles.end(), { a + 1, b, b + 1 });
+      }
+    }
+  }
+  BSPTree tree;
+  tree.build(m);
+  BSPTree::Options quantiles;
+  quantiles.SweepPlanes = false;
+  quantiles.PrincipalPlanes = false;
+  quantiles.SplitWeight = 8;
+  BSPTree old;
+  old.build(m, quantiles);
+  EXPECT_LT(tree.nodeFragments().size(), old.nodeFragments().size());
+  std::uniform_real_distribution<double> u(-1, 2);
+  for (int e = 0; e < 9; ++e)
+  {
+    // Between the sheets, and around them.
+    const double a = 0.3 + 0.2 * e;
+    const V3 eye = e % 3 == 0 ? V3{ 0.51 * std::cos(a), 0.51 * std::sin(a), 0.05 * e }
+                              : V3{ u(rng), u(rng), u(rng) };
+    const auto order = orderedPolygons(tree, eye);
+    ASSERT_EQ(order.size(), tree.nodeFragments().size());
+    EXPECT_EQ(painterViolations(order, eye), 0)
+      << "eye " << eye[0] << " " << eye[1] << " " << eye[2];
+  }
 }

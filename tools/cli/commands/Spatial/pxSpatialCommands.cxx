@@ -375,8 +375,8 @@ public:
 private:
   CLI::App* App = nullptr;
   std::string Input, Eye, Output;
-  int Candidates = 8;
-  double SplitWeight = 8.0;
+  int Candidates = parallax::BSPTree::Options{}.Candidates;
+  double SplitWeight = parallax::BSPTree::Options{}.SplitWeight;
   double Tolerance = 1e-6;
   bool Json = false;
 };

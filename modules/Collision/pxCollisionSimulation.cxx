@@ -523,16 +523,48 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
   phase(stats.ScheduleCpuMilliseconds);
   // 3. Narrow phase: conservative advancement for fast pairs, the exact test at t1 (or
   // interruptible, level by level) for the others.
-  // The deadline leaves the response and the queue's renewals the time they took lately
-  // (TailMs: the longest recent tail, decaying) plus 5 % of the budget.
+  // The deadline model: the frame's detection budget ends at frameEnd (5 % kept back), this
+  // step's share of it (the fraction of the frame's time it completes) at stepEnd. The narrow
+  // phase stops as soon as what must follow it would not fit: the response to every "yes"
+  // found so far and the renewal of every examined pair's bound before stepEnd, and with
+  // them the response to every pair still open (each becomes a "maybe" if the tests stop
+  // now) before frameEnd (a step that runs over its share leaves less to the next ones, but
+  // a pair given up costs its response in any case). Each item at its cost measured online
+  // (TailCosts: running means over the last steps that rise fast and fall slowly).
   const bool budgeted = this->Options.BudgetMs > 0.0;
-  const Clock::time_point deadline =
-    budgeted
-      ? this->FrameStart +
-          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(
-            this->FrameMotionMs + this->Options.BudgetMs * (deadlineFraction - 0.05) -
-            1.25 * this->TailMs))
-      : Clock::time_point::max();
+  auto budgetPoint = [&](double fraction)
+  {
+    return this->FrameStart +
+           std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(
+             this->FrameMotionMs + this->Options.BudgetMs * (fraction - 0.05)));
+  };
+  const Clock::time_point stepEnd =
+    budgeted ? budgetPoint(deadlineFraction) : Clock::time_point::max();
+  const Clock::time_point frameEnd = budgeted ? budgetPoint(1.0) : Clock::time_point::max();
+  std::size_t yesSoFar = 0; // "yes" answers of this step so far
+  std::size_t open = 0;     // pairs past the sphere level not answered yet (future "maybe"s)
+  const TailCosts& cost = this->Costs;
+  auto before = [](Clock::time_point end, double ms)
+  {
+    return end - std::chrono::duration_cast<Clock::duration>(
+                   std::chrono::duration<double, std::milli>(1.25 * ms));
+  };
+  // The latest time the narrow phase may still work (the reserve shrinks as pairs resolve).
+  auto deadlineNow = [&]()
+  {
+    if (!budgeted)
+    {
+      return Clock::time_point::max();
+    }
+    const double committed =
+      cost.RenewMs * double(candidates.size()) + (cost.YesMs + cost.RecheckMs) * double(yesSoFar);
+    // The open pairs at half weight: measured, the full weight gave 40 % more "maybe"s at
+    // N = 10,000 / 16 ms than the previous policy (a reserve that large stops tests that
+    // would have fitted), none gave only 63-85 % of the frames within 1 ms at N = 1000.
+    return std::min(before(stepEnd, committed),
+      before(frameEnd, committed + 0.5 * (cost.MaybeMs + cost.RecheckMs) * double(open)));
+  };
+  auto late = [&]() { return budgeted && Clock::now() >= deadlineNow(); };
   // The largest reach of an examined pair relative to the swept-test threshold (adaptive dt_d).
   double mostReach = 0.0;
   auto reachOf = [&](int i, int j)
@@ -619,6 +651,9 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     const double r = (this->Bodies[a].radius() + this->Bodies[b].radius()) * (1.0 + 1e-3) + 1e-9;
     return m2 > r * r;
   };
+  // The sphere level first for all pairs, so the reserve counts every open pair from the
+  // first test on (a long sweep early must not eat the time of the pairs behind it).
+  std::vector<std::pair<std::pair<int, int>, bool>> survivors; // the pair, fast
   for (const auto& [i, j] : candidates)
   {
     const double reach = reachOf(i, j);
@@ -633,11 +668,17 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       }
       continue; // "no"
     }
+    survivors.push_back({ { i, j }, reach > 1.0 });
+  }
+  open = survivors.size();
+  for (const auto& [ij, isFast] : survivors)
+  {
+    const auto [i, j] = ij;
     prepare(static_cast<std::size_t>(i));
     prepare(static_cast<std::size_t>(j));
-    if (reach > 1.0)
+    if (isFast)
     {
-      if (budgeted && Clock::now() >= deadline)
+      if (late())
       {
         unswept.emplace_back(i, j); // a "maybe": counts as a collision
         continue;
@@ -647,14 +688,17 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       ++stats.PairsTested;
       // Interruptible: a sweep still running at the deadline stops there, contact-free up to
       // its safe time S; the pair is then a "maybe" whose response keeps that progress.
-      TimeOfImpact impact = sweep(i, j, budgeted ? deadline : Clock::time_point::max());
+      TimeOfImpact impact = sweep(i, j, deadlineNow());
       if (impact.Interrupted)
       {
         ++stats.Interrupted;
-        hits.push_back({ i, j, true, true, impact });
+        hits.push_back({ i, j, true, true, impact }); // stays open: a "maybe"
+        continue;
       }
-      else if (impact.Hit)
+      --open;
+      if (impact.Hit)
       {
+        ++yesSoFar;
         hits.push_back({ i, j, true, false, impact });
       }
       continue;
@@ -669,20 +713,22 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       continue; // no budget: one exact pass
     }
     std::vector<std::pair<int, int>> still;
-    bool late = false;
+    bool stopped = false;
     for (const auto& pair : pending)
     {
-      if (late || (budgeted && Clock::now() >= deadline))
+      if (stopped || late())
       {
-        late = true;
+        stopped = true;
         still.push_back(pair);
         continue;
       }
       ++stats.PairsTested;
       if (!budgeted)
       {
+        --open;
         if (atEnd(pair.first, pair.second))
         {
+          ++yesSoFar;
           hits.push_back({ pair.first, pair.second, false, false, {} });
         }
         continue;
@@ -690,28 +736,30 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       const RigidBody& a = this->Bodies[static_cast<std::size_t>(pair.first)];
       const RigidBody& b = this->Bodies[static_cast<std::size_t>(pair.second)];
       RefinementBudget budget;
-      budget.Deadline = deadline;
+      budget.Deadline = deadlineNow();
       budget.MaxLevel = level;
       const InterruptibleResult r =
         collideInterruptible(*a.Mesh, a.Where, *b.Mesh, b.Where, budget);
+      if (r.Result == Answer::Maybe)
+      {
+        still.push_back(pair); // still open
+        continue;
+      }
+      --open;
       if (r.Result == Answer::Yes)
       {
+        ++yesSoFar;
         hits.push_back({ pair.first, pair.second, false, false, {} });
-      }
-      else if (r.Result == Answer::Maybe)
-      {
-        still.push_back(pair);
       }
     }
     pending.swap(still);
-    if (late || pending.empty())
+    if (stopped || pending.empty())
     {
       break;
     }
   }
   // A "maybe" left when time is up counts as a collision.
   pending.insert(pending.end(), unswept.begin(), unswept.end());
-  const Clock::time_point refined = Clock::now();
   std::size_t maybe = pending.size();
   for (const Hit& hit : hits)
   {
@@ -751,6 +799,10 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
 
   phase(stats.NarrowCpuMilliseconds);
   // 4. Response.
+  // The response and its re-checks keep the time of the renewals (and of one more "yes").
+  const Clock::time_point responseDeadline =
+    budgeted ? before(stepEnd, cost.RenewMs * double(candidates.size()) + cost.YesMs)
+             : Clock::time_point::max();
   std::vector<char> moved(n, 0);    // responded in this step (a new bound is due)
   std::vector<char> reverted(n, 0); // back at the state of t0
   auto separateAndPush = [&](int i,
@@ -883,6 +935,17 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       b.Where = motion[static_cast<std::size_t>(j)].at(hit.Impact.S);
       separateAndPush(i, j, hit.Impact.Normal, hit.Impact.Point, 0.0);
     }
+    else if (budgeted && Clock::now() >= responseDeadline)
+    {
+      // No time left for the penetration depth: the conservative response, both back to the
+      // collision-free state at t0, pushed apart along the centres.
+      a.Where = motion[static_cast<std::size_t>(i)].Start;
+      b.Where = motion[static_cast<std::size_t>(j)].Start;
+      reverted[static_cast<std::size_t>(i)] = reverted[static_cast<std::size_t>(j)] = 1;
+      const auto [nrm, point] = centreLine(i, j);
+      separateAndPush(i, j, nrm, point, 0.0);
+      ++stats.Conservative;
+    }
     else if (!overlapResponse(i, j))
     {
       return; // an earlier response moved them apart
@@ -890,10 +953,23 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     markMoved(i);
     markMoved(j);
   };
+  // Each response timed, to learn the per-item costs of the deadline model.
+  double yesMs = 0.0;
+  double maybeMs = 0.0;
+  std::size_t yesCount = 0;
   for (const Hit& hit : hits)
   {
+    const Clock::time_point start = Clock::now();
     respond(hit);
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    (hit.Maybe ? maybeMs : yesMs) += ms;
+    yesCount += !hit.Maybe;
   }
+  // The re-checks (new bounds settled, pairs of moved bodies) test only before the narrow
+  // phase's deadline (as the reserve left it): afterwards they are mandatory work, timed.
+  const Clock::time_point rechecksStart = Clock::now();
+  const Clock::time_point recheckDeadline = deadlineNow();
+  double recheckTestsMs = 0.0;
   // Detect again until no collision remains: only pairs with a body that moved in the last
   // round can collide now, and only where their bounding spheres overlap.
   auto recheckPairs = [&](const std::vector<char>& changed, const std::vector<int>& changedList)
@@ -990,7 +1066,7 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     {
       moved[static_cast<std::size_t>(k)] = 0; // moved == changed at the start of a round
     }
-    const bool test = round < 8 && !(budgeted && Clock::now() >= deadline);
+    const bool test = round < 8 && !(budgeted && Clock::now() >= recheckDeadline);
     for (const auto& [i, j] : pairs)
     {
       // Before a response can change them: the motion of an examined body (its pose at t0).
@@ -1001,6 +1077,8 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       }
       if (test)
       {
+        // Optional work (time the narrow phase left): not part of the re-checks' cost.
+        const Clock::time_point testStart = Clock::now();
         ++stats.PairsTested;
         if (atEnd(i, j) && overlapResponse(i, j))
         {
@@ -1009,6 +1087,8 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
           setNow(i);
           setNow(j);
         }
+        recheckTestsMs +=
+          std::chrono::duration<double, std::milli>(Clock::now() - testStart).count();
         continue;
       }
       // Conservative: both back to their collision-free state at t0 (untested).
@@ -1047,6 +1127,9 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
   }
 
   phase(stats.ResponseCpuMilliseconds);
+  const Clock::time_point renewStart = Clock::now();
+  const double rechecksMs =
+    std::chrono::duration<double, std::milli>(renewStart - rechecksStart).count() - recheckTestsMs;
   // 5. The queue: renew the examined pairs' bounds and schedule them again.
   if (queued)
   {
@@ -1069,10 +1152,25 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
   phase(stats.RenewCpuMilliseconds);
   if (budgeted)
   {
-    // Wall clock (what the budget is about), at most half the budget, so the refinement
-    // always keeps some time after a preempted tail.
-    const double tail = std::chrono::duration<double, std::milli>(Clock::now() - refined).count();
-    this->TailMs = std::min(0.5 * this->Options.BudgetMs, std::max(tail, 0.8 * this->TailMs));
+    // Learn the per-item costs (wall clock, what the deadline is about): running means that
+    // rise fast (half the way to a higher sample) and fall slowly (a tenth of the way), so
+    // they follow the costly steps, the tail that overruns the budget; each sample at most a
+    // quarter of the budget per item (a preempted step must not starve the narrow phase).
+    const double most = 0.25 * this->Options.BudgetMs;
+    auto learn = [most](double& mean, double total, std::size_t count)
+    {
+      if (count > 0)
+      {
+        const double sample = std::min(most, total / double(count));
+        mean += (sample > mean ? 0.5 : 0.1) * (sample - mean);
+      }
+    };
+    const double renewMs =
+      std::chrono::duration<double, std::milli>(Clock::now() - renewStart).count();
+    learn(this->Costs.YesMs, yesMs, yesCount);
+    learn(this->Costs.MaybeMs, maybeMs, hits.size() - yesCount);
+    learn(this->Costs.RecheckMs, rechecksMs, hits.size());
+    learn(this->Costs.RenewMs, renewMs, candidates.size());
   }
   if (this->Options.Adaptive)
   {

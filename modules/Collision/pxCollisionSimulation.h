@@ -254,8 +254,20 @@ private:
     }
   };
   FastRandom Fast;
-  /** The time from the refinement deadline to the end of a step (decaying maximum), in ms. */
-  double TailMs = 0.0;
+  /**
+   * The deadline model's per-item costs (wall ms, running means over the last steps): the
+   * response to a "yes" (penetration depth and impulse) and to a "maybe" (back to t0, push),
+   * the re-checks per responded pair (after the narrow phase's deadline: settling the new
+   * bounds, the conservative answers), the renewal of one examined pair's bound.
+   */
+  struct TailCosts
+  {
+    double YesMs = 0.02;
+    double MaybeMs = 0.004;
+    double RecheckMs = 0.002;
+    double RenewMs = 0.0005;
+  };
+  TailCosts Costs;
   // Per-step buffers, kept between steps.
   std::vector<RigidMotion> Motion;
   std::vector<int> Reflected;

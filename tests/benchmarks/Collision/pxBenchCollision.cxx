@@ -3,8 +3,8 @@
 // peers interleaved round by round; prints Markdown tables (docs/benchmarks/Collision.md).
 //
 //   px-bench-collision [--quick] [--rounds R] [--time-critical | --queue]
-//                      [--objects N] [--frames F] [--budget B] (the time-critical table for N
-//                      objects, F frames, budget B ms only)
+//                      [--objects N] [--frames F] [--budget B] [--stagger S] (the
+//                      time-critical table for N objects, F frames, budget B ms, stagger S only)
 #include "pxBroadPhase.h"
 #include "pxCollisionMesh.h"
 #include "pxCollisionSimulation.h"
@@ -455,7 +455,10 @@ void benchQueue(const std::vector<int>& objects, int frames, int rounds)
   std::printf("\n(load average after: %s)\n", loadAverage().c_str());
 }
 
-void benchTimeCritical(const std::vector<int>& objects, int frames, double onlyBudget)
+void benchTimeCritical(const std::vector<int>& objects,
+  int frames,
+  double onlyBudget,
+  double onlyStagger)
 {
   std::printf("\n## Time-critical mode: generated scene, %d frames, grid broad phase, queue "
               "scheduling (adaptive), wall-clock and thread CPU times (load average before: "
@@ -482,6 +485,10 @@ void benchTimeCritical(const std::vector<int>& objects, int frames, double onlyB
       }
       for (double stagger : { 0.0, 0.9 })
       {
+        if (onlyStagger >= 0.0 && stagger != onlyStagger)
+        {
+          continue;
+        }
         SimulationOptions options;
         options.Objects = n;
         options.Method = BroadPhase::Grid;
@@ -563,9 +570,10 @@ int main(int argc, char** argv)
   bool onlyTimeCritical = false;
   bool onlyQueue = false;
   int rounds = 5;
-  int objects = 0;     // --objects N: the time-critical table for N objects only
-  int frames = 0;      // --frames F: its number of frames
-  double budget = 0.0; // --budget B: only that budget (1 or 16)
+  int objects = 0;       // --objects N: the time-critical table for N objects only
+  int frames = 0;        // --frames F: its number of frames
+  double budget = 0.0;   // --budget B: only that budget (1 or 16)
+  double stagger = -1.0; // --stagger S: only that stagger (0 or 0.9)
   for (int i = 1; i < argc; ++i)
   {
     if (!std::strcmp(argv[i], "--quick"))
@@ -592,6 +600,10 @@ int main(int argc, char** argv)
     else if (!std::strcmp(argv[i], "--budget") && i + 1 < argc)
     {
       budget = std::atof(argv[++i]);
+    }
+    else if (!std::strcmp(argv[i], "--stagger") && i + 1 < argc)
+    {
+      stagger = std::atof(argv[++i]);
     }
     else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc)
     {
@@ -626,6 +638,7 @@ int main(int argc, char** argv)
     frames > 0 ? frames
     : quick    ? 60
                : 200,
-    budget);
+    budget,
+    stagger);
   return 0;
 }

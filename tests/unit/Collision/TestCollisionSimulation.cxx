@@ -61,6 +61,39 @@ TEST(CollisionSimulation, BudgetedModeStaysConservative)
   EXPECT_GT(maybe, 0U);
 }
 
+TEST(CollisionSimulation, AmpleBudgetEqualsTheExactLoop)
+{
+  // The deadline model (reserves for the responses, the open pairs and the renewals, learned
+  // costs) must not stop a test while there is time: under a budget far above the frame's
+  // cost every answer is exact, and the motion equals the loop without a budget (the exact
+  // test in one pass) frame by frame, body by body.
+  SimulationOptions exact;
+  exact.Objects = 125;
+  exact.Speed = 15.0;
+  SimulationOptions ample = exact;
+  ample.BudgetMs = 1000.0;
+  CollisionSimulation reference(exact);
+  CollisionSimulation budgeted(ample);
+  std::size_t collisions = 0;
+  for (int f = 0; f < 20; ++f)
+  {
+    const FrameStats r = reference.frame();
+    const FrameStats b = budgeted.frame();
+    EXPECT_EQ(b.Maybe, 0U) << "frame " << f;
+    EXPECT_EQ(b.Conservative, r.Conservative) << "frame " << f;
+    EXPECT_EQ(b.Collisions, r.Collisions) << "frame " << f;
+    EXPECT_EQ(b.CandidatePairs, r.CandidatePairs) << "frame " << f;
+    collisions += r.Collisions;
+  }
+  EXPECT_GT(collisions, 0U); // the scene collides
+  const auto& rb = reference.bodies();
+  const auto& bb = budgeted.bodies();
+  for (std::size_t i = 0; i < rb.size(); ++i)
+  {
+    EXPECT_EQ(bb[i].Where.T, rb[i].Where.T) << "body " << i;
+  }
+}
+
 TEST(CollisionSimulation, EveryBroadPhaseGivesTheSameMotion)
 {
   std::vector<std::vector<RigidBody>> finals;

@@ -32,7 +32,8 @@ enum Side : int
 
 /**
  * Sorts v ascending and applies the same permutation to carry (when not null; scratch: work
- * space): insertion sort for small arrays, else a radix sort on the values rounded to float
+ * space): insertion sort for small arrays (48 values; 256 without carry, used for the nearly
+ * sorted los of the sweeps), else a radix sort on the values rounded to float
  * (4 passes of 8 bits, passes in which all keys share the byte skipped) followed by an
  * insertion sort that fixes the order among equal float keys (few moves: the array is then
  * nearly sorted). Fewer mispredicted branches than std::sort.
@@ -49,7 +50,9 @@ template<bool Carry>
 void sortValues(std::vector<double>& v, std::vector<double>* carry, SortScratch& scratch)
 {
   const std::size_t n = v.size();
-  if (n > 48)
+  // Nearly sorted input (the los in the order of the his) sorts faster by insertion alone up
+  // to a few hundred values (on the whole turbine blade 8 % of the build).
+  if (n > (Carry ? std::size_t(48) : std::size_t(256)))
   {
     auto& keys = scratch.Keys;
     auto& keyScratch = scratch.KeyScratch;
@@ -118,11 +121,21 @@ void sortValues(std::vector<double>& v, std::vector<double>* carry, SortScratch&
   }
 }
 
+/** Children of at most this many fragments of a peel are tested for peels in full. */
+constexpr std::size_t PeelTestBelow = 1024;
+
 struct WorkItem
 {
   std::int32_t Node;
   int Level;
   std::vector<std::uint32_t> Fragments;
+  /**
+   * Peels: fragments of Fragments whose planes have all the others on one side or on the
+   * plane (within the tolerance; verified on an ancestor's list, of which Fragments is that
+   * list less fragments in an ancestor's plane), so each is the plane of a node without a
+   * split and without a search (see PeelChains).
+   */
+  std::vector<std::uint32_t> Peels;
 };
 } // namespace
 
@@ -456,7 +469,7 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
 
   std::vector<WorkItem> work;
   this->Nodes.emplace_back();
-  work.push_back({ 0, 1, std::move(all) });
+  work.push_back({ 0, 1, std::move(all), {} });
   std::vector<std::uint32_t> sample;
   std::vector<double> tmp;
   std::vector<double> los;
@@ -542,11 +555,19 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     this->Depth = std::max(this->Depth, item.Level);
     std::vector<std::uint32_t>& list = item.Fragments;
     const std::size_t m = list.size();
+    // In a chain of peels the plane is known: an ancestor proved that it splits nothing.
+    const bool peeling = !item.Peels.empty();
+    std::vector<std::uint32_t> peels;
+    peels.swap(item.Peels);
     // The fragments the score is evaluated on.
     sample.clear();
     const auto sampleSize = static_cast<std::size_t>(std::max<double>(
       options.ScoreSample, options.SampleGrowth * std::sqrt(static_cast<double>(m))));
-    if (m <= sampleSize)
+    if (peeling)
+    {
+      // No search: no sample.
+    }
+    else if (m <= sampleSize)
     {
       sample = list;
     }
@@ -559,6 +580,7 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       }
     }
     std::size_t span = 0;
+    bool complete = false; // the last score() counted every sampled fragment
     // With a bound: stops (returning the bound) as soon as the score cannot be below it.
     auto score = [&](const Plane& p,
                    std::size_t& front,
@@ -567,6 +589,7 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     {
       span = 0;
       front = back = 0;
+      complete = false;
       const std::size_t n = sample.size();
       for (std::size_t k = 0; k < n; ++k)
       {
@@ -574,7 +597,7 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
         span += side == Spanning;
         front += side == FrontSide;
         back += side == BackSide;
-        if ((k & 7) == 7)
+        if ((k & 7) == 7 && k + 1 < n)
         {
           const double imbalance =
             std::abs(static_cast<double>(front) - static_cast<double>(back)) -
@@ -585,14 +608,19 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
           }
         }
       }
+      complete = true;
       return options.SplitWeight * static_cast<double>(span) +
              std::abs(static_cast<double>(front) - static_cast<double>(back));
     };
 
-    Plane bestPlane = planes[list[0]];
+    Plane bestPlane = planes[peeling ? peels.back() : list[0]];
+    if (peeling)
+    {
+      peels.pop_back();
+    }
     double bestScore = std::numeric_limits<double>::max();
     bool bestFree = false;
-    const bool sweeping = options.SweepPlanes && options.FreePlanes && m > 2;
+    const bool sweeping = options.SweepPlanes && options.FreePlanes && m > 2 && !peeling;
 
     // Polygon-plane candidates.
     double candidates = options.Candidates;
@@ -601,13 +629,14 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       candidates += options.CandidateGrowth *
                     std::log2(static_cast<double>(m) / std::max(1, options.ScoreSample));
     }
-    const std::size_t tries = m <= static_cast<std::size_t>(std::max(0, options.ExhaustiveBelow))
+    const std::size_t tries = peeling ? 0
+                              : m <= static_cast<std::size_t>(std::max(0, options.ExhaustiveBelow))
                                 ? m
                                 : std::min<std::size_t>(m, static_cast<std::size_t>(candidates));
     std::uniform_int_distribution<std::size_t> pickCandidate(0, m - 1);
     // A candidate with sampled fragments on both sides (or split) proves the node is not a
     // convex cluster; only nodes without such a witness get the exact O(m^2) test.
-    bool mayBeCluster = m >= 2 && m <= static_cast<std::size_t>(options.ClusterBelow);
+    bool mayBeCluster = m >= 2 && m <= static_cast<std::size_t>(options.ClusterBelow) && !peeling;
     std::size_t c = 0;
     // Until a witness is found each candidate is counted in full; then only as far as it can
     // still beat the best.
@@ -623,6 +652,12 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
         bestScore = s;
         bestPlane = planes[f];
         bestFree = false;
+      }
+      // Counted on the whole list without a split and nothing on one side: a peel.
+      if (options.PeelChains && complete && sample.size() == m && span == 0 &&
+          (front == 0 || back == 0))
+      {
+        peels.push_back(f);
       }
       if ((front > 0 && back > 0) || span > 0)
       {
@@ -711,7 +746,7 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     {
       tryCandidate();
     }
-    if (!sweeping && options.FreePlanes && m > 2)
+    if (!sweeping && options.FreePlanes && m > 2 && !peeling)
     {
       // Free planes at the 35 %, 50 % and 65 % quantiles of the sampled vertices' coordinates
       // along the axes (planes through vertices cut fewer polygons of structured meshes) and,
@@ -870,19 +905,65 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     this->NodeFragments.insert(this->NodeFragments.end(), on.begin(), on.end());
     this->ClusterPlanes.resize(this->NodeFragments.size(), Plane{ 0, 0, 0, 0 });
     std::vector<std::uint32_t>().swap(list);
+    // Peel chains: a node that split nothing and has one child only passes its list less the
+    // fragments in its plane on, so the peels of its list are peels of the child. After a
+    // search that ended so, every fragment of the child is tested (a test stops at the first
+    // fragment on each side; O(m^2) at most, against a search per link of the chain); in a
+    // chain the remaining peels are handed on.
+    std::vector<std::uint32_t> childPeels;
+    const std::vector<std::uint32_t>& child = frontList.empty() ? backList : frontList;
+    const bool chain = options.PeelChains && on.size() + frontList.size() + backList.size() == m &&
+                       (frontList.empty() || backList.empty()) && child.size() > 2;
+    if (chain && !peeling && child.size() <= PeelTestBelow)
+    {
+      for (std::uint32_t f : child)
+      {
+        const Plane& p = planes[f];
+        int sides = OnPlane;
+        for (std::uint32_t g : child)
+        {
+          sides |= g == f ? static_cast<int>(OnPlane) : classify(p, g);
+          if (sides == Spanning)
+          {
+            break;
+          }
+        }
+        if (sides != Spanning)
+        {
+          childPeels.push_back(f);
+        }
+      }
+      if (childPeels.size() == child.size() &&
+          child.size() <= static_cast<std::size_t>(options.ClusterBelow))
+      {
+        childPeels.clear(); // a convex cluster, which the child's own search finds
+      }
+    }
+    else if (chain && !peels.empty())
+    {
+      std::sort(peels.begin(), peels.end());
+      peels.erase(std::unique(peels.begin(), peels.end()), peels.end());
+      for (std::uint32_t f : peels)
+      {
+        if (std::find(on.begin(), on.end(), f) == on.end())
+        {
+          childPeels.push_back(f);
+        }
+      }
+    }
     if (!frontList.empty())
     {
       const auto id = static_cast<std::int32_t>(this->Nodes.size());
       this->Nodes[static_cast<std::size_t>(item.Node)].Front = id;
       this->Nodes.emplace_back();
-      work.push_back({ id, item.Level + 1, std::move(frontList) });
+      work.push_back({ id, item.Level + 1, std::move(frontList), std::move(childPeels) });
     }
     if (!backList.empty())
     {
       const auto id = static_cast<std::int32_t>(this->Nodes.size());
       this->Nodes[static_cast<std::size_t>(item.Node)].Back = id;
       this->Nodes.emplace_back();
-      work.push_back({ id, item.Level + 1, std::move(backList) });
+      work.push_back({ id, item.Level + 1, std::move(backList), std::move(childPeels) });
     }
   }
   this->SplitPolygons = std::count(wasSplit.begin(), wasSplit.end(), std::uint8_t(1));

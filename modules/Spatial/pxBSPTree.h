@@ -47,7 +47,11 @@ class PARALLAXSPATIAL_EXPORT BSPTree
 public:
   struct Options
   {
-    int Candidates = 8;
+    /**
+     * 12 since the peel chains (8 before): whole turbine blade 1.72 fragments per input
+     * instead of 1.80 (with peel chains at 8 candidates), in about the same time.
+     */
+    int Candidates = 12;
     /** 12 since the sweep planes (8 before): on the turbine blade 1.49 instead of 1.53. */
     double SplitWeight = 12.0;
     int ScoreSample = 200;
@@ -88,6 +92,16 @@ public:
      * more build time).
      */
     bool PrincipalPlanes = true;
+    /**
+     * Peel chains: when the chosen plane is a polygon's that splits nothing and leaves one
+     * side empty (a peel: it takes the polygon and those in its plane off the node, typical
+     * for nodes of 16-1,000 fragments of a connected surface, where any cut costs about
+     * sqrt(m) splits), the child's other peels are found (a test stops at the first fragment
+     * on each side) and become the planes of the next nodes without a search (a subset keeps
+     * the property). Default on since 2026-12-13: whole turbine blade 1.72 instead of 1.74
+     * fragments per input at 12 candidates, in two thirds of the time (2.0 s CPU, not 3.2).
+     */
+    bool PeelChains = true;
     double Tolerance = 1e-6;
     unsigned Seed = 1;
   };

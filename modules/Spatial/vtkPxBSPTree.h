@@ -32,7 +32,7 @@ public:
   vtkTypeMacro(vtkPxBSPTree, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /** Random polygon planes tried per node (default 8). */
+  /** Random polygon planes tried per node (default 12 since the peel chains, 8 before). */
   vtkSetClampMacro(Candidates, int, 1, 1000);
   vtkGetMacro(Candidates, int);
   /**
@@ -94,7 +94,7 @@ protected:
   vtkPxBSPTree();
   ~vtkPxBSPTree() override;
 
-  int Candidates = 8;
+  int Candidates = 12;
   double SplitWeight = 12.0;
   bool FreePlanes = true;
   int ClusterBelow = 256;

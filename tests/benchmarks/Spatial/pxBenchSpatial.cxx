@@ -7,6 +7,7 @@
 #include "pxRegionOctree.h"
 
 #include <vtkCellArray.h>
+#include <vtkDecimatePro.h>
 #include <vtkFloatArray.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
@@ -14,7 +15,10 @@
 #include <vtkPLYReader.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataAlgorithm.h>
+#include <vtkQuadricDecimation.h>
 #include <vtkSMPTools.h>
+#include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <vtkStaticPointLocator.h>
 #include <vtkTriangleFilter.h>
@@ -280,7 +284,12 @@ parallax::TriangleMesh meshOf(vtkPolyData* input)
   return m;
 }
 
-/** 0: a sphere of 100,000 triangles; 1: the first 100,000 triangles of the turbine blade. */
+/**
+ * 0: a sphere of 100,000 triangles; 1: every second triangle of the turbine blade (99,517 of
+ * its 199,034: the whole shape at half the density, "blade-100k", with holes between the
+ * triangles); 2: the whole blade; 3 and 4: the whole blade decimated to 100,000 connected
+ * triangles by vtkQuadricDecimation (3) and by vtkDecimatePro with its topology kept (4).
+ */
 const parallax::TriangleMesh& bspMesh(int which)
 {
   static std::map<int, parallax::TriangleMesh> cache;
@@ -307,10 +316,35 @@ const parallax::TriangleMesh& bspMesh(int which)
       vtkNew<vtkPLYReader> r;
       r->SetFileName(path.c_str());
       r->Update();
+      if (which >= 3)
+      {
+        const double reduction =
+          1.0 - 100000.0 / static_cast<double>(r->GetOutput()->GetNumberOfCells());
+        vtkSmartPointer<vtkPolyDataAlgorithm> decimate;
+        if (which == 3)
+        {
+          auto quadric = vtkSmartPointer<vtkQuadricDecimation>::New();
+          quadric->SetTargetReduction(reduction);
+          decimate = quadric;
+        }
+        else
+        {
+          auto pro = vtkSmartPointer<vtkDecimatePro>::New();
+          pro->SetTargetReduction(reduction);
+          pro->PreserveTopologyOn();
+          decimate = pro;
+        }
+        decimate->SetInputConnection(r->GetOutputPort());
+        decimate->Update();
+        m = meshOf(decimate->GetOutput());
+        return cache.emplace(which, std::move(m)).first->second;
+      }
       parallax::TriangleMesh full = meshOf(r->GetOutput());
       m.Points = full.Points;
-      for (std::size_t t = 0; t < full.numberOfTriangles() && m.numberOfTriangles() < 100000;
-           t += 2)
+      const std::size_t step = which == 2 ? 1 : 2;
+      for (std::size_t t = 0;
+           t < full.numberOfTriangles() && (which == 2 || m.numberOfTriangles() < 100000);
+           t += step)
       {
         m.Triangles.insert(m.Triangles.end(),
           full.Triangles.begin() + static_cast<std::ptrdiff_t>(3 * t),
@@ -333,13 +367,15 @@ void BSPBuild(benchmark::State& state)
   options.SplitWeight = static_cast<double>(state.range(1));
   options.Candidates = static_cast<int>(state.range(2));
   // Fourth argument 0: the heuristic before the sweep planes (quantile planes, no principal
-  // axes, no sample growth), the baseline in the same run.
+  // axes, no sample growth, no peel chains), the baseline in the same run; 1: sweep planes
+  // without peel chains (the default of 2026-12-12); 2: with peel chains (the default).
   if (state.range(3) == 0)
   {
     options.SweepPlanes = false;
     options.PrincipalPlanes = false;
     options.SampleGrowth = 0;
   }
+  options.PeelChains = state.range(3) >= 2;
   if (const char* s = std::getenv("PX_BSP_WEIGHT"))
   {
     options.SplitWeight = std::atof(s);
@@ -492,15 +528,17 @@ int main(int argc, char** argv)
   benchmark::RegisterBenchmark("Memory/first_touch", MemoryFirstTouch)
     ->Arg(120000000)
     ->Unit(benchmark::kMillisecond);
-  for (int mesh : { 0, 1 })
+  for (int mesh : { 0, 1, 2, 3, 4 })
   {
-    // Arguments: mesh, split weight, candidates, sweep planes; the first is the default, the
-    // second the previous default (weight 8, quantile planes).
-    for (const std::vector<std::int64_t>& args : { std::vector<std::int64_t>{ mesh, 12, 8, 1 },
+    // Arguments: mesh, split weight, candidates, heuristic (0 quantile planes, 1 sweep planes,
+    // 2 sweep planes and peel chains); the first is the default, the second the default of
+    // 2026-12-12, the third the one before (weight 8, quantile planes).
+    for (const std::vector<std::int64_t>& args : { std::vector<std::int64_t>{ mesh, 12, 12, 2 },
+           { mesh, 12, 8, 1 },
            { mesh, 8, 8, 0 },
-           { mesh, 8, 8, 1 },
-           { mesh, 16, 8, 1 },
-           { mesh, 12, 16, 1 } })
+           { mesh, 12, 8, 2 },
+           { mesh, 12, 12, 1 },
+           { mesh, 10, 16, 2 } })
     {
       benchmark::RegisterBenchmark("BSPBuild", BSPBuild)->Args(args)->Unit(benchmark::kMillisecond);
     }

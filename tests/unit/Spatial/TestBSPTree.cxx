@@ -622,14 +622,13 @@ TEST(BSPTree, SweptFreePlanesAreTheBestAxisPlanesThroughAVertex)
   EXPECT_GT(quantilesWorse, 0);
 }
 
-TEST(BSPTree, SweepPlanesKeepThePaintersOrderOnAThinShell)
+namespace
 {
-  // Two noisy wavy sheets 0.02 apart (the two faces of a thin curved shell, like a scanned
-  // turbine blade): the order stays exact from eyes around and between them, and the tree
-  // needs fewer fragments than with the quantile planes.
+/** Two noisy wavy sheets 0.02 apart: the faces of a thin, twisted curved shell. */
+TriangleMesh twistedShell(std::mt19937& rng)
+{
   TriangleMesh m;
   const int n = 14;
-  std::mt19937 rng(11);
   std::uniform_real_distribution<double> noise(-1, 1);
   for (int sheet = 0; sheet < 2; ++sheet)
   {
@@ -656,6 +655,17 @@ TEST(BSPTree, SweepPlanesKeepThePaintersOrderOnAThinShell)
       }
     }
   }
+  return m;
+}
+} // namespace
+
+TEST(BSPTree, SweepPlanesKeepThePaintersOrderOnAThinShell)
+{
+  // Two noisy wavy sheets 0.02 apart (the two faces of a thin curved shell, like a scanned
+  // turbine blade): the order stays exact from eyes around and between them, and the tree
+  // needs fewer fragments than with the quantile planes.
+  std::mt19937 rng(11);
+  const TriangleMesh m = twistedShell(rng);
   BSPTree tree;
   tree.build(m);
   BSPTree::Options quantiles;
@@ -676,5 +686,111 @@ TEST(BSPTree, SweepPlanesKeepThePaintersOrderOnAThinShell)
     ASSERT_EQ(order.size(), tree.nodeFragments().size());
     EXPECT_EQ(painterViolations(order, eye), 0)
       << "eye " << eye[0] << " " << eye[1] << " " << eye[2];
+  }
+}
+
+TEST(BSPTree, PeelChainsKeepThePaintersOrderAndSplitNothing)
+{
+  // The twisted shell plus a saddle: connected, curved surfaces, on which many nodes peel one
+  // polygon at a time (its plane has all the others on one side). With peel chains the order
+  // stays exact, the fragments tile their triangles, and every node with one child (a peel)
+  // has its whole subtree on that child's side (checked by brute force on the vertices).
+  std::mt19937 shellNoise(11);
+  TriangleMesh m = twistedShell(shellNoise);
+  const int n = 16;
+  const auto base = static_cast<std::int64_t>(m.numberOfPoints());
+  for (int i = 0; i <= n; ++i)
+  {
+    for (int j = 0; j <= n; ++j)
+    {
+      const double x = 2.0 * i / n - 1;
+      const double y = 2.0 * j / n - 1;
+      m.Points.insert(m.Points.end(), { 0.4 * x, 0.4 * y - 1.2, 0.5 + 0.3 * (x * x - y * y) });
+    }
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      const std::int64_t a = base + i * (n + 1) + j;
+      const std::int64_t b = a + n + 1;
+      m.Triangles.insert(m.Triangles.end(), { a, b, a + 1 });
+      m.Triangles.insert(m.Triangles.end(), { a + 1, b, b + 1 });
+    }
+  }
+  for (bool peel : { true, false })
+  {
+    BSPTree::Options options;
+    options.PeelChains = peel;
+    BSPTree tree;
+    tree.build(m, options);
+    // Tiling: the pieces of each triangle add up to its area.
+    std::vector<double> pieces(m.numberOfTriangles(), 0.0);
+    for (std::uint32_t f : tree.nodeFragments())
+    {
+      const auto& fr = tree.fragments()[f];
+      pieces[static_cast<std::size_t>(fr.Source)] += area(
+        Polygon(tree.vertices().begin() + fr.First, tree.vertices().begin() + fr.First + fr.Count));
+    }
+    for (std::size_t t = 0; t < m.numberOfTriangles(); ++t)
+    {
+      Polygon whole;
+      for (int k = 0; k < 3; ++k)
+      {
+        const auto i = static_cast<std::size_t>(m.Triangles[3 * t + static_cast<std::size_t>(k)]);
+        whole.push_back({ m.Points[3 * i], m.Points[3 * i + 1], m.Points[3 * i + 2] });
+      }
+      EXPECT_NEAR(pieces[t], area(whole), 1e-9) << "triangle " << t;
+    }
+    // One-child nodes: the subtree's vertices on the child's side (tolerance 1e-6 of the
+    // diagonal, about 2e-6 here).
+    const auto& nodes = tree.nodes();
+    std::size_t oneChild = 0;
+    for (const BSPTree::Node& node : nodes)
+    {
+      if (node.Cluster || (node.Front >= 0) == (node.Back >= 0))
+      {
+        continue;
+      }
+      ++oneChild;
+      const double sign = node.Front >= 0 ? 1.0 : -1.0;
+      std::vector<std::int32_t> stack{ node.Front >= 0 ? node.Front : node.Back };
+      double worst = 0;
+      while (!stack.empty())
+      {
+        const BSPTree::Node& c = nodes[static_cast<std::size_t>(stack.back())];
+        stack.pop_back();
+        for (std::uint32_t k = c.First; k < c.First + c.Count; ++k)
+        {
+          const auto& fr = tree.fragments()[tree.nodeFragments()[k]];
+          for (std::uint32_t v = fr.First; v < fr.First + fr.Count; ++v)
+          {
+            const V3& p = tree.vertices()[v];
+            worst = std::min(worst,
+              sign * (node.Plane[0] * p[0] + node.Plane[1] * p[1] + node.Plane[2] * p[2] +
+                       node.Plane[3]));
+          }
+        }
+        for (std::int32_t next : { c.Front, c.Back })
+        {
+          if (next >= 0)
+          {
+            stack.push_back(next);
+          }
+        }
+      }
+      EXPECT_GT(worst, -1e-5);
+    }
+    EXPECT_GT(oneChild, 20U) << "peel " << peel;
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<double> u(-2, 2);
+    for (int e = 0; e < 6; ++e)
+    {
+      const V3 eye = e == 0 ? V3{ 0, -1.2, 0.55 } : V3{ u(rng), u(rng), u(rng) };
+      const auto order = orderedPolygons(tree, eye);
+      ASSERT_EQ(order.size(), tree.nodeFragments().size());
+      EXPECT_EQ(painterViolations(order, eye), 0)
+        << "peel " << peel << " eye " << eye[0] << " " << eye[1] << " " << eye[2];
+    }
   }
 }

@@ -26,6 +26,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
+#include <vector>
 
 using namespace parallax;
 
@@ -148,6 +150,15 @@ std::vector<Polygon> orderedPolygons(const BSPTree& tree, const V3& eye)
   return out;
 }
 
+/** The back-to-front order from eye covers every fragment and has no painter's violation. */
+void expectExactOrderFrom(const BSPTree& tree, const V3& eye, const std::string& what = {})
+{
+  const auto order = orderedPolygons(tree, eye);
+  ASSERT_EQ(order.size(), tree.nodeFragments().size());
+  EXPECT_EQ(painterViolations(order, eye), 0)
+    << what << "eye " << eye[0] << " " << eye[1] << " " << eye[2];
+}
+
 double area(const Polygon& p)
 {
   V3 n{ 0, 0, 0 };
@@ -193,10 +204,7 @@ TEST(BSPTree, PainterOrderIsExactFromRandomEyes)
     // Eyes outside and inside the cloud of triangles.
     const V3 eye =
       e % 4 == 0 ? V3{ 0.2 + 0.6 * u(rng) / 5, 0.5, 0.45 } : V3{ u(rng), u(rng), u(rng) };
-    const auto order = orderedPolygons(tree, eye);
-    ASSERT_EQ(order.size(), tree.nodeFragments().size());
-    EXPECT_EQ(painterViolations(order, eye), 0)
-      << "eye " << eye[0] << " " << eye[1] << " " << eye[2];
+    expectExactOrderFrom(tree, eye);
   }
 }
 
@@ -343,10 +351,7 @@ TEST(BSPTree, ConvexClustersKeepThePaintersOrder)
     const V3 eye = e % 3 == 0   ? V3{ -0.35, 0.2 + 0.01 * e, 0.1 }
                    : e % 3 == 1 ? V3{ 0.3, 0.05, 0.02 * e - 0.3 }
                                 : V3{ u(rng), u(rng), u(rng) };
-    const auto order = orderedPolygons(tree, eye);
-    ASSERT_EQ(order.size(), tree.nodeFragments().size());
-    EXPECT_EQ(painterViolations(order, eye), 0)
-      << "eye " << eye[0] << " " << eye[1] << " " << eye[2];
+    expectExactOrderFrom(tree, eye);
   }
 }
 
@@ -682,10 +687,7 @@ TEST(BSPTree, SweepPlanesKeepThePaintersOrderOnAThinShell)
     const double a = 0.3 + 0.2 * e;
     const V3 eye = e % 3 == 0 ? V3{ 0.51 * std::cos(a), 0.51 * std::sin(a), 0.05 * e }
                               : V3{ u(rng), u(rng), u(rng) };
-    const auto order = orderedPolygons(tree, eye);
-    ASSERT_EQ(order.size(), tree.nodeFragments().size());
-    EXPECT_EQ(painterViolations(order, eye), 0)
-      << "eye " << eye[0] << " " << eye[1] << " " << eye[2];
+    expectExactOrderFrom(tree, eye);
   }
 }
 
@@ -787,10 +789,7 @@ TEST(BSPTree, PeelChainsKeepThePaintersOrderAndSplitNothing)
     for (int e = 0; e < 6; ++e)
     {
       const V3 eye = e == 0 ? V3{ 0, -1.2, 0.55 } : V3{ u(rng), u(rng), u(rng) };
-      const auto order = orderedPolygons(tree, eye);
-      ASSERT_EQ(order.size(), tree.nodeFragments().size());
-      EXPECT_EQ(painterViolations(order, eye), 0)
-        << "peel " << peel << " eye " << eye[0] << " " << eye[1] << " " << eye[2];
+      expectExactOrderFrom(tree, eye, "peel " + std::to_string(peel) + " ");
     }
   }
 }

@@ -150,6 +150,21 @@ std::vector<Polygon> orderedPolygons(const BSPTree& tree, const V3& eye)
   return out;
 }
 
+/** Two triangles per cell of an (n + 1) x (n + 1) grid of points that starts at point base. */
+void appendGridTriangles(TriangleMesh& m, std::int64_t base, int n)
+{
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      const std::int64_t a = base + i * (n + 1) + j;
+      const std::int64_t b = a + n + 1;
+      m.Triangles.insert(m.Triangles.end(), { a, b, a + 1 });
+      m.Triangles.insert(m.Triangles.end(), { a + 1, b, b + 1 });
+    }
+  }
+}
+
 /** The back-to-front order from eye covers every fragment and has no painter's violation. */
 void expectExactOrderFrom(const BSPTree& tree, const V3& eye, const std::string& what = {})
 {
@@ -649,16 +664,7 @@ TriangleMesh twistedShell(std::mt19937& rng)
         m.Points.insert(m.Points.end(), { r * std::cos(theta), r * std::sin(theta), h });
       }
     }
-    for (int i = 0; i < n; ++i)
-    {
-      for (int j = 0; j < n; ++j)
-      {
-        const std::int64_t a = base + i * (n + 1) + j;
-        const std::int64_t b = a + n + 1;
-        m.Triangles.insert(m.Triangles.end(), { a, b, a + 1 });
-        m.Triangles.insert(m.Triangles.end(), { a + 1, b, b + 1 });
-      }
-    }
+    appendGridTriangles(m, base, n);
   }
   return m;
 }
@@ -710,16 +716,7 @@ TEST(BSPTree, PeelChainsKeepThePaintersOrderAndSplitNothing)
       m.Points.insert(m.Points.end(), { 0.4 * x, 0.4 * y - 1.2, 0.5 + 0.3 * (x * x - y * y) });
     }
   }
-  for (int i = 0; i < n; ++i)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      const std::int64_t a = base + i * (n + 1) + j;
-      const std::int64_t b = a + n + 1;
-      m.Triangles.insert(m.Triangles.end(), { a, b, a + 1 });
-      m.Triangles.insert(m.Triangles.end(), { a + 1, b, b + 1 });
-    }
-  }
+  appendGridTriangles(m, base, n);
   for (bool peel : { true, false })
   {
     BSPTree::Options options;

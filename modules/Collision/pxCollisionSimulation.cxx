@@ -671,6 +671,129 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     survivors.push_back({ { i, j }, reach > 1.0 });
   }
   open = survivors.size();
+  // The "maybe storm": a pair answered "maybe" goes back to t0; if its bounds overlapped
+  // there already, it is due again at once, and when the next step cannot afford its test
+  // either, it goes back again, forever (both bodies frozen; each such pair costs a response
+  // per step, which leaves less time for the tests of the others). So a pair that was "maybe"
+  // (or sent back untested by the re-checks) in the last step gets the exact test now, before
+  // the others and whatever the deadline says (mandatory work, a few us, like the response it
+  // replaces; past the frame's budget only a pair sent back twice in a row); a pair answered
+  // so gets the first test of the next step (under the deadline: if time is short it becomes
+  // a "maybe" again, and is answered exactly again after at most two steps).
+  using Streak = std::pair<std::pair<int, int>, int>;
+  const std::vector<Streak> lastMaybe = std::move(this->LastMaybe);
+  const std::vector<std::pair<int, int>> lastWatched = std::move(this->Watched);
+  this->LastMaybe.clear();
+  this->Watched.clear();
+  auto key = [](int i, int j) { return std::make_pair(std::min(i, j), std::max(i, j)); };
+  auto listed = [&](const std::vector<std::pair<int, int>>& list, int i, int j)
+  { return std::binary_search(list.begin(), list.end(), key(i, j)); };
+  // The steps in a row the pair was "maybe" or sent back (0: not in the last step).
+  auto streak = [&](int i, int j)
+  {
+    const auto k = key(i, j);
+    const auto it = std::lower_bound(lastMaybe.begin(),
+      lastMaybe.end(),
+      k,
+      [](const Streak& x, const std::pair<int, int>& y) { return x.first < y; });
+    return it != lastMaybe.end() && it->first == k ? it->second : 0;
+  };
+  // Past the frame's budget only a pair sent back twice in a row is forced (so the frames
+  // that are over anyway, e.g. a whole-queue rebuild, do not grow): it goes back at most
+  // twice in a row.
+  auto stuck = [&](int i, int j)
+  {
+    const int steps = streak(i, j);
+    return steps >= 2 || (steps == 1 && (!budgeted || Clock::now() < frameEnd));
+  };
+  auto sendBack = [&](int i, int j) { this->LastMaybe.push_back({ key(i, j), streak(i, j) + 1 }); };
+  auto watch = [&](int i, int j) { this->Watched.emplace_back(std::min(i, j), std::max(i, j)); };
+  if (!lastMaybe.empty() || !lastWatched.empty())
+  {
+    std::size_t kept = 0;
+    for (std::size_t q = 0; q < survivors.size(); ++q)
+    {
+      const auto [i, j] = survivors[q].first;
+      const bool isFast = survivors[q].second;
+      const bool forced = stuck(i, j);
+      if (!forced && (isFast || !listed(lastWatched, i, j)))
+      {
+        survivors[kept++] = survivors[q];
+        continue;
+      }
+      prepare(static_cast<std::size_t>(i));
+      prepare(static_cast<std::size_t>(j));
+      if (!forced)
+      {
+        // Watched: the first test of the step, to the full depth, under the deadline.
+        if (late())
+        {
+          pending.emplace_back(i, j);
+          continue;
+        }
+        ++stats.PairsTested;
+        const RigidBody& a = this->Bodies[static_cast<std::size_t>(i)];
+        const RigidBody& b = this->Bodies[static_cast<std::size_t>(j)];
+        RefinementBudget budget;
+        budget.Deadline = deadlineNow();
+        const InterruptibleResult r =
+          collideInterruptible(*a.Mesh, a.Where, *b.Mesh, b.Where, budget);
+        if (r.Result == Answer::Maybe)
+        {
+          pending.emplace_back(i, j); // still open
+          continue;
+        }
+        --open;
+        if (r.Result == Answer::Yes)
+        {
+          ++yesSoFar;
+          hits.push_back({ i, j, false, false, {} });
+        }
+        else
+        {
+          watch(i, j);
+        }
+        continue;
+      }
+      ++stats.PairsTested;
+      ++stats.Unstuck;
+      --open;
+      if (isFast)
+      {
+        ++swept;
+        ++stats.Swept;
+        // Up to the frame's end at most: an interrupted sweep keeps its progress (a "maybe"
+        // contact-free up to its safe time), so it moves on too.
+        const TimeOfImpact impact = sweep(i, j, frameEnd);
+        if (impact.Interrupted)
+        {
+          ++stats.Interrupted;
+          ++open;
+          hits.push_back({ i, j, true, true, impact });
+        }
+        else if (impact.Hit)
+        {
+          ++yesSoFar;
+          hits.push_back({ i, j, true, false, impact });
+        }
+        else
+        {
+          watch(i, j);
+        }
+      }
+      else if (atEnd(i, j))
+      {
+        ++yesSoFar;
+        hits.push_back({ i, j, false, false, {} });
+      }
+      else
+      {
+        watch(i, j);
+      }
+    }
+    survivors.resize(kept);
+    std::sort(this->Watched.begin(), this->Watched.end());
+  }
   for (const auto& [ij, isFast] : survivors)
   {
     const auto [i, j] = ij;
@@ -772,6 +895,13 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
   std::sort(hits.begin(),
     hits.end(),
     [](const Hit& x, const Hit& y) { return std::make_pair(x.I, x.J) < std::make_pair(y.I, y.J); });
+  for (const Hit& hit : hits)
+  {
+    if (hit.Maybe)
+    {
+      sendBack(hit.I, hit.J);
+    }
+  }
   const std::size_t stepCollisions = hits.size();
   stats.Collisions += stepCollisions;
   stats.Maybe += maybe;
@@ -1059,6 +1189,7 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
       nowList.push_back(k);
     }
   };
+  std::vector<std::pair<int, int>> sentBack; // pairs sent back untested (as "maybe"s)
   for (int round = 0; !changedList.empty(); ++round)
   {
     const auto pairs = recheckPairs(changed, changedList);
@@ -1091,7 +1222,19 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
           std::chrono::duration<double, std::milli>(Clock::now() - testStart).count();
         continue;
       }
+      if (stuck(i, j))
+      {
+        // Sent back (or "maybe") in the last step already: going back again could repeat
+        // forever, so the exact test now (mandatory work, a few us; no penetration depth).
+        ++stats.PairsTested;
+        ++stats.Unstuck;
+        if (!atEnd(i, j))
+        {
+          continue; // no contact: both keep their state
+        }
+      }
       // Conservative: both back to their collision-free state at t0 (untested).
+      bool sent = false;
       for (int k : { i, j })
       {
         if (!reverted[static_cast<std::size_t>(k)])
@@ -1113,9 +1256,14 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
           reverted[static_cast<std::size_t>(k)] = 1;
           markMoved(k);
           setNow(k);
+          sent = true;
         }
       }
       ++stats.Conservative;
+      if (sent)
+      {
+        sentBack.emplace_back(i, j);
+      }
     }
     for (int k : changedList)
     {
@@ -1126,6 +1274,22 @@ void CollisionSimulation::detectionStep(double dt, double deadlineFraction, Fram
     nowList.clear();
   }
 
+  for (const auto& [i, j] : sentBack)
+  {
+    sendBack(i, j);
+  }
+  if (!this->LastMaybe.empty())
+  {
+    // Sorted by pair, each pair once (its longest streak).
+    std::sort(this->LastMaybe.begin(),
+      this->LastMaybe.end(),
+      [](const Streak& x, const Streak& y)
+      { return x.first < y.first || (x.first == y.first && x.second > y.second); });
+    this->LastMaybe.erase(std::unique(this->LastMaybe.begin(),
+                            this->LastMaybe.end(),
+                            [](const Streak& x, const Streak& y) { return x.first == y.first; }),
+      this->LastMaybe.end());
+  }
   phase(stats.ResponseCpuMilliseconds);
   const Clock::time_point renewStart = Clock::now();
   const double rechecksMs =
@@ -1294,6 +1458,7 @@ SimulationSummary CollisionSimulation::summarize(const std::vector<FrameStats>& 
     s.Collisions += f.Collisions;
     s.Maybe += f.Maybe;
     s.Conservative += f.Conservative;
+    s.Unstuck += f.Unstuck;
     s.BoundUpdates += f.BoundUpdates;
     s.Rebuilds += f.Rebuilds;
     s.Refreshes += f.Refreshes;

@@ -103,6 +103,7 @@ struct FrameStats
   std::size_t Swept = 0;          // pairs tested by conservative advancement (fast motion)
   std::size_t Conservative = 0;   // pairs sent back without a test (after the deadline)
   std::size_t Interrupted = 0;    // swept tests the deadline stopped (then "maybe")
+  std::size_t Unstuck = 0;        // last step's "maybe"s tested exactly (no second "maybe")
   std::size_t BoundUpdates = 0;   // space-time bounds computed
   std::size_t Rebuilds = 0;       // horizon broad phases of the queue
   std::size_t Refreshes = 0;      // horizon boxes renewed one by one (staggered horizons)
@@ -123,6 +124,7 @@ struct SimulationSummary
   std::size_t Collisions = 0;
   std::size_t Maybe = 0;
   std::size_t Conservative = 0;
+  std::size_t Unstuck = 0;
   std::size_t BoundUpdates = 0;
   std::size_t Rebuilds = 0;
   std::size_t Refreshes = 0;
@@ -162,7 +164,10 @@ struct SimulationSummary
  *     sends both back to t; then an impulse along the normal at the contact point with the
  *     restitution (linear and angular), and detection again among the pairs of bodies that
  *     moved, until no collision remains (after eight rounds, or after the deadline without
- *     tests, conservatively: bodies go back to their collision-free state at t);
+ *     tests, conservatively: bodies go back to their collision-free state at t); a pair sent
+ *     back to t in one step (its bounds may overlap there already) gets the exact test first in
+ *     the next, whatever the deadline (past the frame's budget only after two steps in a row),
+ *     so no pair keeps going back ("maybe storm");
  *  5. (Queue) renews the bounds of the examined pairs' bodies and schedules the pairs again;
  *     a body with an impulse or a reflection at a wall gets a new bound and all its pairs new
  *     times.
@@ -268,6 +273,15 @@ private:
     double RenewMs = 0.0005;
   };
   TailCosts Costs;
+  /**
+   * The pairs answered "maybe" or sent back untested to t0 in the last step (sorted, i < j),
+   * with the number of steps in a row they were: going back again could repeat forever when
+   * their bounds overlap at t0 already (the "maybe storm"), so the next step answers them
+   * exactly, first (past the frame's budget only those sent back twice in a row).
+   */
+  std::vector<std::pair<std::pair<int, int>, int>> LastMaybe;
+  /** The pairs answered so: the next step tests them first (under the deadline). */
+  std::vector<std::pair<int, int>> Watched;
   // Per-step buffers, kept between steps.
   std::vector<RigidMotion> Motion;
   std::vector<int> Reflected;

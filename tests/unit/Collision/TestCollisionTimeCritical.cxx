@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <random>
 
 using namespace parallax;
@@ -578,4 +579,129 @@ TEST(CollisionSimulation, SchedulingNames)
     EXPECT_EQ(parseScheduling(schedulingName(s)), s);
   }
   EXPECT_THROW(parseScheduling("fifo"), std::exception);
+}
+
+namespace
+{
+/**
+ * Two unit cubes (bounding radius sqrt(3) / 2) 0.2 apart along axis 0 or 1, so their
+ * bounding spheres overlap by 0.53 while the meshes do not touch, with the given velocities
+ * along x, no spin, no random acceleration; the budget is far too small for any level test.
+ */
+CollisionSimulation overlappingBounds(double gapAxis, double va, double vb, double budgetMs)
+{
+  auto cube = std::make_shared<const CollisionMesh>(
+    TriangleMesh::box({ -0.5, -0.5, -0.5 }, { 0.5, 0.5, 0.5 }), "cube");
+  Aabb world;
+  world.Min = { -100, -100, -100 };
+  world.Max = { 100, 100, 100 };
+  RigidBody a;
+  a.Mesh = cube;
+  a.Where = gapAxis == 0 ? Pose::translation(-0.6, 0, 0) : Pose::translation(0, -0.6, 0);
+  a.Velocity = { va, 0, 0 };
+  RigidBody b = a;
+  b.Where = gapAxis == 0 ? Pose::translation(0.6, 0, 0) : Pose::translation(0, 0.6, 0);
+  b.Velocity = { vb, 0, 0 };
+  SimulationOptions options;
+  options.BudgetMs = budgetMs;
+  options.Verify = true; // the pairs not examined are checked too (Missed)
+  return CollisionSimulation({ a, b }, world, options);
+}
+} // namespace
+
+TEST(CollisionSimulation, PairSentBackFromOverlappingBoundsMovesOn)
+{
+  // The "maybe storm": a pair answered "maybe" goes back to t0; when its bounds overlapped
+  // there already, it is due again at once, and while the budget affords no test it went back
+  // every step, forever (both bodies frozen). Now a pair sent back twice in a row is answered
+  // exactly (at once after one "maybe" while the frame's budget lasts), so even with no time
+  // for any test the bodies move on at least every third frame,
+  // exactly as their velocities say (no acceleration), and a separating pair's spheres part
+  // within a few frames, after which nothing is "maybe".
+  const double budget = 1e-6; // every deadline has passed before the first test
+  {
+    // Separating at 6 units/s (one step per frame under the budget): a frame that moves on
+    // widens the gap by exactly 0.1.
+    CollisionSimulation simulation = overlappingBounds(0, -3.0, 3.0, budget);
+    double last = 1.2;
+    int parted = -1;
+    int still = 0; // frames in a row without progress
+    std::size_t unstuck = 0;
+    for (int f = 0; f < 20; ++f)
+    {
+      const FrameStats stats = simulation.frame();
+      unstuck += stats.Unstuck;
+      EXPECT_EQ(stats.Missed, 0U) << "frame " << f;
+      const auto& x = simulation.bodies();
+      ASSERT_EQ(collidingPairs(x), 0U) << "frame " << f;
+      const double d = x[1].center()[0] - x[0].center()[0];
+      if (f > 0)
+      {
+        const double step = d - last;
+        EXPECT_TRUE(std::fabs(step) < 1e-9 || std::fabs(step - 0.1) < 1e-9) << step;
+        still = std::fabs(step) < 1e-9 ? still + 1 : 0;
+        EXPECT_LE(still, 2) << "frame " << f; // before the fix: frozen, every frame
+      }
+      if (parted < 0 && d > std::sqrt(3.0) * (1.0 + 1e-3))
+      {
+        parted = f;
+      }
+      if (parted >= 0 && f > parted)
+      {
+        EXPECT_EQ(stats.Maybe, 0U) << "frame " << f; // the spheres are apart: a plain "no"
+        EXPECT_NEAR(d - last, 0.1, 1e-9) << "frame " << f;
+      }
+      last = d;
+    }
+    EXPECT_GE(parted, 0);
+    EXPECT_LE(parted, 17); // 0.53 to close at 0.1 per frame, at least every third frame
+    EXPECT_GT(unstuck, 0U);
+  }
+  {
+    // Side by side (0.2 apart along y), moving together along x at 2 units/s: the bounds
+    // overlap for good; the pair is answered exactly at least every third step and moves on.
+    CollisionSimulation simulation = overlappingBounds(1, 2.0, 2.0, budget);
+    double last = 0.0;
+    int still = 0;
+    for (int f = 0; f < 20; ++f)
+    {
+      const FrameStats stats = simulation.frame();
+      const auto& x = simulation.bodies();
+      ASSERT_EQ(collidingPairs(x), 0U) << "frame " << f;
+      EXPECT_EQ(stats.Missed, 0U) << "frame " << f;
+      EXPECT_EQ(x[0].center()[0], x[1].center()[0]);
+      EXPECT_NEAR(x[0].center()[1], -0.6, 1e-12);
+      EXPECT_NEAR(x[1].center()[1], 0.6, 1e-12);
+      const double moved = x[0].center()[0] - last;
+      if (f > 0)
+      {
+        EXPECT_TRUE(std::fabs(moved) < 1e-9 || std::fabs(moved - 2.0 / 60.0) < 1e-9) << moved;
+        still = std::fabs(moved) < 1e-9 ? still + 1 : 0;
+        EXPECT_LE(still, 2) << "frame " << f;
+      }
+      last = x[0].center()[0];
+    }
+    EXPECT_GE(last, 2.0 * 6.0 / 60.0 - 1e-9); // at least every third frame of 20
+  }
+}
+
+TEST(CollisionSimulation, StuckPairThatApproachesStaysConservative)
+{
+  // Approaching at 6 units/s under the same budget (contact in two frames): the "maybe"
+  // response (back to t0, the impulse along the centres with restitution 0.9) turns the
+  // approach into separation at 0.9 x 6; afterwards the pair is answered exactly and moves
+  // apart (before the fix it went back to t0 every step: the spheres never parted). No frame
+  // ends in contact.
+  CollisionSimulation simulation = overlappingBounds(0, 3.0, -3.0, 1e-6);
+  for (int f = 0; f < 30; ++f)
+  {
+    const FrameStats stats = simulation.frame();
+    EXPECT_EQ(stats.Missed, 0U) << "frame " << f;
+    ASSERT_EQ(collidingPairs(simulation.bodies()), 0U) << "frame " << f;
+  }
+  const auto& x = simulation.bodies();
+  EXPECT_NEAR(x[0].Velocity[0], -2.7, 1e-9); // central impact of equal masses, e = 0.9
+  EXPECT_NEAR(x[1].Velocity[0], 2.7, 1e-9);
+  // Parted: at 5.4 units/s at least every third frame of the 0.5 s, beyond the spheres' 1.73.
+  EXPECT_GT(x[1].center()[0] - x[0].center()[0], 1.2 + 5.4 * 0.15);
 }

@@ -91,7 +91,7 @@ collision_cli_test(simulate_exact 0
   CHECKS "-DSTDOUT_REGEX=objects: 200\nbroad phase: octree\nscheduling: queue\nbudget: none.*pairs tested: [1-9][0-9]*\ncollisions found: [0-9]+ \\(still maybe at the deadline: 0\\)")
 collision_cli_test(simulate_budget_json 0
   ARGS simulate;--objects;500;--broadphase;sap;--budget-ms;16;--steps;10;--json
-  CHECKS "-DSTDOUT_REGEX=\"broadphase\": \"sap\".*\"budget_ms\": 16.0.*\"frames\": 10.*\"pairs_tested\": [1-9]")
+  CHECKS "-DSTDOUT_REGEX=\"broadphase\": \"sap\".*\"budget_ms\": 16.0.*\"frames\": 10.*\"pairs_tested\": [1-9][0-9]*,.*\"retested_after_maybe\": [0-9]+,")
 # Staggered horizons: one queue build, then boxes renewed one by one; --stagger 0 rebuilds.
 collision_cli_test(simulate_staggered_json 0
   ARGS simulate;--objects;300;--steps;40;--json

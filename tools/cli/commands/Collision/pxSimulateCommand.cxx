@@ -118,6 +118,7 @@ public:
         { "pairs_tested", s.PairsTested },
         { "collisions", s.Collisions },
         { "maybe", s.Maybe },
+        { "retested_after_maybe", s.Unstuck },
         { "sent_back_untested", s.Conservative },
         { "bounds_computed", s.BoundUpdates },
         { "queue_rebuilds", s.Rebuilds },

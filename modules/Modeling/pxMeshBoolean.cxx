@@ -162,6 +162,28 @@ void checkInput(vtkPolyData* polyData, const std::string& name)
       " would give an edge more than two triangles or flip the orientation)");
 }
 
+/** Removes the vertices no triangle uses (every builder does, so the meshes agree). */
+template<class Mesh>
+void removeIsolatedVertices(Mesh& mesh)
+{
+  std::vector<typename Mesh::Vertex_index> isolated;
+  for (auto v : mesh.vertices())
+  {
+    if (mesh.is_isolated(v))
+    {
+      isolated.push_back(v);
+    }
+  }
+  for (auto v : isolated)
+  {
+    mesh.remove_vertex(v);
+  }
+  if (!isolated.empty())
+  {
+    mesh.collect_garbage();
+  }
+}
+
 /**
  * CGAL's generic way (the reference): vtkPolyData polygons -> Surface_mesh with add_face
  * (points merged by exact position, fan-triangulated).
@@ -228,22 +250,7 @@ Mesh toSurfaceMeshReference(vtkPolyData* polyData, const std::string& name)
     throw Error(name, "mesh has no triangles");
   }
   // Vertices used by no triangle (e.g. the centre point of some sources) are dropped.
-  std::vector<Vertex> isolated;
-  for (Vertex v : mesh.vertices())
-  {
-    if (mesh.is_isolated(v))
-    {
-      isolated.push_back(v);
-    }
-  }
-  for (Vertex v : isolated)
-  {
-    mesh.remove_vertex(v);
-  }
-  if (!isolated.empty())
-  {
-    mesh.collect_garbage();
-  }
+  removeIsolatedVertices(mesh);
   return mesh;
 }
 
@@ -375,28 +382,6 @@ TriangleArrays readTriangles(vtkPolyData* polyData, const std::string& name)
     throw Error(name, "mesh has no triangles");
   }
   return arrays;
-}
-
-/** Removes the vertices no triangle uses, the way the reference builder does. */
-template<class Mesh>
-void removeIsolatedVertices(Mesh& mesh)
-{
-  std::vector<typename Mesh::Vertex_index> isolated;
-  for (auto v : mesh.vertices())
-  {
-    if (mesh.is_isolated(v))
-    {
-      isolated.push_back(v);
-    }
-  }
-  for (auto v : isolated)
-  {
-    mesh.remove_vertex(v);
-  }
-  if (!isolated.empty())
-  {
-    mesh.collect_garbage();
-  }
 }
 
 /** add_face on the arrays: the fallback for what buildClosedManifold does not take. */

@@ -129,6 +129,7 @@ CollisionSimulation::CollisionSimulation(const SimulationOptions& options)
   , Steps(std::max(1, options.DetectionSteps))
 {
   this->Fast.State = (0x9E3779B97F4A7C15ULL * (std::uint64_t(options.Seed) + 1ULL)) | 1ULL;
+  this->Jitter.State = (0xD1B54A32D192ED03ULL * (std::uint64_t(options.Seed) + 7ULL)) | 1ULL;
   if (options.Objects < 0)
   {
     throw Error("--objects", "must not be negative");
@@ -167,6 +168,7 @@ CollisionSimulation::CollisionSimulation(const SimulationOptions& options)
   this->World.Max = { side * spacing, side * spacing, side * spacing };
   this->HorizonSeconds = horizonFor(this->Bodies, this->Options);
   this->initializeMotion();
+  this->prepareQueue();
 }
 
 CollisionSimulation::CollisionSimulation(std::vector<RigidBody> bodies,
@@ -179,6 +181,7 @@ CollisionSimulation::CollisionSimulation(std::vector<RigidBody> bodies,
   , Steps(std::max(1, options.DetectionSteps))
 {
   this->Fast.State = (0x9E3779B97F4A7C15ULL * (std::uint64_t(options.Seed) + 1ULL)) | 1ULL;
+  this->Jitter.State = (0xD1B54A32D192ED03ULL * (std::uint64_t(options.Seed) + 7ULL)) | 1ULL;
   for (const RigidBody& body : this->Bodies)
   {
     if (!body.Mesh)
@@ -189,6 +192,22 @@ CollisionSimulation::CollisionSimulation(std::vector<RigidBody> bodies,
   }
   this->HorizonSeconds = horizonFor(this->Bodies, this->Options);
   this->initializeMotion();
+  this->prepareQueue();
+}
+
+void CollisionSimulation::prepareQueue()
+{
+  if (this->Options.Schedule != Scheduling::Queue)
+  {
+    return;
+  }
+  // The horizon the first step's refreshQueue() asks for (the whole frame when adaptive).
+  const double total = this->Options.FrameSeconds;
+  const double first = this->Options.Adaptive ? total : total / this->Steps;
+  const Clock::time_point start = Clock::now();
+  FrameStats setup;
+  this->rebuildQueue(this->Time, std::max(this->HorizonSeconds, first), setup);
+  this->SetupMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
 SpaceTimeBound CollisionSimulation::boundOf(std::size_t i, double now) const
@@ -292,30 +311,58 @@ void CollisionSimulation::rebuildQueue(double now, double horizon, FrameStats& s
   ++stats.Rebuilds;
 }
 
-void CollisionSimulation::refreshQueue(double now, double until, FrameStats& stats)
+double CollisionSimulation::refreshQueue(double now,
+  double until,
+  FrameStats& stats,
+  std::size_t most)
 {
   const double horizon = std::max(this->HorizonSeconds, until - now);
   if (!this->QueueBuilt || (this->Options.Stagger <= 0.0 && this->Queue.horizonEnd() < until) ||
       horizon > this->Queue.horizon() * (1.0 + 1e-9))
   {
     this->rebuildQueue(now, horizon, stats);
-    return;
+    return until;
   }
-  // Staggered horizons: only the bodies whose boxes end within this step get new ones.
-  bool any = false;
-  for (int i = this->Queue.popExpiring(until); i >= 0; i = this->Queue.popExpiring(until))
+  // Staggered horizons: only the bodies whose boxes end within this step get new ones, at
+  // most most of them: the step must then end before the first horizon not renewed.
+  const Clock::time_point start = Clock::now();
+  double covered = until;
+  std::size_t renewed = 0;
+  for (;;)
   {
+    if (renewed >= most)
+    {
+      covered = std::min(until, this->Queue.horizonEnd());
+      break;
+    }
+    const int i = this->Queue.popExpiring(until);
+    if (i < 0)
+    {
+      break;
+    }
     // Its new horizon ends at now + h, and never before until (rounding), so each body is
     // renewed at most once here.
-    this->Queue.refresh(i, this->boundOf(static_cast<std::size_t>(i), now), now, until);
+    // KeepBudget, once a frame covered less than dt_r: the bodies renewed in one step are a
+    // burst for one frame then; ends spread over [0.75 h, h] dissolve such cohorts.
+    const double shorten = this->Slowed ? 0.25 * 0.5 * (this->Jitter.symmetric() + 1.0) : 0.0;
+    this->Queue.refresh(i, this->boundOf(static_cast<std::size_t>(i), now), now, until, shorten);
     ++stats.BoundUpdates;
     ++stats.Refreshes;
-    any = true;
+    ++renewed;
   }
-  if (any)
+  if (renewed > 0)
   {
     this->Queue.settle(now, this->Options.Method);
   }
+  if (renewed >= 16)
+  {
+    // The cost of one renewal with its share of settle() (wall ms, running mean).
+    const double ms =
+      std::chrono::duration<double, std::milli>(Clock::now() - start).count() / double(renewed);
+    this->HorizonRenewMs =
+      this->HorizonRenewMs > 0.0 ? 0.75 * this->HorizonRenewMs + 0.25 * ms : ms;
+  }
+  return covered;
 }
 
 void CollisionSimulation::detectionStep(double dt, double deadlineFraction, FrameStats& stats)
@@ -1396,25 +1443,86 @@ FrameStats CollisionSimulation::frame()
   const double total = this->Options.FrameSeconds;
   const bool queued = this->Options.Schedule == Scheduling::Queue;
   const int most = std::max(1, this->Options.MaxDetectionSteps);
+  const bool keep = this->Options.KeepBudget && this->Options.BudgetMs > 0.0;
+  // KeepBudget: the shortest step a frame advances (progress whatever the budget), and the
+  // share of the budget the prediction aims at (the rest absorbs its error).
+  const double least = total / (4.0 * most);
+  const double aim = 0.85 * this->Options.BudgetMs;
   double done = 0.0;
   while (done < total * (1.0 - 1e-12))
   {
-    double dt = std::min(total / this->Steps, total - done);
+    // The simulated time this frame may still advance: the rest of dt_r, or under KeepBudget
+    // what the rest of the budget affords at the learned detection rate.
+    double room = total - done;
+    if (keep && this->DetectionRateMs > 0.0)
+    {
+      const double spentMs =
+        std::chrono::duration<double, std::milli>(Clock::now() - this->FrameStart).count() -
+        this->FrameMotionMs;
+      const double afford = (aim - spentMs) / this->DetectionRateMs;
+      if (afford < room)
+      {
+        if (stats.DetectionSteps > 0 && afford < least)
+        {
+          break; // the frame ends here: the simulation falls behind real time
+        }
+        room = std::min(room, std::max(afford, least));
+        this->Slowed = true;
+      }
+    }
+    const Clock::time_point stepStart = Clock::now();
+    const double motionBefore = this->FrameMotionMs;
+    double dt = std::min(total / this->Steps, room);
     if (queued && this->Options.Adaptive)
     {
       // Hubbard's adaptive step: up to the earliest possible collision, but at least the step
       // the collision likelihood asks for (dt_r / m), at most the rest of the frame.
+      // KeepBudget: the horizon renewals (learned cost each, with settle()) may take half the
+      // budget left (at least 16 of them); the step ends before those not reached.
+      std::size_t renewals = std::numeric_limits<std::size_t>::max();
+      if (keep && this->HorizonRenewMs > 0.0)
+      {
+        const double leftMs =
+          aim - (std::chrono::duration<double, std::milli>(stepStart - this->FrameStart).count() -
+                  this->FrameMotionMs);
+        renewals = std::max<std::size_t>(
+          16, static_cast<std::size_t>(0.5 * std::max(0.0, leftMs) / this->HorizonRenewMs));
+      }
       const double horizonCpu = threadCpuMs();
-      this->refreshQueue(this->Time, this->Time + (total - done), stats);
+      const double covered = this->refreshQueue(this->Time, this->Time + room, stats, renewals);
+      if (covered - this->Time < room)
+      {
+        room = covered - this->Time;
+        this->Slowed = true;
+      }
       const double next = this->Queue.nextTime() - this->Time;
       stats.HorizonCpuMilliseconds += threadCpuMs() - horizonCpu;
-      dt = std::min(total - done, std::max(total / std::min(most, this->Steps), next));
+      if (!(room > 0.0))
+      {
+        continue; // renewals only (each call makes at least 16): the frame goes on from here
+      }
+      dt = std::min(room, std::max(total / std::min(most, this->Steps), next));
     }
+    // The step's share of the frame's budget: of dt_r, or of the simulated time the frame
+    // affords (its last step gets the whole rest).
+    const double planned = done + room;
     done += dt;
-    this->detectionStep(dt, done / total, stats);
+    this->detectionStep(dt, std::min(1.0, done / planned), stats);
     ++stats.DetectionSteps;
     this->Time += dt;
+    // Learn the detection rate (wall ms per simulated second, motion integration excluded);
+    // one preempted step moves it by at most a factor of 2.
+    const double stepMs =
+      std::chrono::duration<double, std::milli>(Clock::now() - stepStart).count() -
+      (this->FrameMotionMs - motionBefore);
+    const double sample = std::max(0.0, stepMs) / dt;
+    this->DetectionRateMs =
+      this->DetectionRateMs > 0.0
+        ? 0.75 * this->DetectionRateMs + 0.25 * std::min(sample, 5.0 * this->DetectionRateMs)
+        : sample;
   }
+  stats.FrameSeconds = total;
+  stats.SimulatedSeconds = done;
   stats.Milliseconds =
     std::chrono::duration<double, std::milli>(Clock::now() - this->FrameStart).count();
   stats.CpuMilliseconds = threadCpuMs() - cpuStart;
@@ -1510,6 +1618,18 @@ SimulationSummary CollisionSimulation::summarize(const std::vector<FrameStats>& 
   s.MedianMotionMs = median(motion);
   s.MedianMotionCpuMs = median(motionCpu);
   s.MeanDetectionSteps = steps / double(frames.size());
+  double simulated = 0.0;
+  double real = 0.0;
+  for (const FrameStats& f : frames)
+  {
+    simulated += f.SimulatedSeconds;
+    real += f.FrameSeconds;
+    if (f.FrameSeconds > 0.0)
+    {
+      s.MinSimulatedRatio = std::min(s.MinSimulatedRatio, f.SimulatedSeconds / f.FrameSeconds);
+    }
+  }
+  s.SimulatedRatio = real > 0.0 ? simulated / real : 1.0;
   return s;
 }
 } // namespace parallax

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -62,6 +63,14 @@ struct SimulationOptions
    */
   double Stagger = 0.9;
   /**
+   * Keep the budget under overload (with BudgetMs > 0): when the detection work of the whole
+   * rendering step would not fit the budget (learned: detection wall ms per simulated second),
+   * the frame advances only the simulated time it affords (at least dt_r / (4
+   * MaxDetectionSteps)), so the simulation runs slower than real time instead of the frame
+   * overrunning (FrameStats::SimulatedSeconds); false: every frame advances dt_r.
+   */
+  bool KeepBudget = false;
+  /**
    * Self-check: every step also tests every pair that was not examined, with the same test;
    * FrameStats::Missed counts those that collide (0 when the scheduling is correct).
    */
@@ -108,6 +117,8 @@ struct FrameStats
   std::size_t Rebuilds = 0;       // horizon broad phases of the queue
   std::size_t Refreshes = 0;      // horizon boxes renewed one by one (staggered horizons)
   std::size_t Missed = 0;         // Verify: collisions among the pairs not examined
+  double FrameSeconds = 0.0;      // dt_r, the real time the frame stands for
+  double SimulatedSeconds = 0.0;  // simulated time advanced (dt_r unless KeepBudget slowed it)
 };
 
 struct SimulationSummary
@@ -143,6 +154,12 @@ struct SimulationSummary
   double MaxDetectionCpuMs = 0.0;
   double MedianMotionMs = 0.0;
   double MedianMotionCpuMs = 0.0;
+  /**
+   * Simulated over real time: all frames' SimulatedSeconds over their FrameSeconds (1 unless
+   * KeepBudget slowed the simulation), and the slowest frame's ratio.
+   */
+  double SimulatedRatio = 1.0;
+  double MinSimulatedRatio = 1.0;
 };
 
 /**
@@ -205,6 +222,11 @@ public:
   const SpaceTimeQueue::Statistics& queueStatistics() const { return this->Queue.statistics(); }
   /** Simulated time in seconds. */
   double time() const { return this->Time; }
+  /**
+   * Wall ms the constructor spent building the queue (Scheduling::Queue: every body's bound
+   * and horizon box, one broad phase), so that the first frame does not pay it.
+   */
+  double setupMilliseconds() const { return this->SetupMs; }
 
   static SimulationSummary summarize(const std::vector<FrameStats>& frames, double budgetMs);
 
@@ -212,8 +234,15 @@ private:
   void detectionStep(double dt, double deadlineFraction, FrameStats& stats);
   SpaceTimeBound boundOf(std::size_t i, double now) const;
   void rebuildQueue(double now, double horizon, FrameStats& stats);
-  /** Renews the horizon boxes that end before until (builds the queue the first time). */
-  void refreshQueue(double now, double until, FrameStats& stats);
+  /**
+   * Renews the horizon boxes that end before until (builds the queue the first time), at most
+   * most of them: then it returns the first end not renewed (else until), the simulated time
+   * the queue covers now.
+   */
+  double refreshQueue(double now,
+    double until,
+    FrameStats& stats,
+    std::size_t most = std::numeric_limits<std::size_t>::max());
   /** Lazy poses: the pose of body i now, from its anchor and spin angle. */
   void materialize(std::size_t i) const;
   /** Body i's pose at spin angle angle (since its anchor) with its sphere centre at centre. */
@@ -221,6 +250,8 @@ private:
   /** Body i's pose was set (an event): it becomes the anchor, angle 0. */
   void anchor(std::size_t i);
   void initializeMotion();
+  /** Scheduling::Queue: builds the queue for the first step (its horizon), timed. */
+  void prepareQueue();
 
   SimulationOptions Options;
   mutable std::vector<RigidBody> Bodies; // poses materialised lazily (bodies())
@@ -259,6 +290,10 @@ private:
     }
   };
   FastRandom Fast;
+  /** KeepBudget: the shortened horizons' generator (apart, so the motion's draws stay). */
+  FastRandom Jitter;
+  /** KeepBudget: a frame has covered less than dt_r (from then on horizons are shortened). */
+  bool Slowed = false;
   /**
    * The deadline model's per-item costs (wall ms, running means over the last steps): the
    * response to a "yes" (penetration depth and impulse) and to a "maybe" (back to t0, push),
@@ -273,6 +308,14 @@ private:
     double RenewMs = 0.0005;
   };
   TailCosts Costs;
+  /**
+   * KeepBudget: the detection wall ms per simulated second of the last steps (running mean;
+   * 0 until the first step), from which a frame predicts the simulated time it affords.
+   */
+  double DetectionRateMs = 0.0;
+  double SetupMs = 0.0;
+  /** KeepBudget: wall ms of one horizon renewal with its share of settle() (running mean). */
+  double HorizonRenewMs = 0.0;
   /**
    * The pairs answered "maybe" or sent back untested to t0 in the last step (sorted, i < j),
    * with the number of steps in a row they were: going back again could repeat forever when

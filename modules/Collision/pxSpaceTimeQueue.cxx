@@ -148,6 +148,7 @@ void SpaceTimeQueue::rebuild(const std::vector<SpaceTimeBound>& bounds,
   this->End.assign(n, std::numeric_limits<double>::infinity());
   this->HorizonBoxes.resize(n);
   this->Expiries.clear();
+  this->LateExpiries.clear();
   std::size_t moving = 0;
   for (const SpaceTimeBound& b : bounds)
   {
@@ -602,26 +603,46 @@ double SpaceTimeQueue::nextTime()
 
 double SpaceTimeQueue::horizonEnd()
 {
-  while (!this->Expiries.empty())
+  auto valid = [this](const Expiry& e)
+  { return this->End[static_cast<std::size_t>(e.Body)] == e.End; };
+  // Stale entries (the body's horizon was renewed since) are dropped from both fronts.
+  while (!this->Expiries.empty() && !valid(this->Expiries.front()))
   {
-    const Expiry& e = this->Expiries.front();
-    if (this->End[static_cast<std::size_t>(e.Body)] == e.End)
-    {
-      return e.End;
-    }
-    this->Expiries.pop_front(); // stale: the body's horizon was renewed since
+    this->Expiries.pop_front();
   }
-  return std::numeric_limits<double>::infinity();
+  while (!this->LateExpiries.empty() && !valid(this->LateExpiries.front()))
+  {
+    std::pop_heap(this->LateExpiries.begin(), this->LateExpiries.end(), endsLater);
+    this->LateExpiries.pop_back();
+  }
+  double end = std::numeric_limits<double>::infinity();
+  if (!this->Expiries.empty())
+  {
+    end = this->Expiries.front().End;
+  }
+  if (!this->LateExpiries.empty())
+  {
+    end = std::min(end, this->LateExpiries.front().End);
+  }
+  return end;
 }
 
 int SpaceTimeQueue::popExpiring(double t)
 {
-  if (!(this->horizonEnd() < t))
+  const double end = this->horizonEnd();
+  if (!(end < t))
   {
     return -1;
   }
-  const int body = this->Expiries.front().Body;
-  this->Expiries.pop_front();
+  if (!this->Expiries.empty() && this->Expiries.front().End == end)
+  {
+    const int body = this->Expiries.front().Body;
+    this->Expiries.pop_front();
+    return body;
+  }
+  const int body = this->LateExpiries.front().Body;
+  std::pop_heap(this->LateExpiries.begin(), this->LateExpiries.end(), endsLater);
+  this->LateExpiries.pop_back();
   return body;
 }
 
@@ -631,18 +652,15 @@ void SpaceTimeQueue::setExpiry(int i, double end)
   if (std::isfinite(end))
   {
     // New ends are now + horizon with now non-decreasing: nearly always the latest, an
-    // append; otherwise into its sorted place.
+    // append; otherwise (a shortened horizon) into the heap of late ends.
     if (this->Expiries.empty() || !(end < this->Expiries.back().End))
     {
       this->Expiries.push_back({ end, i });
     }
     else
     {
-      const auto at = std::upper_bound(this->Expiries.begin(),
-        this->Expiries.end(),
-        end,
-        [](double x, const Expiry& e) { return x < e.End; });
-      this->Expiries.insert(at, { end, i });
+      this->LateExpiries.push_back({ end, i });
+      std::push_heap(this->LateExpiries.begin(), this->LateExpiries.end(), endsLater);
     }
   }
 }
@@ -691,14 +709,18 @@ bool SpaceTimeQueue::update(int i, const SpaceTimeBound& bound, double now, bool
   return grown;
 }
 
-void SpaceTimeQueue::refresh(int i, const SpaceTimeBound& bound, double now, double atLeastUntil)
+void SpaceTimeQueue::refresh(int i,
+  const SpaceTimeBound& bound,
+  double now,
+  double atLeastUntil,
+  double shorten)
 {
   const std::size_t u = static_cast<std::size_t>(i);
   ++this->Stats.Refreshes;
   this->Bounds[u] = bound;
   if (movesOf(bound))
   {
-    this->setExpiry(i, std::max(now + this->Horizon, atLeastUntil));
+    this->setExpiry(i, std::max(now + this->Horizon * (1.0 - shorten), atLeastUntil));
     this->HorizonBoxes[u] = bound.boxAt(this->End[u]);
   }
   else

@@ -135,11 +135,16 @@ public:
   bool update(int i, const SpaceTimeBound& bound, double now, bool impulse);
   /**
    * A new bound and horizon box for body i over [now, now + horizon] (the rebuild's horizon;
-   * at least until atLeastUntil, so rounding in now + horizon cannot end it early):
-   * drops the pairs whose boxes no longer overlap, reschedules the others; settle() adds the
-   * new ones.
+   * at least until atLeastUntil, so rounding in now + horizon cannot end it early; shorten in
+   * [0, 1) ends it after (1 - shorten) horizon instead, so bodies renewed together need not
+   * expire together again): drops the pairs whose boxes no longer overlap, reschedules the
+   * others; settle() adds the new ones.
    */
-  void refresh(int i, const SpaceTimeBound& bound, double now, double atLeastUntil = 0.0);
+  void refresh(int i,
+    const SpaceTimeBound& bound,
+    double now,
+    double atLeastUntil = 0.0,
+    double shorten = 0.0);
   /** The next body whose horizon ends before t (removed from the expiry order), or -1. */
   int popExpiring(double t);
   /** Adds (and schedules) the pairs of the boxes grown or refreshed since the last call. */
@@ -182,6 +187,8 @@ private:
     double End;
     int Body;
   };
+  /** The order of the min-heap of late expiries (std::push_heap keeps the largest first). */
+  static bool endsLater(const Expiry& a, const Expiry& b) { return a.End > b.End; }
   int pairIndex(int i, int j) const;
   void scheduleIndex(int p, double now);
   void addPair(int i, int j, double now);
@@ -199,6 +206,9 @@ private:
   std::vector<Aabb> HorizonBoxes;
   std::vector<double> End;     // per body: the end of its horizon box
   std::deque<Expiry> Expiries; // sorted on End, a FIFO (stale entries skipped)
+  // Ends earlier than the FIFO's last (shortened horizons): a min-heap on End beside it, so an
+  // out-of-order end costs O(log n), not a shift of the FIFO.
+  std::vector<Expiry> LateExpiries;
   double Horizon = 0.0;
   std::vector<std::vector<int>> Partners;
   std::vector<std::vector<int>> PartnerPairs; // the pair index of each entry of Partners

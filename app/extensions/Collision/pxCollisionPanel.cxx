@@ -169,7 +169,13 @@ CollisionPanel::CollisionPanel(MainWindow& window)
   this->DemoStatistics = new QLabel(body);
   this->DemoStatistics->setObjectName("collisionDemoStatistics");
   this->DemoStatistics->setWordWrap(true);
+  this->KeepBudget = new QCheckBox(QObject::tr("Keep the budget"), body);
+  this->KeepBudget->setObjectName("collisionKeepBudget");
+  this->KeepBudget->setToolTip(
+    QObject::tr("With a budget: a demo frame whose detection would overrun it advances less "
+                "simulated time, so the frame rate holds and the motion slows down"));
   form->addRow(QObject::tr("Demo objects"), this->DemoObjects);
+  form->addRow(this->KeepBudget);
   form->addRow(this->DemoButton);
   form->addRow(this->DemoStatistics);
   this->setWidget(body);
@@ -620,6 +626,7 @@ void CollisionPanel::startDemo(int objects)
   options.Objects = objects;
   options.Method = parseBroadPhase(this->Method->currentText().toStdString());
   options.BudgetMs = this->Budget->value();
+  options.KeepBudget = this->KeepBudget->isChecked();
   this->showDemo(std::make_unique<CollisionSimulation>(options), true);
 }
 
@@ -639,6 +646,7 @@ bool CollisionPanel::startSceneDemo()
   SimulationOptions options = scene.Options;
   options.Method = parseBroadPhase(this->Method->currentText().toStdString());
   options.BudgetMs = this->Budget->value();
+  options.KeepBudget = this->KeepBudget->isChecked();
   // The scene's own actors hide while its bodies move (the document is not changed).
   for (NodeId id : this->Window.document().scene().depthFirst())
   {
@@ -729,7 +737,7 @@ bool CollisionPanel::stepDemo()
   this->DemoStatistics->setText(
     QObject::tr("Demo: %1 objects, %2 ms per frame (detection %3 ms, motion %4 ms), %5 "
                 "detection steps, %6 pairs tested, %7 collisions (%8 maybe), %9 objects in "
-                "contact")
+                "contact; simulated time %10 % of real time")
       .arg(this->Demo->bodies().size())
       .arg(stats.Milliseconds, 0, 'f', 2)
       .arg(stats.detectionMilliseconds(), 0, 'f', 2)
@@ -738,7 +746,11 @@ bool CollisionPanel::stepDemo()
       .arg(stats.PairsTested)
       .arg(stats.Collisions)
       .arg(stats.Maybe)
-      .arg(colliding));
+      .arg(colliding)
+      .arg(stats.FrameSeconds > 0.0 ? 100.0 * stats.SimulatedSeconds / stats.FrameSeconds : 100.0,
+        0,
+        'f',
+        0));
   this->Window.requestRender();
   return true;
 }

@@ -102,6 +102,8 @@ public:
    * collision meshes stay in the objects' own coordinates and only their poses change.
    */
   QCheckBox* dragBox() const { return this->Drag; }
+  /** Demo: keep the budget under overload by slowing the simulation (KeepBudget). */
+  QCheckBox* keepBudgetBox() const { return this->KeepBudget; }
   /**
    * Move the node by the world displacement d, stopped at the first contact while detection
    * is on; returns the fraction of d that was applied (1 without contact).
@@ -153,6 +155,7 @@ private:
   bool Busy = false;
   std::size_t MeshesBuilt = 0;
   QCheckBox* Drag;
+  QCheckBox* KeepBudget;
   QPointer<QWidget> ViewWidget;  // the 3D view's widget, whose mouse events drag objects
   std::vector<vtkActor*> Hidden; // scene actors hidden by a scene demo
   struct DragState

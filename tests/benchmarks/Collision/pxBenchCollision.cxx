@@ -469,12 +469,15 @@ void benchTimeCritical(const std::vector<int>& objects,
     "Detection = frame minus motion integration (what the budget governs); frame = the whole "
     "frame() call (the earlier definition); render = materialising every pose for rendering "
     "(bodies()), after the frame. Within = frames <= 1.1 x budget. Stagger 0: the whole "
-    "horizon rebuilt at once (the earlier scheme); 0.9: staggered horizons.\n\n");
-  std::printf("| objects | budget ms | stagger | detection CPU median ms | detection CPU max ms | "
+    "horizon rebuilt at once (the earlier scheme); 0.9: staggered horizons. Keep: KeepBudget (a "
+    "frame that cannot afford dt_r advances less simulated time); sim = simulated over real "
+    "time (all frames, and the slowest frame).\n\n");
+  std::printf("| objects | budget ms | stagger | keep | sim %% (min) | detection CPU median ms | "
+              "detection CPU max ms | "
               "within (detection, CPU) | within (detection, wall) | frame CPU median ms | "
               "within (frame, CPU) | within (frame, wall) | motion CPU median ms | render CPU "
               "median ms | horizon renewals / frame | pairs tested | collisions | still maybe "
-              "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int n : objects)
   {
     for (double budget : { 1.0, 16.0 })
@@ -489,74 +492,88 @@ void benchTimeCritical(const std::vector<int>& objects,
         {
           continue;
         }
-        SimulationOptions options;
-        options.Objects = n;
-        options.Method = BroadPhase::Grid;
-        options.BudgetMs = budget;
-        options.Stagger = stagger;
-        CollisionSimulation simulation(options);
-        std::vector<FrameStats> all;
-        std::vector<double> render;
-        for (int f = 0; f < frames; ++f)
+        for (bool keep : { false, true })
         {
-          all.push_back(simulation.frame());
-          const double start = test::threadCpuMs();
-          const auto& bodies = simulation.bodies();
-          render.push_back(test::threadCpuMs() - start + 0.0 * double(bodies.size()));
-        }
-        const auto s = CollisionSimulation::summarize(all, budget);
-        const auto& q = simulation.queueStatistics();
-        {
-          std::vector<double> ho, sc, na, re, rn;
-          for (const FrameStats& f : all)
+          if (keep && stagger == 0.0)
           {
-            ho.push_back(f.HorizonCpuMilliseconds);
-            sc.push_back(f.ScheduleCpuMilliseconds);
-            na.push_back(f.NarrowCpuMilliseconds);
-            re.push_back(f.ResponseCpuMilliseconds);
-            rn.push_back(f.RenewCpuMilliseconds);
+            continue; // KeepBudget with the default stagger only
+          }
+          SimulationOptions options;
+          options.KeepBudget = keep;
+          options.Objects = n;
+          options.Method = BroadPhase::Grid;
+          options.BudgetMs = budget;
+          options.Stagger = stagger;
+          CollisionSimulation simulation(options);
+          std::vector<FrameStats> all;
+          std::vector<double> render;
+          for (int f = 0; f < frames; ++f)
+          {
+            all.push_back(simulation.frame());
+            const double start = test::threadCpuMs();
+            const auto& bodies = simulation.bodies();
+            render.push_back(test::threadCpuMs() - start + 0.0 * double(bodies.size()));
+          }
+          const auto s = CollisionSimulation::summarize(all, budget);
+          const auto& q = simulation.queueStatistics();
+          {
+            std::vector<double> ho, sc, na, re, rn;
+            for (const FrameStats& f : all)
+            {
+              ho.push_back(f.HorizonCpuMilliseconds);
+              sc.push_back(f.ScheduleCpuMilliseconds);
+              na.push_back(f.NarrowCpuMilliseconds);
+              re.push_back(f.ResponseCpuMilliseconds);
+              rn.push_back(f.RenewCpuMilliseconds);
+            }
+            std::fprintf(stderr,
+              "N = %d, budget %.0f, stagger %.1f, keep %d: phases (CPU median ms): horizon "
+              "renewals "
+              "%.3f schedule %.3f narrow %.3f response %.3f renew %.3f\n",
+              n,
+              budget,
+              stagger,
+              int(keep),
+              median(ho),
+              median(sc),
+              median(na),
+              median(re),
+              median(rn));
           }
           std::fprintf(stderr,
-            "N = %d, budget %.0f, stagger %.1f: phases (CPU median ms): horizon renewals %.3f "
-            "schedule %.3f narrow %.3f response %.3f renew %.3f\n",
+            "queue: rebuilds %zu refreshes %zu settled %zu grid visits %zu pairs %zu heap %zu "
+            "times %zu extensions %zu\n",
+            q.Rebuilds,
+            q.Refreshes,
+            q.Settled,
+            q.GridVisits,
+            q.HorizonPairs,
+            q.HeapSize,
+            q.TimesComputed,
+            q.Extensions);
+          std::printf(
+            "| %d | %.0f | %.1f | %s | %.1f (%.1f) | %.3f | %.3f | %.1f %% | %.1f %% | %.3f | "
+            "%.1f %% | %.1f %% | %.3f | %.3f | %.0f | %zu | %zu | %zu |\n",
             n,
             budget,
             stagger,
-            median(ho),
-            median(sc),
-            median(na),
-            median(re),
-            median(rn));
+            keep ? "yes" : "no",
+            100.0 * s.SimulatedRatio,
+            100.0 * s.MinSimulatedRatio,
+            s.MedianDetectionCpuMs,
+            s.MaxDetectionCpuMs,
+            100.0 * double(s.Frames - s.OverBudgetDetectionCpu) / double(s.Frames),
+            100.0 * double(s.Frames - s.OverBudgetDetection) / double(s.Frames),
+            s.MedianCpuMs,
+            100.0 * double(s.Frames - s.OverBudgetCpu) / double(s.Frames),
+            100.0 * double(s.Frames - s.OverBudget) / double(s.Frames),
+            s.MedianMotionCpuMs,
+            median(render),
+            double(s.Refreshes + s.Rebuilds * std::size_t(n)) / double(s.Frames),
+            s.PairsTested,
+            s.Collisions,
+            s.Maybe);
         }
-        std::fprintf(stderr,
-          "queue: rebuilds %zu refreshes %zu settled %zu grid visits %zu pairs %zu heap %zu "
-          "times %zu extensions %zu\n",
-          q.Rebuilds,
-          q.Refreshes,
-          q.Settled,
-          q.GridVisits,
-          q.HorizonPairs,
-          q.HeapSize,
-          q.TimesComputed,
-          q.Extensions);
-        std::printf("| %d | %.0f | %.1f | %.3f | %.3f | %.1f %% | %.1f %% | %.3f | %.1f %% | %.1f "
-                    "%% | %.3f | %.3f | %.0f | %zu | %zu | %zu |\n",
-          n,
-          budget,
-          stagger,
-          s.MedianDetectionCpuMs,
-          s.MaxDetectionCpuMs,
-          100.0 * double(s.Frames - s.OverBudgetDetectionCpu) / double(s.Frames),
-          100.0 * double(s.Frames - s.OverBudgetDetection) / double(s.Frames),
-          s.MedianCpuMs,
-          100.0 * double(s.Frames - s.OverBudgetCpu) / double(s.Frames),
-          100.0 * double(s.Frames - s.OverBudget) / double(s.Frames),
-          s.MedianMotionCpuMs,
-          median(render),
-          double(s.Refreshes + s.Rebuilds * std::size_t(n)) / double(s.Frames),
-          s.PairsTested,
-          s.Collisions,
-          s.Maybe);
       }
     }
   }

@@ -174,7 +174,9 @@ TEST(CollisionGui, MouseDragStopsAtTheExactContact)
   window->document().setTransform(b, apart);
   ASSERT_TRUE(window->waitUntilIdle());
   vtkRenderer* renderer = window->view().renderer();
-  renderer->GetActiveCamera()->SetPosition(1.5, 0.0, 12.0);
+  // Far enough that both spheres stay in view however narrow the docks leave the view (B's
+  // centre is 1.5 from the view's centre: at z = 12 a 250-pixel-wide view showed +-1.52).
+  renderer->GetActiveCamera()->SetPosition(1.5, 0.0, 20.0);
   renderer->GetActiveCamera()->SetFocalPoint(1.5, 0.0, 0.0);
   renderer->GetActiveCamera()->SetViewUp(0.0, 1.0, 0.0);
   renderer->ResetCameraClippingRange();
@@ -210,7 +212,7 @@ TEST(CollisionGui, MouseDragStopsAtTheExactContact)
   EXPECT_LT(d.Distance, 1e-3) << "x = " << x;
   EXPECT_EQ(panel->detect(), 0);
   // The camera did not turn while dragging.
-  EXPECT_DOUBLE_EQ(renderer->GetActiveCamera()->GetPosition()[2], 12.0);
+  EXPECT_DOUBLE_EQ(renderer->GetActiveCamera()->GetPosition()[2], 20.0);
 }
 
 TEST(CollisionGui, RightDragTurnsAndStopsAtContact)
@@ -319,5 +321,50 @@ TEST(CollisionGui, TimeCriticalDemoRuns)
   EXPECT_EQ(panel->demoActor(), nullptr);
   EXPECT_FALSE(panel->stepDemo());
   EXPECT_EQ(window->view().renderer()->GetActors()->GetNumberOfItems(), actors);
+}
+TEST(CollisionGui, KeepBudgetDemoSlowsTheSimulation)
+{
+  // A budget far below the work of a 1000-object demo (0.01 ms) with "keep the budget": after
+  // the first frame
+  // (which learns the detection rate) every frame advances less simulated time than dt_r, and
+  // the readout says so; without the box every frame advances dt_r (100 %).
+  auto window = parallax::gui::test::makeWindow();
+  auto* panel = window->findChild<CollisionPanel*>("CollisionPanel");
+  ASSERT_NE(panel, nullptr);
+  auto* keep = panel->findChild<QCheckBox*>("collisionKeepBudget");
+  ASSERT_NE(keep, nullptr);
+  ASSERT_EQ(keep, panel->keepBudgetBox());
+  panel->budgetBox()->setValue(0.01);
+  auto* label = panel->findChild<QLabel*>("collisionDemoStatistics");
+  ASSERT_NE(label, nullptr);
+  auto simulatedPercent = [&]()
+  {
+    const QString text = label->text();
+    const int at = text.indexOf("simulated time ");
+    EXPECT_GE(at, 0) << text.toStdString();
+    const QString rest = text.mid(at + 15);
+    return rest.left(rest.indexOf(' ')).toDouble();
+  };
+  for (bool kept : { false, true })
+  {
+    keep->setChecked(kept);
+    panel->startDemo(1000);
+    for (int i = 0; i < 4; ++i)
+    {
+      EXPECT_TRUE(panel->stepDemo());
+      if (i > 0)
+      {
+        if (kept)
+        {
+          EXPECT_LT(simulatedPercent(), 100.0) << label->text().toStdString();
+        }
+        else
+        {
+          EXPECT_EQ(simulatedPercent(), 100.0) << label->text().toStdString();
+        }
+      }
+    }
+    panel->stopDemo();
+  }
 }
 } // namespace

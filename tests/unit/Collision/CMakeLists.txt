@@ -92,6 +92,13 @@ collision_cli_test(simulate_exact 0
 collision_cli_test(simulate_budget_json 0
   ARGS simulate;--objects;500;--broadphase;sap;--budget-ms;16;--steps;10;--json
   CHECKS "-DSTDOUT_REGEX=\"broadphase\": \"sap\".*\"budget_ms\": 16.0.*\"frames\": 10.*\"pairs_tested\": [1-9][0-9]*,.*\"retested_after_maybe\": [0-9]+,")
+# --keep-budget: a budget no frame can meet slows the simulation instead (ratio below 1).
+collision_cli_test(simulate_keep_budget_json 0
+  ARGS simulate;--objects;1000;--budget-ms;0.01;--keep-budget;--steps;5;--json
+  CHECKS "-DSTDOUT_REGEX=\"keep_budget\": true,.*\"simulated_time_ratio\": 0\\.[0-9]+,.*\"simulated_time_ratio_min\": 0\\.[0-9]+,")
+collision_cli_test(error_simulate_keep_budget 2
+  ARGS simulate;--objects;10;--keep-budget
+  CHECKS "-DSTDERR_REGEX=--keep-budget needs --budget-ms" -DSTDERR_ONE_LINE=ON)
 # Staggered horizons: one queue build, then boxes renewed one by one; --stagger 0 rebuilds.
 collision_cli_test(simulate_staggered_json 0
   ARGS simulate;--objects;300;--steps;40;--json

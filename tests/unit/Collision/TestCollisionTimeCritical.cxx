@@ -305,6 +305,74 @@ TEST(SpaceTimeQueue, ExpiriesComeOutInTimeOrder)
   EXPECT_NEAR(queue.horizonEnd(), 1.0, 1e-12);
 }
 
+TEST(SpaceTimeQueue, ShortenedHorizonsComeOutInTimeOrder)
+{
+  // Renewals with shortened horizons (ends earlier than the FIFO's last go to the heap beside
+  // it) and, as under KeepBudget, steps that renew at most a few bodies and then end before the
+  // first horizon not renewed. Every popped end must be the earliest of all bodies' ends at
+  // that moment (brute force over expiry()), the pops come in time order, and no horizon has
+  // ended before the step's end.
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> where(0.0, 20.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int n = 200;
+  std::vector<SpaceTimeBound> bounds(n);
+  for (int i = 0; i < n; ++i)
+  {
+    bounds[i] = bound(where(random), 1.0, 0.5, 1.0);
+    bounds[i].Center[1] = where(random);
+  }
+  SpaceTimeQueue queue;
+  const double horizon = 0.3;
+  queue.rebuild(bounds, 0.0, horizon, BroadPhase::Grid, 0.9);
+  double t = 0.0;
+  double last = -1.0;
+  double latest = horizon; // the latest end queued (the rebuild's last)
+  std::size_t late = 0;
+  for (int step = 0; step < 400; ++step)
+  {
+    double t1 = t + 1.0 / 60.0;
+    const std::size_t most = step % 3 == 0 ? 5 : 1000;
+    std::size_t renewed = 0;
+    for (;;)
+    {
+      if (renewed >= most)
+      {
+        t1 = std::min(t1, queue.horizonEnd()); // the step ends before the next end
+        break;
+      }
+      double earliest = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < n; ++k)
+      {
+        earliest = std::min(earliest, queue.expiry(k));
+      }
+      ASSERT_EQ(queue.horizonEnd(), earliest) << "step " << step;
+      const int i = queue.popExpiring(t1);
+      if (i < 0)
+      {
+        break;
+      }
+      ASSERT_EQ(queue.expiry(i), earliest) << "step " << step;
+      ASSERT_GE(earliest, last);
+      last = earliest;
+      const double shorten = 0.25 * unit(random);
+      SpaceTimeBound b = queue.bound(i);
+      b.Center = b.centerAt(t);
+      b.Time = t;
+      queue.refresh(i, b, t, t1, shorten);
+      EXPECT_NEAR(queue.expiry(i), std::max(t + horizon * (1.0 - shorten), t1), 1e-12);
+      late += queue.expiry(i) < latest; // out of the FIFO's order: into the heap
+      latest = std::max(latest, queue.expiry(i));
+      ++renewed;
+    }
+    queue.settle(t, BroadPhase::Grid);
+    ASSERT_GE(queue.horizonEnd(), t1) << "step " << step;
+    t = t1;
+  }
+  EXPECT_GT(late, 100U); // the heap of late ends was used
+  EXPECT_GT(t, 2.0);     // the capped steps still moved on
+}
+
 TEST(SpaceTimeQueue, StaggeredRenewalsKeepEveryOverlappingPair)
 {
   // Random moving bounds; a staggered rebuild, then over many steps every body whose horizon
@@ -391,25 +459,23 @@ TEST(SpaceTimeQueue, StaggeredRenewalsKeepEveryOverlappingPair)
 
 TEST(CollisionSimulation, StaggeredHorizonsRenewASliceEachFrame)
 {
-  // With staggered horizons the queue is built once and afterwards no frame renews more than
-  // a slice of the bodies; with Stagger 0 every horizon end rebuilds all of them at once.
+  // With staggered horizons the queue is built once, by the constructor (so not even the
+  // first frame pays it), and afterwards no frame renews more than a slice of the bodies;
+  // with Stagger 0 every horizon end rebuilds all of them at once.
   for (double stagger : { 0.0, 0.9 })
   {
     SimulationOptions options;
     options.Objects = 216;
     options.Stagger = stagger;
     CollisionSimulation simulation(options);
-    std::size_t rebuilds = 0;
+    EXPECT_EQ(simulation.queueStatistics().Rebuilds, 1U);
     std::size_t most = 0;
     for (int f = 0; f < 60; ++f)
     {
       const FrameStats stats = simulation.frame();
-      rebuilds += stats.Rebuilds;
-      if (f > 0)
-      {
-        most = std::max(most, stats.Refreshes + stats.Rebuilds * simulation.bodies().size());
-      }
+      most = std::max(most, stats.Refreshes + stats.Rebuilds * simulation.bodies().size());
     }
+    const std::size_t rebuilds = simulation.queueStatistics().Rebuilds;
     if (stagger > 0.0)
     {
       EXPECT_EQ(rebuilds, 1U);
@@ -421,6 +487,71 @@ TEST(CollisionSimulation, StaggeredHorizonsRenewASliceEachFrame)
       EXPECT_EQ(most, simulation.bodies().size());
     }
   }
+}
+
+TEST(CollisionSimulation, KeepBudgetWithAmpleTimeChangesNothing)
+{
+  // KeepBudget only acts when a frame cannot afford dt_r: under a budget far above the work the
+  // motion equals the same simulation without it, body by body, and every frame advances dt_r.
+  SimulationOptions plain;
+  plain.Objects = 125;
+  plain.Speed = 15.0;
+  plain.BudgetMs = 1000.0;
+  SimulationOptions kept = plain;
+  kept.KeepBudget = true;
+  CollisionSimulation a(plain);
+  CollisionSimulation b(kept);
+  std::vector<FrameStats> frames;
+  for (int f = 0; f < 20; ++f)
+  {
+    const FrameStats fa = a.frame();
+    frames.push_back(b.frame());
+    EXPECT_NEAR(frames.back().SimulatedSeconds, frames.back().FrameSeconds, 1e-15) << "frame " << f;
+    EXPECT_NEAR(fa.SimulatedSeconds, fa.FrameSeconds, 1e-15);
+    EXPECT_EQ(frames.back().Collisions, fa.Collisions) << "frame " << f;
+  }
+  for (std::size_t i = 0; i < a.bodies().size(); ++i)
+  {
+    EXPECT_EQ(a.bodies()[i].Where.T, b.bodies()[i].Where.T) << "body " << i;
+  }
+  EXPECT_EQ(a.time(), b.time());
+  EXPECT_NEAR(CollisionSimulation::summarize(frames, kept.BudgetMs).SimulatedRatio, 1.0, 1e-12);
+}
+
+TEST(CollisionSimulation, KeepBudgetSlowsTheSimulationAndStaysConservative)
+{
+  // A budget no step can meet (1 ns): after the first frame (which learns the detection rate)
+  // every frame advances at most its shortest step dt_r / (4 MaxDetectionSteps), and more than
+  // nothing; the simulated time is the sum of the frames' advances; and the slowed loop misses
+  // no collision (Verify) and never ends a frame in contact.
+  SimulationOptions options;
+  options.Objects = 216;
+  options.Speed = 20.0;
+  options.BudgetMs = 1e-6;
+  options.KeepBudget = true;
+  options.Verify = true;
+  CollisionSimulation simulation(options);
+  const double least = options.FrameSeconds / (4.0 * options.MaxDetectionSteps);
+  std::vector<FrameStats> frames;
+  double simulated = 0.0;
+  for (int f = 0; f < 40; ++f)
+  {
+    frames.push_back(simulation.frame());
+    const FrameStats& stats = frames.back();
+    simulated += stats.SimulatedSeconds;
+    EXPECT_EQ(stats.Missed, 0U) << "frame " << f;
+    ASSERT_EQ(collidingPairs(simulation.bodies()), 0U) << "frame " << f;
+    if (f > 0)
+    {
+      EXPECT_GT(stats.SimulatedSeconds, 0.0) << "frame " << f;
+      EXPECT_LE(stats.SimulatedSeconds, least * (1.0 + 1e-9)) << "frame " << f;
+    }
+  }
+  EXPECT_NEAR(simulation.time(), simulated, 1e-12);
+  const auto summary = CollisionSimulation::summarize(frames, options.BudgetMs);
+  EXPECT_NEAR(summary.SimulatedRatio, simulated / (40 * options.FrameSeconds), 1e-12);
+  EXPECT_LT(summary.SimulatedRatio, 0.1);
+  EXPECT_LE(summary.MinSimulatedRatio, 1.0 / (4.0 * options.MaxDetectionSteps) + 1e-9);
 }
 
 TEST(CollisionSimulation, LazyPosesEqualTheClosedForm)

@@ -49,6 +49,10 @@ public:
        this->Budget,
        "Frame budget in ms for interruptible detection (default: none, every pair exact)")
       ->check(CLI::PositiveNumber);
+    c->add_flag("--keep-budget",
+      this->KeepBudget,
+      "With --budget-ms: when a frame's detection would overrun the budget, advance less "
+      "simulated time (the simulation runs slower than real time) instead");
     c->add_option("--steps", this->Frames, "Rendering steps (frames) to run")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
@@ -95,6 +99,11 @@ public:
     options.Adaptive = !this->Fixed;
     options.Seed = this->Seed;
     options.Stagger = this->Stagger;
+    if (this->KeepBudget && !(this->Budget > 0))
+    {
+      throw parallax::Error("simulate", "--keep-budget needs --budget-ms");
+    }
+    options.KeepBudget = this->KeepBudget;
     std::unique_ptr<parallax::CollisionSimulation> simulation =
       scene ? std::make_unique<parallax::CollisionSimulation>(scene->Bodies, scene->World, options)
             : std::make_unique<parallax::CollisionSimulation>(options);
@@ -108,6 +117,9 @@ public:
         { "scheduling", this->Schedule },
         { "restitution", options.Restitution },
         { "budget_ms", this->Budget > 0 ? nlohmann::json(this->Budget) : nlohmann::json() },
+        { "keep_budget", options.KeepBudget },
+        { "simulated_time_ratio", s.SimulatedRatio },
+        { "simulated_time_ratio_min", s.MinSimulatedRatio },
         { "frames", s.Frames },
         { "frame_ms_median", s.MedianMs },
         { "frame_ms_mean", s.MeanMs },
@@ -121,7 +133,8 @@ public:
         { "retested_after_maybe", s.Unstuck },
         { "sent_back_untested", s.Conservative },
         { "bounds_computed", s.BoundUpdates },
-        { "queue_rebuilds", s.Rebuilds },
+        { "queue_rebuilds", simulation->queueStatistics().Rebuilds },
+        { "setup_ms", simulation->setupMilliseconds() },
         { "stagger", options.Stagger },
         { "missed", this->Verify ? nlohmann::json(s.Missed) : nlohmann::json() },
         { "frame_cpu_ms_median", s.MedianCpuMs },
@@ -149,7 +162,8 @@ public:
     out << "\nbroad phase: " << this->Method << "\nscheduling: " << this->Schedule << "\nbudget: ";
     if (this->Budget > 0)
     {
-      out << this->Budget << " ms\n";
+      out << this->Budget << " ms" << (options.KeepBudget ? " (kept: the simulation may slow)" : "")
+          << '\n';
     }
     else
     {
@@ -162,8 +176,9 @@ public:
         << "candidate pairs: " << s.CandidatePairs << "\npairs tested: " << s.PairsTested
         << "\ncollisions found: " << s.Collisions << " (still maybe at the deadline: " << s.Maybe
         << ")\npairs sent back untested after the deadline: " << s.Conservative
-        << "\nspace-time bounds computed: " << s.BoundUpdates << " (queue rebuilds: " << s.Rebuilds
-        << ")\n";
+        << "\nspace-time bounds computed: " << s.BoundUpdates
+        << " (queue rebuilds: " << simulation->queueStatistics().Rebuilds
+        << ", the first one at setup, " << simulation->setupMilliseconds() << " ms)\n";
     if (this->Verify)
     {
       out << "verify: collisions among pairs not examined: " << s.Missed << '\n';
@@ -175,6 +190,8 @@ public:
         << "; horizon boxes renewed one by one: " << s.Refreshes << '\n';
     if (this->Budget > 0)
     {
+      out << "simulated time: " << 100.0 * s.SimulatedRatio << " % of real time (slowest frame "
+          << 100.0 * s.MinSimulatedRatio << " %)\n";
       out << "frames over 1.1 x budget: " << s.OverBudget << " (by CPU time: " << s.OverBudgetCpu
           << "); detection over 1.1 x budget: " << s.OverBudgetDetection
           << " (by CPU time: " << s.OverBudgetDetectionCpu << ")\n";
@@ -190,6 +207,7 @@ private:
   bool Verify = false;
   std::string Method = "grid";
   double Budget = 0.0;
+  bool KeepBudget = false;
   int Frames = 60;
   int SubSteps = 2;
   bool Fixed = false;

@@ -238,6 +238,9 @@ void CollisionSimulation::initializeMotion()
   this->AngleStart.assign(n, 0.0);
   this->Spin.assign(n, 0.0);
   this->Stamp.assign(n, 0);
+  // The per-step buffers at their size now, so the first frame does not allocate them.
+  this->Motion.resize(n);
+  this->Involved.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i)
   {
     this->anchor(i);

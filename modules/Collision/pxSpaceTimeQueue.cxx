@@ -612,7 +612,7 @@ double SpaceTimeQueue::horizonEnd()
   }
   while (!this->LateExpiries.empty() && !valid(this->LateExpiries.front()))
   {
-    std::pop_heap(this->LateExpiries.begin(), this->LateExpiries.end(), endsLater);
+    std::pop_heap(this->LateExpiries.begin(), this->LateExpiries.end(), EndsLater());
     this->LateExpiries.pop_back();
   }
   double end = std::numeric_limits<double>::infinity();
@@ -641,7 +641,7 @@ int SpaceTimeQueue::popExpiring(double t)
     return body;
   }
   const int body = this->LateExpiries.front().Body;
-  std::pop_heap(this->LateExpiries.begin(), this->LateExpiries.end(), endsLater);
+  std::pop_heap(this->LateExpiries.begin(), this->LateExpiries.end(), EndsLater());
   this->LateExpiries.pop_back();
   return body;
 }
@@ -660,7 +660,7 @@ void SpaceTimeQueue::setExpiry(int i, double end)
     else
     {
       this->LateExpiries.push_back({ end, i });
-      std::push_heap(this->LateExpiries.begin(), this->LateExpiries.end(), endsLater);
+      std::push_heap(this->LateExpiries.begin(), this->LateExpiries.end(), EndsLater());
     }
   }
 }

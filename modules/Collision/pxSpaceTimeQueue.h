@@ -188,7 +188,10 @@ private:
     int Body;
   };
   /** The order of the min-heap of late expiries (std::push_heap keeps the largest first). */
-  static bool endsLater(const Expiry& a, const Expiry& b) { return a.End > b.End; }
+  struct EndsLater
+  {
+    bool operator()(const Expiry& a, const Expiry& b) const { return a.End > b.End; }
+  };
   int pairIndex(int i, int j) const;
   void scheduleIndex(int p, double now);
   void addPair(int i, int j, double now);

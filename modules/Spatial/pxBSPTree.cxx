@@ -152,9 +152,13 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
   this->Depth = 0;
   this->InputPolygons = static_cast<std::int64_t>(mesh.numberOfTriangles());
   if (options.Candidates < 1 || options.ScoreSample < 1 || !(options.SplitWeight >= 0) ||
-      !(options.Tolerance >= 0) || options.ExhaustiveBelow < 0 || options.ClusterBelow < 0)
+      !(options.Tolerance >= 0) || options.ExhaustiveBelow < 0 || options.ClusterBelow < 0 ||
+      options.SeparatorBelow < 0 || options.SeparatorSplits < 0 || options.SeparatorSplits > 2 ||
+      !(options.SeparatorFreeBias >= 0))
   {
-    throw Error("BSP tree", "candidates and score sample must be >= 1, weight and tolerance >= 0");
+    throw Error("BSP tree",
+      "candidates and score sample must be >= 1, weight, tolerance and separator bias >= 0, "
+      "separator splits 0 to 2");
   }
   const std::size_t np = mesh.numberOfPoints();
   double lo[3] = { std::numeric_limits<double>::max(),
@@ -548,6 +552,13 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
   };
   std::vector<V3> frontPoly;
   std::vector<V3> backPoly;
+  constexpr std::uint32_t NoWitness = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::array<std::uint32_t, 3>> separatorWitness;
+  const std::size_t witnessCount = static_cast<std::size_t>(options.SeparatorSplits) + 1;
+  std::vector<std::uint32_t> listStamp;
+  std::uint32_t visit = 0;
+  std::vector<std::uint8_t> knownPeel;
+  std::vector<std::size_t> deferred;
   while (!work.empty())
   {
     WorkItem item = std::move(work.back());
@@ -634,6 +645,9 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
                                 ? m
                                 : std::min<std::size_t>(m, static_cast<std::size_t>(candidates));
     std::uniform_int_distribution<std::size_t> pickCandidate(0, m - 1);
+    const bool separated =
+      !peeling && m > 2 && m <= static_cast<std::size_t>(options.SeparatorBelow);
+    bool scanned = false;
     // A candidate with sampled fragments on both sides (or split) proves the node is not a
     // convex cluster; only nodes without such a witness get the exact O(m^2) test.
     bool mayBeCluster = m >= 2 && m <= static_cast<std::size_t>(options.ClusterBelow) && !peeling;
@@ -643,6 +657,19 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     auto tryCandidate = [&]()
     {
       const std::uint32_t f = tries == m ? list[c] : list[pickCandidate(rng)];
+      if (scanned)
+      {
+        // Scored exactly by the separator scan unless it split witnessCount fragments.
+        std::size_t known = 0;
+        for (std::uint32_t w : separatorWitness[f])
+        {
+          known += w != NoWitness && listStamp[w] == visit;
+        }
+        if (known < witnessCount)
+        {
+          return;
+        }
+      }
       std::size_t front = 0;
       std::size_t back = 0;
       const double s = score(
@@ -680,7 +707,129 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       this->ClusterFragments += m;
       continue;
     }
-    if (sweeping)
+    if (separated)
+    {
+      // Separators: the plane of every polygon is scored exactly if it splits at most
+      // SeparatorSplits fragments; the count stops at the next split fragment (on a curved
+      // patch a polygon's plane crosses about sqrt(m) of the m fragments, most of them near
+      // the polygon: the count starts with the polygon's neighbours in the list) or as soon as
+      // the score cannot win. Random candidates miss most of these planes, which on a
+      // connected surface are the cheap cuts of the nodes of 16-128 fragments.
+      // The split fragments found are the plane's witnesses: a witness that reached a
+      // descendant whole is split there as well, so a plane with SeparatorSplits + 1 witnesses
+      // in the list (stamped with the node's visit) is not counted again.
+      scanned = true;
+      ++visit;
+      separatorWitness.resize(this->Fragments.size(), { NoWitness, NoWitness, NoWitness });
+      listStamp.resize(this->Fragments.size(), 0);
+      knownPeel.resize(this->Fragments.size(), 0);
+      clusterX.resize(m);
+      clusterY.resize(m);
+      clusterZ.resize(m);
+      clusterR.resize(m);
+      for (std::size_t k = 0; k < m; ++k)
+      {
+        const std::uint32_t g = list[k];
+        listStamp[g] = visit;
+        const auto& sphere = spheres[g];
+        clusterX[k] = sphere[0];
+        clusterY[k] = sphere[1];
+        clusterZ[k] = sphere[2];
+        clusterR[k] = sphere[3] + margin;
+      }
+      auto scanPlane = [&](std::size_t i)
+      {
+        const std::uint32_t f = list[i];
+        auto& witness = separatorWitness[f];
+        std::size_t known = 0;
+        for (std::size_t k = 0; k < witnessCount; ++k)
+        {
+          known += witness[k] != NoWitness && listStamp[witness[k]] == visit;
+        }
+        if (known == witnessCount)
+        {
+          return;
+        }
+        const Plane& p = planes[f];
+        std::size_t front = 0;
+        std::size_t back = 0;
+        std::size_t spans = 0;
+        witness.fill(NoWitness);
+        std::size_t at = i;
+        for (std::size_t k = 0; k < m; ++k)
+        {
+          at = at + 1 == m ? 0 : at + 1;
+          const std::uint32_t g = list[at];
+          // The bounding spheres first (as classify() does), from the arrays of the list.
+          const double d = p[0] * clusterX[at] + p[1] * clusterY[at] + p[2] * clusterZ[at] + p[3];
+          const int side = d > clusterR[at]    ? static_cast<int>(FrontSide)
+                           : d < -clusterR[at] ? static_cast<int>(BackSide)
+                           : g == f            ? static_cast<int>(OnPlane)
+                                               : classify(p, g);
+          if (side == Spanning)
+          {
+            witness[spans++] = g;
+            if (spans == witnessCount)
+            {
+              return;
+            }
+          }
+          front += side == FrontSide;
+          back += side == BackSide;
+          if ((k & 7) == 7)
+          {
+            const double imbalance =
+              std::abs(static_cast<double>(front) - static_cast<double>(back)) -
+              static_cast<double>(m - 1 - k);
+            if (options.SplitWeight * static_cast<double>(spans) + std::max(0.0, imbalance) >=
+                bestScore)
+            {
+              return;
+            }
+          }
+        }
+        const double s = options.SplitWeight * static_cast<double>(spans) +
+                         std::abs(static_cast<double>(front) - static_cast<double>(back));
+        if (s < bestScore)
+        {
+          bestScore = s;
+          bestPlane = p;
+          bestFree = false;
+        }
+        if (spans == 0 && (front == 0 || back == 0))
+        {
+          knownPeel[f] = 1;
+        }
+      };
+      // Known peels (all others on one side, in an ancestor and so here: they score about
+      // m - 1) last, and only while they can still win.
+      deferred.clear();
+      for (std::size_t i = 0; i < m; ++i)
+      {
+        if (knownPeel[list[i]])
+        {
+          deferred.push_back(i);
+          continue;
+        }
+        scanPlane(i);
+      }
+      for (std::size_t i : deferred)
+      {
+        if (static_cast<double>(m - 1) < bestScore)
+        {
+          scanPlane(i);
+        }
+      }
+    }
+    // After the separators, a polygon plane that splits a fragment scores at least SplitWeight.
+    const bool settled =
+      separated && bestScore <= options.SplitWeight * static_cast<double>(witnessCount);
+    const bool sweepSettled = separated && bestScore <= options.SplitWeight;
+    if (settled)
+    {
+      c = tries;
+    }
+    if (sweeping && !sweepSettled)
     {
       // Free planes before the remaining polygon planes (their scores bound those): along x,
       // y, z and, with PrincipalPlanes, the two main axes of the sampled fragments' centres,
@@ -734,6 +883,12 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
             sweptPlane = swept[k];
           }
         }
+      }
+      if (separated && sweptScore >= options.SplitWeight)
+      {
+        // A free plane that splits: the scan scored every polygon plane of few splits
+        // exactly, and on connected surfaces such cuts leave worse children than their score.
+        sweptScore += options.SeparatorFreeBias;
       }
       if (sweptScore < bestScore)
       {
@@ -916,8 +1071,23 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
                        (frontList.empty() || backList.empty()) && child.size() > 2;
     if (chain && !peeling && child.size() <= PeelTestBelow)
     {
+      knownPeel.resize(this->Fragments.size(), 0);
       for (std::uint32_t f : child)
       {
+        if (separated)
+        {
+          // The child is the list less the fragments in the plane: a witness stamped for the
+          // list is in the child (or in the plane: then a peel is missed, which costs a search).
+          bool known = false;
+          for (std::uint32_t w : separatorWitness[f])
+          {
+            known |= w != NoWitness && listStamp[w] == visit;
+          }
+          if (known)
+          {
+            continue;
+          }
+        }
         const Plane& p = planes[f];
         int sides = OnPlane;
         for (std::uint32_t g : child)
@@ -931,6 +1101,7 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
         if (sides != Spanning)
         {
           childPeels.push_back(f);
+          knownPeel[f] = 1;
         }
       }
       if (childPeels.size() == child.size() &&

@@ -25,7 +25,10 @@ namespace parallax
  * extreme vertex of a sampled fragment (a sweep over the sorted extents, exact on the
  * sample: it finds the gaps between the two sides of a thin shell and the planes between rows
  * of a structured mesh); without, axis-aligned planes at the 35, 50 and 65 % quantiles of the
- * node's vertex coordinates (nine planes, the behaviour before 2026-12-12). Straddling
+ * node's vertex coordinates (nine planes, the behaviour before 2026-12-12). In nodes of at
+ * most SeparatorBelow fragments every polygon plane that splits at most SeparatorSplits
+ * fragments is scored exactly (separators, see Options; the cheap cuts of a connected
+ * surface, which random candidates miss). Straddling
  * polygons are split and every fragment is kept (convex polygons with the source triangle's id);
  * polygons in a node's plane are stored at the node. Vertices within Tolerance (relative to the
  * bounding-box diagonal; default 1e-6, above float precision, so float meshes' planar quads stay
@@ -102,6 +105,32 @@ public:
      * fragments per input at 12 candidates, in two thirds of the time (2.0 s CPU, not 3.2).
      */
     bool PeelChains = true;
+    /**
+     * Separators (since 2026-12-13, round 3): nodes of at most this many fragments score the
+     * plane of every polygon that splits at most SeparatorSplits fragments exactly (a count
+     * stops at the next split fragment or when the plane cannot win; planes whose split
+     * fragments reached the node whole are not counted again), instead of Candidates random
+     * ones; random polygon candidates are then scored only if they split more, and the swept
+     * planes only while no plane without a split and of imbalance <= SplitWeight is known.
+     * On a connected surface these cheap cuts are rare and random candidates miss them:
+     * blade decimated to 100,000 triangles 1.70 fragments per input instead of 1.77
+     * (quadric) and 1.59 instead of 1.67 (DecimatePro), whole blade 1.65 instead of 1.72,
+     * in about the same build time (0: never).
+     */
+    int SeparatorBelow = 64;
+    /**
+     * Separators may split up to this many fragments (0 to 2). 1: 1.68 and 1.57 on the
+     * decimated blades (whole blade 1.63) for 5-10 % more build time; 1 with SeparatorBelow
+     * 128: 1.65 and 1.52 for 15-20 % more.
+     */
+    int SeparatorSplits = 0;
+    /**
+     * In nodes with separators a swept free plane that splits fragments competes with its
+     * score plus this (the greedy score overrates such cuts on a connected surface: 1 % fewer
+     * fragments on the decimated blades at 8; the holes of blade-100k need the swept
+     * planes, larger values lose there; 0: none).
+     */
+    double SeparatorFreeBias = 8.0;
     double Tolerance = 1e-6;
     unsigned Seed = 1;
   };

@@ -97,6 +97,7 @@ bool vtkPxBSPTree::BuildTree(vtkPolyData* input)
     options.SplitWeight = this->SplitWeight;
     options.FreePlanes = this->FreePlanes;
     options.ClusterBelow = this->ClusterBelow;
+    options.SeparatorBelow = this->SeparatorBelow;
     options.Seed = this->Seed;
     options.Tolerance = this->Tolerance;
     this->Tree->build(mesh, options);
@@ -193,6 +194,7 @@ void vtkPxBSPTree::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SplitWeight: " << this->SplitWeight << "\n";
   os << indent << "FreePlanes: " << this->FreePlanes << "\n";
   os << indent << "ClusterBelow: " << this->ClusterBelow << "\n";
+  os << indent << "SeparatorBelow: " << this->SeparatorBelow << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "Nodes: " << this->GetNumberOfNodes() << "\n";
   os << indent << "Fragments: " << this->GetNumberOfFragments() << "\n";

@@ -55,6 +55,12 @@ public:
   vtkSetClampMacro(ClusterBelow, int, 0, VTK_INT_MAX);
   vtkGetMacro(ClusterBelow, int);
   /**
+   * Nodes of at most this many fragments score every polygon plane that splits nothing
+   * exactly (parallax::BSPTree::Options::SeparatorBelow; default 64, 0: never).
+   */
+  vtkSetClampMacro(SeparatorBelow, int, 0, VTK_INT_MAX);
+  vtkGetMacro(SeparatorBelow, int);
+  /**
    * Vertices closer to a plane than Tolerance times the bounding-box diagonal count as on it
    * (default 1e-6). Larger values (1e-4) split far fewer nearly coplanar neighbours of smooth
    * meshes, at the price of an order that is exact only up to that depth difference.
@@ -98,6 +104,7 @@ protected:
   double SplitWeight = 12.0;
   bool FreePlanes = true;
   int ClusterBelow = 256;
+  int SeparatorBelow = 64;
   unsigned int Seed = 1;
   double Tolerance = 1e-6;
 

@@ -368,7 +368,10 @@ void BSPBuild(benchmark::State& state)
   options.Candidates = static_cast<int>(state.range(2));
   // Fourth argument 0: the heuristic before the sweep planes (quantile planes, no principal
   // axes, no sample growth, no peel chains), the baseline in the same run; 1: sweep planes
-  // without peel chains (the default of 2026-12-12); 2: with peel chains (the default).
+  // without peel chains (the default of 2026-12-12); 2: with peel chains (no separators, the
+  // default before round 3); 3: with separators as well (the default: below 64 fragments,
+  // without splits); 4: separators below 128 fragments with up to one split. The PX_BSP_*
+  // variables below override all of them.
   if (state.range(3) == 0)
   {
     options.SweepPlanes = false;
@@ -376,6 +379,15 @@ void BSPBuild(benchmark::State& state)
     options.SampleGrowth = 0;
   }
   options.PeelChains = state.range(3) >= 2;
+  if (state.range(3) < 3)
+  {
+    options.SeparatorBelow = 0;
+  }
+  else if (state.range(3) == 4)
+  {
+    options.SeparatorBelow = 128;
+    options.SeparatorSplits = 1;
+  }
   if (const char* s = std::getenv("PX_BSP_WEIGHT"))
   {
     options.SplitWeight = std::atof(s);
@@ -415,6 +427,18 @@ void BSPBuild(benchmark::State& state)
   if (const char* s = std::getenv("PX_BSP_PRINCIPAL"))
   {
     options.PrincipalPlanes = std::atoi(s) != 0;
+  }
+  if (const char* s = std::getenv("PX_BSP_SEPARATOR"))
+  {
+    options.SeparatorBelow = std::atoi(s);
+  }
+  if (const char* s = std::getenv("PX_BSP_SEPARATOR_SPLITS"))
+  {
+    options.SeparatorSplits = std::atoi(s);
+  }
+  if (const char* s = std::getenv("PX_BSP_SEPARATOR_BIAS"))
+  {
+    options.SeparatorFreeBias = std::atof(s);
   }
   if (const char* s = std::getenv("PX_BSP_TOLERANCE"))
   {
@@ -531,9 +555,13 @@ int main(int argc, char** argv)
   for (int mesh : { 0, 1, 2, 3, 4 })
   {
     // Arguments: mesh, split weight, candidates, heuristic (0 quantile planes, 1 sweep planes,
-    // 2 sweep planes and peel chains); the first is the default, the second the default of
-    // 2026-12-12, the third the one before (weight 8, quantile planes).
-    for (const std::vector<std::int64_t>& args : { std::vector<std::int64_t>{ mesh, 12, 12, 2 },
+    // 2 sweep planes and peel chains, 3 with separators below 64 fragments as well, 4 with
+    // separators below 128 of up to one split); the first is the default, 12/12/2 the
+    // default before round 3, 12/8/1 the default of 2026-12-12, 8/8/0 the one before.
+    for (const std::vector<std::int64_t>& args : { std::vector<std::int64_t>{ mesh, 12, 12, 3 },
+           { mesh, 12, 12, 4 },
+           { mesh, 12, 8, 3 },
+           { mesh, 12, 12, 2 },
            { mesh, 12, 8, 1 },
            { mesh, 8, 8, 0 },
            { mesh, 12, 8, 2 },

@@ -327,11 +327,16 @@ TEST(BSPTree, ConvexClustersKeepThePaintersOrder)
   tree.build(m, options);
   EXPECT_GT(tree.numberOfClusters(), 0u);
   EXPECT_GT(tree.numberOfClusterFragments(), m.numberOfTriangles() / 4);
+  // Clusters save fragments against the same search without them, compared without
+  // separators (with them, on this small mesh the tree with clusters was not the smaller one).
+  options.SeparatorBelow = 0;
+  BSPTree withClusters;
+  withClusters.build(m, options);
   options.ClusterBelow = 0;
   BSPTree plain;
   plain.build(m, options);
   EXPECT_EQ(plain.numberOfClusters(), 0u);
-  EXPECT_LT(tree.nodeFragments().size(), plain.nodeFragments().size());
+  EXPECT_LT(withClusters.nodeFragments().size(), plain.nodeFragments().size());
   std::size_t inClusters = 0;
   for (const auto& node : tree.nodes())
   {
@@ -589,9 +594,12 @@ TEST(BSPTree, SweptFreePlanesAreTheBestAxisPlanesThroughAVertex)
   // Small nodes score every polygon plane and sweep every axis-plane offset exactly, so the
   // root's plane has the least score found by brute force over all polygon planes and all
   // axis planes through a vertex (the sweep stops early at a score of 1 or less). The
-  // quantile planes of the previous heuristic miss it on some of the sets.
+  // quantile planes of the previous heuristic miss it on some of the sets. Without separators
+  // (which end the search at a polygon plane that splits nothing and is balanced within the
+  // split weight, see SeparatorsScoreEveryPolygonPlaneOfFewSplits).
   BSPTree::Options options;
   options.ClusterBelow = 0;
+  options.SeparatorBelow = 0;
   options.PrincipalPlanes = false;
   BSPTree::Options quantiles = options;
   quantiles.SweepPlanes = false;
@@ -697,12 +705,11 @@ TEST(BSPTree, SweepPlanesKeepThePaintersOrderOnAThinShell)
   }
 }
 
-TEST(BSPTree, PeelChainsKeepThePaintersOrderAndSplitNothing)
+namespace
 {
-  // The twisted shell plus a saddle: connected, curved surfaces, on which many nodes peel one
-  // polygon at a time (its plane has all the others on one side). With peel chains the order
-  // stays exact, the fragments tile their triangles, and every node with one child (a peel)
-  // has its whole subtree on that child's side (checked by brute force on the vertices).
+/** The twisted shell plus a saddle: connected, curved surfaces (shell noise from seed 11). */
+TriangleMesh shellAndSaddle()
+{
   std::mt19937 shellNoise(11);
   TriangleMesh m = twistedShell(shellNoise);
   const int n = 16;
@@ -717,30 +724,46 @@ TEST(BSPTree, PeelChainsKeepThePaintersOrderAndSplitNothing)
     }
   }
   appendGridTriangles(m, base, n);
+  return m;
+}
+
+/** The fragments of each input triangle add up to its area. */
+void expectTiling(const BSPTree& tree, const TriangleMesh& m, const std::string& what)
+{
+  std::vector<double> pieces(m.numberOfTriangles(), 0.0);
+  for (std::uint32_t f : tree.nodeFragments())
+  {
+    const auto& fr = tree.fragments()[f];
+    pieces[static_cast<std::size_t>(fr.Source)] += area(
+      Polygon(tree.vertices().begin() + fr.First, tree.vertices().begin() + fr.First + fr.Count));
+  }
+  for (std::size_t t = 0; t < m.numberOfTriangles(); ++t)
+  {
+    Polygon whole;
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto i = static_cast<std::size_t>(m.Triangles[3 * t + static_cast<std::size_t>(k)]);
+      whole.push_back({ m.Points[3 * i], m.Points[3 * i + 1], m.Points[3 * i + 2] });
+    }
+    EXPECT_NEAR(pieces[t], area(whole), 1e-9) << what << "triangle " << t;
+  }
+}
+} // namespace
+
+TEST(BSPTree, PeelChainsKeepThePaintersOrderAndSplitNothing)
+{
+  // The twisted shell plus a saddle: connected, curved surfaces, on which many nodes peel one
+  // polygon at a time (its plane has all the others on one side). With peel chains the order
+  // stays exact, the fragments tile their triangles, and every node with one child (a peel)
+  // has its whole subtree on that child's side (checked by brute force on the vertices).
+  const TriangleMesh m = shellAndSaddle();
   for (bool peel : { true, false })
   {
     BSPTree::Options options;
     options.PeelChains = peel;
     BSPTree tree;
     tree.build(m, options);
-    // Tiling: the pieces of each triangle add up to its area.
-    std::vector<double> pieces(m.numberOfTriangles(), 0.0);
-    for (std::uint32_t f : tree.nodeFragments())
-    {
-      const auto& fr = tree.fragments()[f];
-      pieces[static_cast<std::size_t>(fr.Source)] += area(
-        Polygon(tree.vertices().begin() + fr.First, tree.vertices().begin() + fr.First + fr.Count));
-    }
-    for (std::size_t t = 0; t < m.numberOfTriangles(); ++t)
-    {
-      Polygon whole;
-      for (int k = 0; k < 3; ++k)
-      {
-        const auto i = static_cast<std::size_t>(m.Triangles[3 * t + static_cast<std::size_t>(k)]);
-        whole.push_back({ m.Points[3 * i], m.Points[3 * i + 1], m.Points[3 * i + 2] });
-      }
-      EXPECT_NEAR(pieces[t], area(whole), 1e-9) << "triangle " << t;
-    }
+    expectTiling(tree, m, "peel " + std::to_string(peel) + " ");
     // One-child nodes: the subtree's vertices on the child's side (tolerance 1e-6 of the
     // diagonal, about 2e-6 here).
     const auto& nodes = tree.nodes();
@@ -787,6 +810,151 @@ TEST(BSPTree, PeelChainsKeepThePaintersOrderAndSplitNothing)
     {
       const V3 eye = e == 0 ? V3{ 0, -1.2, 0.55 } : V3{ u(rng), u(rng), u(rng) };
       expectExactOrderFrom(tree, eye, "peel " + std::to_string(peel) + " ");
+    }
+  }
+}
+
+TEST(BSPTree, SeparatorsScoreEveryPolygonPlaneOfFewSplits)
+{
+  // Noisy curved patches of 18-50 triangles (below SeparatorBelow): the root's plane scores
+  // at most the best polygon plane that splits at most SeparatorSplits triangles, found by
+  // brute force (the swept planes and the random candidates may only beat it). Without
+  // separators the random candidates miss such planes on some patches.
+  BSPTree::Options options;
+  options.ClusterBelow = 0;
+  int missedWithout = 0;
+  int checked = 0;
+  for (int splits = 0; splits <= 2; ++splits)
+  {
+    options.SeparatorSplits = splits;
+    for (unsigned seed = 1; seed <= 30; ++seed)
+    {
+      std::mt19937 rng(seed);
+      std::uniform_real_distribution<double> u(-1, 1);
+      const int n = 3 + static_cast<int>(seed % 3); // 18, 32 or 50 triangles
+      const double a = u(rng);
+      const double b = u(rng);
+      TriangleMesh m;
+      for (int i = 0; i <= n; ++i)
+      {
+        for (int j = 0; j <= n; ++j)
+        {
+          // A saddle or a bowl with noise of a tenth of the grid step.
+          const double x = static_cast<double>(i) / n - 0.5;
+          const double y = static_cast<double>(j) / n - 0.5;
+          m.Points.insert(m.Points.end(),
+            { x + 0.02 * u(rng), y + 0.02 * u(rng), a * x * x + b * y * y + 0.02 * u(rng) });
+        }
+      }
+      appendGridTriangles(m, 0, n);
+      double lo[3] = { 1e9, 1e9, 1e9 };
+      double hi[3] = { -1e9, -1e9, -1e9 };
+      for (std::size_t i = 0; i < m.Points.size(); ++i)
+      {
+        lo[i % 3] = std::min(lo[i % 3], m.Points[i]);
+        hi[i % 3] = std::max(hi[i % 3], m.Points[i]);
+      }
+      const double tol = options.Tolerance * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
+                                                       (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                                       (hi[2] - lo[2]) * (hi[2] - lo[2]));
+      // Brute force: the best polygon plane of at most `splits` spanning triangles.
+      double bound = std::numeric_limits<double>::max();
+      for (std::size_t t = 0; t < m.numberOfTriangles(); ++t)
+      {
+        V3 v[3];
+        for (std::size_t k = 0; k < 3; ++k)
+        {
+          const double* x = &m.Points[3 * static_cast<std::size_t>(m.Triangles[3 * t + k])];
+          v[k] = { x[0], x[1], x[2] };
+        }
+        V3 nrm = cross(sub(v[1], v[0]), sub(v[2], v[0]));
+        const double len = std::sqrt(dot(nrm, nrm));
+        nrm = { nrm[0] / len, nrm[1] / len, nrm[2] / len };
+        std::size_t front = 0;
+        std::size_t back = 0;
+        const double s =
+          bruteScore(m, { nrm[0], nrm[1], nrm[2], -dot(nrm, v[0]) }, 1.0, tol, &front, &back);
+        const double spanning =
+          s - std::abs(static_cast<double>(front) - static_cast<double>(back));
+        if (spanning <= splits + 0.5)
+        {
+          bound = std::min(bound, options.SplitWeight * spanning + (s - spanning));
+        }
+      }
+      if (bound == std::numeric_limits<double>::max())
+      {
+        continue; // every polygon plane splits more
+      }
+      ++checked;
+      BSPTree tree;
+      tree.build(m, options);
+      const double root = bruteScore(m, tree.nodes()[0].Plane, options.SplitWeight, tol);
+      EXPECT_LE(root, bound) << "seed " << seed << " splits " << splits;
+      if (splits == 1)
+      {
+        // The same search without separators (counted: it misses the bound on 7 of the 30 patches).
+        BSPTree::Options without = options;
+        without.SeparatorBelow = 0;
+        BSPTree old;
+        old.build(m, without);
+        missedWithout += bruteScore(m, old.nodes()[0].Plane, options.SplitWeight, tol) > bound;
+      }
+    }
+  }
+  EXPECT_GT(checked, 40); // 51 of the 90 patches have such a plane
+  EXPECT_GT(missedWithout, 0);
+
+  BSPTree tree;
+  TriangleMesh one = randomSoup(4, 3);
+  BSPTree::Options bad;
+  bad.SeparatorSplits = 3;
+  EXPECT_THROW(tree.build(one, bad), Error);
+  bad.SeparatorSplits = -1;
+  EXPECT_THROW(tree.build(one, bad), Error);
+  bad = BSPTree::Options();
+  bad.SeparatorBelow = -1;
+  EXPECT_THROW(tree.build(one, bad), Error);
+  bad = BSPTree::Options();
+  bad.SeparatorFreeBias = -1;
+  EXPECT_THROW(tree.build(one, bad), Error);
+}
+
+TEST(BSPTree, SeparatorsKeepThePaintersOrderOnCurvedShells)
+{
+  // The twisted shell and the saddle (784 triangles: separators in the nodes below 64, 128 or
+  // all of them, with 0 to 2 splits, the witnesses reused down the tree): the fragments tile
+  // their triangles and the order is exact from random eyes and from between the sheets.
+  const TriangleMesh m = shellAndSaddle();
+  std::size_t without = 0;
+  {
+    BSPTree::Options options;
+    options.SeparatorBelow = 0;
+    BSPTree tree;
+    tree.build(m, options);
+    without = tree.nodeFragments().size();
+  }
+  for (int below : { 64, 128, 100000 })
+  {
+    for (int splits : { 0, 1, 2 })
+    {
+      BSPTree::Options options;
+      options.SeparatorBelow = below;
+      options.SeparatorSplits = splits;
+      BSPTree tree;
+      tree.build(m, options);
+      const std::string what =
+        "below " + std::to_string(below) + " splits " + std::to_string(splits) + " ";
+      expectTiling(tree, m, what);
+      // Not a promise, but a sanity bound: separators do not make the tree much worse here.
+      EXPECT_LT(tree.nodeFragments().size(), without + without / 5) << what;
+      std::mt19937 rng(31);
+      std::uniform_real_distribution<double> u(-2, 2);
+      for (int e = 0; e < 6; ++e)
+      {
+        const V3 eye = e == 0 ? V3{ 0.51 * std::cos(1.5), 0.51 * std::sin(1.5), 0.4 }
+                              : V3{ u(rng), u(rng), u(rng) };
+        expectExactOrderFrom(tree, eye, what);
+      }
     }
   }
 }

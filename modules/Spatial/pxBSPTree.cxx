@@ -154,11 +154,11 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
   if (options.Candidates < 1 || options.ScoreSample < 1 || !(options.SplitWeight >= 0) ||
       !(options.Tolerance >= 0) || options.ExhaustiveBelow < 0 || options.ClusterBelow < 0 ||
       options.SeparatorBelow < 0 || options.SeparatorSplits < 0 || options.SeparatorSplits > 2 ||
-      !(options.SeparatorFreeBias >= 0))
+      options.SeparatorSettleBelow < 0 || !(options.SeparatorFreeBias >= 0))
   {
     throw Error("BSP tree",
-      "candidates and score sample must be >= 1, weight, tolerance and separator bias >= 0, "
-      "separator splits 0 to 2");
+      "candidates and score sample must be >= 1, weight, tolerance, separator bias and "
+      "settle size >= 0, separator splits 0 to 2");
   }
   const std::size_t np = mesh.numberOfPoints();
   double lo[3] = { std::numeric_limits<double>::max(),
@@ -631,6 +631,8 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     }
     double bestScore = std::numeric_limits<double>::max();
     bool bestFree = false;
+    // The splits of the best plane of the separator scan (none: more than SeparatorSplits).
+    std::size_t bestSeparatorSpans = std::numeric_limits<std::size_t>::max();
     const bool sweeping = options.SweepPlanes && options.FreePlanes && m > 2 && !peeling;
 
     // Polygon-plane candidates.
@@ -741,20 +743,25 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       {
         const std::uint32_t f = list[i];
         auto& witness = separatorWitness[f];
-        std::size_t known = 0;
+        // The witnesses that reached this node whole are split here as well: they count from
+        // the start (and are not counted again), so the scan only looks for the others.
+        std::array<std::uint32_t, 3> known{ { NoWitness, NoWitness, NoWitness } };
+        std::size_t spans = 0;
         for (std::size_t k = 0; k < witnessCount; ++k)
         {
-          known += witness[k] != NoWitness && listStamp[witness[k]] == visit;
+          if (witness[k] != NoWitness && listStamp[witness[k]] == visit)
+          {
+            known[spans++] = witness[k];
+          }
         }
-        if (known == witnessCount)
+        if (spans == witnessCount || options.SplitWeight * static_cast<double>(spans) >= bestScore)
         {
           return;
         }
+        witness = known;
         const Plane& p = planes[f];
         std::size_t front = 0;
         std::size_t back = 0;
-        std::size_t spans = 0;
-        witness.fill(NoWitness);
         std::size_t at = i;
         for (std::size_t k = 0; k < m; ++k)
         {
@@ -766,7 +773,7 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
                            : d < -clusterR[at] ? static_cast<int>(BackSide)
                            : g == f            ? static_cast<int>(OnPlane)
                                                : classify(p, g);
-          if (side == Spanning)
+          if (side == Spanning && g != known[0] && g != known[1])
           {
             witness[spans++] = g;
             if (spans == witnessCount)
@@ -795,6 +802,7 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
           bestScore = s;
           bestPlane = p;
           bestFree = false;
+          bestSeparatorSpans = spans;
         }
         if (spans == 0 && (front == 0 || back == 0))
         {
@@ -824,7 +832,12 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     // After the separators, a polygon plane that splits a fragment scores at least SplitWeight.
     const bool settled =
       separated && bestScore <= options.SplitWeight * static_cast<double>(witnessCount);
-    const bool sweepSettled = separated && bestScore <= options.SplitWeight;
+    // In nodes of at most SeparatorSettleBelow fragments a separator that splits nothing ends
+    // the search whatever its imbalance: the swept planes are not tried.
+    const bool sweepSettled =
+      separated &&
+      (bestScore <= options.SplitWeight ||
+        (bestSeparatorSpans == 0 && m <= static_cast<std::size_t>(options.SeparatorSettleBelow)));
     if (settled)
     {
       c = tries;

@@ -115,15 +115,17 @@ public:
      * On a connected surface these cheap cuts are rare and random candidates miss them:
      * blade decimated to 100,000 triangles 1.70 fragments per input instead of 1.77
      * (quadric) and 1.59 instead of 1.67 (DecimatePro), whole blade 1.65 instead of 1.72,
-     * in about the same build time (0: never).
+     * in about the same build time (0: never). 128 since round 4 (64 before; with
+     * SeparatorSplits 1 and SeparatorSettleBelow): 1.64 and 1.52, whole blade 1.60.
      */
-    int SeparatorBelow = 64;
+    int SeparatorBelow = 128;
     /**
      * Separators may split up to this many fragments (0 to 2). 1: 1.68 and 1.57 on the
      * decimated blades (whole blade 1.63) for 5-10 % more build time; 1 with SeparatorBelow
-     * 128: 1.65 and 1.52 for 15-20 % more.
+     * 128: 1.65 and 1.52 for 15-20 % more (round 3). Default 1 since round 4 (0 before),
+     * which SeparatorSettleBelow made affordable; 2: 1.63 and 1.50 for 5-15 % more time.
      */
-    int SeparatorSplits = 0;
+    int SeparatorSplits = 1;
     /**
      * In nodes with separators a swept free plane that splits fragments competes with its
      * score plus this (the greedy score overrates such cuts on a connected surface: 1 % fewer
@@ -131,6 +133,19 @@ public:
      * planes, larger values lose there; 0: none).
      */
     double SeparatorFreeBias = 8.0;
+    /**
+     * Round 4 (2026-12-13): in nodes with separators of at most this many fragments, a
+     * separator that splits nothing ends the search whatever its imbalance (before, and in
+     * larger nodes: only with an imbalance of at most SplitWeight; the swept planes were tried
+     * otherwise). On a connected surface the balanced free plane such a search found split
+     * fragments or cut where later cuts cost more, and the sweeps were a quarter of the build
+     * time: with the default separators (128, 1 split) the decimated blades need 1.64 and
+     * 1.52 fragments per input instead of 1.65 and 1.52, blade-100k 1.43 instead of 1.44,
+     * the decimated blades in 10-25 % less build time (blade-100k: none saved). In larger
+     * nodes the balance matters more (separators and this rule in every node of the twisted
+     * shell of the tests: 1,919 fragments, 43 % more than without separators; 0: never).
+     */
+    int SeparatorSettleBelow = 256;
     double Tolerance = 1e-6;
     unsigned Seed = 1;
   };

@@ -55,8 +55,9 @@ public:
   vtkSetClampMacro(ClusterBelow, int, 0, VTK_INT_MAX);
   vtkGetMacro(ClusterBelow, int);
   /**
-   * Nodes of at most this many fragments score every polygon plane that splits nothing
-   * exactly (parallax::BSPTree::Options::SeparatorBelow; default 64, 0: never).
+   * Nodes of at most this many fragments score every polygon plane that splits at most one
+   * fragment exactly (parallax::BSPTree::Options::SeparatorBelow; default 128 since
+   * 2026-12-13 round 4, 64 before; 0: never).
    */
   vtkSetClampMacro(SeparatorBelow, int, 0, VTK_INT_MAX);
   vtkGetMacro(SeparatorBelow, int);
@@ -104,7 +105,7 @@ protected:
   double SplitWeight = 12.0;
   bool FreePlanes = true;
   int ClusterBelow = 256;
-  int SeparatorBelow = 64;
+  int SeparatorBelow = 128;
   unsigned int Seed = 1;
   double Tolerance = 1e-6;
 

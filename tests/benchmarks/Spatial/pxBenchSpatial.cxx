@@ -369,9 +369,11 @@ void BSPBuild(benchmark::State& state)
   // Fourth argument 0: the heuristic before the sweep planes (quantile planes, no principal
   // axes, no sample growth, no peel chains), the baseline in the same run; 1: sweep planes
   // without peel chains (the default of 2026-12-12); 2: with peel chains (no separators, the
-  // default before round 3); 3: with separators as well (the default: below 64 fragments,
-  // without splits); 4: separators below 128 fragments with up to one split. The PX_BSP_*
-  // variables below override all of them.
+  // default before round 3); 3: with separators as well (below 64 fragments, without splits:
+  // the default of round 3); 4: separators below 128 fragments with up to one split; 5-8
+  // with SeparatorSettleBelow 256 (round 4; 3 and 4 without): 5 as 4 (the default since
+  // round 4), 6 as 3, 7 separators below 128 of up to two splits, 8 below 256 of up to two.
+  // The PX_BSP_* variables below override all of them.
   if (state.range(3) == 0)
   {
     options.SweepPlanes = false;
@@ -383,10 +385,12 @@ void BSPBuild(benchmark::State& state)
   {
     options.SeparatorBelow = 0;
   }
-  else if (state.range(3) == 4)
+  else
   {
-    options.SeparatorBelow = 128;
-    options.SeparatorSplits = 1;
+    const auto variant = state.range(3);
+    options.SeparatorBelow = variant == 3 || variant == 6 ? 64 : variant == 8 ? 256 : 128;
+    options.SeparatorSplits = variant == 3 || variant == 6 ? 0 : variant >= 7 ? 2 : 1;
+    options.SeparatorSettleBelow = variant >= 5 ? 256 : 0;
   }
   if (const char* s = std::getenv("PX_BSP_WEIGHT"))
   {
@@ -435,6 +439,10 @@ void BSPBuild(benchmark::State& state)
   if (const char* s = std::getenv("PX_BSP_SEPARATOR_SPLITS"))
   {
     options.SeparatorSplits = std::atoi(s);
+  }
+  if (const char* s = std::getenv("PX_BSP_SEPARATOR_SETTLE"))
+  {
+    options.SeparatorSettleBelow = std::atoi(s);
   }
   if (const char* s = std::getenv("PX_BSP_SEPARATOR_BIAS"))
   {
@@ -556,10 +564,15 @@ int main(int argc, char** argv)
   {
     // Arguments: mesh, split weight, candidates, heuristic (0 quantile planes, 1 sweep planes,
     // 2 sweep planes and peel chains, 3 with separators below 64 fragments as well, 4 with
-    // separators below 128 of up to one split); the first is the default, 12/12/2 the
-    // default before round 3, 12/8/1 the default of 2026-12-12, 8/8/0 the one before.
+    // separators below 128 of up to one split, 5-8 see BSPBuild); 12/12/5 the default of
+    // round 4, 12/12/3 the one of round 3, 12/12/2 the one before, 12/8/1 the default of
+    // 2026-12-12, 8/8/0 the one before.
     for (const std::vector<std::int64_t>& args : { std::vector<std::int64_t>{ mesh, 12, 12, 3 },
            { mesh, 12, 12, 4 },
+           { mesh, 12, 12, 5 },
+           { mesh, 12, 12, 6 },
+           { mesh, 12, 12, 7 },
+           { mesh, 12, 12, 8 },
            { mesh, 12, 8, 3 },
            { mesh, 12, 12, 2 },
            { mesh, 12, 8, 1 },

@@ -919,6 +919,128 @@ TEST(BSPTree, SeparatorsScoreEveryPolygonPlaneOfFewSplits)
   EXPECT_THROW(tree.build(one, bad), Error);
 }
 
+TEST(BSPTree, SeparatorThatSplitsNothingSettlesTheSearch)
+{
+  // SeparatorSettleBelow: noisy curved patches of 72-128 triangles (ClusterBelow 0, so the
+  // separator scan is the first search; SeparatorBelow 128). Where the best polygon plane of at
+  // most SeparatorSplits splits (brute force) splits nothing and is strictly better than every
+  // plane of one or two splits, the root's plane is a polygon's plane (no swept plane was
+  // tried) that splits nothing or scores at most as well; without the rule the swept planes
+  // win at some roots.
+  int checked = 0;
+  int freeWithout = 0;
+  for (int splits = 0; splits <= 1; ++splits)
+  {
+    for (unsigned seed = 1; seed <= 40; ++seed)
+    {
+      std::mt19937 rng(seed + 100);
+      std::uniform_real_distribution<double> u(-1, 1);
+      const int n = 6 + static_cast<int>(seed % 3); // 72, 98 or 128 triangles
+      const double a = u(rng);
+      const double b = u(rng);
+      TriangleMesh m;
+      for (int i = 0; i <= n; ++i)
+      {
+        for (int j = 0; j <= n; ++j)
+        {
+          const double x = static_cast<double>(i) / n - 0.5;
+          const double y = static_cast<double>(j) / n - 0.5;
+          m.Points.insert(m.Points.end(),
+            { x + 0.02 * u(rng), y + 0.02 * u(rng), a * x * x + b * y * y + 0.02 * u(rng) });
+        }
+      }
+      appendGridTriangles(m, 0, n);
+      BSPTree::Options options;
+      options.ClusterBelow = 0;
+      options.SeparatorBelow = 128;
+      options.SeparatorSplits = splits;
+      options.SplitWeight = 4; // cheap cuts: the swept planes win some roots without the rule
+      double lo[3] = { 1e9, 1e9, 1e9 };
+      double hi[3] = { -1e9, -1e9, -1e9 };
+      for (std::size_t i = 0; i < m.Points.size(); ++i)
+      {
+        lo[i % 3] = std::min(lo[i % 3], m.Points[i]);
+        hi[i % 3] = std::max(hi[i % 3], m.Points[i]);
+      }
+      const double tol = options.Tolerance * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
+                                                       (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                                       (hi[2] - lo[2]) * (hi[2] - lo[2]));
+      double bestFree = std::numeric_limits<double>::max();  // no split
+      double bestSplit = std::numeric_limits<double>::max(); // 1 to `splits` splits
+      for (std::size_t t = 0; t < m.numberOfTriangles(); ++t)
+      {
+        V3 v[3];
+        for (std::size_t k = 0; k < 3; ++k)
+        {
+          const double* x = &m.Points[3 * static_cast<std::size_t>(m.Triangles[3 * t + k])];
+          v[k] = { x[0], x[1], x[2] };
+        }
+        V3 nrm = cross(sub(v[1], v[0]), sub(v[2], v[0]));
+        const double len = std::sqrt(dot(nrm, nrm));
+        nrm = { nrm[0] / len, nrm[1] / len, nrm[2] / len };
+        std::size_t front = 0;
+        std::size_t back = 0;
+        const double s =
+          bruteScore(m, { nrm[0], nrm[1], nrm[2], -dot(nrm, v[0]) }, 1.0, tol, &front, &back);
+        const double imbalance = std::abs(static_cast<double>(front) - static_cast<double>(back));
+        const double spanning = s - imbalance;
+        if (spanning < 0.5)
+        {
+          bestFree = std::min(bestFree, imbalance);
+        }
+        else if (spanning <= splits + 0.5)
+        {
+          bestSplit = std::min(bestSplit, options.SplitWeight * spanning + imbalance);
+        }
+      }
+      if (!(bestFree < bestSplit) || bestFree <= options.SplitWeight)
+      {
+        continue; // no such plane, or one that settled the search before this rule
+      }
+      ++checked;
+      BSPTree tree;
+      tree.build(m, options);
+      const BSPTree::Node& root = tree.nodes()[0];
+      EXPECT_FALSE(root.FreePlane) << "seed " << seed << " splits " << splits;
+      EXPECT_LE(bruteScore(m, root.Plane, options.SplitWeight, tol), bestFree)
+        << "seed " << seed << " splits " << splits;
+      BSPTree::Options without = options;
+      without.SeparatorSettleBelow = 0;
+      BSPTree old;
+      old.build(m, without);
+      freeWithout += old.nodes()[0].FreePlane;
+    }
+  }
+  EXPECT_GT(checked, 20);     // 33 of the 80 patches
+  EXPECT_GT(freeWithout, 20); // a swept plane at every one of them without the rule
+  BSPTree::Options bad;
+  bad.SeparatorSettleBelow = -1;
+  BSPTree none;
+  EXPECT_THROW(none.build(randomSoup(4, 3), bad), Error);
+
+  // The painter's order stays exact with and without the rule (twisted shell and saddle).
+  const TriangleMesh shell = shellAndSaddle();
+  for (int settle : { 0, 256 })
+  {
+    BSPTree::Options options;
+    options.SeparatorBelow = 128;
+    options.SeparatorSplits = 1;
+    options.SeparatorSettleBelow = settle;
+    BSPTree tree;
+    tree.build(shell, options);
+    const std::string what = "settle below " + std::to_string(settle) + " ";
+    expectTiling(tree, shell, what);
+    std::mt19937 rng(41);
+    std::uniform_real_distribution<double> u(-2, 2);
+    for (int e = 0; e < 6; ++e)
+    {
+      const V3 eye = e == 0 ? V3{ 0.51 * std::cos(1.5), 0.51 * std::sin(1.5), 0.4 }
+                            : V3{ u(rng), u(rng), u(rng) };
+      expectExactOrderFrom(tree, eye, what);
+    }
+  }
+}
+
 TEST(BSPTree, SeparatorsKeepThePaintersOrderOnCurvedShells)
 {
   // The twisted shell and the saddle (784 triangles: separators in the nodes below 64, 128 or

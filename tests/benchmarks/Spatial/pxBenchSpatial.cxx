@@ -355,6 +355,36 @@ const parallax::TriangleMesh& bspMesh(int which)
   return cache.emplace(which, std::move(m)).first->second;
 }
 
+/** An experiment's override of a BSP option from the environment, if the variable is set. */
+void fromEnvironment(const char* name, double& value)
+{
+  if (const char* s = std::getenv(name))
+  {
+    value = std::atof(s);
+  }
+}
+void fromEnvironment(const char* name, int& value)
+{
+  if (const char* s = std::getenv(name))
+  {
+    value = std::atoi(s);
+  }
+}
+void fromEnvironment(const char* name, unsigned& value)
+{
+  if (const char* s = std::getenv(name))
+  {
+    value = static_cast<unsigned>(std::atoi(s));
+  }
+}
+void fromEnvironment(const char* name, bool& value)
+{
+  if (const char* s = std::getenv(name))
+  {
+    value = std::atoi(s) != 0;
+  }
+}
+
 void BSPBuild(benchmark::State& state)
 {
   const auto& mesh = bspMesh(static_cast<int>(state.range(0)));
@@ -392,66 +422,21 @@ void BSPBuild(benchmark::State& state)
     options.SeparatorSplits = variant == 3 || variant == 6 ? 0 : variant >= 7 ? 2 : 1;
     options.SeparatorSettleBelow = variant >= 5 ? 256 : 0;
   }
-  if (const char* s = std::getenv("PX_BSP_WEIGHT"))
-  {
-    options.SplitWeight = std::atof(s);
-  }
-  if (const char* s = std::getenv("PX_BSP_SEED"))
-  {
-    options.Seed = static_cast<unsigned>(std::atoi(s));
-  }
-  if (const char* s = std::getenv("PX_BSP_CANDIDATES"))
-  {
-    options.Candidates = std::atoi(s);
-  }
-  if (const char* s = std::getenv("PX_BSP_SAMPLE"))
-  {
-    options.ScoreSample = std::atoi(s);
-  }
-  if (const char* s = std::getenv("PX_BSP_GROWTH"))
-  {
-    options.SampleGrowth = std::atof(s);
-  }
-  if (const char* s = std::getenv("PX_BSP_CANDIDATE_GROWTH"))
-  {
-    options.CandidateGrowth = std::atof(s);
-  }
-  if (const char* s = std::getenv("PX_BSP_FREE_PLANES"))
-  {
-    options.FreePlanes = std::atoi(s) != 0;
-  }
-  if (const char* s = std::getenv("PX_BSP_EXHAUSTIVE"))
-  {
-    options.ExhaustiveBelow = std::atoi(s);
-  }
-  if (const char* s = std::getenv("PX_BSP_CLUSTER"))
-  {
-    options.ClusterBelow = std::atoi(s);
-  }
-  if (const char* s = std::getenv("PX_BSP_PRINCIPAL"))
-  {
-    options.PrincipalPlanes = std::atoi(s) != 0;
-  }
-  if (const char* s = std::getenv("PX_BSP_SEPARATOR"))
-  {
-    options.SeparatorBelow = std::atoi(s);
-  }
-  if (const char* s = std::getenv("PX_BSP_SEPARATOR_SPLITS"))
-  {
-    options.SeparatorSplits = std::atoi(s);
-  }
-  if (const char* s = std::getenv("PX_BSP_SEPARATOR_SETTLE"))
-  {
-    options.SeparatorSettleBelow = std::atoi(s);
-  }
-  if (const char* s = std::getenv("PX_BSP_SEPARATOR_BIAS"))
-  {
-    options.SeparatorFreeBias = std::atof(s);
-  }
-  if (const char* s = std::getenv("PX_BSP_TOLERANCE"))
-  {
-    options.Tolerance = std::atof(s);
-  }
+  fromEnvironment("PX_BSP_WEIGHT", options.SplitWeight);
+  fromEnvironment("PX_BSP_SEED", options.Seed);
+  fromEnvironment("PX_BSP_CANDIDATES", options.Candidates);
+  fromEnvironment("PX_BSP_SAMPLE", options.ScoreSample);
+  fromEnvironment("PX_BSP_GROWTH", options.SampleGrowth);
+  fromEnvironment("PX_BSP_CANDIDATE_GROWTH", options.CandidateGrowth);
+  fromEnvironment("PX_BSP_FREE_PLANES", options.FreePlanes);
+  fromEnvironment("PX_BSP_EXHAUSTIVE", options.ExhaustiveBelow);
+  fromEnvironment("PX_BSP_CLUSTER", options.ClusterBelow);
+  fromEnvironment("PX_BSP_PRINCIPAL", options.PrincipalPlanes);
+  fromEnvironment("PX_BSP_SEPARATOR", options.SeparatorBelow);
+  fromEnvironment("PX_BSP_SEPARATOR_SPLITS", options.SeparatorSplits);
+  fromEnvironment("PX_BSP_SEPARATOR_SETTLE", options.SeparatorSettleBelow);
+  fromEnvironment("PX_BSP_SEPARATOR_BIAS", options.SeparatorFreeBias);
+  fromEnvironment("PX_BSP_TOLERANCE", options.Tolerance);
   parallax::BSPTree tree;
   for (auto _ : state)
   {

@@ -552,6 +552,20 @@ double bruteScore(const TriangleMesh& m,
   return w * static_cast<double>(s) + std::abs(static_cast<double>(f) - static_cast<double>(b));
 }
 
+/** Triangle t's vertices (into v) and its plane with unit normal, (n, -n . v0). */
+std::array<double, 4> trianglePlane(const TriangleMesh& m, std::size_t t, V3 (&v)[3])
+{
+  for (std::size_t k = 0; k < 3; ++k)
+  {
+    const double* x = &m.Points[3 * static_cast<std::size_t>(m.Triangles[3 * t + k])];
+    v[k] = { x[0], x[1], x[2] };
+  }
+  V3 n = cross(sub(v[1], v[0]), sub(v[2], v[0]));
+  const double len = std::sqrt(dot(n, n));
+  n = { n[0] / len, n[1] / len, n[2] / len };
+  return { n[0], n[1], n[2], -dot(n, v[0]) };
+}
+
 /** Brute force: the least score over every polygon's plane and every axis plane through a vertex.
  */
 double bruteBest(const TriangleMesh& m, double w, double tol)
@@ -560,15 +574,7 @@ double bruteBest(const TriangleMesh& m, double w, double tol)
   for (std::size_t t = 0; t < m.numberOfTriangles(); ++t)
   {
     V3 v[3];
-    for (std::size_t k = 0; k < 3; ++k)
-    {
-      const double* x = &m.Points[3 * static_cast<std::size_t>(m.Triangles[3 * t + k])];
-      v[k] = { x[0], x[1], x[2] };
-    }
-    V3 n = cross(sub(v[1], v[0]), sub(v[2], v[0]));
-    const double len = std::sqrt(dot(n, n));
-    n = { n[0] / len, n[1] / len, n[2] / len };
-    best = std::min(best, bruteScore(m, { n[0], n[1], n[2], -dot(n, v[0]) }, w, tol));
+    best = std::min(best, bruteScore(m, trianglePlane(m, t, v), w, tol));
     for (std::size_t k = 0; k < 3; ++k)
     {
       for (std::size_t a = 0; a < 3; ++a)
@@ -814,6 +820,64 @@ TEST(BSPTree, PeelChainsKeepThePaintersOrderAndSplitNothing)
   }
 }
 
+namespace
+{
+/**
+ * A noisy bowl or saddle z = a x^2 + b y^2 over the unit square, (n + 1)^2 vertices, 2 n^2
+ * triangles; a and b uniform in [-1, 1) drawn first from rng, then noise of a tenth of the grid
+ * step on every coordinate.
+ */
+TriangleMesh noisyQuadricPatch(std::mt19937& rng, int n)
+{
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double a = u(rng);
+  const double b = u(rng);
+  TriangleMesh m;
+  for (int i = 0; i <= n; ++i)
+  {
+    for (int j = 0; j <= n; ++j)
+    {
+      const double x = static_cast<double>(i) / n - 0.5;
+      const double y = static_cast<double>(j) / n - 0.5;
+      m.Points.insert(m.Points.end(),
+        { x + 0.02 * u(rng), y + 0.02 * u(rng), a * x * x + b * y * y + 0.02 * u(rng) });
+    }
+  }
+  appendGridTriangles(m, 0, n);
+  return m;
+}
+
+/** The tree's absolute tolerance: relative times the diagonal of the points' bounding box. */
+double absoluteTolerance(const TriangleMesh& m, double relative)
+{
+  double lo[3] = { 1e9, 1e9, 1e9 };
+  double hi[3] = { -1e9, -1e9, -1e9 };
+  for (std::size_t i = 0; i < m.Points.size(); ++i)
+  {
+    lo[i % 3] = std::min(lo[i % 3], m.Points[i]);
+    hi[i % 3] = std::max(hi[i % 3], m.Points[i]);
+  }
+  return relative *
+         std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                   (hi[2] - lo[2]) * (hi[2] - lo[2]));
+}
+
+/** Brute force over every triangle's plane: f(spanning triangles, |front - back|). */
+template<typename F>
+void forEachPolygonPlane(const TriangleMesh& m, double tol, F&& f)
+{
+  for (std::size_t t = 0; t < m.numberOfTriangles(); ++t)
+  {
+    V3 v[3];
+    std::size_t front = 0;
+    std::size_t back = 0;
+    const double s = bruteScore(m, trianglePlane(m, t, v), 1.0, tol, &front, &back);
+    const double imbalance = std::abs(static_cast<double>(front) - static_cast<double>(back));
+    f(s - imbalance, imbalance);
+  }
+}
+} // namespace
+
 TEST(BSPTree, SeparatorsScoreEveryPolygonPlaneOfFewSplits)
 {
   // Noisy curved patches of 18-50 triangles (below SeparatorBelow): the root's plane scores
@@ -830,57 +894,20 @@ TEST(BSPTree, SeparatorsScoreEveryPolygonPlaneOfFewSplits)
     for (unsigned seed = 1; seed <= 30; ++seed)
     {
       std::mt19937 rng(seed);
-      std::uniform_real_distribution<double> u(-1, 1);
       const int n = 3 + static_cast<int>(seed % 3); // 18, 32 or 50 triangles
-      const double a = u(rng);
-      const double b = u(rng);
-      TriangleMesh m;
-      for (int i = 0; i <= n; ++i)
-      {
-        for (int j = 0; j <= n; ++j)
-        {
-          // A saddle or a bowl with noise of a tenth of the grid step.
-          const double x = static_cast<double>(i) / n - 0.5;
-          const double y = static_cast<double>(j) / n - 0.5;
-          m.Points.insert(m.Points.end(),
-            { x + 0.02 * u(rng), y + 0.02 * u(rng), a * x * x + b * y * y + 0.02 * u(rng) });
-        }
-      }
-      appendGridTriangles(m, 0, n);
-      double lo[3] = { 1e9, 1e9, 1e9 };
-      double hi[3] = { -1e9, -1e9, -1e9 };
-      for (std::size_t i = 0; i < m.Points.size(); ++i)
-      {
-        lo[i % 3] = std::min(lo[i % 3], m.Points[i]);
-        hi[i % 3] = std::max(hi[i % 3], m.Points[i]);
-      }
-      const double tol = options.Tolerance * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
-                                                       (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                                       (hi[2] - lo[2]) * (hi[2] - lo[2]));
+      const TriangleMesh m = noisyQuadricPatch(rng, n);
+      const double tol = absoluteTolerance(m, options.Tolerance);
       // Brute force: the best polygon plane of at most `splits` spanning triangles.
       double bound = std::numeric_limits<double>::max();
-      for (std::size_t t = 0; t < m.numberOfTriangles(); ++t)
-      {
-        V3 v[3];
-        for (std::size_t k = 0; k < 3; ++k)
+      forEachPolygonPlane(m,
+        tol,
+        [&](double spanning, double imbalance)
         {
-          const double* x = &m.Points[3 * static_cast<std::size_t>(m.Triangles[3 * t + k])];
-          v[k] = { x[0], x[1], x[2] };
-        }
-        V3 nrm = cross(sub(v[1], v[0]), sub(v[2], v[0]));
-        const double len = std::sqrt(dot(nrm, nrm));
-        nrm = { nrm[0] / len, nrm[1] / len, nrm[2] / len };
-        std::size_t front = 0;
-        std::size_t back = 0;
-        const double s =
-          bruteScore(m, { nrm[0], nrm[1], nrm[2], -dot(nrm, v[0]) }, 1.0, tol, &front, &back);
-        const double spanning =
-          s - std::abs(static_cast<double>(front) - static_cast<double>(back));
-        if (spanning <= splits + 0.5)
-        {
-          bound = std::min(bound, options.SplitWeight * spanning + (s - spanning));
-        }
-      }
+          if (spanning <= splits + 0.5)
+          {
+            bound = std::min(bound, options.SplitWeight * spanning + imbalance);
+          }
+        });
       if (bound == std::numeric_limits<double>::max())
       {
         continue; // every polygon plane splits more
@@ -919,6 +946,25 @@ TEST(BSPTree, SeparatorsScoreEveryPolygonPlaneOfFewSplits)
   EXPECT_THROW(tree.build(one, bad), Error);
 }
 
+namespace
+{
+/**
+ * The exact painter's order of a tree of shellAndSaddle() from one eye between the sheets and
+ * five random eyes in [-2, 2]^3 (seeded).
+ */
+void expectExactOrderFromShellEyes(const BSPTree& tree, unsigned seed, const std::string& what)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-2, 2);
+  for (int e = 0; e < 6; ++e)
+  {
+    const V3 eye =
+      e == 0 ? V3{ 0.51 * std::cos(1.5), 0.51 * std::sin(1.5), 0.4 } : V3{ u(rng), u(rng), u(rng) };
+    expectExactOrderFrom(tree, eye, what);
+  }
+}
+} // namespace
+
 TEST(BSPTree, SeparatorThatSplitsNothingSettlesTheSearch)
 {
   // SeparatorSettleBelow: noisy curved patches of 72-128 triangles (ClusterBelow 0, so the
@@ -934,65 +980,29 @@ TEST(BSPTree, SeparatorThatSplitsNothingSettlesTheSearch)
     for (unsigned seed = 1; seed <= 40; ++seed)
     {
       std::mt19937 rng(seed + 100);
-      std::uniform_real_distribution<double> u(-1, 1);
       const int n = 6 + static_cast<int>(seed % 3); // 72, 98 or 128 triangles
-      const double a = u(rng);
-      const double b = u(rng);
-      TriangleMesh m;
-      for (int i = 0; i <= n; ++i)
-      {
-        for (int j = 0; j <= n; ++j)
-        {
-          const double x = static_cast<double>(i) / n - 0.5;
-          const double y = static_cast<double>(j) / n - 0.5;
-          m.Points.insert(m.Points.end(),
-            { x + 0.02 * u(rng), y + 0.02 * u(rng), a * x * x + b * y * y + 0.02 * u(rng) });
-        }
-      }
-      appendGridTriangles(m, 0, n);
+      const TriangleMesh m = noisyQuadricPatch(rng, n);
       BSPTree::Options options;
       options.ClusterBelow = 0;
       options.SeparatorBelow = 128;
       options.SeparatorSplits = splits;
       options.SplitWeight = 4; // cheap cuts: the swept planes win some roots without the rule
-      double lo[3] = { 1e9, 1e9, 1e9 };
-      double hi[3] = { -1e9, -1e9, -1e9 };
-      for (std::size_t i = 0; i < m.Points.size(); ++i)
-      {
-        lo[i % 3] = std::min(lo[i % 3], m.Points[i]);
-        hi[i % 3] = std::max(hi[i % 3], m.Points[i]);
-      }
-      const double tol = options.Tolerance * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
-                                                       (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                                       (hi[2] - lo[2]) * (hi[2] - lo[2]));
+      const double tol = absoluteTolerance(m, options.Tolerance);
       double bestFree = std::numeric_limits<double>::max();  // no split
       double bestSplit = std::numeric_limits<double>::max(); // 1 to `splits` splits
-      for (std::size_t t = 0; t < m.numberOfTriangles(); ++t)
-      {
-        V3 v[3];
-        for (std::size_t k = 0; k < 3; ++k)
+      forEachPolygonPlane(m,
+        tol,
+        [&](double spanning, double imbalance)
         {
-          const double* x = &m.Points[3 * static_cast<std::size_t>(m.Triangles[3 * t + k])];
-          v[k] = { x[0], x[1], x[2] };
-        }
-        V3 nrm = cross(sub(v[1], v[0]), sub(v[2], v[0]));
-        const double len = std::sqrt(dot(nrm, nrm));
-        nrm = { nrm[0] / len, nrm[1] / len, nrm[2] / len };
-        std::size_t front = 0;
-        std::size_t back = 0;
-        const double s =
-          bruteScore(m, { nrm[0], nrm[1], nrm[2], -dot(nrm, v[0]) }, 1.0, tol, &front, &back);
-        const double imbalance = std::abs(static_cast<double>(front) - static_cast<double>(back));
-        const double spanning = s - imbalance;
-        if (spanning < 0.5)
-        {
-          bestFree = std::min(bestFree, imbalance);
-        }
-        else if (spanning <= splits + 0.5)
-        {
-          bestSplit = std::min(bestSplit, options.SplitWeight * spanning + imbalance);
-        }
-      }
+          if (spanning < 0.5)
+          {
+            bestFree = std::min(bestFree, imbalance);
+          }
+          else if (spanning <= splits + 0.5)
+          {
+            bestSplit = std::min(bestSplit, options.SplitWeight * spanning + imbalance);
+          }
+        });
       if (!(bestFree < bestSplit) || bestFree <= options.SplitWeight)
       {
         continue; // no such plane, or one that settled the search before this rule
@@ -1030,14 +1040,7 @@ TEST(BSPTree, SeparatorThatSplitsNothingSettlesTheSearch)
     tree.build(shell, options);
     const std::string what = "settle below " + std::to_string(settle) + " ";
     expectTiling(tree, shell, what);
-    std::mt19937 rng(41);
-    std::uniform_real_distribution<double> u(-2, 2);
-    for (int e = 0; e < 6; ++e)
-    {
-      const V3 eye = e == 0 ? V3{ 0.51 * std::cos(1.5), 0.51 * std::sin(1.5), 0.4 }
-                            : V3{ u(rng), u(rng), u(rng) };
-      expectExactOrderFrom(tree, eye, what);
-    }
+    expectExactOrderFromShellEyes(tree, 41, what);
   }
 }
 
@@ -1069,14 +1072,7 @@ TEST(BSPTree, SeparatorsKeepThePaintersOrderOnCurvedShells)
       expectTiling(tree, m, what);
       // Not a promise, but a sanity bound: separators do not make the tree much worse here.
       EXPECT_LT(tree.nodeFragments().size(), without + without / 5) << what;
-      std::mt19937 rng(31);
-      std::uniform_real_distribution<double> u(-2, 2);
-      for (int e = 0; e < 6; ++e)
-      {
-        const V3 eye = e == 0 ? V3{ 0.51 * std::cos(1.5), 0.51 * std::sin(1.5), 0.4 }
-                              : V3{ u(rng), u(rng), u(rng) };
-        expectExactOrderFrom(tree, eye, what);
-      }
+      expectExactOrderFromShellEyes(tree, 31, what);
     }
   }
 }

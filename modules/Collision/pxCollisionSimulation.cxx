@@ -1451,6 +1451,12 @@ FrameStats CollisionSimulation::frame()
   // share of the budget the prediction aims at (the rest absorbs its error).
   const double least = total / (4.0 * most);
   const double aim = 0.85 * this->Options.BudgetMs;
+  // The frame's detection wall ms so far (motion integration excluded, as in the budget).
+  auto spentMs = [this](Clock::time_point at)
+  {
+    return std::chrono::duration<double, std::milli>(at - this->FrameStart).count() -
+           this->FrameMotionMs;
+  };
   double done = 0.0;
   while (done < total * (1.0 - 1e-12))
   {
@@ -1459,10 +1465,7 @@ FrameStats CollisionSimulation::frame()
     double room = total - done;
     if (keep && this->DetectionRateMs > 0.0)
     {
-      const double spentMs =
-        std::chrono::duration<double, std::milli>(Clock::now() - this->FrameStart).count() -
-        this->FrameMotionMs;
-      const double afford = (aim - spentMs) / this->DetectionRateMs;
+      const double afford = (aim - spentMs(Clock::now())) / this->DetectionRateMs;
       if (afford < room)
       {
         if (stats.DetectionSteps > 0 && afford < least)
@@ -1485,9 +1488,7 @@ FrameStats CollisionSimulation::frame()
       std::size_t renewals = std::numeric_limits<std::size_t>::max();
       if (keep && this->HorizonRenewMs > 0.0)
       {
-        const double leftMs =
-          aim - (std::chrono::duration<double, std::milli>(stepStart - this->FrameStart).count() -
-                  this->FrameMotionMs);
+        const double leftMs = aim - spentMs(stepStart);
         renewals = std::max<std::size_t>(
           16, static_cast<std::size_t>(0.5 * std::max(0.0, leftMs) / this->HorizonRenewMs));
       }

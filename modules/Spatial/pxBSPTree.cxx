@@ -121,6 +121,11 @@ void sortValues(std::vector<double>& v, std::vector<double>* carry, SortScratch&
   }
 }
 
+/** Power leaves: list neighbours on each side whose constraints are taken in full. */
+constexpr std::size_t PowerWindow = 24;
+/** Power leaves: verification passes over the list before a fragment counts as failed. */
+constexpr int PowerPasses = 8;
+
 /** Children of at most this many fragments of a peel are tested for peels in full. */
 constexpr std::size_t PeelTestBelow = 1024;
 
@@ -148,17 +153,20 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
   this->ClusterPlanes.clear();
   this->Clusters = 0;
   this->ClusterFragments = 0;
+  this->PowerLeaves = 0;
+  this->PowerFragments = 0;
   this->SplitPolygons = 0;
   this->Depth = 0;
   this->InputPolygons = static_cast<std::int64_t>(mesh.numberOfTriangles());
   if (options.Candidates < 1 || options.ScoreSample < 1 || !(options.SplitWeight >= 0) ||
       !(options.Tolerance >= 0) || options.ExhaustiveBelow < 0 || options.ClusterBelow < 0 ||
       options.SeparatorBelow < 0 || options.SeparatorSplits < 0 || options.SeparatorSplits > 2 ||
-      options.SeparatorSettleBelow < 0 || !(options.SeparatorFreeBias >= 0))
+      options.SeparatorSettleBelow < 0 || !(options.SeparatorFreeBias >= 0) ||
+      options.PowerBelow < 0 || !(options.PowerReach > 0) || !std::isfinite(options.PowerReach))
   {
     throw Error("BSP tree",
       "candidates and score sample must be >= 1, weight, tolerance, separator bias and "
-      "settle size >= 0, separator splits 0 to 2");
+      "settle size >= 0, separator splits 0 to 2, power leaf size >= 0 and reach > 0");
   }
   const std::size_t np = mesh.numberOfPoints();
   double lo[3] = { std::numeric_limits<double>::max(),
@@ -224,6 +232,8 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     boxes.push_back(box);
   };
   std::vector<std::uint32_t> all;
+  // Per input triangle: its circumcentre and squared circumradius (the power leaves' balls).
+  std::vector<std::array<double, 4>> circles(mesh.numberOfTriangles(), { 0, 0, 0, 0 });
   this->Vertices.reserve(3 * mesh.numberOfTriangles());
   for (std::size_t t = 0; t < mesh.numberOfTriangles(); ++t)
   {
@@ -247,6 +257,32 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     if (!(len > 0))
     {
       continue;
+    }
+    {
+      // a + (|e2|^2 (n x e1) + |e1|^2 (e2 x n)) / (2 |n|^2), n = e1 x e2 (not normalised).
+      const V3 u{
+        n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2], n[0] * e1[1] - n[1] * e1[0]
+      };
+      const V3 w{
+        e2[1] * n[2] - e2[2] * n[1], e2[2] * n[0] - e2[0] * n[2], e2[0] * n[1] - e2[1] * n[0]
+      };
+      const double l1 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
+      const double l2 = e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2];
+      const double den = 2 * len * len;
+      auto& circle = circles[t];
+      double r2 = 0;
+      for (std::size_t a = 0; a < 3; ++a)
+      {
+        circle[a] = v[0][a] + (l2 * u[a] + l1 * w[a]) / den;
+      }
+      for (std::size_t k = 0; k < 3; ++k)
+      {
+        const double dx = v[k][0] - circle[0];
+        const double dy = v[k][1] - circle[1];
+        const double dz = v[k][2] - circle[2];
+        r2 = std::max(r2, dx * dx + dy * dy + dz * dz);
+      }
+      circle[3] = r2;
     }
     n = { n[0] / len, n[1] / len, n[2] / len };
     Fragment f;
@@ -357,6 +393,197 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     return true;
   };
   std::vector<Plane> inner;
+
+  // Power leaves (see Options::PowerBelow): every fragment t of list gets a ball through its
+  // source triangle's corners, centre c0 + s n (c0 the circumcentre, n the unit normal, |s| at
+  // most PowerReach circumradii), such that for every vertex v of every other fragment g
+  // power_t(v) = |v - c0|^2 - r0^2 - 2 s (v - c0) . n >= |v - c_g|^2 - r_g^2 (the power of v
+  // with respect to g's circumcircle; v lies in g's plane, so that is its power with respect
+  // to g's ball whatever g's s). Then power_t - power_g (affine) is >= 0 on g, so every
+  // fragment lies in its own power cell. Each vertex bounds s on one side: one interval per
+  // fragment, independent of the others' choice (s: a point of the interval near 0, a small
+  // ball, away from the interval's ends). The property is hereditary: in a subset of the list (a
+  // descendant node) the same s still works, and so it does for the pieces of a split fragment
+  // (power_t - power_g is affine on g, so >= 0 on its pieces) and for a piece's own ball (its
+  // source's). So each fragment is tested until it passes once (powerState 1, powerS its s); those
+  // that failed (2) are tested first in the descendants, and fail again unless a split separated
+  // them from their conflicts.
+  std::vector<std::uint8_t> powerState(this->Fragments.size(), 0);
+  std::vector<double> powerS(this->Fragments.size(), 0.0);
+  std::vector<std::uint32_t> powerOrder;
+  auto powerCluster = [&](const std::vector<std::uint32_t>& list, std::vector<Plane>& keys)
+  {
+    const std::size_t n = list.size();
+    powerOrder.clear();
+    for (std::uint8_t state : { std::uint8_t(2), std::uint8_t(0) })
+    {
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        if (powerState[list[k]] == state)
+        {
+          powerOrder.push_back(static_cast<std::uint32_t>(k));
+        }
+      }
+    }
+    if (!powerOrder.empty())
+    {
+      clusterX.resize(n);
+      clusterY.resize(n);
+      clusterZ.resize(n);
+      clusterR.resize(n);
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        const auto& sphere = spheres[list[k]];
+        clusterX[k] = sphere[0];
+        clusterY[k] = sphere[1];
+        clusterZ[k] = sphere[2];
+        clusterR[k] = sphere[3] + margin;
+      }
+    }
+    for (const std::size_t a : powerOrder)
+    {
+      const std::uint32_t t = list[a];
+      const auto& circle = circles[static_cast<std::size_t>(this->Fragments[t].Source)];
+      const Plane& p = planes[t];
+      const double r0 = std::sqrt(circle[3]);
+      const double reach = options.PowerReach * r0;
+      // Slack in units of power (length^2): a vertex within the tolerance of the smallest
+      // ball (power 2 margin r0; in a larger ball the same power is a shallower depth).
+      const double slackTol = 2 * margin * r0;
+      double sLo = -reach;
+      double sHi = reach;
+      bool feasible = true;
+      // The constraint of vertex v of fragment g: 2 s h <= slack (h its height over t's
+      // plane); narrows [sLo, sHi] (returns false when the interval becomes empty).
+      auto constrain = [&](std::size_t b, double sTest, bool& violated)
+      {
+        const Fragment& g = this->Fragments[list[b]];
+        const auto& other = circles[static_cast<std::size_t>(g.Source)];
+        for (std::uint32_t k = 0; k < g.Count; ++k)
+        {
+          const V3& v = this->Vertices[g.First + k];
+          const double vx = v[0] - circle[0];
+          const double vy = v[1] - circle[1];
+          const double vz = v[2] - circle[2];
+          const double h = p[0] * vx + p[1] * vy + p[2] * vz;
+          const double wx = v[0] - other[0];
+          const double wy = v[1] - other[1];
+          const double wz = v[2] - other[2];
+          const double slack = (vx * vx + vy * vy + vz * vz - circle[3]) -
+                               (wx * wx + wy * wy + wz * wz - other[3]) + slackTol;
+          if (slack - 2 * sTest * h >= 0)
+          {
+            continue; // satisfied by the s being tested (all s of the interval: sTest NaN)
+          }
+          if (std::abs(h) <= tol)
+          {
+            if (slack < 0)
+            {
+              return false; // inside every ball
+            }
+            continue;
+          }
+          violated = true;
+          const double bound = slack / (2 * h);
+          if (h > 0)
+          {
+            sHi = std::min(sHi, bound);
+          }
+          else
+          {
+            sLo = std::max(sLo, bound);
+          }
+          if (sLo > sHi)
+          {
+            return false;
+          }
+        }
+        return true;
+      };
+      // First the fragment's neighbours in the list (the list keeps the input's order, which
+      // is mostly local): their constraints in full.
+      const std::size_t window = std::min<std::size_t>(n - 1, 2 * PowerWindow);
+      for (std::size_t step = 1; step <= window && feasible; ++step)
+      {
+        const std::size_t b = (step & 1) ? (a + (step + 1) / 2) % n : (a + n - step / 2) % n;
+        bool violated = false;
+        feasible = constrain(b, std::numeric_limits<double>::quiet_NaN(), violated);
+      }
+      // Then an s of the interval with a small ball (close to 0, the circumsphere, but away
+      // from the interval's ends), verified against the rest: a fragment whose bounding
+      // sphere does not reach into that ball satisfies it (cheap); one that does narrows the
+      // interval, and the pass is repeated with the new s.
+      double sTest = 0;
+      auto chooseS = [&]()
+      {
+        const double c = std::min(std::max(0.0, sLo), sHi);
+        const double w = r0 + std::abs(c);
+        sTest = 0.5 * (std::max(sLo, c - w) + std::min(sHi, c + w));
+      };
+      bool changed = feasible && window + 1 < n;
+      for (int pass = 0; feasible && changed; ++pass)
+      {
+        if (pass == PowerPasses)
+        {
+          feasible = false; // (conservative: not settled)
+          break;
+        }
+        changed = false;
+        chooseS();
+        double rTest = std::sqrt(circle[3] + sTest * sTest);
+        for (std::size_t step = window + 1; step < n && feasible; ++step)
+        {
+          const std::size_t b = (step & 1) ? (a + (step + 1) / 2) % n : (a + n - step / 2) % n;
+          const double ux = clusterX[b] - circle[0];
+          const double uy = clusterY[b] - circle[1];
+          const double uz = clusterZ[b] - circle[2];
+          const double rb = clusterR[b];
+          // |u - s n|^2 - r(s)^2 = |u|^2 - r0^2 - 2 s u . n; apart iff >= 2 r(s) rb + rb^2.
+          if (ux * ux + uy * uy + uz * uz - circle[3] -
+                2 * sTest * (p[0] * ux + p[1] * uy + p[2] * uz) >=
+              rb * (2 * rTest + rb))
+          {
+            continue;
+          }
+          bool violated = false;
+          feasible = constrain(b, sTest, violated);
+          if (violated && feasible)
+          {
+            changed = true;
+            chooseS();
+            rTest = std::sqrt(circle[3] + sTest * sTest);
+          }
+        }
+      }
+      if (feasible)
+      {
+        chooseS();
+      }
+      if (!feasible)
+      {
+        powerState[t] = 2;
+        return false;
+      }
+      powerState[t] = 1;
+      powerS[t] = sTest;
+    }
+    keys.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      // key(e) = 2 c . e + r^2 - |c|^2 with c = c0 + s n, r^2 = r0^2 + s^2: the s^2 cancel.
+      const std::uint32_t t = list[k];
+      const auto& circle = circles[static_cast<std::size_t>(this->Fragments[t].Source)];
+      const Plane& p = planes[t];
+      const double sk = powerS[t];
+      const double c[3] = { circle[0] + sk * p[0], circle[1] + sk * p[1], circle[2] + sk * p[2] };
+      keys[k] = Plane{ 2 * c[0],
+        2 * c[1],
+        2 * c[2],
+        circle[3] - (circle[0] * circle[0] + circle[1] * circle[1] + circle[2] * circle[2]) -
+          2 * sk * (p[0] * circle[0] + p[1] * circle[1] + p[2] * circle[2]) };
+    }
+    return true;
+  };
 
   // The unit eigenvectors of the two largest eigenvalues of the covariance of the fragments'
   // vertices (Jacobi rotations); returns how many were found (0 for degenerate input).
@@ -709,6 +936,19 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       this->ClusterFragments += m;
       continue;
     }
+    if (!peeling && m >= 2 && m <= static_cast<std::size_t>(options.PowerBelow) &&
+        powerCluster(list, inner))
+    {
+      Node& node = this->Nodes[static_cast<std::size_t>(item.Node)];
+      node.Sorted = true;
+      node.First = static_cast<std::uint32_t>(this->NodeFragments.size());
+      node.Count = static_cast<std::uint32_t>(m);
+      this->NodeFragments.insert(this->NodeFragments.end(), list.begin(), list.end());
+      this->ClusterPlanes.insert(this->ClusterPlanes.end(), inner.begin(), inner.end());
+      ++this->PowerLeaves;
+      this->PowerFragments += m;
+      continue;
+    }
     if (separated)
     {
       // Separators: the plane of every polygon is scored exactly if it splits at most
@@ -1045,6 +1285,10 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
             this->Fragments.push_back(piece);
             const Plane supporting = planes[f];
             planes.push_back(supporting);
+            const std::uint8_t state = powerState[f];
+            const double sf = powerS[f];
+            powerState.push_back(state);
+            powerS.push_back(sf);
             addSphere(piece.First, piece.Count);
           };
           add(frontPoly, fr);
@@ -1167,12 +1411,30 @@ void BSPTree::backToFront(const double eye[3], std::vector<std::uint32_t>& order
   // In-order walk, far side first: one stack entry per split node (the node and its near
   // side), pushed when the walk goes down its far side and popped when that is done.
   std::vector<std::pair<std::int32_t, std::int32_t>> stack;
+  std::vector<std::pair<double, std::uint32_t>> keyed;
   std::int32_t id = 0;
   while (true)
   {
     while (id >= 0)
     {
       const Node& n = this->Nodes[static_cast<std::size_t>(id)];
+      if (n.Sorted)
+      {
+        // Ascending key = descending power distance: a fragment that hides another from the
+        // eye has the larger key (see Options::PowerBelow), so it comes after it.
+        keyed.clear();
+        for (std::uint32_t k = n.First; k < n.First + n.Count; ++k)
+        {
+          keyed.emplace_back(eval(this->ClusterPlanes[k], e), this->NodeFragments[k]);
+        }
+        std::sort(keyed.begin(), keyed.end());
+        for (const auto& entry : keyed)
+        {
+          *out++ = entry.second;
+        }
+        id = -1;
+        break;
+      }
       if (n.Cluster)
       {
         // The fragments with the eye on the others' side first (from the front of the

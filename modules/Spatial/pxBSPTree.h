@@ -42,6 +42,11 @@ namespace parallax
  * so drawing the first group, then the second, is a painter's order (the segment from the eye
  * to a point of a fragment lies in the open half-space in which the occluder is not).
  *
+ * Power leaves: a node of at most PowerBelow fragments in which every fragment has an empty
+ * ball (see Options::PowerBelow) is kept as a power leaf, its fragments drawn by descending
+ * power distance from the eye: each lies in its own cell of the balls' power diagram, and of
+ * two fragments on one eye ray the nearer has the smaller power distance.
+ *
  * backToFront(eye) walks the tree far side first: for any eye the fragments come out in an
  * order in which no fragment is hidden by one drawn before it (the painter's order).
  */
@@ -146,6 +151,22 @@ public:
      * shell of the tests: 1,919 fragments, 43 % more than without separators; 0: never).
      */
     int SeparatorSettleBelow = 256;
+    /**
+     * Power leaves (2026-12-13): a node of at most this many fragments that is not a convex
+     * cluster becomes a leaf drawn in order of power distance when every fragment has an
+     * empty ball: a sphere through its source triangle's corners (centre on the triangle's
+     * axis, at most PowerReach circumradii from its circumcentre) that no other fragment of
+     * the node reaches into (exactly: power(v) >= the power of v with respect to its own
+     * fragment's circumcircle, for every vertex v of every other fragment). Then each
+     * fragment lies in its own cell of the power diagram of the balls, and a fragment that
+     * hides another from an eye has the smaller power distance to it, so drawing the largest
+     * power distance first is a painter's order (see backToFront). On a connected, nearly
+     * Delaunay surface mesh most patches qualify, so the bumps of such a surface, which no
+     * plane cuts cheaply, need no split (0: never).
+     */
+    int PowerBelow = 1024;
+    /** The balls' centres lie at most this many circumradii from the circumcentre (> 0). */
+    double PowerReach = 1e5;
     double Tolerance = 1e-6;
     unsigned Seed = 1;
   };
@@ -171,6 +192,12 @@ public:
      * .. First + Count).
      */
     bool Cluster = false;
+    /**
+     * A power leaf: no plane of its own; its fragments' keys (2 c, r^2 - |c|^2 of their
+     * balls: key(eye) = 2 c . eye + r^2 - |c|^2 = |eye|^2 - power distance) are
+     * clusterPlanes()[First .. First + Count), and the fragments are drawn in ascending key.
+     */
+    bool Sorted = false;
   };
 
   /** Throws parallax::Error for non-finite points or bad indices. */
@@ -181,11 +208,17 @@ public:
   const std::vector<Fragment>& fragments() const { return this->Fragments; }
   const std::vector<std::array<double, 3>>& vertices() const { return this->Vertices; }
   const std::vector<std::uint32_t>& nodeFragments() const { return this->NodeFragments; }
-  /** Parallel to nodeFragments(): for fragments of cluster leaves their oriented plane. */
+  /**
+   * Parallel to nodeFragments(): for fragments of cluster leaves their oriented plane, for
+   * those of power leaves their key (see Node::Sorted).
+   */
   const std::vector<std::array<double, 4>>& clusterPlanes() const { return this->ClusterPlanes; }
   /** Cluster leaves and the fragments in them. */
   std::size_t numberOfClusters() const { return this->Clusters; }
   std::size_t numberOfClusterFragments() const { return this->ClusterFragments; }
+  /** Power leaves and the fragments in them. */
+  std::size_t numberOfPowerLeaves() const { return this->PowerLeaves; }
+  std::size_t numberOfPowerFragments() const { return this->PowerFragments; }
   /** Input triangles that were split at least once. */
   std::int64_t numberOfSplitPolygons() const { return this->SplitPolygons; }
   std::int64_t numberOfInputPolygons() const { return this->InputPolygons; }
@@ -203,6 +236,8 @@ private:
   std::vector<std::array<double, 4>> ClusterPlanes;
   std::size_t Clusters = 0;
   std::size_t ClusterFragments = 0;
+  std::size_t PowerLeaves = 0;
+  std::size_t PowerFragments = 0;
   std::int64_t SplitPolygons = 0;
   std::int64_t InputPolygons = 0;
   int Depth = 0;

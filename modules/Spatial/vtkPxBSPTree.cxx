@@ -98,6 +98,7 @@ bool vtkPxBSPTree::BuildTree(vtkPolyData* input)
     options.FreePlanes = this->FreePlanes;
     options.ClusterBelow = this->ClusterBelow;
     options.SeparatorBelow = this->SeparatorBelow;
+    options.PowerBelow = this->PowerBelow;
     options.Seed = this->Seed;
     options.Tolerance = this->Tolerance;
     this->Tree->build(mesh, options);

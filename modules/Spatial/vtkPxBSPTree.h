@@ -62,6 +62,14 @@ public:
   vtkSetClampMacro(SeparatorBelow, int, 0, VTK_INT_MAX);
   vtkGetMacro(SeparatorBelow, int);
   /**
+   * Nodes of at most this many fragments whose fragments all have an empty ball (each lies in
+   * its own cell of a power diagram) become power leaves, drawn in order of power distance
+   * without splitting (parallax::BSPTree::Options::PowerBelow; default 1024 since
+   * 2026-12-13; 0: never).
+   */
+  vtkSetClampMacro(PowerBelow, int, 0, VTK_INT_MAX);
+  vtkGetMacro(PowerBelow, int);
+  /**
    * Vertices closer to a plane than Tolerance times the bounding-box diagonal count as on it
    * (default 1e-6). Larger values (1e-4) split far fewer nearly coplanar neighbours of smooth
    * meshes, at the price of an order that is exact only up to that depth difference.
@@ -106,6 +114,7 @@ protected:
   bool FreePlanes = true;
   int ClusterBelow = 256;
   int SeparatorBelow = 128;
+  int PowerBelow = 1024;
   unsigned int Seed = 1;
   double Tolerance = 1e-6;
 

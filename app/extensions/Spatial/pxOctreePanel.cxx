@@ -541,9 +541,9 @@ bool OctreePanel::showSplitPlanes(int levels)
     Item item = std::move(stack.back());
     stack.pop_back();
     const BSPTree::Node& n = t.nodes()[static_cast<std::size_t>(item.Node)];
-    if (n.Cluster)
+    if (n.Cluster || n.Sorted)
     {
-      continue; // a cluster leaf has no split plane
+      continue; // cluster and power leaves have no split plane
     }
     std::vector<V3> poly = boxSection(b, n.Plane);
     for (const Plane& side : item.Sides)

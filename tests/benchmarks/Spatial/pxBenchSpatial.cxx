@@ -401,9 +401,10 @@ void BSPBuild(benchmark::State& state)
   // without peel chains (the default of 2026-12-12); 2: with peel chains (no separators, the
   // default before round 3); 3: with separators as well (below 64 fragments, without splits:
   // the default of round 3); 4: separators below 128 fragments with up to one split; 5-8
-  // with SeparatorSettleBelow 256 (round 4; 3 and 4 without): 5 as 4 (the default since
-  // round 4), 6 as 3, 7 separators below 128 of up to two splits, 8 below 256 of up to two.
-  // The PX_BSP_* variables below override all of them.
+  // with SeparatorSettleBelow 256 (round 4; 3 and 4 without): 5 as 4 (the default of
+  // round 4), 6 as 3, 7 separators below 128 of up to two splits, 8 below 256 of up to two;
+  // 0-8 without power leaves (PowerBelow 0), 9 the default since 2026-12-13 (5 with power
+  // leaves below 1024 fragments). The PX_BSP_* variables below override all of them.
   if (state.range(3) == 0)
   {
     options.SweepPlanes = false;
@@ -411,6 +412,10 @@ void BSPBuild(benchmark::State& state)
     options.SampleGrowth = 0;
   }
   options.PeelChains = state.range(3) >= 2;
+  if (state.range(3) < 9)
+  {
+    options.PowerBelow = 0;
+  }
   if (state.range(3) < 3)
   {
     options.SeparatorBelow = 0;
@@ -419,7 +424,9 @@ void BSPBuild(benchmark::State& state)
   {
     const auto variant = state.range(3);
     options.SeparatorBelow = variant == 3 || variant == 6 ? 64 : variant == 8 ? 256 : 128;
-    options.SeparatorSplits = variant == 3 || variant == 6 ? 0 : variant >= 7 ? 2 : 1;
+    options.SeparatorSplits = variant == 3 || variant == 6   ? 0
+                              : variant == 7 || variant == 8 ? 2
+                                                             : 1;
     options.SeparatorSettleBelow = variant >= 5 ? 256 : 0;
   }
   fromEnvironment("PX_BSP_WEIGHT", options.SplitWeight);
@@ -437,6 +444,8 @@ void BSPBuild(benchmark::State& state)
   fromEnvironment("PX_BSP_SEPARATOR_SETTLE", options.SeparatorSettleBelow);
   fromEnvironment("PX_BSP_SEPARATOR_BIAS", options.SeparatorFreeBias);
   fromEnvironment("PX_BSP_TOLERANCE", options.Tolerance);
+  fromEnvironment("PX_BSP_POWER", options.PowerBelow);
+  fromEnvironment("PX_BSP_POWER_REACH", options.PowerReach);
   parallax::BSPTree tree;
   for (auto _ : state)
   {
@@ -450,6 +459,9 @@ void BSPBuild(benchmark::State& state)
   state.counters["nodes"] = static_cast<double>(tree.nodes().size());
   state.counters["cluster_fragments/input"] = static_cast<double>(tree.numberOfClusterFragments()) /
                                               static_cast<double>(mesh.numberOfTriangles());
+  state.counters["power_fragments/input"] = static_cast<double>(tree.numberOfPowerFragments()) /
+                                            static_cast<double>(mesh.numberOfTriangles());
+  state.counters["power_leaves"] = static_cast<double>(tree.numberOfPowerLeaves());
 }
 
 void BSPTraversal(benchmark::State& state)
@@ -460,8 +472,15 @@ void BSPTraversal(benchmark::State& state)
     state.SkipWithError("turbineblade.ply is not there");
     return;
   }
+  // Second argument 1: the default tree (power leaves); 0: without power leaves (PowerBelow 0,
+  // the tree of round 4), the baseline in the same run.
+  parallax::BSPTree::Options options;
+  if (state.range(1) == 0)
+  {
+    options.PowerBelow = 0;
+  }
   parallax::BSPTree tree;
-  tree.build(mesh);
+  tree.build(mesh, options);
   std::vector<std::uint32_t> order;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-5, 5);
@@ -549,10 +568,11 @@ int main(int argc, char** argv)
   {
     // Arguments: mesh, split weight, candidates, heuristic (0 quantile planes, 1 sweep planes,
     // 2 sweep planes and peel chains, 3 with separators below 64 fragments as well, 4 with
-    // separators below 128 of up to one split, 5-8 see BSPBuild); 12/12/5 the default of
-    // round 4, 12/12/3 the one of round 3, 12/12/2 the one before, 12/8/1 the default of
-    // 2026-12-12, 8/8/0 the one before.
-    for (const std::vector<std::int64_t>& args : { std::vector<std::int64_t>{ mesh, 12, 12, 3 },
+    // separators below 128 of up to one split, 5-9 see BSPBuild); 12/12/9 the default (power
+    // leaves), 12/12/5 the default of round 4, 12/12/3 the one of round 3, 12/12/2 the one
+    // before, 12/8/1 the default of 2026-12-12, 8/8/0 the one before.
+    for (const std::vector<std::int64_t>& args : { std::vector<std::int64_t>{ mesh, 12, 12, 9 },
+           { mesh, 12, 12, 3 },
            { mesh, 12, 12, 4 },
            { mesh, 12, 12, 5 },
            { mesh, 12, 12, 6 },
@@ -568,9 +588,12 @@ int main(int argc, char** argv)
     {
       benchmark::RegisterBenchmark("BSPBuild", BSPBuild)->Args(args)->Unit(benchmark::kMillisecond);
     }
-    benchmark::RegisterBenchmark("BSPTraversal", BSPTraversal)
-      ->Arg(mesh)
-      ->Unit(benchmark::kMillisecond);
+    for (int power : { 1, 0 })
+    {
+      benchmark::RegisterBenchmark("BSPTraversal", BSPTraversal)
+        ->Args({ mesh, power })
+        ->Unit(benchmark::kMillisecond);
+    }
   }
   benchmark::RegisterBenchmark("RegionOctreeMesh", RegionOctreeMesh)
     ->Arg(8)

@@ -68,10 +68,18 @@ spatial_cli_test(error_octree_keeps_old_output 2
 spatial_cli_test(bsp_json 0
   ARGS bsp;${spatial_data}/cube1.off;--json
   CHECKS "-DSTDOUT_REGEX=\"nodes\": [1-9][0-9]*.*\"split_polygons\": [0-9]+")
-# A convex surface: its polygons end in convex cluster leaves, drawn without splits.
+# Convex pieces end in convex cluster leaves, drawn without splits (without power leaves, which
+# take whole nodes of this surface before they shrink to cluster size).
 spatial_cli_test(bsp_convex_clusters 0
-  ARGS bsp;${spatial_data}/cube1.off;--json
+  ARGS bsp;${spatial_data}/cube1.off;--json;--power-below;0
   CHECKS "-DSTDOUT_REGEX=\"cluster_fragments\": [1-9][0-9]*,.*\"clusters\": [1-9]")
+# With the default power leaves: most fragments are drawn in power-distance order.
+spatial_cli_test(bsp_power_leaves 0
+  ARGS bsp;${spatial_data}/cube1.off;--json
+  CHECKS "-DSTDOUT_REGEX=\"power_fragments\": [1-9][0-9][0-9][0-9]+,.*\"power_leaves\": [1-9]")
+spatial_cli_test(error_bsp_bad_power_below 2
+  ARGS bsp;${spatial_data}/cube1.off;--power-below;-1
+  CHECKS "-DSTDERR_REGEX=--power-below" -DSTDERR_ONE_LINE=ON)
 spatial_cli_test(bsp_writes_sorted 0
   ARGS bsp;${spatial_data}/owl_decimated.vtp;--eye;0,0,5;--output;${spatial_out}/owl-sorted.vtp
   CHECKS "-DSTDOUT_REGEX=Fragments: +[0-9]+")

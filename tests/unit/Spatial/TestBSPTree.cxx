@@ -606,6 +606,7 @@ TEST(BSPTree, SweptFreePlanesAreTheBestAxisPlanesThroughAVertex)
   BSPTree::Options options;
   options.ClusterBelow = 0;
   options.SeparatorBelow = 0;
+  options.PowerBelow = 0; // the root's plane, not a power leaf
   options.PrincipalPlanes = false;
   BSPTree::Options quantiles = options;
   quantiles.SweepPlanes = false;
@@ -687,19 +688,24 @@ TriangleMesh twistedShell(std::mt19937& rng)
 TEST(BSPTree, SweepPlanesKeepThePaintersOrderOnAThinShell)
 {
   // Two noisy wavy sheets 0.02 apart (the two faces of a thin curved shell, like a scanned
-  // turbine blade): the order stays exact from eyes around and between them, and the tree
-  // needs fewer fragments than with the quantile planes.
+  // turbine blade): the order stays exact from eyes around and between them (with and without
+  // power leaves), and without power leaves the tree needs fewer fragments than with the
+  // quantile planes.
   std::mt19937 rng(11);
   const TriangleMesh m = twistedShell(rng);
+  BSPTree::Options sweep;
+  sweep.PowerBelow = 0;
   BSPTree tree;
-  tree.build(m);
-  BSPTree::Options quantiles;
+  tree.build(m, sweep);
+  BSPTree::Options quantiles = sweep;
   quantiles.SweepPlanes = false;
   quantiles.PrincipalPlanes = false;
   quantiles.SplitWeight = 8;
   BSPTree old;
   old.build(m, quantiles);
   EXPECT_LT(tree.nodeFragments().size(), old.nodeFragments().size());
+  BSPTree withPower;
+  withPower.build(m);
   std::uniform_real_distribution<double> u(-1, 2);
   for (int e = 0; e < 9; ++e)
   {
@@ -708,6 +714,7 @@ TEST(BSPTree, SweepPlanesKeepThePaintersOrderOnAThinShell)
     const V3 eye = e % 3 == 0 ? V3{ 0.51 * std::cos(a), 0.51 * std::sin(a), 0.05 * e }
                               : V3{ u(rng), u(rng), u(rng) };
     expectExactOrderFrom(tree, eye);
+    expectExactOrderFrom(withPower, eye, "power leaves ");
   }
 }
 
@@ -767,6 +774,7 @@ TEST(BSPTree, PeelChainsKeepThePaintersOrderAndSplitNothing)
   {
     BSPTree::Options options;
     options.PeelChains = peel;
+    options.PowerBelow = 0; // power leaves would take these nodes whole
     BSPTree tree;
     tree.build(m, options);
     expectTiling(tree, m, "peel " + std::to_string(peel) + " ");
@@ -776,7 +784,7 @@ TEST(BSPTree, PeelChainsKeepThePaintersOrderAndSplitNothing)
     std::size_t oneChild = 0;
     for (const BSPTree::Node& node : nodes)
     {
-      if (node.Cluster || (node.Front >= 0) == (node.Back >= 0))
+      if (node.Cluster || node.Sorted || (node.Front >= 0) == (node.Back >= 0))
       {
         continue;
       }
@@ -886,6 +894,7 @@ TEST(BSPTree, SeparatorsScoreEveryPolygonPlaneOfFewSplits)
   // separators the random candidates miss such planes on some patches.
   BSPTree::Options options;
   options.ClusterBelow = 0;
+  options.PowerBelow = 0; // the root's plane, not a power leaf
   int missedWithout = 0;
   int checked = 0;
   for (int splits = 0; splits <= 2; ++splits)
@@ -984,6 +993,7 @@ TEST(BSPTree, SeparatorThatSplitsNothingSettlesTheSearch)
       const TriangleMesh m = noisyQuadricPatch(rng, n);
       BSPTree::Options options;
       options.ClusterBelow = 0;
+      options.PowerBelow = 0; // the root's plane, not a power leaf
       options.SeparatorBelow = 128;
       options.SeparatorSplits = splits;
       options.SplitWeight = 4; // cheap cuts: the swept planes win some roots without the rule
@@ -1075,4 +1085,192 @@ TEST(BSPTree, SeparatorsKeepThePaintersOrderOnCurvedShells)
       expectExactOrderFromShellEyes(tree, 31, what);
     }
   }
+}
+
+namespace
+{
+/**
+ * A sphere of radius 1 with every vertex moved radially by up to `noise` (uniform, seeded):
+ * bumpy at the scale of one triangle, like a decimated scan, so that convex clusters stay
+ * small and many polygon planes cut the neighbouring triangles.
+ */
+TriangleMesh bumpySphere(int theta, int phi, double noise, unsigned seed)
+{
+  TriangleMesh m = sphereMesh(0, 0, 0, 1, theta, phi);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-noise, noise);
+  for (std::size_t i = 0; i < m.numberOfPoints(); ++i)
+  {
+    const double f = 1 + u(rng);
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      m.Points[3 * i + a] *= f;
+    }
+  }
+  return m;
+}
+
+/**
+ * Every fragment of every power leaf lies in its own power cell: with key(x) = |x|^2 - power(x)
+ * (affine, stored in clusterPlanes()), key_b >= key_a at every vertex of fragment b for every
+ * other fragment a of the leaf (up to rounding), which makes key_b >= key_a on all of b. Also
+ * each fragment lies in its own ball (key_a >= |x|^2 at its vertices). Returns the pairs
+ * checked.
+ */
+std::size_t expectPowerCells(const BSPTree& tree, const std::string& what)
+{
+  std::size_t pairs = 0;
+  std::size_t leaves = 0;
+  auto key = [](const std::array<double, 4>& k, const V3& v)
+  { return k[0] * v[0] + k[1] * v[1] + k[2] * v[2] + k[3]; };
+  for (const auto& node : tree.nodes())
+  {
+    if (!node.Sorted)
+    {
+      continue;
+    }
+    ++leaves;
+    EXPECT_EQ(node.Front, -1);
+    EXPECT_EQ(node.Back, -1);
+    EXPECT_FALSE(node.Cluster);
+    for (std::uint32_t b = node.First; b < node.First + node.Count; ++b)
+    {
+      const auto& fb = tree.fragments()[tree.nodeFragments()[b]];
+      const auto& kb = tree.clusterPlanes()[b];
+      for (std::uint32_t k = 0; k < fb.Count; ++k)
+      {
+        const V3& v = tree.vertices()[fb.First + k];
+        const double own = key(kb, v);
+        const double scale = 1e-9 * (1 + std::abs(own));
+        EXPECT_GE(own - dot(v, v), -scale) << what << "fragment outside its ball";
+        for (std::uint32_t a = node.First; a < node.First + node.Count; ++a)
+        {
+          if (a == b)
+          {
+            continue;
+          }
+          ++pairs;
+          const double other = key(tree.clusterPlanes()[a], v);
+          if (own - other < -scale)
+          {
+            ADD_FAILURE() << what << "vertex of fragment " << b << " in the power cell of " << a
+                          << ": " << own - other;
+            return pairs;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(leaves, tree.numberOfPowerLeaves()) << what;
+  return pairs;
+}
+} // namespace
+
+TEST(BSPTree, PowerLeavesKeepThePaintersOrderOnBumpySurfaces)
+{
+  // Power leaves (PowerBelow, default 1024): a bumpy sphere, noisy bowls and saddles, and the
+  // twisted shell with a saddle. Every leaf's fragments lie in their own power cells, the
+  // fragments tile their triangles, and the order is exact from eyes far away, close outside
+  // and close inside the surface. On the bumpy sphere power leaves hold most fragments and
+  // save fragments against the same search without them.
+  std::vector<std::pair<std::string, TriangleMesh>> meshes;
+  meshes.emplace_back("bumpy sphere ", bumpySphere(28, 24, 0.04, 5));
+  for (unsigned seed : { 3u, 4u })
+  {
+    std::mt19937 rng(seed);
+    meshes.emplace_back("patch " + std::to_string(seed) + " ", noisyQuadricPatch(rng, 14));
+  }
+  meshes.emplace_back("shell and saddle ", shellAndSaddle());
+  for (int clusters : { 256, 0 })
+  {
+    for (const auto& [name, m] : meshes)
+    {
+      const std::string what = name + "clusters " + std::to_string(clusters) + " ";
+      BSPTree::Options options;
+      options.ClusterBelow = clusters;
+      BSPTree tree;
+      tree.build(m, options);
+      EXPECT_GT(tree.numberOfPowerLeaves(), 0u) << what;
+      EXPECT_GT(expectPowerCells(tree, what), 0u) << what;
+      expectTiling(tree, m, what);
+      std::mt19937 rng(17);
+      std::uniform_real_distribution<double> u(-2, 2);
+      std::uniform_int_distribution<std::size_t> vertex(0, m.numberOfPoints() - 1);
+      for (int e = 0; e < 8; ++e)
+      {
+        V3 eye{ u(rng), u(rng), u(rng) };
+        if (e >= 4)
+        {
+          // 2 % of the way out of (or into) the shape from a vertex: the eye among the balls.
+          const std::size_t i = vertex(rng);
+          const double f = e % 2 == 0 ? 1.02 : 0.98;
+          eye = { f * m.Points[3 * i], f * m.Points[3 * i + 1], f * m.Points[3 * i + 2] + 0.01 };
+        }
+        expectExactOrderFrom(tree, eye, what);
+      }
+      if (name == "bumpy sphere ")
+      {
+        EXPECT_GT(tree.numberOfPowerFragments(), tree.nodeFragments().size() / 2) << what;
+        BSPTree::Options without = options;
+        without.PowerBelow = 0;
+        BSPTree plain;
+        plain.build(m, without);
+        EXPECT_EQ(plain.numberOfPowerLeaves(), 0u);
+        EXPECT_LT(tree.nodeFragments().size(), plain.nodeFragments().size()) << what;
+      }
+    }
+  }
+}
+
+TEST(BSPTree, CrossingTrianglesNeverShareAPowerLeaf)
+{
+  // Two triangles that pierce each other cannot lie in disjoint power cells: the tree splits
+  // one of them, whatever the reach of the balls. Random interpenetrating soups: every power
+  // leaf still has its fragments in their own cells, and the order is exact.
+  TriangleMesh m;
+  m.Points = { -1, -1, 0, 1, -1, 0, 0, 1, 0, 0, -0.5, -1, 0, -0.5, 1, 0, 0.6, 0.1 };
+  m.Triangles = { 0, 1, 2, 3, 4, 5 };
+  for (double reach : { 1.0, 1e5 })
+  {
+    BSPTree::Options options;
+    options.ClusterBelow = 0;
+    options.PowerReach = reach;
+    BSPTree tree;
+    tree.build(m, options);
+    EXPECT_GE(tree.nodeFragments().size(), 3u) << "reach " << reach;
+    EXPECT_EQ(tree.numberOfSplitPolygons(), 1) << "reach " << reach;
+    expectPowerCells(tree, "pair ");
+  }
+  for (unsigned seed : { 31u, 32u, 33u })
+  {
+    const TriangleMesh soup = randomSoup(60, seed);
+    BSPTree tree;
+    tree.build(soup, BSPTree::Options());
+    expectPowerCells(tree, "soup " + std::to_string(seed) + " ");
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1, 2);
+    for (int e = 0; e < 6; ++e)
+    {
+      expectExactOrderFrom(tree, V3{ u(rng), u(rng), u(rng) }, "soup ");
+    }
+  }
+}
+
+TEST(BSPTree, PowerLeafOptionsAreChecked)
+{
+  TriangleMesh m = bumpySphere(8, 6, 0.02, 1);
+  for (double reach : { 0.0,
+         -1.0,
+         std::numeric_limits<double>::infinity(),
+         std::numeric_limits<double>::quiet_NaN() })
+  {
+    BSPTree::Options options;
+    options.PowerReach = reach;
+    BSPTree tree;
+    EXPECT_THROW(tree.build(m, options), Error) << reach;
+  }
+  BSPTree::Options options;
+  options.PowerBelow = -1;
+  BSPTree tree;
+  EXPECT_THROW(tree.build(m, options), Error);
 }

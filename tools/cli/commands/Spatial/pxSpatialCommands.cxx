@@ -261,6 +261,13 @@ public:
         "Vertices this close to a plane (times the bounding-box diagonal) count as on it")
       ->check(CLI::Range(0.0, 0.1))
       ->capture_default_str();
+    this->App
+      ->add_option("--power-below",
+        this->PowerBelow,
+        "Nodes of at most this many fragments that each lie in their own power cell become "
+        "leaves drawn in power-distance order (0: never)")
+      ->check(CLI::Range(0, 1 << 30))
+      ->capture_default_str();
     this->App->add_flag("--json", this->Json, "Print JSON");
     return this->App;
   }
@@ -298,6 +305,7 @@ public:
     tree->SetCandidates(this->Candidates);
     tree->SetSplitWeight(this->SplitWeight);
     tree->SetTolerance(this->Tolerance);
+    tree->SetPowerBelow(this->PowerBelow);
     if (!this->Output.empty())
     {
       // The filter builds the tree once and writes its fragments in painter's order.
@@ -338,6 +346,8 @@ public:
         { "depth", tree->GetDepth() },
         { "clusters", tree->GetTree().numberOfClusters() },
         { "cluster_fragments", tree->GetTree().numberOfClusterFragments() },
+        { "power_leaves", tree->GetTree().numberOfPowerLeaves() },
+        { "power_fragments", tree->GetTree().numberOfPowerFragments() },
         { "build_seconds", tree->GetBuildTime() } };
       if (haveEye)
       {
@@ -378,6 +388,7 @@ private:
   int Candidates = parallax::BSPTree::Options{}.Candidates;
   double SplitWeight = parallax::BSPTree::Options{}.SplitWeight;
   double Tolerance = 1e-6;
+  int PowerBelow = parallax::BSPTree::Options{}.PowerBelow;
   bool Json = false;
 };
 

@@ -334,15 +334,14 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
   std::vector<double> clusterZ;
   std::vector<double> clusterR;
   std::vector<std::uint32_t> clusterUnsure;
-  auto convexCluster = [&](const std::vector<std::uint32_t>& list, std::vector<Plane>& inner)
+  // The arrays above for list (the radii grown by the margin).
+  auto loadSpheres = [&](const std::vector<std::uint32_t>& list)
   {
-    inner.clear();
     const std::size_t n = list.size();
     clusterX.resize(n);
     clusterY.resize(n);
     clusterZ.resize(n);
     clusterR.resize(n);
-    clusterUnsure.resize(n + 1);
     for (std::size_t k = 0; k < n; ++k)
     {
       const auto& sphere = spheres[list[k]];
@@ -351,6 +350,13 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       clusterZ[k] = sphere[2];
       clusterR[k] = sphere[3] + margin;
     }
+  };
+  auto convexCluster = [&](const std::vector<std::uint32_t>& list, std::vector<Plane>& inner)
+  {
+    inner.clear();
+    const std::size_t n = list.size();
+    clusterUnsure.resize(n + 1);
+    loadSpheres(list);
     for (std::size_t a = 0; a < n; ++a)
     {
       const Plane& p = planes[list[a]];
@@ -427,18 +433,7 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     }
     if (!powerOrder.empty())
     {
-      clusterX.resize(n);
-      clusterY.resize(n);
-      clusterZ.resize(n);
-      clusterR.resize(n);
-      for (std::size_t k = 0; k < n; ++k)
-      {
-        const auto& sphere = spheres[list[k]];
-        clusterX[k] = sphere[0];
-        clusterY[k] = sphere[1];
-        clusterZ[k] = sphere[2];
-        clusterR[k] = sphere[3] + margin;
-      }
+      loadSpheres(list);
     }
     for (const std::size_t a : powerOrder)
     {
@@ -924,29 +919,20 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     {
       tryCandidate();
     }
-    if (mayBeCluster && convexCluster(list, inner))
+    // A leaf of the whole list: a convex cluster or a power leaf (inner: their planes or keys).
+    const bool cluster = mayBeCluster && convexCluster(list, inner);
+    if (cluster || (!peeling && m >= 2 && m <= static_cast<std::size_t>(options.PowerBelow) &&
+                     powerCluster(list, inner)))
     {
       Node& node = this->Nodes[static_cast<std::size_t>(item.Node)];
-      node.Cluster = true;
+      node.Cluster = cluster;
+      node.Sorted = !cluster;
       node.First = static_cast<std::uint32_t>(this->NodeFragments.size());
       node.Count = static_cast<std::uint32_t>(m);
       this->NodeFragments.insert(this->NodeFragments.end(), list.begin(), list.end());
       this->ClusterPlanes.insert(this->ClusterPlanes.end(), inner.begin(), inner.end());
-      ++this->Clusters;
-      this->ClusterFragments += m;
-      continue;
-    }
-    if (!peeling && m >= 2 && m <= static_cast<std::size_t>(options.PowerBelow) &&
-        powerCluster(list, inner))
-    {
-      Node& node = this->Nodes[static_cast<std::size_t>(item.Node)];
-      node.Sorted = true;
-      node.First = static_cast<std::uint32_t>(this->NodeFragments.size());
-      node.Count = static_cast<std::uint32_t>(m);
-      this->NodeFragments.insert(this->NodeFragments.end(), list.begin(), list.end());
-      this->ClusterPlanes.insert(this->ClusterPlanes.end(), inner.begin(), inner.end());
-      ++this->PowerLeaves;
-      this->PowerFragments += m;
+      ++(cluster ? this->Clusters : this->PowerLeaves);
+      (cluster ? this->ClusterFragments : this->PowerFragments) += m;
       continue;
     }
     if (separated)
@@ -965,19 +951,10 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       separatorWitness.resize(this->Fragments.size(), { NoWitness, NoWitness, NoWitness });
       listStamp.resize(this->Fragments.size(), 0);
       knownPeel.resize(this->Fragments.size(), 0);
-      clusterX.resize(m);
-      clusterY.resize(m);
-      clusterZ.resize(m);
-      clusterR.resize(m);
-      for (std::size_t k = 0; k < m; ++k)
+      loadSpheres(list);
+      for (std::uint32_t g : list)
       {
-        const std::uint32_t g = list[k];
         listStamp[g] = visit;
-        const auto& sphere = spheres[g];
-        clusterX[k] = sphere[0];
-        clusterY[k] = sphere[1];
-        clusterZ[k] = sphere[2];
-        clusterR[k] = sphere[3] + margin;
       }
       auto scanPlane = [&](std::size_t i)
       {

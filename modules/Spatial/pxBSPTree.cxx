@@ -123,6 +123,8 @@ void sortValues(std::vector<double>& v, std::vector<double>* carry, SortScratch&
 
 /** Power leaves: list neighbours on each side whose constraints are taken in full. */
 constexpr std::size_t PowerWindow = 24;
+/** Power leaves: lists of more fragments are sorted along an axis for the ball queries. */
+constexpr std::size_t PowerSortAbove = 64;
 /** Power leaves: verification passes over the list before a fragment counts as failed. */
 constexpr int PowerPasses = 8;
 
@@ -417,6 +419,9 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
   std::vector<std::uint8_t> powerState(this->Fragments.size(), 0);
   std::vector<double> powerS(this->Fragments.size(), 0.0);
   std::vector<std::uint32_t> powerOrder;
+  std::vector<std::uint32_t> powerAxisOrder;
+  std::vector<double> powerAxisKey;
+  std::vector<std::uint32_t> powerRank;
   auto powerCluster = [&](const std::vector<std::uint32_t>& list, std::vector<Plane>& keys)
   {
     const std::size_t n = list.size();
@@ -431,10 +436,48 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
         }
       }
     }
+    // Positions: the list's order, or for larger lists the order of the bounding spheres'
+    // centres along the axis of their largest extent (then a ball's candidates are a range).
+    const bool alongAxis = n > PowerSortAbove && !powerOrder.empty();
+    std::size_t axis = 0;
+    double axisReach = 0;
     if (!powerOrder.empty())
     {
       loadSpheres(list);
     }
+    const std::array<const std::vector<double>*, 3> centres{ { &clusterX, &clusterY, &clusterZ } };
+    if (alongAxis)
+    {
+      double extent = -1;
+      for (std::size_t c = 0; c < 3; ++c)
+      {
+        const auto [least, most] = std::minmax_element(centres[c]->begin(), centres[c]->end());
+        if (*most - *least > extent)
+        {
+          extent = *most - *least;
+          axis = c;
+        }
+      }
+      const double* axisCoordinate = centres[axis]->data();
+      powerAxisOrder.resize(n);
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        powerAxisOrder[k] = static_cast<std::uint32_t>(k);
+      }
+      std::sort(powerAxisOrder.begin(),
+        powerAxisOrder.end(),
+        [&](std::uint32_t x, std::uint32_t y) { return axisCoordinate[x] < axisCoordinate[y]; });
+      powerAxisKey.resize(n);
+      powerRank.resize(n);
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        powerAxisKey[k] = axisCoordinate[powerAxisOrder[k]];
+        powerRank[powerAxisOrder[k]] = static_cast<std::uint32_t>(k);
+      }
+      axisReach = *std::max_element(clusterR.begin(), clusterR.end());
+    }
+    auto at = [&](std::size_t position)
+    { return alongAxis ? static_cast<std::size_t>(powerAxisOrder[position]) : position; };
     for (const std::size_t a : powerOrder)
     {
       const std::uint32_t t = list[a];
@@ -495,14 +538,16 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
         }
         return true;
       };
-      // First the fragment's neighbours in the list (the list keeps the input's order, which
-      // is mostly local): their constraints in full.
-      const std::size_t window = std::min<std::size_t>(n - 1, 2 * PowerWindow);
-      for (std::size_t step = 1; step <= window && feasible; ++step)
+      // First the fragment's neighbours (along the axis, or in the list, which keeps the
+      // input's order, mostly local): their constraints in full.
+      const std::size_t position = alongAxis ? powerRank[a] : a;
+      const std::size_t windowLo = position > PowerWindow ? position - PowerWindow : 0;
+      const std::size_t windowHi = std::min(n, position + PowerWindow + 1);
+      for (std::size_t w = windowLo; w < windowHi && feasible; ++w)
       {
-        const std::size_t b = (step & 1) ? (a + (step + 1) / 2) % n : (a + n - step / 2) % n;
         bool violated = false;
-        feasible = constrain(b, std::numeric_limits<double>::quiet_NaN(), violated);
+        feasible =
+          w == position || constrain(at(w), std::numeric_limits<double>::quiet_NaN(), violated);
       }
       // Then an s of the interval with a small ball (close to 0, the circumsphere, but away
       // from the interval's ends), verified against the rest: a fragment whose bounding
@@ -515,7 +560,7 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
         const double w = r0 + std::abs(c);
         sTest = 0.5 * (std::max(sLo, c - w) + std::min(sHi, c + w));
       };
-      bool changed = feasible && window + 1 < n;
+      bool changed = feasible && windowHi - windowLo < n;
       for (int pass = 0; feasible && changed; ++pass)
       {
         if (pass == PowerPasses)
@@ -526,9 +571,26 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
         changed = false;
         chooseS();
         double rTest = std::sqrt(circle[3] + sTest * sTest);
-        for (std::size_t step = window + 1; step < n && feasible; ++step)
+        std::size_t first = 0;
+        std::size_t last = n;
+        if (alongAxis)
         {
-          const std::size_t b = (step & 1) ? (a + (step + 1) / 2) % n : (a + n - step / 2) % n;
+          // The spheres that can reach into the ball (centre c0 + s n, radius r(s)).
+          const double centre = circle[axis] + sTest * p[axis];
+          first = static_cast<std::size_t>(
+            std::lower_bound(powerAxisKey.begin(), powerAxisKey.end(), centre - rTest - axisReach) -
+            powerAxisKey.begin());
+          last = static_cast<std::size_t>(
+            std::upper_bound(powerAxisKey.begin(), powerAxisKey.end(), centre + rTest + axisReach) -
+            powerAxisKey.begin());
+        }
+        for (std::size_t w = first; w < last && feasible; ++w)
+        {
+          if (w >= windowLo && w < windowHi)
+          {
+            continue; // constrained in full above
+          }
+          const std::size_t b = at(w);
           const double ux = clusterX[b] - circle[0];
           const double uy = clusterY[b] - circle[1];
           const double uz = clusterZ[b] - circle[2];

@@ -602,15 +602,18 @@ bool OctreePanel::showSplitPlanes(int levels)
   this->PlanesActor->PickableOff();
   this->Window.view().renderer()->AddActor(this->PlanesActor);
   this->Window.requestRender();
-  this->BspStatus->setText(QObject::tr("BSP tree: %1 nodes, depth %2, %3 fragments of %4 "
-                                       "triangles (%5 split); %6 planes shown (levels 1-%7)")
-                             .arg(tree->GetNumberOfNodes())
-                             .arg(tree->GetDepth())
-                             .arg(tree->GetNumberOfFragments())
-                             .arg(tree->GetNumberOfInputPolygons())
-                             .arg(tree->GetNumberOfSplitPolygons())
-                             .arg(planes->GetNumberOfCells())
-                             .arg(levels));
+  this->BspStatus->setText(
+    QObject::tr("BSP tree: %1 nodes, depth %2, %3 fragments of %4 triangles (%5 split), %8 in "
+                "convex clusters and %9 in power leaves; %6 planes shown (levels 1-%7)")
+      .arg(tree->GetNumberOfNodes())
+      .arg(tree->GetDepth())
+      .arg(tree->GetNumberOfFragments())
+      .arg(tree->GetNumberOfInputPolygons())
+      .arg(tree->GetNumberOfSplitPolygons())
+      .arg(planes->GetNumberOfCells())
+      .arg(levels)
+      .arg(tree->GetTree().numberOfClusterFragments())
+      .arg(tree->GetTree().numberOfPowerFragments()));
   return true;
 }
 

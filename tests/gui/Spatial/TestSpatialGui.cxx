@@ -11,6 +11,7 @@
 #include <QAction>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QRegularExpression>
 #include <QSpinBox>
 
 #include <gtest/gtest.h>
@@ -166,6 +167,8 @@ TEST(SpatialGui, BspPlanesAndTranslucentDrawing)
   const vtkIdType planes = panel->planesActor()->GetMapper()->GetInput()->GetNumberOfCells();
   EXPECT_GE(planes, 3); // root, two children, ... (a node whose cell misses the box is skipped)
   EXPECT_LE(planes, 7);
+  EXPECT_TRUE(panel->bspLabel()->text().contains(QRegularExpression("[0-9]+ in power leaves")))
+    << panel->bspLabel()->text().toStdString();
   panel->clearSplitPlanes();
   EXPECT_EQ(panel->planesActor(), nullptr);
 

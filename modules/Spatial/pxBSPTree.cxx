@@ -415,16 +415,30 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
   // (power_t - power_g is affine on g, so >= 0 on its pieces) and for a piece's own ball (its
   // source's). So each fragment is tested until it passes once (powerState 1, powerS its s); those
   // that failed (2) are tested first in the descendants, and fail again unless a split separated
-  // them from their conflicts.
+  // them from their conflicts. A failed fragment keeps the two fragments whose vertices
+  // emptied its interval (powerBinding): while both are still in its node (fragmentNode) it
+  // fails again without a test.
   std::vector<std::uint8_t> powerState(this->Fragments.size(), 0);
   std::vector<double> powerS(this->Fragments.size(), 0.0);
+  std::vector<std::array<std::uint32_t, 2>> powerBinding(this->Fragments.size());
+  std::vector<std::int32_t> fragmentNode(this->Fragments.size(), 0);
   std::vector<std::uint32_t> powerOrder;
   std::vector<std::uint32_t> powerAxisOrder;
   std::vector<double> powerAxisKey;
   std::vector<std::uint32_t> powerRank;
-  auto powerCluster = [&](const std::vector<std::uint32_t>& list, std::vector<Plane>& keys)
+  auto powerCluster =
+    [&](const std::vector<std::uint32_t>& list, std::int32_t node, std::vector<Plane>& keys)
   {
     const std::size_t n = list.size();
+    for (std::uint32_t f : list)
+    {
+      const auto& binding = powerBinding[f];
+      if (powerState[f] == 2 && fragmentNode[binding[0]] == node &&
+          fragmentNode[binding[1]] == node)
+      {
+        return false;
+      }
+    }
     powerOrder.clear();
     for (std::uint8_t state : { std::uint8_t(2), std::uint8_t(0) })
     {
@@ -490,6 +504,8 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       const double slackTol = 2 * margin * r0;
       double sLo = -reach;
       double sHi = reach;
+      std::uint32_t loSetter = t; // the fragments whose vertices set the ends (t: the reach)
+      std::uint32_t hiSetter = t;
       bool feasible = true;
       // The constraint of vertex v of fragment g: 2 s h <= slack (h its height over t's
       // plane); narrows [sLo, sHi] (returns false when the interval becomes empty).
@@ -517,19 +533,22 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
           {
             if (slack < 0)
             {
+              loSetter = hiSetter = list[b];
               return false; // inside every ball
             }
             continue;
           }
           violated = true;
           const double bound = slack / (2 * h);
-          if (h > 0)
+          if (h > 0 && bound < sHi)
           {
-            sHi = std::min(sHi, bound);
+            sHi = bound;
+            hiSetter = list[b];
           }
-          else
+          else if (h < 0 && bound > sLo)
           {
-            sLo = std::max(sLo, bound);
+            sLo = bound;
+            loSetter = list[b];
           }
           if (sLo > sHi)
           {
@@ -619,6 +638,8 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       if (!feasible)
       {
         powerState[t] = 2;
+        powerBinding[t] = { { loSetter == t ? hiSetter : loSetter,
+          hiSetter == t ? loSetter : hiSetter } };
         return false;
       }
       powerState[t] = 1;
@@ -984,7 +1005,7 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     // A leaf of the whole list: a convex cluster or a power leaf (inner: their planes or keys).
     const bool cluster = mayBeCluster && convexCluster(list, inner);
     if (cluster || (!peeling && m >= 2 && m <= static_cast<std::size_t>(options.PowerBelow) &&
-                     powerCluster(list, inner)))
+                     powerCluster(list, item.Node, inner)))
     {
       Node& node = this->Nodes[static_cast<std::size_t>(item.Node)];
       node.Cluster = cluster;
@@ -1326,8 +1347,11 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
             planes.push_back(supporting);
             const std::uint8_t state = powerState[f];
             const double sf = powerS[f];
+            const std::array<std::uint32_t, 2> binding = powerBinding[f];
             powerState.push_back(state);
             powerS.push_back(sf);
+            powerBinding.push_back(binding);
+            fragmentNode.push_back(-1);
             addSphere(piece.First, piece.Count);
           };
           add(frontPoly, fr);
@@ -1423,6 +1447,10 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       const auto id = static_cast<std::int32_t>(this->Nodes.size());
       this->Nodes[static_cast<std::size_t>(item.Node)].Front = id;
       this->Nodes.emplace_back();
+      for (std::uint32_t f : frontList)
+      {
+        fragmentNode[f] = id;
+      }
       work.push_back({ id, item.Level + 1, std::move(frontList), std::move(childPeels) });
     }
     if (!backList.empty())
@@ -1430,6 +1458,10 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       const auto id = static_cast<std::int32_t>(this->Nodes.size());
       this->Nodes[static_cast<std::size_t>(item.Node)].Back = id;
       this->Nodes.emplace_back();
+      for (std::uint32_t f : backList)
+      {
+        fragmentNode[f] = id;
+      }
       work.push_back({ id, item.Level + 1, std::move(backList), std::move(childPeels) });
     }
   }

@@ -186,6 +186,13 @@ void addFilters()
         0,
         0.1,
         "on-plane distance, times the bounding-box diagonal"),
+      FilterProperty::numeric("power_below",
+        "Power leaves below",
+        Type::Integer,
+        { static_cast<double>(parallax::BSPTree::Options{}.PowerBelow) },
+        0,
+        1 << 30,
+        "nodes of at most this many fragments in their own power cells are leaves (0: never)"),
     };
     e.Create = [](const FilterParameters& p) -> vtkSmartPointer<vtkAlgorithm>
     {
@@ -196,6 +203,7 @@ void addFilters()
       sort->GetTree()->SetCandidates(static_cast<int>(p.number("candidates")));
       sort->GetTree()->SetSplitWeight(p.number("split_weight"));
       sort->GetTree()->SetTolerance(p.number("tolerance"));
+      sort->GetTree()->SetPowerBelow(static_cast<int>(p.number("power_below")));
       return sort;
     };
     registry.add(std::move(e));

@@ -116,6 +116,11 @@ spatial_cli_test(apply_octree_cloud 0
 spatial_cli_test(apply_bsp_sort 0
   ARGS apply;${spatial_data}/cube1.off;-f;bsp_sort;--set;eye=1,2,3;-o;${spatial_out}/apply-sorted.vtp;--json
   CHECKS "-DSTDOUT_REGEX=\"cells\": [1-9][0-9][0-9][0-9][0-9]")
+# The parameter power_below (0: no power leaves; the tree then splits more: 32,558 output
+# triangles instead of 18,598).
+spatial_cli_test(apply_bsp_sort_without_power_leaves 0
+  ARGS apply;${spatial_data}/cube1.off;-f;bsp_sort;--set;eye=1,2,3;--set;power_below=0;-o;${spatial_out}/apply-sorted-plain.vtp;--json
+  CHECKS "-DSTDOUT_REGEX=\"cells\": [1-9][0-9][0-9][0-9][0-9]")
 spatial_cli_test(apply_point_lod 0
   ARGS apply;${spatial_data}/cloud_bin_0.pcd;-f;point_lod;--set;pixels=8;-o;${spatial_out}/apply-lod.vtp;--json
   CHECKS "-DSTDOUT_REGEX=\"points\": [1-9]")

@@ -6,6 +6,7 @@ vtk_module_add_module(Parallax::Spatial
     vtkPxOctreeLeavesFilter
     vtkPxPointCloudLODFilter
   SOURCES
+    pxBSPPowerWeights.cxx
     pxBSPTree.cxx
     pxMeshInsideTest.cxx
     pxPointOctree.cxx
@@ -17,7 +18,9 @@ vtk_module_add_module(Parallax::Spatial
     pxMeshInsideTest.h
     pxPointOctree.h
     pxRegionOctree.h
-    pxSpatialRegistration.h)
+    pxSpatialRegistration.h
+  PRIVATE_HEADERS
+    pxBSPPowerWeights.h)
 
 # CGAL stays inside pxMeshInsideTest.cxx (exact predicates for inside/outside of a closed mesh).
 vtk_module_find_package(PRIVATE PACKAGE CGAL)

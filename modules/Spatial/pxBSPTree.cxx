@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "pxBSPTree.h"
 
+#include "pxBSPPowerWeights.h"
+
 #include "pxError.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -121,8 +124,6 @@ void sortValues(std::vector<double>& v, std::vector<double>* carry, SortScratch&
   }
 }
 
-/** Power leaves: list neighbours on each side whose constraints are taken in full. */
-constexpr std::size_t PowerWindow = 24;
 /** Power leaves: lists of more fragments are sorted along an axis for the ball queries. */
 constexpr std::size_t PowerSortAbove = 64;
 /** Power leaves: verification passes over the list before a fragment counts as failed. */
@@ -157,6 +158,9 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
   this->ClusterFragments = 0;
   this->PowerLeaves = 0;
   this->PowerFragments = 0;
+  this->LocalFeasibleBefore = 0;
+  this->LocalFeasibleAfter = 0;
+  this->WeightSeconds = 0;
   this->SplitPolygons = 0;
   this->Depth = 0;
   this->InputPolygons = static_cast<std::int64_t>(mesh.numberOfTriangles());
@@ -164,11 +168,15 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       !(options.Tolerance >= 0) || options.ExhaustiveBelow < 0 || options.ClusterBelow < 0 ||
       options.SeparatorBelow < 0 || options.SeparatorSplits < 0 || options.SeparatorSplits > 2 ||
       options.SeparatorSettleBelow < 0 || !(options.SeparatorFreeBias >= 0) ||
-      options.PowerBelow < 0 || !(options.PowerReach > 0) || !std::isfinite(options.PowerReach))
+      options.PowerBelow < 0 || !(options.PowerReach > 0) || !std::isfinite(options.PowerReach) ||
+      options.PowerWeightSweeps < 0 || !(options.PowerWeightBound >= 0) ||
+      !std::isfinite(options.PowerWeightBound) || options.PowerWeightRing < 0 ||
+      options.PowerWeightRing > 2)
   {
     throw Error("BSP tree",
       "candidates and score sample must be >= 1, weight, tolerance, separator bias and "
-      "settle size >= 0, separator splits 0 to 2, power leaf size >= 0 and reach > 0");
+      "settle size >= 0, separator splits 0 to 2, power leaf size >= 0, reach > 0, power "
+      "weight sweeps and bound >= 0 and power weight ring 0 to 2");
   }
   const std::size_t np = mesh.numberOfPoints();
   double lo[3] = { std::numeric_limits<double>::max(),
@@ -234,8 +242,22 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     boxes.push_back(box);
   };
   std::vector<std::uint32_t> all;
-  // Per input triangle: its circumcentre and squared circumradius (the power leaves' balls).
-  std::vector<std::array<double, 4>> circles(mesh.numberOfTriangles(), { 0, 0, 0, 0 });
+  // Power weights (see Options::PowerWeightSweeps): one per mesh point, none without.
+  std::vector<double> weights;
+  if (options.PowerBelow > 0 && options.PowerWeightSweeps > 0)
+  {
+    const auto started = std::chrono::steady_clock::now();
+    bspPowerWeights(
+      mesh, options, tol, weights, this->LocalFeasibleBefore, this->LocalFeasibleAfter);
+    this->WeightSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  }
+  // Per input triangle: the centre and the squared radius (possibly negative) of the circle in
+  // its plane in which its corners have the power of their weight (without weights: the
+  // circumcircle), the circumradius (the scale of PowerReach and of the tolerance) and the
+  // largest weight of its corners (the largest power of any of its points: the power leaves'
+  // balls).
+  std::vector<std::array<double, 6>> circles(mesh.numberOfTriangles(), { 0, 0, 0, 0, 0, 0 });
   this->Vertices.reserve(3 * mesh.numberOfTriangles());
   for (std::size_t t = 0; t < mesh.numberOfTriangles(); ++t)
   {
@@ -285,6 +307,34 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
         r2 = std::max(r2, dx * dx + dy * dy + dz * dz);
       }
       circle[3] = r2;
+      circle[4] = std::sqrt(r2);
+      if (!weights.empty())
+      {
+        // The weighted centre c: e_i . (c - a) = (|e_i|^2 - w_i + w_0) / 2, the same formula
+        // with shifted |e_i|^2; the squared radius: the largest |v_k - c|^2 - w_k (all equal
+        // up to rounding).
+        double wk[3];
+        for (std::size_t k = 0; k < 3; ++k)
+        {
+          wk[k] = weights[static_cast<std::size_t>(mesh.Triangles[3 * t + k])];
+        }
+        const double m1 = l1 - wk[1] + wk[0];
+        const double m2 = l2 - wk[2] + wk[0];
+        for (std::size_t a = 0; a < 3; ++a)
+        {
+          circle[a] = v[0][a] + (m2 * u[a] + m1 * w[a]) / den;
+        }
+        double p2 = -std::numeric_limits<double>::max();
+        for (std::size_t k = 0; k < 3; ++k)
+        {
+          const double dx = v[k][0] - circle[0];
+          const double dy = v[k][1] - circle[1];
+          const double dz = v[k][2] - circle[2];
+          p2 = std::max(p2, dx * dx + dy * dy + dz * dz - wk[k]);
+        }
+        circle[3] = p2;
+        circle[5] = std::max(wk[0], std::max(wk[1], wk[2]));
+      }
     }
     n = { n[0] / len, n[1] / len, n[2] / len };
     Fragment f;
@@ -403,11 +453,13 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
   std::vector<Plane> inner;
 
   // Power leaves (see Options::PowerBelow): every fragment t of list gets a ball through its
-  // source triangle's corners, centre c0 + s n (c0 the circumcentre, n the unit normal, |s| at
-  // most PowerReach circumradii), such that for every vertex v of every other fragment g
-  // power_t(v) = |v - c0|^2 - r0^2 - 2 s (v - c0) . n >= |v - c_g|^2 - r_g^2 (the power of v
-  // with respect to g's circumcircle; v lies in g's plane, so that is its power with respect
-  // to g's ball whatever g's s). Then power_t - power_g (affine) is >= 0 on g, so every
+  // source triangle's corners (with power weights: in which the corners have the power of
+  // their weight; c0 and r0^2, possibly negative, are then those of the weighted circle in
+  // circles, and everything below holds as it stands), centre c0 + s n (c0 the circumcentre,
+  // n the unit normal, |s| at most PowerReach circumradii), such that for every vertex v of every
+  // other fragment g power_t(v) = |v - c0|^2 - r0^2 - 2 s (v - c0) . n >= |v - c_g|^2 - r_g^2 (the
+  // power of v with respect to g's circumcircle; v lies in g's plane, so that is its power with
+  // respect to g's ball whatever g's s). Then power_t - power_g (affine) is >= 0 on g, so every
   // fragment lies in its own power cell. Each vertex bounds s on one side: one interval per
   // fragment, independent of the others' choice (s: a point of the interval near 0, a small
   // ball, away from the interval's ends). The property is hereditary: in a subset of the list (a
@@ -455,9 +507,18 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
     const bool alongAxis = n > PowerSortAbove && !powerOrder.empty();
     std::size_t axis = 0;
     double axisReach = 0;
+    // The largest power any point of a fragment of the list has with respect to its own circle
+    // (its source's largest corner weight, the power being convex on the triangle; 0 without
+    // weights: inside the circumcircle).
+    double listWeight = 0;
     if (!powerOrder.empty())
     {
       loadSpheres(list);
+      for (const std::uint32_t f : list)
+      {
+        listWeight =
+          std::max(listWeight, circles[static_cast<std::size_t>(this->Fragments[f].Source)][5]);
+      }
     }
     const std::array<const std::vector<double>*, 3> centres{ { &clusterX, &clusterY, &clusterZ } };
     if (alongAxis)
@@ -497,7 +558,7 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       const std::uint32_t t = list[a];
       const auto& circle = circles[static_cast<std::size_t>(this->Fragments[t].Source)];
       const Plane& p = planes[t];
-      const double r0 = std::sqrt(circle[3]);
+      const double r0 = circle[4];
       const double reach = options.PowerReach * r0;
       // Slack in units of power (length^2): a vertex within the tolerance of the smallest
       // ball (power 2 margin r0; in a larger ball the same power is a shallower depth).
@@ -525,11 +586,10 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
           const double wz = v[2] - other[2];
           const double slack = (vx * vx + vy * vy + vz * vz - circle[3]) -
                                (wx * wx + wy * wy + wz * wz - other[3]) + slackTol;
-          if (slack - 2 * sTest * h >= 0)
-          {
-            continue; // satisfied by the s being tested (all s of the interval: sTest NaN)
-          }
-          if (std::abs(h) <= tol)
+          // Only a vertex exactly in the plane is free of s: within the tolerance, 2 s h still
+          // counts for the large s of a nearly flat ball (up to 0.1 in power with s = 3000 r0
+          // where |h| <= tol was taken as 0).
+          if (h == 0)
           {
             if (slack < 0)
             {
@@ -537,6 +597,10 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
               return false; // inside every ball
             }
             continue;
+          }
+          if (slack - 2 * sTest * h >= 0)
+          {
+            continue; // satisfied by the s being tested (all s of the interval: sTest NaN)
           }
           violated = true;
           const double bound = slack / (2 * h);
@@ -557,21 +621,11 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
         }
         return true;
       };
-      // First the fragment's neighbours (along the axis, or in the list, which keeps the
-      // input's order, mostly local): their constraints in full.
-      const std::size_t position = alongAxis ? powerRank[a] : a;
-      const std::size_t windowLo = position > PowerWindow ? position - PowerWindow : 0;
-      const std::size_t windowHi = std::min(n, position + PowerWindow + 1);
-      for (std::size_t w = windowLo; w < windowHi && feasible; ++w)
-      {
-        bool violated = false;
-        feasible =
-          w == position || constrain(at(w), std::numeric_limits<double>::quiet_NaN(), violated);
-      }
-      // Then an s of the interval with a small ball (close to 0, the circumsphere, but away
-      // from the interval's ends), verified against the rest: a fragment whose bounding
+      // An s of the interval with a small ball (close to 0, the circumsphere, but away from
+      // the interval's ends; first 0), verified against the others: a fragment whose bounding
       // sphere does not reach into that ball satisfies it (cheap); one that does narrows the
       // interval, and the pass is repeated with the new s.
+      const std::size_t position = alongAxis ? powerRank[a] : a;
       double sTest = 0;
       auto chooseS = [&]()
       {
@@ -579,17 +633,27 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
         const double w = r0 + std::abs(c);
         sTest = 0.5 * (std::max(sLo, c - w) + std::min(sHi, c + w));
       };
-      bool changed = feasible && windowHi - windowLo < n;
+      bool changed = true;
       for (int pass = 0; feasible && changed; ++pass)
       {
         if (pass == PowerPasses)
         {
-          feasible = false; // (conservative: not settled)
+          // Not settled: every constraint in full (the interval is then exact).
+          for (std::size_t w = 0; w < n && feasible; ++w)
+          {
+            bool violated = false;
+            feasible =
+              w == position || constrain(at(w), std::numeric_limits<double>::quiet_NaN(), violated);
+          }
           break;
         }
         changed = false;
         chooseS();
-        double rTest = std::sqrt(circle[3] + sTest * sTest);
+        // A fragment's points have at most the power listWeight with respect to their own
+        // circle: a bounding sphere outside the ball of power listWeight about the centre
+        // (radius rTest; none when negative) satisfies the constraints.
+        double wTest = circle[3] + sTest * sTest + listWeight;
+        double rTest = std::sqrt(std::max(0.0, wTest));
         std::size_t first = 0;
         std::size_t last = n;
         if (alongAxis)
@@ -605,19 +669,20 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
         }
         for (std::size_t w = first; w < last && feasible; ++w)
         {
-          if (w >= windowLo && w < windowHi)
+          if (w == position)
           {
-            continue; // constrained in full above
+            continue;
           }
           const std::size_t b = at(w);
           const double ux = clusterX[b] - circle[0];
           const double uy = clusterY[b] - circle[1];
           const double uz = clusterZ[b] - circle[2];
           const double rb = clusterR[b];
-          // |u - s n|^2 - r(s)^2 = |u|^2 - r0^2 - 2 s u . n; apart iff >= 2 r(s) rb + rb^2.
-          if (ux * ux + uy * uy + uz * uz - circle[3] -
-                2 * sTest * (p[0] * ux + p[1] * uy + p[2] * uz) >=
-              rb * (2 * rTest + rb))
+          // |u - s n|^2 - r(s)^2 = |u|^2 - r0^2 - 2 s u . n; apart iff that is
+          // >= 2 rTest rb + rb^2 + listWeight (rTest^2 = r(s)^2 + listWeight).
+          if (wTest <= 0 || ux * ux + uy * uy + uz * uz - circle[3] -
+                                2 * sTest * (p[0] * ux + p[1] * uy + p[2] * uz) >=
+                              rb * (2 * rTest + rb) + listWeight)
           {
             continue;
           }
@@ -627,7 +692,8 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
           {
             changed = true;
             chooseS();
-            rTest = std::sqrt(circle[3] + sTest * sTest);
+            wTest = circle[3] + sTest * sTest + listWeight;
+            rTest = std::sqrt(std::max(0.0, wTest));
           }
         }
       }

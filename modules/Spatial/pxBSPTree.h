@@ -154,8 +154,9 @@ public:
     /**
      * Power leaves (2026-12-13): a node of at most this many fragments that is not a convex
      * cluster becomes a leaf drawn in order of power distance when every fragment has an
-     * empty ball: a sphere through its source triangle's corners (centre on the triangle's
-     * axis, at most PowerReach circumradii from its circumcentre) that no other fragment of
+     * empty ball: a sphere through its source triangle's corners (with PowerWeightSweeps: in
+     * which they have the power of their weights; centre on the triangle's axis, at most
+     * PowerReach circumradii from its circumcentre) that no other fragment of
      * the node reaches into (exactly: power(v) >= the power of v with respect to its own
      * fragment's circumcircle, for every vertex v of every other fragment). Then each
      * fragment lies in its own cell of the power diagram of the balls, and a fragment that
@@ -167,6 +168,32 @@ public:
     int PowerBelow = 1024;
     /** The balls' centres lie at most this many circumradii from the circumcentre (> 0). */
     double PowerReach = 1e5;
+    /**
+     * Power weights (2026-12-13): sweeps of a local scheme that gives every mesh
+     * point a weight w (|w| at most PowerWeightBound times its shortest edge squared) before
+     * the build; each power leaf's ball then cuts its triangle's plane in the circle in which
+     * the corners have the power w_i (a regular, weighted Delaunay, triangulation instead of
+     * the Delaunay one; the circle's squared radius may be negative), so that triangles with
+     * no empty ball through their corners get one. The scheme: diagonal Newton steps on the
+     * squared violations of each triangle's constraints against the points near it (see
+     * PowerWeightRing; a margin of 0.1 of its mean squared edge for those without a ball at
+     * the start), each triangle's centre offset minimised first. The build checks every pair
+     * exactly, whatever the weights. Default 10 sweeps: blade decimated to 100,000 triangles
+     * 1.41 fragments per input instead of 1.53 (quadric) and 1.44 instead of 1.48
+     * (DecimatePro), whole blade 1.30 instead of 1.46, blade-100k 1.31 instead of 1.32, the
+     * sphere unchanged (1.009), for 30-70 ms of weights per 100,000 triangles, which the
+     * smaller trees (half the nodes) about pay for (0: no weights, the balls through the
+     * corners).
+     */
+    int PowerWeightSweeps = 10;
+    double PowerWeightBound = 1;
+    /**
+     * The points each triangle's weight constraints take: 0 the corners opposite its edges
+     * (default), 1 the points of all triangles around its corners (decimated blades 1.38 and
+     * 1.44 at 5 sweeps, for twice the time of the weights), 2 those around these points as
+     * well (no better, 5 times slower).
+     */
+    int PowerWeightRing = 0;
     double Tolerance = 1e-6;
     unsigned Seed = 1;
   };
@@ -219,6 +246,15 @@ public:
   /** Power leaves and the fragments in them. */
   std::size_t numberOfPowerLeaves() const { return this->PowerLeaves; }
   std::size_t numberOfPowerFragments() const { return this->PowerFragments; }
+  /**
+   * Power weights (see Options::PowerWeightSweeps): triangles with a feasible ball against the
+   * points of their neighbourhood before and after the weights, and the seconds they took.
+   */
+  std::size_t numberOfLocallyFeasible(bool weighted) const
+  {
+    return weighted ? this->LocalFeasibleAfter : this->LocalFeasibleBefore;
+  }
+  double weightSeconds() const { return this->WeightSeconds; }
   /** Input triangles that were split at least once. */
   std::int64_t numberOfSplitPolygons() const { return this->SplitPolygons; }
   std::int64_t numberOfInputPolygons() const { return this->InputPolygons; }
@@ -238,6 +274,9 @@ private:
   std::size_t ClusterFragments = 0;
   std::size_t PowerLeaves = 0;
   std::size_t PowerFragments = 0;
+  std::size_t LocalFeasibleBefore = 0;
+  std::size_t LocalFeasibleAfter = 0;
+  double WeightSeconds = 0;
   std::int64_t SplitPolygons = 0;
   std::int64_t InputPolygons = 0;
   int Depth = 0;

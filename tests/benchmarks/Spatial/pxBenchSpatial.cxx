@@ -446,6 +446,9 @@ void BSPBuild(benchmark::State& state)
   fromEnvironment("PX_BSP_TOLERANCE", options.Tolerance);
   fromEnvironment("PX_BSP_POWER", options.PowerBelow);
   fromEnvironment("PX_BSP_POWER_REACH", options.PowerReach);
+  fromEnvironment("PX_BSP_POWER_WEIGHTS", options.PowerWeightSweeps);
+  fromEnvironment("PX_BSP_POWER_WEIGHT_BOUND", options.PowerWeightBound);
+  fromEnvironment("PX_BSP_POWER_WEIGHT_RING", options.PowerWeightRing);
   parallax::BSPTree tree;
   for (auto _ : state)
   {
@@ -462,6 +465,12 @@ void BSPBuild(benchmark::State& state)
   state.counters["power_fragments/input"] = static_cast<double>(tree.numberOfPowerFragments()) /
                                             static_cast<double>(mesh.numberOfTriangles());
   state.counters["power_leaves"] = static_cast<double>(tree.numberOfPowerLeaves());
+  state.counters["weight_ms"] = 1e3 * tree.weightSeconds();
+  state.counters["local_feasible_before"] =
+    static_cast<double>(tree.numberOfLocallyFeasible(false)) /
+    static_cast<double>(mesh.numberOfTriangles());
+  state.counters["local_feasible_after"] = static_cast<double>(tree.numberOfLocallyFeasible(true)) /
+                                           static_cast<double>(mesh.numberOfTriangles());
 }
 
 void BSPTraversal(benchmark::State& state)

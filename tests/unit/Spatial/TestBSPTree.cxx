@@ -1110,15 +1110,40 @@ TriangleMesh bumpySphere(int theta, int phi, double noise, unsigned seed)
   return m;
 }
 
+/** The largest circumradius of m's triangles. */
+double largestCircumradius(const TriangleMesh& m)
+{
+  double largest = 0;
+  for (std::size_t t = 0; t < m.numberOfTriangles(); ++t)
+  {
+    V3 v[3];
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      const auto i = static_cast<std::size_t>(m.Triangles[3 * t + k]);
+      v[k] = { m.Points[3 * i], m.Points[3 * i + 1], m.Points[3 * i + 2] };
+    }
+    const V3 a = sub(v[1], v[0]);
+    const V3 b = sub(v[2], v[0]);
+    const V3 c = sub(v[2], v[1]);
+    const double area2 = std::sqrt(dot(cross(a, b), cross(a, b)));
+    if (area2 > 0)
+    {
+      largest = std::max(largest, std::sqrt(dot(a, a) * dot(b, b) * dot(c, c)) / (2 * area2));
+    }
+  }
+  return largest;
+}
+
 /**
  * Every fragment of every power leaf lies in its own power cell: with key(x) = |x|^2 - power(x)
  * (affine, stored in clusterPlanes()), key_b >= key_a at every vertex of fragment b for every
- * other fragment a of the leaf (up to rounding), which makes key_b >= key_a on all of b. Also
- * each fragment lies in its own ball (key_a >= |x|^2 at its vertices). Returns the pairs
- * checked.
+ * other fragment a of the leaf, which makes key_b >= key_a on all of b; up to the slack the
+ * build admits (2 tolerance r0, r0 at most the largest circumradius of m; tolerance 1e-6 of the
+ * diagonal) and rounding. Returns the pairs checked.
  */
-std::size_t expectPowerCells(const BSPTree& tree, const std::string& what)
+std::size_t expectPowerCells(const BSPTree& tree, const TriangleMesh& m, const std::string& what)
 {
+  const double slack = 2 * 1.01 * absoluteTolerance(m, 1e-6) * largestCircumradius(m);
   std::size_t pairs = 0;
   std::size_t leaves = 0;
   auto key = [](const std::array<double, 4>& k, const V3& v)
@@ -1141,8 +1166,7 @@ std::size_t expectPowerCells(const BSPTree& tree, const std::string& what)
       {
         const V3& v = tree.vertices()[fb.First + k];
         const double own = key(kb, v);
-        const double scale = 1e-9 * (1 + std::abs(own));
-        EXPECT_GE(own - dot(v, v), -scale) << what << "fragment outside its ball";
+        const double scale = slack + 1e-12 * (1 + std::abs(own) + dot(v, v));
         for (std::uint32_t a = node.First; a < node.First + node.Count; ++a)
         {
           if (a == b)
@@ -1185,13 +1209,15 @@ TEST(BSPTree, PowerLeavesKeepThePaintersOrderOnBumpySurfaces)
   {
     for (const auto& [name, m] : meshes)
     {
+      // With the default power weights, and without them (clusters 0).
       const std::string what = name + "clusters " + std::to_string(clusters) + " ";
       BSPTree::Options options;
       options.ClusterBelow = clusters;
+      options.PowerWeightSweeps = clusters == 0 ? 0 : options.PowerWeightSweeps;
       BSPTree tree;
       tree.build(m, options);
       EXPECT_GT(tree.numberOfPowerLeaves(), 0u) << what;
-      EXPECT_GT(expectPowerCells(tree, what), 0u) << what;
+      EXPECT_GT(expectPowerCells(tree, m, what), 0u) << what;
       expectTiling(tree, m, what);
       std::mt19937 rng(17);
       std::uniform_real_distribution<double> u(-2, 2);
@@ -1239,14 +1265,14 @@ TEST(BSPTree, CrossingTrianglesNeverShareAPowerLeaf)
     tree.build(m, options);
     EXPECT_GE(tree.nodeFragments().size(), 3u) << "reach " << reach;
     EXPECT_EQ(tree.numberOfSplitPolygons(), 1) << "reach " << reach;
-    expectPowerCells(tree, "pair ");
+    expectPowerCells(tree, m, "pair ");
   }
   for (unsigned seed : { 31u, 32u, 33u })
   {
     const TriangleMesh soup = randomSoup(60, seed);
     BSPTree tree;
     tree.build(soup, BSPTree::Options());
-    expectPowerCells(tree, "soup " + std::to_string(seed) + " ");
+    expectPowerCells(tree, soup, "soup " + std::to_string(seed) + " ");
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(-1, 2);
     for (int e = 0; e < 6; ++e)
@@ -1254,6 +1280,50 @@ TEST(BSPTree, CrossingTrianglesNeverShareAPowerLeaf)
       expectExactOrderFrom(tree, V3{ u(rng), u(rng), u(rng) }, "soup ");
     }
   }
+}
+
+TEST(BSPTree, PowerWeightsGiveMoreTrianglesAnEmptyBall)
+{
+  // The power weights (a weighted Delaunay lifting, PowerWeightSweeps) make triangles that have
+  // no empty ball through their corners feasible: on bumpy spheres and noisy patches more
+  // triangles are feasible against their neighbourhood (597 -> 642 of 648 on a patch), a larger
+  // share of the fragments ends in power leaves and the trees need fewer fragments; the leaves'
+  // fragments still lie in their own power cells and the order stays exact. Without weights nothing
+  // is counted.
+  int fewer = 0;
+  for (unsigned seed = 1; seed <= 6; ++seed)
+  {
+    std::mt19937 rng(seed);
+    const TriangleMesh m =
+      seed % 2 == 0 ? bumpySphere(30, 26, 0.05, seed) : noisyQuadricPatch(rng, 18);
+    const std::string what = "seed " + std::to_string(seed) + " ";
+    BSPTree::Options options;
+    options.ClusterBelow = 0;
+    BSPTree weighted;
+    weighted.build(m, options);
+    options.PowerWeightSweeps = 0;
+    BSPTree plain;
+    plain.build(m, options);
+    EXPECT_EQ(plain.numberOfLocallyFeasible(false), 0u);
+    EXPECT_EQ(plain.weightSeconds(), 0.0);
+    EXPECT_GT(weighted.numberOfLocallyFeasible(true), weighted.numberOfLocallyFeasible(false))
+      << what;
+    auto share = [](const BSPTree& t)
+    {
+      return static_cast<double>(t.numberOfPowerFragments()) /
+             static_cast<double>(t.nodeFragments().size());
+    };
+    EXPECT_GT(share(weighted), share(plain)) << what;
+    fewer += weighted.nodeFragments().size() < plain.nodeFragments().size();
+    EXPECT_GT(expectPowerCells(weighted, m, what), 0u);
+    expectTiling(weighted, m, what);
+    std::uniform_real_distribution<double> u(-2, 2);
+    for (int e = 0; e < 3; ++e)
+    {
+      expectExactOrderFrom(weighted, V3{ u(rng), u(rng), u(rng) }, what);
+    }
+  }
+  EXPECT_GE(fewer, 5);
 }
 
 TEST(BSPTree, PowerLeafOptionsAreChecked)
@@ -1273,4 +1343,12 @@ TEST(BSPTree, PowerLeafOptionsAreChecked)
   options.PowerBelow = -1;
   BSPTree tree;
   EXPECT_THROW(tree.build(m, options), Error);
+  for (int bad : { 0, 1, 2, 3 })
+  {
+    BSPTree::Options weights;
+    weights.PowerWeightSweeps = bad == 0 ? -1 : weights.PowerWeightSweeps;
+    weights.PowerWeightBound = bad == 1 ? -1.0 : bad == 2 ? std::nan("") : weights.PowerWeightBound;
+    weights.PowerWeightRing = bad == 3 ? 3 : weights.PowerWeightRing;
+    EXPECT_THROW(tree.build(m, weights), Error) << bad;
+  }
 }

@@ -99,6 +99,7 @@ bool vtkPxBSPTree::BuildTree(vtkPolyData* input)
     options.ClusterBelow = this->ClusterBelow;
     options.SeparatorBelow = this->SeparatorBelow;
     options.PowerBelow = this->PowerBelow;
+    options.PowerWeightSweeps = this->PowerWeightSweeps;
     options.Seed = this->Seed;
     options.Tolerance = this->Tolerance;
     this->Tree->build(mesh, options);

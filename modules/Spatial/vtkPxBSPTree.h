@@ -70,6 +70,13 @@ public:
   vtkSetClampMacro(PowerBelow, int, 0, VTK_INT_MAX);
   vtkGetMacro(PowerBelow, int);
   /**
+   * Sweeps of the power weights that give more triangles an empty ball
+   * (parallax::BSPTree::Options::PowerWeightSweeps; default 10, 0: the balls through the
+   * corners).
+   */
+  vtkSetClampMacro(PowerWeightSweeps, int, 0, 1000);
+  vtkGetMacro(PowerWeightSweeps, int);
+  /**
    * Vertices closer to a plane than Tolerance times the bounding-box diagonal count as on it
    * (default 1e-6). Larger values (1e-4) split far fewer nearly coplanar neighbours of smooth
    * meshes, at the price of an order that is exact only up to that depth difference.
@@ -115,6 +122,7 @@ protected:
   int ClusterBelow = 256;
   int SeparatorBelow = 128;
   int PowerBelow = 1024;
+  int PowerWeightSweeps = 10;
   unsigned int Seed = 1;
   double Tolerance = 1e-6;
 

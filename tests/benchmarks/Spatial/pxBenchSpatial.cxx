@@ -30,6 +30,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -454,6 +455,95 @@ void BSPBuild(benchmark::State& state)
   {
     tree.build(mesh, options);
     benchmark::DoNotOptimize(tree.nodes().data());
+  }
+  if (std::getenv("PX_BSP_VERIFY"))
+  {
+    // The power cell property of every power leaf from the stored keys (O(m^2) per leaf):
+    // key_b(v) >= key_a(v) at every vertex v of fragment b, for every other fragment a of the
+    // leaf, up to the slack the build admits (2 tolerance r0, here with the largest r0) and
+    // rounding: the worst shortfall as a share of that, and the violations.
+    double diagonal2 = 0;
+    double lo[3] = { 1e300, 1e300, 1e300 };
+    double hi[3] = { -1e300, -1e300, -1e300 };
+    for (std::size_t i = 0; i < mesh.Points.size(); ++i)
+    {
+      lo[i % 3] = std::min(lo[i % 3], mesh.Points[i]);
+      hi[i % 3] = std::max(hi[i % 3], mesh.Points[i]);
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      diagonal2 += (hi[a] - lo[a]) * (hi[a] - lo[a]);
+    }
+    const double tol = options.Tolerance * std::sqrt(diagonal2);
+    auto key = [](const std::array<double, 4>& k, const std::array<double, 3>& v)
+    { return k[0] * v[0] + k[1] * v[1] + k[2] * v[2] + k[3]; };
+    double worst = 0;
+    std::size_t tests = 0;
+    std::size_t violations = 0;
+    for (const auto& node : tree.nodes())
+    {
+      if (!node.Sorted)
+      {
+        continue;
+      }
+      for (std::uint32_t b = node.First; b < node.First + node.Count; ++b)
+      {
+        const auto& fb = tree.fragments()[tree.nodeFragments()[b]];
+        // The slack of fragment a: 2 tol r0(a); r0 bounded by the leaf's largest fragment
+        // diameter is not known here, so the check uses the source triangle's circumradius.
+        for (std::uint32_t k = 0; k < fb.Count; ++k)
+        {
+          const auto& v = tree.vertices()[fb.First + k];
+          const double own = key(tree.clusterPlanes()[b], v);
+          for (std::uint32_t a = node.First; a < node.First + node.Count; ++a)
+          {
+            if (a == b)
+            {
+              continue;
+            }
+            const auto source =
+              static_cast<std::size_t>(tree.fragments()[tree.nodeFragments()[a]].Source);
+            double r0 = 0;
+            {
+              std::array<double, 3> p[3];
+              for (std::size_t c = 0; c < 3; ++c)
+              {
+                const auto i = static_cast<std::size_t>(mesh.Triangles[3 * source + c]);
+                p[c] = { mesh.Points[3 * i], mesh.Points[3 * i + 1], mesh.Points[3 * i + 2] };
+              }
+              double e[3];
+              for (std::size_t c = 0; c < 3; ++c)
+              {
+                const auto& x = p[c];
+                const auto& y = p[(c + 1) % 3];
+                e[c] = std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
+                                 (x[2] - y[2]) * (x[2] - y[2]));
+              }
+              const double s2 = 0.5 * (e[0] + e[1] + e[2]);
+              const double area =
+                std::sqrt(std::max(0.0, s2 * (s2 - e[0]) * (s2 - e[1]) * (s2 - e[2])));
+              r0 = area > 0 ? e[0] * e[1] * e[2] / (4 * area) : 0;
+            }
+            const double other = key(tree.clusterPlanes()[a], v);
+            const double allowed =
+              2 * 1.01 * tol * r0 +
+              1e-12 * (std::abs(own) + std::abs(other) + v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+            ++tests;
+            if (own < other)
+            {
+              worst = std::max(worst, (other - own) / allowed);
+              violations += other - own > allowed;
+            }
+          }
+        }
+      }
+    }
+    std::fprintf(stderr,
+      "verify: %zu vertex tests in %zu power leaves, %zu violations, worst %g of the slack\n",
+      tests,
+      tree.numberOfPowerLeaves(),
+      violations,
+      worst);
   }
   state.counters["triangles"] = static_cast<double>(mesh.numberOfTriangles());
   state.counters["fragments/input"] = static_cast<double>(tree.nodeFragments().size()) /

@@ -77,6 +77,12 @@ spatial_cli_test(bsp_convex_clusters 0
 spatial_cli_test(bsp_power_leaves 0
   ARGS bsp;${spatial_data}/cube1.off;--json
   CHECKS "-DSTDOUT_REGEX=\"power_fragments\": [1-9][0-9][0-9][0-9]+,.*\"power_leaves\": [1-9]")
+spatial_cli_test(bsp_without_power_weights 0
+  ARGS bsp;${spatial_data}/cube1.off;--json;--power-weight-sweeps;0
+  CHECKS "-DSTDOUT_REGEX=\"power_weight_seconds\": 0[,.]")
+spatial_cli_test(error_bsp_bad_power_weight_sweeps 2
+  ARGS bsp;${spatial_data}/cube1.off;--power-weight-sweeps;-3
+  CHECKS "-DSTDERR_REGEX=--power-weight-sweeps" -DSTDERR_ONE_LINE=ON)
 spatial_cli_test(error_bsp_bad_power_below 2
   ARGS bsp;${spatial_data}/cube1.off;--power-below;-1
   CHECKS "-DSTDERR_REGEX=--power-below" -DSTDERR_ONE_LINE=ON)

@@ -268,6 +268,12 @@ public:
         "leaves drawn in power-distance order (0: never)")
       ->check(CLI::Range(0, 1 << 30))
       ->capture_default_str();
+    this->App
+      ->add_option("--power-weight-sweeps",
+        this->PowerWeightSweeps,
+        "Sweeps of the point weights that give more triangles an empty ball (0: none)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
     this->App->add_flag("--json", this->Json, "Print JSON");
     return this->App;
   }
@@ -306,6 +312,7 @@ public:
     tree->SetSplitWeight(this->SplitWeight);
     tree->SetTolerance(this->Tolerance);
     tree->SetPowerBelow(this->PowerBelow);
+    tree->SetPowerWeightSweeps(this->PowerWeightSweeps);
     if (!this->Output.empty())
     {
       // The filter builds the tree once and writes its fragments in painter's order.
@@ -348,6 +355,7 @@ public:
         { "cluster_fragments", tree->GetTree().numberOfClusterFragments() },
         { "power_leaves", tree->GetTree().numberOfPowerLeaves() },
         { "power_fragments", tree->GetTree().numberOfPowerFragments() },
+        { "power_weight_seconds", tree->GetTree().weightSeconds() },
         { "build_seconds", tree->GetBuildTime() } };
       if (haveEye)
       {
@@ -389,6 +397,7 @@ private:
   double SplitWeight = parallax::BSPTree::Options{}.SplitWeight;
   double Tolerance = 1e-6;
   int PowerBelow = parallax::BSPTree::Options{}.PowerBelow;
+  int PowerWeightSweeps = parallax::BSPTree::Options{}.PowerWeightSweeps;
   bool Json = false;
 };
 

@@ -37,6 +37,46 @@ struct WeightEntry
 
 } // namespace
 
+bool bspWeightedCircle(const std::array<double, 3> (&v)[3],
+  const double (&w)[3],
+  std::array<double, 3>& centre,
+  double& radius2)
+{
+  // e_i . (c - v0) = (|e_i|^2 - w_i + w_0) / 2 in the plane: c = v0 + (m2 (n x e1) + m1 (e2 x
+  // n)) / (2 |n|^2), n = e1 x e2 (not normalised), m_i = |e_i|^2 - w_i + w_0.
+  const V3 e1{ v[1][0] - v[0][0], v[1][1] - v[0][1], v[1][2] - v[0][2] };
+  const V3 e2{ v[2][0] - v[0][0], v[2][1] - v[0][1], v[2][2] - v[0][2] };
+  const V3 n{
+    e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]
+  };
+  const double len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+  if (!(len2 > 0))
+  {
+    return false;
+  }
+  const V3 u{
+    n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2], n[0] * e1[1] - n[1] * e1[0]
+  };
+  const V3 x{
+    e2[1] * n[2] - e2[2] * n[1], e2[2] * n[0] - e2[0] * n[2], e2[0] * n[1] - e2[1] * n[0]
+  };
+  const double m1 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2] - w[1] + w[0];
+  const double m2 = e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2] - w[2] + w[0];
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    centre[a] = v[0][a] + (m2 * u[a] + m1 * x[a]) / (2 * len2);
+  }
+  radius2 = -std::numeric_limits<double>::max();
+  for (std::size_t k = 0; k < 3; ++k)
+  {
+    const double dx = v[k][0] - centre[0];
+    const double dy = v[k][1] - centre[1];
+    const double dz = v[k][2] - centre[2];
+    radius2 = std::max(radius2, dx * dx + dy * dy + dz * dz - w[k]);
+  }
+  return true;
+}
+
 void bspPowerWeights(const TriangleMesh& mesh,
   const BSPTree::Options& options,
   double tol,
@@ -171,19 +211,10 @@ void bspPowerWeights(const TriangleMesh& mesh,
     {
       continue;
     }
-    const V3 u{
-      n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2], n[0] * e1[1] - n[1] * e1[0]
-    };
-    const V3 w{
-      e2[1] * n[2] - e2[2] * n[1], e2[2] * n[0] - e2[0] * n[2], e2[0] * n[1] - e2[1] * n[0]
-    };
     V3 c;
-    for (std::size_t a = 0; a < 3; ++a)
-    {
-      c[a] = v[0][a] + (g22 * u[a] + g11 * w[a]) / (2 * len2);
-    }
-    const double r2 = (v[0][0] - c[0]) * (v[0][0] - c[0]) + (v[0][1] - c[1]) * (v[0][1] - c[1]) +
-                      (v[0][2] - c[2]) * (v[0][2] - c[2]);
+    double r2 = 0;
+    const double none[3] = { 0, 0, 0 };
+    bspWeightedCircle(v, none, c, r2);
     const double g33 = g11 + g22 - 2 * g12;
     const double l2 = (g11 + g22 + g33) / 3;
     const double l = std::sqrt(l2);

@@ -4,11 +4,23 @@
 
 #include "pxBSPTree.h"
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
 namespace parallax
 {
+/**
+ * The circle in the plane of the triangle v[0], v[1], v[2] in which the corners have the
+ * powers w[0], w[1], w[2] (all 0: the circumcircle): its centre and its squared radius (the
+ * largest |v_k - c|^2 - w_k, all equal up to rounding; may be negative). False for a
+ * degenerate triangle.
+ */
+bool bspWeightedCircle(const std::array<double, 3> (&v)[3],
+  const double (&w)[3],
+  std::array<double, 3>& centre,
+  double& radius2);
+
 /**
  * Power weights of the BSP tree's power leaves (see BSPTree::Options::PowerWeightSweeps):
  * weights for the points of mesh (one per point, 0 for unused ones) by sweeps of a diagonal

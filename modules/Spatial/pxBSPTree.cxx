@@ -283,58 +283,28 @@ void BSPTree::build(const TriangleMesh& mesh, const Options& options)
       continue;
     }
     {
-      // a + (|e2|^2 (n x e1) + |e1|^2 (e2 x n)) / (2 |n|^2), n = e1 x e2 (not normalised).
-      const V3 u{
-        n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2], n[0] * e1[1] - n[1] * e1[0]
-      };
-      const V3 w{
-        e2[1] * n[2] - e2[2] * n[1], e2[2] * n[0] - e2[0] * n[2], e2[0] * n[1] - e2[1] * n[0]
-      };
-      const double l1 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
-      const double l2 = e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2];
-      const double den = 2 * len * len;
+      // The circumcircle (its radius: the scale of PowerReach and of the tolerance), then with
+      // power weights the weighted circle.
       auto& circle = circles[t];
+      std::array<double, 3> centre{};
       double r2 = 0;
-      for (std::size_t a = 0; a < 3; ++a)
-      {
-        circle[a] = v[0][a] + (l2 * u[a] + l1 * w[a]) / den;
-      }
-      for (std::size_t k = 0; k < 3; ++k)
-      {
-        const double dx = v[k][0] - circle[0];
-        const double dy = v[k][1] - circle[1];
-        const double dz = v[k][2] - circle[2];
-        r2 = std::max(r2, dx * dx + dy * dy + dz * dz);
-      }
-      circle[3] = r2;
+      const double none[3] = { 0, 0, 0 };
+      bspWeightedCircle(v, none, centre, r2);
       circle[4] = std::sqrt(r2);
+      double wk[3] = { 0, 0, 0 };
       if (!weights.empty())
       {
-        // The weighted centre c: e_i . (c - a) = (|e_i|^2 - w_i + w_0) / 2, the same formula
-        // with shifted |e_i|^2; the squared radius: the largest |v_k - c|^2 - w_k (all equal
-        // up to rounding).
-        double wk[3];
         for (std::size_t k = 0; k < 3; ++k)
         {
           wk[k] = weights[static_cast<std::size_t>(mesh.Triangles[3 * t + k])];
         }
-        const double m1 = l1 - wk[1] + wk[0];
-        const double m2 = l2 - wk[2] + wk[0];
-        for (std::size_t a = 0; a < 3; ++a)
-        {
-          circle[a] = v[0][a] + (m2 * u[a] + m1 * w[a]) / den;
-        }
-        double p2 = -std::numeric_limits<double>::max();
-        for (std::size_t k = 0; k < 3; ++k)
-        {
-          const double dx = v[k][0] - circle[0];
-          const double dy = v[k][1] - circle[1];
-          const double dz = v[k][2] - circle[2];
-          p2 = std::max(p2, dx * dx + dy * dy + dz * dz - wk[k]);
-        }
-        circle[3] = p2;
-        circle[5] = std::max(wk[0], std::max(wk[1], wk[2]));
+        bspWeightedCircle(v, wk, centre, r2);
       }
+      circle[0] = centre[0];
+      circle[1] = centre[1];
+      circle[2] = centre[2];
+      circle[3] = r2;
+      circle[5] = std::max(wk[0], std::max(wk[1], wk[2]));
     }
     n = { n[0] / len, n[1] / len, n[2] / len };
     Fragment f;

@@ -1297,13 +1297,17 @@ TEST(BSPTree, PowerWeightsGiveMoreTrianglesAnEmptyBall)
     const TriangleMesh m =
       seed % 2 == 0 ? bumpySphere(30, 26, 0.05, seed) : noisyQuadricPatch(rng, 18);
     const std::string what = "seed " + std::to_string(seed) + " ";
-    BSPTree::Options options;
-    options.ClusterBelow = 0;
-    BSPTree weighted;
-    weighted.build(m, options);
-    options.PowerWeightSweeps = 0;
-    BSPTree plain;
-    plain.build(m, options);
+    auto treeWith = [&m](int sweeps)
+    {
+      BSPTree::Options options;
+      options.ClusterBelow = 0;
+      options.PowerWeightSweeps = sweeps;
+      BSPTree tree;
+      tree.build(m, options);
+      return tree;
+    };
+    const BSPTree weighted = treeWith(BSPTree::Options().PowerWeightSweeps);
+    const BSPTree plain = treeWith(0);
     EXPECT_EQ(plain.numberOfLocallyFeasible(false), 0u);
     EXPECT_EQ(plain.weightSeconds(), 0.0);
     EXPECT_GT(weighted.numberOfLocallyFeasible(true), weighted.numberOfLocallyFeasible(false))

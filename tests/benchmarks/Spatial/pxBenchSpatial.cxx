@@ -480,6 +480,28 @@ void BSPBuild(benchmark::State& state)
     double worst = 0;
     std::size_t tests = 0;
     std::size_t violations = 0;
+    // The circumradius of every input triangle (the slack of its fragments' constraints).
+    std::vector<double> circumradius(mesh.numberOfTriangles(), 0.0);
+    for (std::size_t t = 0; t < mesh.numberOfTriangles(); ++t)
+    {
+      double e[3];
+      for (std::size_t c = 0; c < 3; ++c)
+      {
+        const auto i = static_cast<std::size_t>(mesh.Triangles[3 * t + c]);
+        const auto j = static_cast<std::size_t>(mesh.Triangles[3 * t + (c + 1) % 3]);
+        double d2 = 0;
+        for (std::size_t a = 0; a < 3; ++a)
+        {
+          d2 += (mesh.Points[3 * i + a] - mesh.Points[3 * j + a]) *
+                (mesh.Points[3 * i + a] - mesh.Points[3 * j + a]);
+        }
+        e[c] = std::sqrt(d2);
+      }
+      const double half = 0.5 * (e[0] + e[1] + e[2]);
+      const double area =
+        std::sqrt(std::max(0.0, half * (half - e[0]) * (half - e[1]) * (half - e[2])));
+      circumradius[t] = area > 0 ? e[0] * e[1] * e[2] / (4 * area) : 0;
+    }
     for (const auto& node : tree.nodes())
     {
       if (!node.Sorted)
@@ -489,8 +511,6 @@ void BSPBuild(benchmark::State& state)
       for (std::uint32_t b = node.First; b < node.First + node.Count; ++b)
       {
         const auto& fb = tree.fragments()[tree.nodeFragments()[b]];
-        // The slack of fragment a: 2 tol r0(a); r0 bounded by the leaf's largest fragment
-        // diameter is not known here, so the check uses the source triangle's circumradius.
         for (std::uint32_t k = 0; k < fb.Count; ++k)
         {
           const auto& v = tree.vertices()[fb.First + k];
@@ -501,29 +521,8 @@ void BSPBuild(benchmark::State& state)
             {
               continue;
             }
-            const auto source =
-              static_cast<std::size_t>(tree.fragments()[tree.nodeFragments()[a]].Source);
-            double r0 = 0;
-            {
-              std::array<double, 3> p[3];
-              for (std::size_t c = 0; c < 3; ++c)
-              {
-                const auto i = static_cast<std::size_t>(mesh.Triangles[3 * source + c]);
-                p[c] = { mesh.Points[3 * i], mesh.Points[3 * i + 1], mesh.Points[3 * i + 2] };
-              }
-              double e[3];
-              for (std::size_t c = 0; c < 3; ++c)
-              {
-                const auto& x = p[c];
-                const auto& y = p[(c + 1) % 3];
-                e[c] = std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
-                                 (x[2] - y[2]) * (x[2] - y[2]));
-              }
-              const double s2 = 0.5 * (e[0] + e[1] + e[2]);
-              const double area =
-                std::sqrt(std::max(0.0, s2 * (s2 - e[0]) * (s2 - e[1]) * (s2 - e[2])));
-              r0 = area > 0 ? e[0] * e[1] * e[2] / (4 * area) : 0;
-            }
+            const double r0 = circumradius[static_cast<std::size_t>(
+              tree.fragments()[tree.nodeFragments()[a]].Source)];
             const double other = key(tree.clusterPlanes()[a], v);
             const double allowed =
               2 * 1.01 * tol * r0 +

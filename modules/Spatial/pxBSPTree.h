@@ -158,7 +158,8 @@ public:
      * which they have the power of their weights; centre on the triangle's axis, at most
      * PowerReach circumradii from its circumcentre) that no other fragment of
      * the node reaches into (exactly: power(v) >= the power of v with respect to its own
-     * fragment's circumcircle, for every vertex v of every other fragment). Then each
+     * fragment's circle, the circumcircle without weights, for every vertex v of every other
+     * fragment; within the tolerance: by at most 2 Tolerance r0 in power). Then each
      * fragment lies in its own cell of the power diagram of the balls, and a fragment that
      * hides another from an eye has the smaller power distance to it, so drawing the largest
      * power distance first is a painter's order (see backToFront). On a connected, nearly
